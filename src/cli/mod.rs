@@ -1,0 +1,186 @@
+//! The `slerpscope` command line.
+
+mod output;
+mod sample;
+
+use clap::{Args, Parser, Subcommand};
+use slerpscope::{Method, Point, SamplePlan, Space, Variant};
+use std::process::ExitCode;
+
+/// Exit status of every error.
+const EXIT_ERROR: u8 = 2;
+
+#[derive(Parser, Debug)]
+#[command(
+    name = "slerpscope",
+    version,
+    about = "Slerp, squad and their Minkowski counterparts (MSlerp, MSquad) on quaternions, split quaternions and the Euclidean, hyperbolic and de Sitter spheres",
+    long_about = None,
+    after_help = "Spaces and coordinates (the first coordinate of E₁³, x, is timelike):\n  quaternion  w,x,y,z  w²+x²+y²+z² = 1\n  sphere      x,y,z    x²+y²+z² = 1\n  split       w,x,y,z  w²+x²−y²−z² = 1\n  hyperbolic  x,y,z    −x²+y²+z² = −1, x > 0\n  lorentzian  x,y,z    −x²+y²+z² = 1\n\nExample:\n  slerpscope sample --space sphere --method slerp --key 1,0,0 --key 0,1,0 --samples 4"
+)]
+struct Cli {
+    #[command(subcommand)]
+    command: Command,
+}
+
+#[derive(Subcommand, Debug)]
+enum Command {
+    /// Sample a curve through keys and print t and the point (CSV or JSON)
+    #[command(after_help = sample::SAMPLE_EXAMPLES)]
+    Sample(sample::SampleArgs),
+    /// Approximate angular velocity V(q_i) of the sampled curve (thesis 2.1, 3.2)
+    #[command(after_help = sample::VELOCITY_EXAMPLES)]
+    Velocity(sample::VelocityArgs),
+}
+
+/// The flags that define a curve, shared by every subcommand that draws or samples one.
+#[derive(Args, Debug, Clone)]
+pub struct CurveArgs {
+    /// The space the keys live in
+    #[arg(long, value_name = "SPACE", value_parser = ["quaternion", "sphere", "split", "hyperbolic", "lorentzian"])]
+    pub space: String,
+    /// The interpolation method: piecewise slerp/MSlerp, squad/MSquad, or the chapter-4 projection + cubic Bézier
+    #[arg(long, value_name = "METHOD", value_parser = ["slerp", "squad", "bezier"])]
+    pub method: String,
+    /// How every slerp of the method is evaluated (thesis Tables 2.1/3.1)
+    #[arg(long, value_name = "VARIANT", default_value = "de-moivre",
+          value_parser = ["definition", "sine", "gram-schmidt", "de-moivre", "fast-de-moivre"])]
+    pub variant: String,
+    /// A key: comma-separated coordinates in the order of the space (w,x,y,z or x,y,z); give at least two
+    #[arg(long = "key", value_name = "C,C,C[,C]", allow_hyphen_values = true, action = clap::ArgAction::Append)]
+    pub keys: Vec<String>,
+    /// Samples per segment N: the curve has (K−1)·N + 1 samples
+    #[arg(
+        long,
+        value_name = "N",
+        default_value_t = 64,
+        allow_hyphen_values = true
+    )]
+    pub samples: u64,
+    /// Share the samples among segments in proportion to their angles (constant angular velocity, Fig. 2.7)
+    #[arg(long)]
+    pub reparam: bool,
+    /// Project keys onto the quadric by scaling instead of refusing keys that are off it
+    #[arg(long)]
+    pub normalize: bool,
+}
+
+/// A curve request, validated.
+pub struct CurveRequest {
+    pub space: Space,
+    pub method: Method,
+    pub variant: Variant,
+    pub reparam: bool,
+    pub curve: Box<dyn slerpscope::Curve>,
+    pub plan: SamplePlan,
+}
+
+impl CurveArgs {
+    /// Parses and validates everything, builds the curve and its sampling plan.
+    pub fn build(&self) -> Result<CurveRequest, String> {
+        let e = |e: slerpscope::Error| e.to_string();
+        let space: Space = self.space.parse().map_err(e)?;
+        let method: Method = self.method.parse().map_err(e)?;
+        let variant: Variant = self.variant.parse().map_err(e)?;
+        let raw = parse_keys(&self.keys)?;
+        let keys = Point::parse_keys(space, &raw, self.normalize).map_err(e)?;
+        let curve = slerpscope::build_curve(method, &keys, variant).map_err(e)?;
+        let n = usize::try_from(self.samples).unwrap_or(usize::MAX);
+        let segments = keys.len() - 1;
+        let plan = if self.reparam {
+            let coords: Vec<_> = keys.iter().map(Point::coords).collect();
+            SamplePlan::reparametrised(&slerpscope::key_lengths(space, &coords), n)
+        } else {
+            SamplePlan::uniform(segments, n)
+        }
+        .map_err(e)?;
+        Ok(CurveRequest {
+            space,
+            method,
+            variant,
+            reparam: self.reparam,
+            curve,
+            plan,
+        })
+    }
+}
+
+/// Parses `--key` values: comma-separated finite or non-finite numbers (validation of the
+/// values themselves is the space's job).
+pub fn parse_keys(keys: &[String]) -> Result<Vec<Vec<f64>>, String> {
+    if keys.len() < 2 {
+        return Err(format!(
+            "{} key{} given; a curve needs at least two (--key C,C,C --key C,C,C)",
+            keys.len(),
+            if keys.len() == 1 { "" } else { "s" }
+        ));
+    }
+    keys.iter()
+        .enumerate()
+        .map(|(i, k)| {
+            k.split(',')
+                .map(|c| {
+                    let c = c.trim();
+                    c.parse::<f64>().map_err(|_| {
+                        format!("key {i} ({k}): '{c}' is not a number; keys are comma-separated numbers like 0.6,-0.8,0")
+                    })
+                })
+                .collect()
+        })
+        .collect()
+}
+
+/// Turns a clap error into one line: its message and hints joined, without the usage block.
+fn one_line(e: &clap::Error) -> String {
+    let text = e.render().to_string();
+    let parts: Vec<&str> = text
+        .lines()
+        .map(str::trim)
+        .filter(|l| {
+            !l.is_empty() && !l.starts_with("Usage:") && !l.starts_with("For more information")
+        })
+        .collect();
+    let joined = parts.join("; ");
+    let joined = joined
+        .strip_prefix("error: ")
+        .unwrap_or(&joined)
+        .to_string();
+    format!("{joined} (see --help)")
+}
+
+/// Entry point of the binary.
+pub fn run() -> ExitCode {
+    let cli = match Cli::try_parse() {
+        Ok(c) => c,
+        Err(e) => {
+            use clap::error::ErrorKind;
+            return match e.kind() {
+                ErrorKind::DisplayHelp
+                | ErrorKind::DisplayVersion
+                | ErrorKind::DisplayHelpOnMissingArgumentOrSubcommand => {
+                    let _ = e.print();
+                    if e.kind() == ErrorKind::DisplayHelpOnMissingArgumentOrSubcommand {
+                        ExitCode::from(EXIT_ERROR)
+                    } else {
+                        ExitCode::SUCCESS
+                    }
+                }
+                _ => {
+                    eprintln!("error: {}", one_line(&e));
+                    ExitCode::from(EXIT_ERROR)
+                }
+            };
+        }
+    };
+    let result = match cli.command {
+        Command::Sample(a) => sample::run_sample(&a),
+        Command::Velocity(a) => sample::run_velocity(&a),
+    };
+    match result {
+        Ok(()) => ExitCode::SUCCESS,
+        Err(msg) => {
+            eprintln!("error: {}", msg.replace('\n', " "));
+            ExitCode::from(EXIT_ERROR)
+        }
+    }
+}

@@ -1,0 +1,210 @@
+//! `slerpscope sample` and `slerpscope velocity`.
+
+use super::output::{write_atomically, Destination};
+use super::CurveArgs;
+use clap::Args;
+use slerpscope::curve::sample_chunked;
+use slerpscope::{Coords, Metric};
+use std::io::Write;
+use std::path::PathBuf;
+
+pub const SAMPLE_EXAMPLES: &str = "Examples:
+  # a quarter great circle on S², 4 samples: t,x,y,z
+  slerpscope sample --space sphere --method slerp --key 1,0,0 --key 0,1,0 --samples 4
+  # MSlerp on the hyperbolic sphere H₀² (x timelike, −x²+y²+z² = −1)
+  slerpscope sample --space hyperbolic --method slerp --key 1,0,0 --key 1.5430806348152437,1.1752011936438014,0
+  # squad through three rotations, as JSON, into a file
+  slerpscope sample --space quaternion --method squad --key 1,0,0,0 --key 0.7071067811865476,0.7071067811865476,0,0 \\
+      --key 0.5,0.5,0.5,0.5 --format json --output squad.json
+  # the chapter-4 projection method on the de Sitter sphere
+  slerpscope sample --space lorentzian --method bezier --key 0,1,0 --key 0.5,0.6,1 --key -0.3,-0.2,1.1 --key 0.2,-1,0.2 --normalize";
+
+pub const VELOCITY_EXAMPLES: &str = "Examples:
+  # piecewise slerp through four keys: the velocity jumps at the keys (Fig. 2.6b)
+  slerpscope velocity --space sphere --method slerp --key 1,0,0 --key 0,1,0 --key 0,0.6,0.8 --key -0.6,0,0.8
+  # reparametrised: constant velocity (Fig. 2.7b)
+  slerpscope velocity --space sphere --method slerp --reparam --key 1,0,0 --key 0,1,0 --key 0,0.6,0.8 --key -0.6,0,0.8
+  # rapidity between samples on H₀² instead of the coordinate norm
+  slerpscope velocity --space hyperbolic --method squad --metric intrinsic --key 1,0,0 --key 1.5,1.1,0.2 --key 2,0,1.7 --normalize";
+
+#[derive(Args, Debug)]
+pub struct SampleArgs {
+    #[command(flatten)]
+    pub curve: CurveArgs,
+    /// Output format: CSV with a header `t,w,x,y,z` / `t,x,y,z`, or one JSON object
+    #[arg(long, value_name = "FORMAT", default_value = "csv", value_parser = ["csv", "json"])]
+    pub format: String,
+    /// Write to FILE (atomically: a failed run leaves no file and never clobbers one) instead of standard output
+    #[arg(long, short = 'o', value_name = "FILE")]
+    pub output: Option<PathBuf>,
+}
+
+#[derive(Args, Debug)]
+pub struct VelocityArgs {
+    #[command(flatten)]
+    pub curve: CurveArgs,
+    /// Distance between consecutive samples: the Euclidean coordinate norm (as the thesis), or the geodesic angle/rapidity
+    #[arg(long, value_name = "METRIC", default_value = "euclidean", value_parser = ["euclidean", "intrinsic"])]
+    pub metric: String,
+    /// Output format: CSV `t,speed` or one JSON object
+    #[arg(long, value_name = "FORMAT", default_value = "csv", value_parser = ["csv", "json"])]
+    pub format: String,
+    /// Write to FILE (atomically) instead of standard output
+    #[arg(long, short = 'o', value_name = "FILE")]
+    pub output: Option<PathBuf>,
+}
+
+/// Shortest round-trip text of a finite f64.
+pub fn num(buf: &mut ryu::Buffer, v: f64) -> &str {
+    if v.is_finite() {
+        buf.format_finite(v)
+    } else {
+        "null"
+    }
+}
+
+fn io_err(e: std::io::Error) -> String {
+    format!("cannot write the output: {e}")
+}
+
+fn io_e(e: std::io::Error) -> slerpscope::Error {
+    slerpscope::Error::Request(io_err(e))
+}
+
+/// One sample: a CSV row `t,c,c,c` or a JSON object `{"t":…,"point":[…]}`.
+fn write_sample(
+    w: &mut dyn Write,
+    buf: &mut ryu::Buffer,
+    json: bool,
+    first: bool,
+    t: f64,
+    c: &[f64],
+) -> std::io::Result<()> {
+    if json {
+        if !first {
+            w.write_all(b",")?;
+        }
+        write!(w, "{{\"t\":{},\"point\":[", num(buf, t))?;
+        for (j, v) in c.iter().enumerate() {
+            if j > 0 {
+                w.write_all(b",")?;
+            }
+            w.write_all(num(buf, *v).as_bytes())?;
+        }
+        w.write_all(b"]}")
+    } else {
+        w.write_all(num(buf, t).as_bytes())?;
+        for v in c {
+            w.write_all(b",")?;
+            w.write_all(num(buf, *v).as_bytes())?;
+        }
+        w.write_all(b"\n")
+    }
+}
+
+/// One velocity row: CSV `t,speed` or JSON `{"t":…,"speed":…}`.
+fn write_speed(
+    w: &mut dyn Write,
+    buf: &mut ryu::Buffer,
+    json: bool,
+    first: bool,
+    t: f64,
+    v: f64,
+) -> std::io::Result<()> {
+    if json {
+        if !first {
+            w.write_all(b",")?;
+        }
+        write!(w, "{{\"t\":{},", num(buf, t))?;
+        write!(w, "\"speed\":{}}}", num(buf, v))
+    } else {
+        write!(w, "{},", num(buf, t))?;
+        writeln!(w, "{}", num(buf, v))
+    }
+}
+
+/// Samples streamed per call to the writer.
+const CHUNK: usize = 1 << 16;
+
+pub fn run_sample(a: &SampleArgs) -> Result<(), String> {
+    let req = a.curve.build()?;
+    let dim = req.space.dim();
+    let json = a.format == "json";
+    let dest = Destination::from_option(a.output.as_deref());
+    write_atomically(&dest, |w| {
+        let mut buf = ryu::Buffer::new();
+        if json {
+            write!(
+                w,
+                "{{\"space\":\"{}\",\"method\":\"{}\",\"variant\":\"{}\",\"reparam\":{},\"samples\":[",
+                req.space, req.method, req.variant, req.reparam
+            )
+            .map_err(io_err)?;
+        } else {
+            let names = req.space.coordinate_names().join(",");
+            writeln!(w, "t,{names}").map_err(io_err)?;
+        }
+        let mut first = true;
+        sample_chunked(req.curve.as_ref(), &req.plan, CHUNK, |ts, pts| {
+            for (t, p) in ts.iter().zip(pts) {
+                write_sample(w, &mut buf, json, first, *t, &p[4 - dim..]).map_err(io_e)?;
+                first = false;
+            }
+            Ok(())
+        })
+        .map_err(|e| e.to_string())?;
+        if json {
+            w.write_all(b"]}\n").map_err(io_err)?;
+        }
+        Ok(())
+    })
+}
+
+pub fn run_velocity(a: &VelocityArgs) -> Result<(), String> {
+    let req = a.curve.build()?;
+    let metric: Metric = a
+        .metric
+        .parse()
+        .map_err(|e: slerpscope::Error| e.to_string())?;
+    let json = a.format == "json";
+    let dest = Destination::from_option(a.output.as_deref());
+    let space = req.space;
+    write_atomically(&dest, |w| {
+        let mut buf = ryu::Buffer::new();
+        if json {
+            write!(
+                w,
+                "{{\"space\":\"{}\",\"method\":\"{}\",\"variant\":\"{}\",\"reparam\":{},\"metric\":\"{}\",\"velocity\":[",
+                req.space, req.method, req.variant, req.reparam, metric
+            )
+            .map_err(io_err)?;
+        } else {
+            writeln!(w, "t,speed").map_err(io_err)?;
+        }
+        // Streaming V(q_i) = (d_{i−1} + d_i)/2, one-sided at the ends.
+        let mut rows = 0usize;
+        let mut prev: Option<(f64, Coords)> = None;
+        let mut prev_d: Option<f64> = None;
+        sample_chunked(req.curve.as_ref(), &req.plan, CHUNK, |ts, pts| {
+            for (t, p) in ts.iter().zip(pts) {
+                if let Some((tp, pp)) = prev {
+                    let d = metric.distance(space, &pp, p);
+                    let v = prev_d.map_or(d, |dp| 0.5 * (dp + d));
+                    write_speed(w, &mut buf, json, rows == 0, tp, v).map_err(io_e)?;
+                    rows += 1;
+                    prev_d = Some(d);
+                }
+                prev = Some((*t, *p));
+            }
+            Ok(())
+        })
+        .map_err(|e| e.to_string())?;
+        if let Some((t, _)) = prev {
+            write_speed(w, &mut buf, json, rows == 0, t, prev_d.unwrap_or(0.0)).map_err(io_err)?;
+        }
+        if json {
+            w.write_all(b"]}\n").map_err(io_err)?;
+        }
+        Ok(())
+    })
+}

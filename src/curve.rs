@@ -1,0 +1,351 @@
+//! Curves through K keys, their common interface, and how they are sampled.
+//!
+//! A curve through `K` keys has `K − 1` segments; the global parameter `t = i + h` names the
+//! point at local parameter `h ∈ [0, 1]` of segment `i` (SPEC §1). Sampled with `N` samples
+//! per segment it gives `t = i + k/N` (`k = 0..N−1`) and the last key at `t = K − 1`:
+//! `(K−1)·N + 1` samples. With reparametrisation (SPEC §4, Fig. 2.7) segment `i` gets `n_i`
+//! samples in proportion to its angle instead.
+
+use crate::arc::Arc;
+use crate::bezier::Bezier;
+use crate::error::{Error, Result};
+use crate::slerp::{arcs_between, fix_signs, sample_arc, Variant};
+use crate::space::{Coords, Point, Space};
+use crate::squad::Squad;
+use std::fmt;
+use std::ops::Range;
+use std::str::FromStr;
+
+/// A curve through keys of one space (the `ParamCurve` of this crate).
+pub trait Curve {
+    /// The space the curve lies in.
+    fn space(&self) -> Space;
+    /// The keys as the curve uses them (group keys sign-fixed, SPEC §5).
+    fn keys(&self) -> &[Coords];
+    /// Number of segments, `K − 1`.
+    fn segment_count(&self) -> usize {
+        self.keys().len() - 1
+    }
+    /// The point at local parameter `h ∈ [0, 1]` of `segment`.
+    fn eval(&self, segment: usize, h: f64) -> Result<Coords>;
+    /// Samples `k ∈ range` of `segment` at `h = k/n`, appended to `out` in order
+    /// (`range.end ≤ n + 1`). The default evaluates each point; curves override it with their
+    /// dense methods.
+    fn sample_range(
+        &self,
+        segment: usize,
+        n: usize,
+        range: Range<usize>,
+        out: &mut Vec<Coords>,
+    ) -> Result<()> {
+        for k in range {
+            out.push(self.eval(segment, k as f64 / n as f64)?);
+        }
+        Ok(())
+    }
+    /// The point at global parameter `t ∈ [0, K−1]` (clamped).
+    fn eval_global(&self, t: f64) -> Result<Coords> {
+        let m = self.segment_count();
+        let t = t.clamp(0.0, m as f64);
+        let i = (t.floor() as usize).min(m - 1);
+        self.eval(i, t - i as f64)
+    }
+}
+
+/// The interpolation method (`--method`).
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Hash)]
+pub enum Method {
+    /// Piecewise slerp / MSlerp: one geodesic per pair of consecutive keys (Fig. 2.6, 3.5).
+    Slerp,
+    /// Squad / MSquad through all keys, C¹ at the keys (SPEC §5; Fig. 2.8, 3.6).
+    Squad,
+    /// The projection + cubic Bézier method of thesis ch. 4 (SPEC §6; Fig. 4.1–4.3).
+    Bezier,
+}
+
+impl Method {
+    /// All three.
+    pub const ALL: [Method; 3] = [Method::Slerp, Method::Squad, Method::Bezier];
+
+    /// The CLI name.
+    pub fn name(self) -> &'static str {
+        match self {
+            Method::Slerp => "slerp",
+            Method::Squad => "squad",
+            Method::Bezier => "bezier",
+        }
+    }
+}
+
+impl fmt::Display for Method {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        f.write_str(self.name())
+    }
+}
+
+impl FromStr for Method {
+    type Err = Error;
+    fn from_str(s: &str) -> Result<Self> {
+        Method::ALL
+            .into_iter()
+            .find(|m| m.name() == s)
+            .ok_or_else(|| {
+                Error::Request(format!(
+                    "unknown method '{s}'; expected one of slerp, squad, bezier"
+                ))
+            })
+    }
+}
+
+/// Piecewise slerp / MSlerp through K ≥ 2 keys (Fig. 2.6, 3.5). Group keys are sign-fixed
+/// first (each key on the side of the previous one), which is the shortest-path rule of SPEC
+/// §3 applied along the chain; the samples are then continuous in sign.
+#[derive(Clone, Debug)]
+pub struct PiecewiseSlerp {
+    space: Space,
+    keys: Vec<Coords>,
+    arcs: Vec<Arc>,
+    variant: Variant,
+}
+
+impl PiecewiseSlerp {
+    /// Errors: fewer than two keys; a pair of keys that no geodesic joins (antipodal points of
+    /// the sphere, de Sitter points with `⟨p,q⟩_L ≤ −1`), naming the pair.
+    pub fn new(keys: &[Point], variant: Variant) -> Result<Self> {
+        let space = check_keys(keys)?;
+        let raw: Vec<Coords> = keys.iter().map(Point::coords).collect();
+        let keys = fix_signs(space, &raw);
+        let arcs = arcs_between(space, &keys, false)?;
+        Ok(Self {
+            space,
+            keys,
+            arcs,
+            variant,
+        })
+    }
+
+    /// The geodesic set-up of each segment.
+    pub fn arcs(&self) -> &[Arc] {
+        &self.arcs
+    }
+}
+
+impl Curve for PiecewiseSlerp {
+    fn space(&self) -> Space {
+        self.space
+    }
+    fn keys(&self) -> &[Coords] {
+        &self.keys
+    }
+    fn eval(&self, segment: usize, h: f64) -> Result<Coords> {
+        Ok(crate::slerp::eval_arc(&self.arcs[segment], self.variant, h))
+    }
+    fn sample_range(
+        &self,
+        segment: usize,
+        n: usize,
+        range: Range<usize>,
+        out: &mut Vec<Coords>,
+    ) -> Result<()> {
+        sample_arc(&self.arcs[segment], self.variant, n, range, out);
+        Ok(())
+    }
+}
+
+/// Checks that there are at least two keys, all of one space.
+pub(crate) fn check_keys(keys: &[Point]) -> Result<Space> {
+    if keys.len() < 2 {
+        return Err(Error::Request(format!(
+            "{} key{} given; a curve needs at least two (--key … --key …)",
+            keys.len(),
+            if keys.len() == 1 { "" } else { "s" }
+        )));
+    }
+    let space = keys[0].space();
+    if let Some((i, k)) = keys.iter().enumerate().find(|(_, k)| k.space() != space) {
+        return Err(Error::Request(format!(
+            "key {i} is a {} point but key 0 is a {space} point",
+            k.space()
+        )));
+    }
+    Ok(space)
+}
+
+/// Builds the curve of `method` through `keys`.
+pub fn build_curve(method: Method, keys: &[Point], variant: Variant) -> Result<Box<dyn Curve>> {
+    Ok(match method {
+        Method::Slerp => Box::new(PiecewiseSlerp::new(keys, variant)?),
+        Method::Squad => Box::new(Squad::new(keys, variant)?),
+        Method::Bezier => Box::new(Bezier::new(keys, variant)?),
+    })
+}
+
+/// The largest number of samples one request may ask for.
+pub const MAX_SAMPLES: u64 = 1_000_000_000;
+
+/// How many samples each segment gets.
+#[derive(Clone, Debug, PartialEq, Eq)]
+pub struct SamplePlan {
+    /// `n_i` for each segment, all ≥ 1.
+    pub counts: Vec<usize>,
+}
+
+impl SamplePlan {
+    /// `n` samples in every one of `segments` segments. Errors: `n = 0`, or more than
+    /// [`MAX_SAMPLES`] samples in all.
+    pub fn uniform(segments: usize, n: usize) -> Result<Self> {
+        Self::check(segments, n)?;
+        Ok(Self {
+            counts: vec![n; segments],
+        })
+    }
+
+    /// Reparametrisation (SPEC §4, Fig. 2.7): the `segments·n` samples are shared among the
+    /// segments in proportion to their lengths (`lengths[i]`, the angle `θ` or rapidity `φ`
+    /// between keys `i` and `i+1`), at least one each, by largest remainders. If every length
+    /// is zero the samples are shared equally.
+    pub fn reparametrised(lengths: &[f64], n: usize) -> Result<Self> {
+        let m = lengths.len();
+        Self::check(m, n)?;
+        let total = m * n;
+        let sum: f64 = lengths.iter().sum();
+        if !(sum > 0.0 && sum.is_finite()) {
+            return Self::uniform(m, n);
+        }
+        let spare = total - m; // one each is given up front
+        let exact: Vec<f64> = lengths.iter().map(|l| l / sum * spare as f64).collect();
+        let mut counts: Vec<usize> = exact.iter().map(|e| 1 + e.floor() as usize).collect();
+        let mut left = total - counts.iter().sum::<usize>();
+        let mut order: Vec<usize> = (0..m).collect();
+        order.sort_by(|&a, &b| {
+            let fa = exact[a] - exact[a].floor();
+            let fb = exact[b] - exact[b].floor();
+            fb.total_cmp(&fa).then(a.cmp(&b))
+        });
+        for &i in order.iter().cycle() {
+            if left == 0 {
+                break;
+            }
+            counts[i] += 1;
+            left -= 1;
+        }
+        Ok(Self { counts })
+    }
+
+    fn check(segments: usize, n: usize) -> Result<()> {
+        if n == 0 {
+            return Err(Error::Request(
+                "--samples is 0; each segment needs at least one sample".into(),
+            ));
+        }
+        let total = (segments as u64)
+            .checked_mul(n as u64)
+            .and_then(|t| t.checked_add(1));
+        match total {
+            Some(t) if t <= MAX_SAMPLES => Ok(()),
+            _ => Err(Error::Request(format!(
+                "--samples {n} with {segments} segment{} asks for {} samples; at most {MAX_SAMPLES} are allowed",
+                if segments == 1 { "" } else { "s" },
+                (segments as u128) * (n as u128) + 1
+            ))),
+        }
+    }
+
+    /// Total number of samples, `Σ n_i + 1`.
+    pub fn total(&self) -> usize {
+        self.counts.iter().sum::<usize>() + 1
+    }
+
+    /// The global parameters `t = i + k/n_i` and the final `K − 1`, in order.
+    pub fn parameters(&self) -> impl Iterator<Item = f64> + '_ {
+        self.counts
+            .iter()
+            .enumerate()
+            .flat_map(|(i, &n)| (0..n).map(move |k| i as f64 + k as f64 / n as f64))
+            .chain(std::iter::once(self.counts.len() as f64))
+    }
+}
+
+/// Segment lengths used by reparametrisation: the arc length between consecutive
+/// (sign-fixed) keys, `θ` with `cos θ = q_i·q_{i+1}` or `φ` with `cosh φ = −⟨q_i,q_{i+1}⟩_L`
+/// (SPEC §4); 0 for null pairs and for pairs no geodesic joins.
+pub fn key_lengths(space: Space, keys: &[Coords]) -> Vec<f64> {
+    let keys = fix_signs(space, keys);
+    keys.windows(2)
+        .map(|w| {
+            Arc::unflipped(space, w[0], w[1])
+                .map(|a| a.length())
+                .unwrap_or(0.0)
+        })
+        .collect()
+}
+
+/// Samples a curve by a plan, calling `sink` with chunks of `(t, point)` in order (at most
+/// `chunk` points at a time), so that arbitrarily long outputs need bounded memory.
+pub fn sample_chunked(
+    curve: &dyn Curve,
+    plan: &SamplePlan,
+    chunk: usize,
+    mut sink: impl FnMut(&[f64], &[Coords]) -> Result<()>,
+) -> Result<()> {
+    let chunk = chunk.max(1);
+    let mut pts = Vec::with_capacity(chunk.min(plan.total()));
+    let mut ts = Vec::with_capacity(chunk.min(plan.total()));
+    let last = plan.counts.len() - 1;
+    for (i, &n) in plan.counts.iter().enumerate() {
+        let end = if i == last { n + 1 } else { n };
+        let mut k = 0;
+        while k < end {
+            let k1 = (k + chunk).min(end);
+            pts.clear();
+            ts.clear();
+            curve.sample_range(i, n, k..k1, &mut pts)?;
+            ts.extend((k..k1).map(|k| {
+                if k == n {
+                    (i + 1) as f64
+                } else {
+                    i as f64 + k as f64 / n as f64
+                }
+            }));
+            sink(&ts, &pts)?;
+            k = k1;
+        }
+    }
+    Ok(())
+}
+
+/// All samples of a curve by a plan: `(t, point)` pairs.
+pub fn sample(curve: &dyn Curve, plan: &SamplePlan) -> Result<(Vec<f64>, Vec<Coords>)> {
+    let mut ts = Vec::with_capacity(plan.total());
+    let mut pts = Vec::with_capacity(plan.total());
+    sample_chunked(curve, plan, 1 << 16, |t, p| {
+        ts.extend_from_slice(t);
+        pts.extend_from_slice(p);
+        Ok(())
+    })?;
+    Ok((ts, pts))
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn reparametrisation_shares_by_length() {
+        let p = SamplePlan::reparametrised(&[1.0, 2.0, 1.0], 8).unwrap();
+        assert_eq!(p.counts.iter().sum::<usize>(), 24);
+        assert_eq!(p.counts, vec![6, 12, 6]);
+        let p = SamplePlan::reparametrised(&[1.0, 0.0, 1e-9], 2).unwrap();
+        assert_eq!(p.counts.iter().sum::<usize>(), 6);
+        assert!(p.counts.iter().all(|&c| c >= 1));
+        assert_eq!(
+            SamplePlan::reparametrised(&[0.0, 0.0], 3).unwrap().counts,
+            vec![3, 3]
+        );
+        assert!(SamplePlan::uniform(3, 0).is_err());
+        assert!(SamplePlan::uniform(3, usize::MAX).is_err());
+        let u = SamplePlan::uniform(2, 4).unwrap();
+        let t: Vec<f64> = u.parameters().collect();
+        assert_eq!(t, vec![0.0, 0.25, 0.5, 0.75, 1.0, 1.25, 1.5, 1.75, 2.0]);
+    }
+}

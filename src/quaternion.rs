@@ -1,0 +1,300 @@
+//! Hamilton quaternions H (thesis ch. 1.1, SPEC §2): `i² = j² = k² = −1`, `ij = k = −ji`,
+//! `jk = i = −kj`, `ki = j = −ik` (Tanım 1.1.6 prints `kj = −jk = i`; SPEC §9).
+
+use crate::error::{Error, Result};
+use crate::num::{cos_sq, sinc_sq};
+use glam::{DMat3, DQuat, DVec3, Quat};
+use std::ops::{Add, Mul, Neg, Sub};
+
+/// A Hamilton quaternion `w + x i + y j + z k` in f64.
+///
+/// Unit quaternions are rotations of R³: `[cos θ, n sin θ]` rotates by `2θ` about `n`
+/// (Thm 2.1.3), see [`Quaternion::rotate`].
+#[derive(Clone, Copy, Debug, Default, PartialEq)]
+pub struct Quaternion {
+    pub w: f64,
+    pub x: f64,
+    pub y: f64,
+    pub z: f64,
+}
+
+impl Quaternion {
+    /// The identity rotation `1`.
+    pub const IDENTITY: Self = Self::new(1.0, 0.0, 0.0, 0.0);
+    /// The zero quaternion.
+    pub const ZERO: Self = Self::new(0.0, 0.0, 0.0, 0.0);
+
+    /// `w + x i + y j + z k`.
+    pub const fn new(w: f64, x: f64, y: f64, z: f64) -> Self {
+        Self { w, x, y, z }
+    }
+
+    /// From `[w, x, y, z]`.
+    pub const fn from_array(a: [f64; 4]) -> Self {
+        Self::new(a[0], a[1], a[2], a[3])
+    }
+
+    /// As `[w, x, y, z]`.
+    pub const fn to_array(self) -> [f64; 4] {
+        [self.w, self.x, self.y, self.z]
+    }
+
+    /// `S + V`.
+    pub fn from_scalar_vector(s: f64, v: DVec3) -> Self {
+        Self::new(s, v.x, v.y, v.z)
+    }
+
+    /// The pure quaternion `v`.
+    pub fn pure(v: DVec3) -> Self {
+        Self::from_scalar_vector(0.0, v)
+    }
+
+    /// The scalar part `S = w`.
+    pub fn scalar(self) -> f64 {
+        self.w
+    }
+
+    /// The vector part `V = (x, y, z)`.
+    pub fn vector(self) -> DVec3 {
+        DVec3::new(self.x, self.y, self.z)
+    }
+
+    /// The conjugate `q̄ = S − V`.
+    pub fn conjugate(self) -> Self {
+        Self::new(self.w, -self.x, -self.y, -self.z)
+    }
+
+    /// The Euclidean inner product `w w' + x x' + y y' + z z'` of R⁴.
+    pub fn dot(self, o: Self) -> f64 {
+        self.w * o.w + self.x * o.x + self.y * o.y + self.z * o.z
+    }
+
+    /// The norm `N(q) = q q̄ = w² + x² + y² + z²` (the thesis's "norm" is this square).
+    pub fn norm_squared(self) -> f64 {
+        self.dot(self)
+    }
+
+    /// `|q| = √N(q)`.
+    pub fn norm(self) -> f64 {
+        self.norm_squared().sqrt()
+    }
+
+    /// `q / |q|`; an error for the zero quaternion or a non-finite one.
+    pub fn normalize(self) -> Result<Self> {
+        let n = self.norm();
+        if !(n > 0.0 && n.is_finite()) {
+            return Err(Error::Algebra(format!(
+                "cannot normalise the quaternion {self:?}: its norm is {n}"
+            )));
+        }
+        Ok(self * (1.0 / n))
+    }
+
+    /// `q⁻¹ = q̄ / N(q)`; an error for `q = 0`.
+    pub fn inverse(self) -> Result<Self> {
+        let n = self.norm_squared();
+        if n == 0.0 || !n.is_finite() {
+            return Err(Error::Algebra(format!(
+                "the quaternion {self:?} has no inverse (N = {n})"
+            )));
+        }
+        Ok(self.conjugate() * (1.0 / n))
+    }
+
+    /// `exp(q) = e^S (cos|V| + V sin|V|/|V|)`, continuous at `V = 0`.
+    pub fn exp(self) -> Self {
+        let v = self.vector();
+        let s = -v.length_squared();
+        let e = self.w.exp();
+        Self::from_scalar_vector(e * cos_sq(s), v * (e * sinc_sq(s)))
+    }
+
+    /// The principal logarithm `log q = ln|q| + V/|V| · atan2(|V|, S)`.
+    ///
+    /// Errors: `q = 0` (no logarithm) and a negative real `q` (every axis is a logarithm).
+    pub fn log(self) -> Result<Self> {
+        let n = self.norm();
+        if n == 0.0 || !n.is_finite() {
+            return Err(Error::Algebra(format!(
+                "log of the quaternion {self:?} is undefined (|q| = {n})"
+            )));
+        }
+        let mut l = (self * (1.0 / n)).log_unit()?;
+        l.w = n.ln();
+        Ok(l)
+    }
+
+    /// The logarithm of a quaternion taken to be of norm 1 (its norm is not recomputed):
+    /// `V/|V| · atan2(|V|, S)`, a pure quaternion. Errors for a negative real `q`.
+    pub fn log_unit(self) -> Result<Self> {
+        let v = self.vector();
+        let vn = v.length();
+        if vn == 0.0 {
+            if self.w < 0.0 {
+                return Err(Error::Algebra(format!(
+                    "log of the negative real quaternion {} has no unique axis",
+                    self.w
+                )));
+            }
+            return Ok(Self::ZERO);
+        }
+        let angle = vn.atan2(self.w);
+        Ok(Self::pure(v * (angle / vn)))
+    }
+
+    /// `q^h = exp(h log q)` (2.9); errors as [`Quaternion::log`].
+    pub fn powf(self, h: f64) -> Result<Self> {
+        Ok((self.log()? * h).exp())
+    }
+
+    /// The unit quaternion `[cos(angle/2), n sin(angle/2)]` that rotates R³ by `angle`
+    /// (radians, right-handed) about `axis` (any non-zero length).
+    pub fn from_axis_angle(axis: DVec3, angle: f64) -> Result<Self> {
+        let l = axis.length();
+        if !(l > 0.0 && l.is_finite() && angle.is_finite()) {
+            return Err(Error::Algebra(format!(
+                "rotation axis {axis:?} / angle {angle} is not usable: the axis must be finite and non-zero"
+            )));
+        }
+        let (s, c) = (0.5 * angle).sin_cos();
+        Ok(Self::from_scalar_vector(c, axis * (s / l)))
+    }
+
+    /// The rotation `v ↦ q v q⁻¹` of R³ (Thm 2.1.3). For a non-unit `q` this is the rotation
+    /// of `q/|q|`; for `q = 0` the result is NaN.
+    pub fn rotate(self, v: DVec3) -> DVec3 {
+        (self * Self::pure(v) * self.conjugate()).vector() / self.norm_squared()
+    }
+
+    /// The matrix of [`Quaternion::rotate`].
+    pub fn to_rotation_matrix(self) -> DMat3 {
+        DMat3::from_cols(
+            self.rotate(DVec3::X),
+            self.rotate(DVec3::Y),
+            self.rotate(DVec3::Z),
+        )
+    }
+}
+
+impl Mul for Quaternion {
+    type Output = Self;
+    /// The Hamilton product
+    /// `q p = S_q S_p − ⟨V_q,V_p⟩ + S_q V_p + S_p V_q + V_q × V_p`.
+    fn mul(self, p: Self) -> Self {
+        let (a, b) = (self.vector(), p.vector());
+        Self::from_scalar_vector(self.w * p.w - a.dot(b), b * self.w + a * p.w + a.cross(b))
+    }
+}
+
+impl Mul<f64> for Quaternion {
+    type Output = Self;
+    fn mul(self, s: f64) -> Self {
+        Self::new(self.w * s, self.x * s, self.y * s, self.z * s)
+    }
+}
+
+impl Add for Quaternion {
+    type Output = Self;
+    fn add(self, o: Self) -> Self {
+        Self::new(self.w + o.w, self.x + o.x, self.y + o.y, self.z + o.z)
+    }
+}
+
+impl Sub for Quaternion {
+    type Output = Self;
+    fn sub(self, o: Self) -> Self {
+        Self::new(self.w - o.w, self.x - o.x, self.y - o.y, self.z - o.z)
+    }
+}
+
+impl Neg for Quaternion {
+    type Output = Self;
+    fn neg(self) -> Self {
+        Self::new(-self.w, -self.x, -self.y, -self.z)
+    }
+}
+
+impl From<DQuat> for Quaternion {
+    fn from(q: DQuat) -> Self {
+        Self::new(q.w, q.x, q.y, q.z)
+    }
+}
+
+impl From<Quaternion> for DQuat {
+    fn from(q: Quaternion) -> Self {
+        DQuat::from_xyzw(q.x, q.y, q.z, q.w)
+    }
+}
+
+impl From<Quat> for Quaternion {
+    fn from(q: Quat) -> Self {
+        Self::new(q.w as f64, q.x as f64, q.y as f64, q.z as f64)
+    }
+}
+
+impl From<Quaternion> for Quat {
+    fn from(q: Quaternion) -> Self {
+        Quat::from_xyzw(q.x as f32, q.y as f32, q.z as f32, q.w as f32)
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    fn close(a: Quaternion, b: Quaternion, tol: f64) -> bool {
+        (a - b).norm() <= tol
+    }
+
+    #[test]
+    fn hamilton_rules() {
+        let (one, i, j, k) = (
+            Quaternion::IDENTITY,
+            Quaternion::new(0., 1., 0., 0.),
+            Quaternion::new(0., 0., 1., 0.),
+            Quaternion::new(0., 0., 0., 1.),
+        );
+        assert_eq!(i * i, -one);
+        assert_eq!(j * j, -one);
+        assert_eq!(k * k, -one);
+        assert_eq!(i * j, k);
+        assert_eq!(j * i, -k);
+        assert_eq!(j * k, i);
+        assert_eq!(k * j, -i);
+        assert_eq!(k * i, j);
+        assert_eq!(i * k, -j);
+    }
+
+    #[test]
+    fn products_agree_with_glam() {
+        let a = Quaternion::new(0.3, -0.2, 0.9, 0.1);
+        let b = Quaternion::new(-0.5, 0.4, 0.2, -0.7);
+        let g = DQuat::from(a) * DQuat::from(b);
+        assert!(close(a * b, g.into(), 1e-15));
+        let r = Quaternion::from_axis_angle(DVec3::new(1.0, 2.0, -0.5), 1.1).unwrap();
+        let v = DVec3::new(0.2, -1.0, 3.0);
+        assert!((r.rotate(v) - DQuat::from(r) * v).length() < 1e-14);
+    }
+
+    #[test]
+    fn exp_log_round_trip() {
+        let q = Quaternion::new(-0.4, 0.1, 0.8, -0.3);
+        assert!(close(q.log().unwrap().exp(), q, 1e-15));
+        let tiny = Quaternion::new(1.0, 1e-13, 0.0, 0.0);
+        assert!(close(
+            tiny.log().unwrap(),
+            Quaternion::new(0.0, 1e-13, 0.0, 0.0),
+            1e-28
+        ));
+        assert!(Quaternion::new(-1.0, 0.0, 0.0, 0.0).log().is_err());
+        assert!(Quaternion::ZERO.log().is_err());
+        assert!(Quaternion::ZERO.inverse().is_err());
+    }
+
+    #[test]
+    fn axis_angle_rotates_by_the_angle() {
+        let q = Quaternion::from_axis_angle(DVec3::Z, std::f64::consts::FRAC_PI_2).unwrap();
+        assert!((q.rotate(DVec3::X) - DVec3::Y).length() < 1e-15);
+        assert!(Quaternion::from_axis_angle(DVec3::ZERO, 1.0).is_err());
+    }
+}

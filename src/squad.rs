@@ -1,0 +1,155 @@
+//! Squad and MSquad (thesis 2.6 and 3.7, SPEC §5): a spline through all keys that is C¹ at
+//! the keys.
+//!
+//! `squad(q_i, q_{i+1}, s_i, s_{i+1}, h) = slerp(slerp(q_i, q_{i+1}, h), slerp(s_i, s_{i+1}, h), 2h(1−h))`
+//! with the inner quadrangle points (Shoemake 1985, Dam et al. 1998; the thesis prints the
+//! logs garbled, SPEC §9)
+//! `s_i = q_i exp(−(log(q_i⁻¹ q_{i−1}) + log(q_i⁻¹ q_{i+1}))/4)`.
+//!
+//! Conventions of this implementation:
+//! - End points: `s₀ = q₀` and `s_{K−1} = q_{K−1}`; with two keys squad is the slerp.
+//! - Group keys are sign-fixed once (each `q_{i+1}` on the side of `q_i`); the `s_i` are
+//!   computed from the fixed keys, and none of the three slerps flips a sign (flipping
+//!   `s_{i+1}` as numpy-quaternion and DirectXMath do breaks C¹ at the keys).
+//! - On the point spaces the pure-quaternion form is used (`q⁻¹ = −q` on S² and H₀², `q⁻¹ = q`
+//!   on S₁²); it stays on the surface. On `lorentzian` every log must exist, else an error.
+//! - The variant applies to the two inner slerps, which are sampled densely; the outer slerp
+//!   changes its end points at every sample and is evaluated pointwise (see
+//!   [`crate::slerp::eval_arc`]).
+
+use crate::algebra;
+use crate::arc::Arc;
+use crate::curve::{check_keys, Curve};
+use crate::error::{Error, Result};
+use crate::slerp::{arcs_between, eval_arc, fix_signs, sample_arc, Variant};
+use crate::space::{Coords, Point, Space};
+use std::ops::Range;
+
+/// Squad / MSquad through K ≥ 2 keys.
+#[derive(Clone, Debug)]
+pub struct Squad {
+    space: Space,
+    keys: Vec<Coords>,
+    inner: Vec<Coords>,
+    key_arcs: Vec<Arc>,
+    inner_arcs: Vec<Arc>,
+    variant: Variant,
+}
+
+/// The inner quadrangle points `s_i` of sign-fixed keys (`s₀ = q₀`, `s_{K−1} = q_{K−1}`).
+pub fn inner_quadrangle_points(space: Space, keys: &[Coords]) -> Result<Vec<Coords>> {
+    let k = keys.len();
+    let mut s = keys.to_vec();
+    for i in 1..k.saturating_sub(1) {
+        let lq = |j: usize| {
+            algebra::log_quotient(space, &keys[i], &keys[j]).map_err(|e| Error::KeyPair {
+                first: i,
+                second: j,
+                reason: format!("give no log(q_{i}⁻¹ q_{j}), which squad needs: {e}"),
+            })
+        };
+        let a = lq(i - 1)?;
+        let b = lq(i + 1)?;
+        let m = [0, 1, 2, 3].map(|c| -(a[c] + b[c]) / 4.0);
+        let mut p = algebra::mul(space, &keys[i], &algebra::exp(space, &m));
+        if !space.is_group() {
+            p[0] = 0.0;
+        }
+        s[i] = p;
+    }
+    Ok(s)
+}
+
+impl Squad {
+    /// Errors: fewer than two keys; consecutive keys no geodesic joins; on `lorentzian`, a
+    /// log that does not exist; inner quadrangle points no geodesic joins.
+    pub fn new(keys: &[Point], variant: Variant) -> Result<Self> {
+        let space = check_keys(keys)?;
+        let raw: Vec<Coords> = keys.iter().map(Point::coords).collect();
+        let keys = fix_signs(space, &raw);
+        let key_arcs = arcs_between(space, &keys, false)?;
+        let inner = inner_quadrangle_points(space, &keys)?;
+        let inner_arcs = arcs_between(space, &inner, false).map_err(|e| match e {
+            Error::KeyPair {
+                first,
+                second,
+                reason,
+            } => Error::Request(format!(
+                "the inner quadrangle points s_{first} and s_{second} {reason}"
+            )),
+            e => e,
+        })?;
+        Ok(Self {
+            space,
+            keys,
+            inner,
+            key_arcs,
+            inner_arcs,
+            variant,
+        })
+    }
+
+    /// The inner quadrangle points `s_i`.
+    pub fn inner_points(&self) -> &[Coords] {
+        &self.inner
+    }
+
+    /// The point of the curve joining the inner quadrangle points, `slerp(s_i, s_{i+1}, h)`
+    /// (Fig. 2.8b, 3.6b).
+    pub fn inner_curve(&self, segment: usize, h: f64) -> Coords {
+        eval_arc(&self.inner_arcs[segment], self.variant, h)
+    }
+
+    fn outer(&self, segment: usize, h: f64, a: &Coords, b: &Coords) -> Result<Coords> {
+        let arc = Arc::unflipped(self.space, *a, *b).map_err(|e| {
+            Error::Request(format!(
+                "squad segment {segment} at h = {h}: the points of slerp(q_i,q_i+1,h) and slerp(s_i,s_i+1,h) {}",
+                e.describe(self.space)
+            ))
+        })?;
+        Ok(eval_arc(&arc, self.variant, 2.0 * h * (1.0 - h)))
+    }
+}
+
+impl Curve for Squad {
+    fn space(&self) -> Space {
+        self.space
+    }
+    fn keys(&self) -> &[Coords] {
+        &self.keys
+    }
+    fn eval(&self, segment: usize, h: f64) -> Result<Coords> {
+        let a = eval_arc(&self.key_arcs[segment], self.variant, h);
+        let b = eval_arc(&self.inner_arcs[segment], self.variant, h);
+        self.outer(segment, h, &a, &b)
+    }
+    fn sample_range(
+        &self,
+        segment: usize,
+        n: usize,
+        range: Range<usize>,
+        out: &mut Vec<Coords>,
+    ) -> Result<()> {
+        let mut a = Vec::with_capacity(range.len());
+        let mut b = Vec::with_capacity(range.len());
+        sample_arc(
+            &self.key_arcs[segment],
+            self.variant,
+            n,
+            range.clone(),
+            &mut a,
+        );
+        sample_arc(
+            &self.inner_arcs[segment],
+            self.variant,
+            n,
+            range.clone(),
+            &mut b,
+        );
+        out.reserve(range.len());
+        for ((k, pa), pb) in range.zip(&a).zip(&b) {
+            out.push(self.outer(segment, k as f64 / n as f64, pa, pb)?);
+        }
+        Ok(())
+    }
+}
