@@ -359,6 +359,13 @@ impl Curve for Bezier {
     }
     fn eval(&self, segment: usize, h: f64) -> Result<Coords> {
         let t = segment as f64 + h;
+        // The spline starts and ends at the first and last keys: return them exactly.
+        if t <= 0.0 {
+            return Ok(self.keys[0]);
+        }
+        if t >= self.segment_count() as f64 {
+            return Ok(self.keys[self.keys.len() - 1]);
+        }
         let v = self.plane_point(t);
         self.chart.lift(v).ok_or_else(|| {
             Error::Chart(format!(

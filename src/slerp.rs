@@ -144,6 +144,7 @@ pub fn sample_arc(
     out: &mut Vec<Coords>,
 ) {
     debug_assert!(n > 0 && range.end <= n + 1);
+    let end = range.end;
     let inv_n = 1.0 / n as f64;
     let start = out.len();
     out.reserve(range.len());
@@ -190,6 +191,12 @@ pub fn sample_arc(
     if !arc.space.is_group() {
         for p in &mut out[start..] {
             p[0] = 0.0;
+        }
+    }
+    // The end point is the (sign-fixed) key itself, not its rounding.
+    if end == n + 1 && out.len() > start {
+        if let Some(last) = out.last_mut() {
+            *last = arc.q1;
         }
     }
 }
@@ -253,6 +260,9 @@ fn fast_de_moivre(arc: &Arc, n: usize, range: Range<usize>, out: &mut Vec<Coords
 /// Gram–Schmidt form with direct trigonometry (a recurrence needs a run of equally spaced
 /// samples, which a single point does not have).
 pub fn eval_arc(arc: &Arc, variant: Variant, h: f64) -> Coords {
+    if h == 1.0 {
+        return arc.q1;
+    }
     let mut p = match variant {
         Variant::Definition => DefinitionArc::new(arc).eval(h),
         Variant::Sine => {

@@ -1,0 +1,593 @@
+//! The command line as users and scripts see it: golden CSV per space, the output forms, and
+//! every class of bad input (exit 2, one `error:` line, nothing on stdout, no file touched).
+
+use std::path::{Path, PathBuf};
+use std::process::{Command, Output};
+
+fn bin() -> Command {
+    let mut c = Command::new(env!("CARGO_BIN_EXE_slerpscope"));
+    c.env("XDG_RUNTIME_DIR", runtime_dir());
+    c
+}
+
+fn runtime_dir() -> PathBuf {
+    let d = std::env::temp_dir().join(format!("slerpscope-xdg-{}", std::process::id()));
+    std::fs::create_dir_all(&d).unwrap();
+    #[cfg(unix)]
+    {
+        use std::os::unix::fs::PermissionsExt;
+        std::fs::set_permissions(&d, std::fs::Permissions::from_mode(0o700)).unwrap();
+    }
+    d
+}
+
+fn run(args: &[&str]) -> Output {
+    bin().args(args).output().expect("run slerpscope")
+}
+
+fn stdout(o: &Output) -> String {
+    String::from_utf8(o.stdout.clone()).unwrap()
+}
+
+fn stderr(o: &Output) -> String {
+    String::from_utf8(o.stderr.clone()).unwrap()
+}
+
+fn golden(name: &str) -> String {
+    let p = Path::new(env!("CARGO_MANIFEST_DIR"))
+        .join("tests/golden")
+        .join(name);
+    std::fs::read_to_string(&p).unwrap_or_else(|e| panic!("missing golden {}: {e}", p.display()))
+}
+
+#[test]
+fn golden_csv_for_each_space() {
+    let cases: [(&str, &[&str]); 5] = [
+        (
+            "sample-quaternion.csv",
+            &[
+                "--space",
+                "quaternion",
+                "--key",
+                "1,0,0,0",
+                "--key",
+                "0.5,0.5,0.5,0.5",
+            ],
+        ),
+        (
+            "sample-sphere.csv",
+            &["--space", "sphere", "--key", "1,0,0", "--key", "0,0.6,0.8"],
+        ),
+        (
+            "sample-split.csv",
+            &[
+                "--space",
+                "split",
+                "--key",
+                "1,0,0,0",
+                "--key",
+                "1.5430806348152437,0,1.1752011936438014,0",
+            ],
+        ),
+        (
+            "sample-hyperbolic.csv",
+            &[
+                "--space",
+                "hyperbolic",
+                "--key",
+                "1,0,0",
+                "--key",
+                "1.5430806348152437,1.1752011936438014,0",
+            ],
+        ),
+        (
+            "sample-lorentzian.csv",
+            &["--space", "lorentzian", "--key", "0,1,0", "--key", "0,0,1"],
+        ),
+    ];
+    for (file, args) in cases {
+        let mut a = vec!["sample", "--method", "slerp", "--samples", "4"];
+        a.extend_from_slice(args);
+        let o = run(&a);
+        assert!(o.status.success(), "{file}: {}", stderr(&o));
+        assert_eq!(stdout(&o), golden(file), "{file}");
+        // every variant prints the same rows to within 1e-12
+        for v in ["definition", "sine", "gram-schmidt", "fast-de-moivre"] {
+            let mut b = a.clone();
+            b.extend_from_slice(&["--variant", v]);
+            let o = run(&b);
+            let got = stdout(&o);
+            for (x, y) in got.lines().zip(golden(file).lines()).skip(1) {
+                for (p, q) in x.split(',').zip(y.split(',')) {
+                    let (p, q): (f64, f64) = (p.parse().unwrap(), q.parse().unwrap());
+                    assert!((p - q).abs() < 1e-12, "{file} {v}: {x} vs {y}");
+                }
+            }
+        }
+    }
+}
+
+#[test]
+fn numbers_round_trip_and_rows_count() {
+    let o = run(&[
+        "sample",
+        "--space",
+        "sphere",
+        "--method",
+        "squad",
+        "--key",
+        "1,0,0",
+        "--key",
+        "0,1,0",
+        "--key",
+        "0,0,1",
+        "--samples",
+        "10",
+    ]);
+    assert!(o.status.success());
+    let text = stdout(&o);
+    let rows: Vec<&str> = text.lines().collect();
+    assert_eq!(rows[0], "t,x,y,z");
+    assert_eq!(rows.len(), 1 + 2 * 10 + 1);
+    for r in &rows[1..] {
+        for f in r.split(',') {
+            let v: f64 = f.parse().unwrap();
+            assert_eq!(ryu::Buffer::new().format(v), f, "shortest round-trip form");
+        }
+    }
+    assert!(rows[1].starts_with("0.0,1.0,0.0,0.0"));
+    assert!(rows.last().unwrap().starts_with("2.0,0.0,0.0,1.0"));
+}
+
+#[test]
+fn negative_key_values_work_as_typed() {
+    let o = run(&[
+        "sample",
+        "--space",
+        "sphere",
+        "--method",
+        "slerp",
+        "--key",
+        "-0.6,0.8,0",
+        "--key",
+        "0,-1,0",
+        "--samples",
+        "2",
+    ]);
+    assert!(o.status.success(), "{}", stderr(&o));
+    assert!(stdout(&o)
+        .lines()
+        .nth(1)
+        .unwrap()
+        .starts_with("0.0,-0.6,0.8,0.0"));
+}
+
+#[test]
+fn json_output_has_the_documented_shape() {
+    let o = run(&[
+        "sample",
+        "--space",
+        "hyperbolic",
+        "--method",
+        "squad",
+        "--variant",
+        "sine",
+        "--key",
+        "1,0,0",
+        "--key",
+        "1.5,1,0.5",
+        "--key",
+        "2,0,1.7320508075688772",
+        "--normalize",
+        "--samples",
+        "8",
+        "--format",
+        "json",
+    ]);
+    assert!(o.status.success(), "{}", stderr(&o));
+    let v: serde_json::Value = serde_json::from_str(&stdout(&o)).unwrap();
+    assert_eq!(v["space"], "hyperbolic");
+    assert_eq!(v["method"], "squad");
+    assert_eq!(v["variant"], "sine");
+    let s = v["samples"].as_array().unwrap();
+    assert_eq!(s.len(), 2 * 8 + 1);
+    assert_eq!(s[0]["t"], 0.0);
+    assert_eq!(s[16]["t"], 2.0);
+    for p in s {
+        let c: Vec<f64> = p["point"]
+            .as_array()
+            .unwrap()
+            .iter()
+            .map(|x| x.as_f64().unwrap())
+            .collect();
+        assert_eq!(c.len(), 3);
+        assert!((-c[0] * c[0] + c[1] * c[1] + c[2] * c[2] + 1.0).abs() < 1e-12);
+    }
+}
+
+#[test]
+fn reparam_shares_samples_by_angle() {
+    // angles 90°, 45°: 2·6 = 12 samples shared 8 : 4
+    let o = run(&[
+        "sample",
+        "--space",
+        "sphere",
+        "--method",
+        "slerp",
+        "--reparam",
+        "--key",
+        "1,0,0",
+        "--key",
+        "0,1,0",
+        "--key",
+        "0,0.7071067811865476,0.7071067811865476",
+        "--samples",
+        "6",
+    ]);
+    assert!(o.status.success(), "{}", stderr(&o));
+    let t: Vec<f64> = stdout(&o)
+        .lines()
+        .skip(1)
+        .map(|l| l.split(',').next().unwrap().parse().unwrap())
+        .collect();
+    assert_eq!(t.len(), 13);
+    assert_eq!(t[8], 1.0);
+    assert_eq!(t[1], 0.125);
+    assert_eq!(t[9], 1.25);
+    // and the velocity is then constant
+    let o = run(&[
+        "velocity",
+        "--space",
+        "sphere",
+        "--method",
+        "slerp",
+        "--reparam",
+        "--key",
+        "1,0,0",
+        "--key",
+        "0,1,0",
+        "--key",
+        "0,0.7071067811865476,0.7071067811865476",
+        "--samples",
+        "6",
+        "--metric",
+        "intrinsic",
+    ]);
+    let v: Vec<f64> = stdout(&o)
+        .lines()
+        .skip(1)
+        .map(|l| l.split(',').nth(1).unwrap().parse().unwrap())
+        .collect();
+    assert!(
+        v.iter()
+            .all(|x| (x - std::f64::consts::PI / 16.0).abs() < 1e-12),
+        "{v:?}"
+    );
+}
+
+#[test]
+fn velocity_rows_and_the_jump_at_the_keys() {
+    let o = run(&[
+        "velocity",
+        "--space",
+        "sphere",
+        "--method",
+        "slerp",
+        "--key",
+        "1,0,0",
+        "--key",
+        "0,1,0",
+        "--key",
+        "0,0.7071067811865476,0.7071067811865476",
+        "--samples",
+        "4",
+    ]);
+    assert!(o.status.success(), "{}", stderr(&o));
+    let text = stdout(&o);
+    let rows: Vec<(f64, f64)> = text
+        .lines()
+        .skip(1)
+        .map(|l| {
+            let mut f = l.split(',').map(|x| x.parse::<f64>().unwrap());
+            (f.next().unwrap(), f.next().unwrap())
+        })
+        .collect();
+    assert_eq!(text.lines().next(), Some("t,speed"));
+    assert_eq!(rows.len(), 9);
+    let chord = |a: f64| 2.0 * (a / 2.0).sin();
+    let first = chord(std::f64::consts::FRAC_PI_2 / 4.0);
+    let second = chord(std::f64::consts::FRAC_PI_4 / 4.0);
+    assert!((rows[0].1 - first).abs() < 1e-12);
+    assert!((rows[4].1 - 0.5 * (first + second)).abs() < 1e-12);
+    assert!((rows[8].1 - second).abs() < 1e-12);
+}
+
+#[test]
+fn output_file_is_written_whole() {
+    let dir = tempfile::tempdir().unwrap();
+    let out = dir.path().join("curve.csv");
+    let o = run(&[
+        "sample",
+        "--space",
+        "sphere",
+        "--method",
+        "slerp",
+        "--key",
+        "1,0,0",
+        "--key",
+        "0,1,0",
+        "--samples",
+        "3",
+        "--output",
+        out.to_str().unwrap(),
+    ]);
+    assert!(o.status.success(), "{}", stderr(&o));
+    assert!(o.stdout.is_empty());
+    assert_eq!(std::fs::read_to_string(&out).unwrap().lines().count(), 5);
+    assert_eq!(
+        std::fs::read_dir(dir.path()).unwrap().count(),
+        1,
+        "no temporary files left"
+    );
+}
+
+/// Every bad input: exit 2, one line on stderr starting `error:` that contains `needle`,
+/// nothing on stdout, and an existing output file left as it was.
+#[test]
+fn bad_input_is_refused_cleanly() {
+    let s = |a: &[&str]| -> Vec<String> {
+        let mut v: Vec<String> = vec!["sample".into()];
+        v.extend(a.iter().map(|x| x.to_string()));
+        v
+    };
+    let base = ["--space", "sphere", "--method", "slerp", "--key", "1,0,0"];
+    let with = |extra: &[&str]| {
+        let mut v = base.to_vec();
+        v.extend_from_slice(extra);
+        s(&v)
+    };
+    let cases: Vec<(Vec<String>, &str)> = vec![
+        (
+            s(&[
+                "--space", "euclid", "--method", "slerp", "--key", "1,0,0", "--key", "0,1,0",
+            ]),
+            "invalid value 'euclid' for '--space",
+        ),
+        (
+            s(&[
+                "--space", "sphere", "--method", "lerp", "--key", "1,0,0", "--key", "0,1,0",
+            ]),
+            "invalid value 'lerp' for '--method",
+        ),
+        (
+            with(&["--key", "0,1,0", "--variant", "fast"]),
+            "invalid value 'fast' for '--variant",
+        ),
+        (
+            with(&["--key", "0,1,x"]),
+            "key 1 (0,1,x): 'x' is not a number",
+        ),
+        (
+            with(&["--key", "0,1"]),
+            "key 1 (0,1) has 2 coordinates; sphere keys have 3",
+        ),
+        (with(&["--key", "0,nan,1"]), "key 1 (0,NaN,1) has y = NaN"),
+        (
+            with(&["--key", "0,2,0"]),
+            "key 1 (0,2,0) is not a point of the unit sphere S²: x²+y²+z² = 4, expected 1",
+        ),
+        (with(&[]), "1 key given; a curve needs at least two"),
+        (
+            with(&["--key", "0,1,0", "--samples", "0"]),
+            "--samples is 0",
+        ),
+        (
+            with(&["--key", "0,1,0", "--samples", "4000000000"]),
+            "at most 1000000000 are allowed",
+        ),
+        (with(&["--key", "-1,0,0"]), "keys 0 and 1 are antipodal"),
+        (
+            with(&["--key", "0,1,0", "--frobnicate"]),
+            "unexpected argument '--frobnicate'",
+        ),
+        (
+            s(&[
+                "--space",
+                "hyperbolic",
+                "--method",
+                "slerp",
+                "--key",
+                "1,0,0",
+                "--key",
+                "-1,0,0",
+            ]),
+            "key 1 (-1,0,0) has x = -1 ≤ 0: it is not on the upper sheet",
+        ),
+        (
+            s(&[
+                "--space",
+                "hyperbolic",
+                "--method",
+                "slerp",
+                "--key",
+                "1,0,0",
+                "--key",
+                "1,1,0",
+                "--normalize",
+            ]),
+            "key 1 (1,1,0) is not timelike",
+        ),
+        (
+            s(&[
+                "--space",
+                "split",
+                "--method",
+                "slerp",
+                "--key",
+                "1,0,0,0",
+                "--key",
+                "1,0,1,0",
+                "--normalize",
+            ]),
+            "key 1 (1,0,1,0) is not timelike",
+        ),
+        (
+            s(&[
+                "--space",
+                "lorentzian",
+                "--method",
+                "slerp",
+                "--key",
+                "0,1,0",
+                "--key",
+                "0.5,-1.118033988749895,0",
+            ]),
+            "no geodesic joins them (use --method bezier",
+        ),
+        (
+            s(&[
+                "--space",
+                "lorentzian",
+                "--method",
+                "squad",
+                "--key",
+                "0,1,0",
+                "--key",
+                "1,-1.4142135623730951,0",
+                "--key",
+                "0,0,1",
+            ]),
+            "no geodesic joins them",
+        ),
+        (
+            s(&[
+                "--space",
+                "quaternion",
+                "--method",
+                "bezier",
+                "--key",
+                "1,0,0,0",
+                "--key",
+                "0,1,0,0",
+            ]),
+            "--method bezier works on the surfaces",
+        ),
+        (
+            s(&[
+                "--space", "sphere", "--method", "bezier", "--key", "1,0,0", "--key", "-1,0,0",
+                "--key", "0,1,0",
+            ]),
+            "no chart of the sphere holds all keys",
+        ),
+        (
+            s(&[
+                "--space",
+                "lorentzian",
+                "--method",
+                "bezier",
+                "--key",
+                "0,1,0",
+                "--key",
+                "0,-1,0",
+                "--key",
+                "0,0,1",
+            ]),
+            "no chart of the Lorentzian sphere holds all keys",
+        ),
+        (
+            s(&[
+                "--space",
+                "lorentzian",
+                "--method",
+                "bezier",
+                "--key",
+                "4,0.8021407492604142,4.0443256815414745",
+                "--key",
+                "-2,0.7050822371416442,2.1219941184808535",
+                "--key",
+                "3,0.6152138708105356,-3.1018562012385935",
+            ]),
+            "the smoothed curve leaves every chart",
+        ),
+    ];
+    let dir = tempfile::tempdir().unwrap();
+    let out = dir.path().join("existing.csv");
+    for (args, needle) in cases {
+        std::fs::write(&out, "precious\n").unwrap();
+        let mut a: Vec<&str> = args.iter().map(String::as_str).collect();
+        a.extend_from_slice(&["--output", out.to_str().unwrap()]);
+        let o = run(&a);
+        let err = stderr(&o);
+        assert_eq!(o.status.code(), Some(2), "{args:?}: {err}");
+        assert!(o.stdout.is_empty(), "{args:?}");
+        assert_eq!(err.lines().count(), 1, "{args:?}: {err}");
+        assert!(err.starts_with("error: "), "{err}");
+        assert!(
+            err.contains(needle),
+            "{args:?}\n  wanted: {needle}\n  got:    {err}"
+        );
+        assert_eq!(
+            std::fs::read_to_string(&out).unwrap(),
+            "precious\n",
+            "{args:?} clobbered the file"
+        );
+        assert_eq!(
+            std::fs::read_dir(dir.path()).unwrap().count(),
+            1,
+            "{args:?} left a file behind"
+        );
+        // and the same to standard output: still nothing printed
+        let o = run(&a[..a.len() - 2]);
+        assert_eq!(o.status.code(), Some(2));
+        assert!(o.stdout.is_empty());
+    }
+    // a missing directory and a directory as output
+    let o = run(&[
+        "sample",
+        "--space",
+        "sphere",
+        "--method",
+        "slerp",
+        "--key",
+        "1,0,0",
+        "--key",
+        "0,1,0",
+        "--output",
+        "/nonexistent/dir/x.csv",
+    ]);
+    assert_eq!(o.status.code(), Some(2));
+    assert!(
+        stderr(&o).starts_with("error: cannot create the output file in '/nonexistent/dir'"),
+        "{}",
+        stderr(&o)
+    );
+    let o = run(&[
+        "sample",
+        "--space",
+        "sphere",
+        "--method",
+        "slerp",
+        "--key",
+        "1,0,0",
+        "--key",
+        "0,1,0",
+        "--output",
+        dir.path().to_str().unwrap(),
+    ]);
+    assert_eq!(o.status.code(), Some(2));
+    assert!(stderr(&o).contains("is a directory"), "{}", stderr(&o));
+}
+
+#[test]
+fn help_has_worked_examples() {
+    for sub in [
+        &["--help"][..],
+        &["sample", "--help"],
+        &["velocity", "--help"],
+    ] {
+        let o = run(sub);
+        assert!(o.status.success());
+        let t = stdout(&o);
+        assert!(t.contains("Example"), "{sub:?}: {t}");
+    }
+}
