@@ -33,6 +33,9 @@ pub mod split;
 pub mod squad;
 pub mod velocity;
 
+#[cfg(feature = "render")]
+pub mod render;
+
 pub use arc::{Arc, Regime};
 pub use bezier::{Bezier, Chart, Spline};
 pub use curve::{build_curve, key_lengths, sample, Curve, Method, PiecewiseSlerp, SamplePlan};

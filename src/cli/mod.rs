@@ -1,6 +1,8 @@
 //! The `slerpscope` command line.
 
 mod output;
+#[cfg(feature = "render")]
+mod render;
 mod sample;
 
 use clap::{Args, Parser, Subcommand};
@@ -31,10 +33,22 @@ enum Command {
     /// Approximate angular velocity V(q_i) of the sampled curve (thesis 2.1, 3.2)
     #[command(after_help = sample::VELOCITY_EXAMPLES)]
     Velocity(sample::VelocityArgs),
+    /// Render a scene (TOML file) or a curve to PNG on the GPU (Vulkan/lavapipe, else GL)
+    #[cfg(feature = "render")]
+    #[command(after_help = render::RENDER_EXAMPLES)]
+    Render(render::RenderArgs),
+    /// Plot the angular velocity of a curve against t, as PNG or SVG
+    #[cfg(feature = "render")]
+    #[command(after_help = render::PLOT_EXAMPLES)]
+    Plot(render::PlotArgs),
+    /// Render every figure of the thesis (SPEC §7) into a directory
+    #[cfg(feature = "render")]
+    #[command(after_help = render::FIGURES_EXAMPLES)]
+    Figures(render::FiguresArgs),
 }
 
 /// The flags that define a curve, shared by every subcommand that draws or samples one.
-#[derive(Args, Debug, Clone)]
+#[derive(Args, Debug, Clone, Default)]
 pub struct CurveArgs {
     /// The space the keys live in
     #[arg(long, value_name = "SPACE", value_parser = ["quaternion", "sphere", "split", "hyperbolic", "lorentzian"])]
@@ -150,6 +164,8 @@ fn one_line(e: &clap::Error) -> String {
 
 /// Entry point of the binary.
 pub fn run() -> ExitCode {
+    #[cfg(feature = "render")]
+    slerpscope::render::gpu::ensure_runtime_dir();
     let cli = match Cli::try_parse() {
         Ok(c) => c,
         Err(e) => {
@@ -175,6 +191,12 @@ pub fn run() -> ExitCode {
     let result = match cli.command {
         Command::Sample(a) => sample::run_sample(&a),
         Command::Velocity(a) => sample::run_velocity(&a),
+        #[cfg(feature = "render")]
+        Command::Render(a) => render::run_render(&a),
+        #[cfg(feature = "render")]
+        Command::Plot(a) => render::run_plot(&a),
+        #[cfg(feature = "render")]
+        Command::Figures(a) => render::run_figures(&a),
     };
     match result {
         Ok(()) => ExitCode::SUCCESS,

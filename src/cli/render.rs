@@ -1,0 +1,342 @@
+//! `slerpscope render`, `slerpscope plot` and `slerpscope figures`.
+
+use super::output::{write_atomically, Destination};
+use super::CurveArgs;
+use clap::Args;
+use slerpscope::render::figures;
+use slerpscope::render::plot::{Plot, Series};
+use slerpscope::render::scene::{self, CurveSpec, SceneFile, SurfaceSpec};
+use slerpscope::render::{picture, Api, Gpu, Painter};
+use slerpscope::velocity::{angular_velocity, Metric};
+use slerpscope::Space;
+use std::path::{Path, PathBuf};
+use std::time::Instant;
+
+pub const RENDER_EXAMPLES: &str = "Examples:
+  # a scene file (see examples/*.toml)
+  slerpscope render examples/squad-sphere.toml --output squad.png
+  # straight from curve flags: MSquad on the hyperbolic sphere, 800×600
+  slerpscope render --space hyperbolic --method squad --key 1,0,0 --key 1.5,1,0.5 --key 2,0,1.7320508075688772 --normalize --size 800x600 --output msquad.png
+  # the GL backend instead of Vulkan
+  SLERPSCOPE_GPU=gl slerpscope render examples/squad-sphere.toml";
+
+pub const PLOT_EXAMPLES: &str = "Examples:
+  slerpscope plot --space sphere --method slerp --key 1,0,0 --key 0,1,0 --key 0,0.6,0.8 --output velocity.svg
+  slerpscope plot --space hyperbolic --method squad --metric intrinsic --key 1,0,0 --key 1.5,1,0.5 --key 2,0,1.7320508075688772 --normalize";
+
+pub const FIGURES_EXAMPLES: &str = "Examples:
+  slerpscope figures                       # every panel of the thesis into screenshots/
+  slerpscope figures --out /tmp/figs --size 512 --only 2.8c --only 3.6f";
+
+/// The curve flags, optional (a scene file can be given instead).
+#[derive(Args, Debug, Clone, Default)]
+pub struct OptCurveArgs {
+    /// The space the keys live in
+    #[arg(long, value_name = "SPACE", value_parser = ["quaternion", "sphere", "split", "hyperbolic", "lorentzian"])]
+    pub space: Option<String>,
+    /// The interpolation method
+    #[arg(long, value_name = "METHOD", value_parser = ["slerp", "squad", "bezier"])]
+    pub method: Option<String>,
+    /// How every slerp of the method is evaluated
+    #[arg(long, value_name = "VARIANT", value_parser = ["definition", "sine", "gram-schmidt", "de-moivre", "fast-de-moivre"])]
+    pub variant: Option<String>,
+    /// A key (comma-separated coordinates); at least two
+    #[arg(long = "key", value_name = "C,C,C[,C]", allow_hyphen_values = true, action = clap::ArgAction::Append)]
+    pub keys: Vec<String>,
+    /// Samples per segment
+    #[arg(long, value_name = "N", allow_hyphen_values = true)]
+    pub samples: Option<u64>,
+    /// Reparametrise by angle (constant angular velocity)
+    #[arg(long)]
+    pub reparam: bool,
+    /// Project keys onto the quadric by scaling
+    #[arg(long)]
+    pub normalize: bool,
+}
+
+impl OptCurveArgs {
+    fn given(&self) -> bool {
+        self.space.is_some()
+            || self.method.is_some()
+            || !self.keys.is_empty()
+            || self.variant.is_some()
+            || self.samples.is_some()
+    }
+
+    fn required(&self) -> Result<CurveArgs, String> {
+        let space = self.space.clone().ok_or("--space is required (quaternion, sphere, split, hyperbolic or lorentzian), or give a scene file")?;
+        let method = self
+            .method
+            .clone()
+            .ok_or("--method is required (slerp, squad or bezier)")?;
+        Ok(CurveArgs {
+            space,
+            method,
+            variant: self.variant.clone().unwrap_or_else(|| "de-moivre".into()),
+            keys: self.keys.clone(),
+            samples: self.samples.unwrap_or(128),
+            reparam: self.reparam,
+            normalize: self.normalize,
+        })
+    }
+}
+
+#[derive(Args, Debug)]
+pub struct RenderArgs {
+    /// A scene file (TOML); or give curve flags instead
+    #[arg(value_name = "SCENE.toml")]
+    pub scene: Option<PathBuf>,
+    #[command(flatten)]
+    pub curve: OptCurveArgs,
+    /// The PNG to write (default: the scene's name with .png, or curve.png)
+    #[arg(long, short = 'o', value_name = "FILE.png")]
+    pub output: Option<PathBuf>,
+    /// Picture size, WIDTHxHEIGHT (default: the scene's, or 1024x1024)
+    #[arg(long, value_name = "WxH")]
+    pub size: Option<String>,
+}
+
+#[derive(Args, Debug)]
+pub struct PlotArgs {
+    #[command(flatten)]
+    pub curve: CurveArgs,
+    /// Distance between samples: Euclidean coordinate norm (thesis) or intrinsic angle/rapidity
+    #[arg(long, value_name = "METRIC", default_value = "euclidean", value_parser = ["euclidean", "intrinsic"])]
+    pub metric: String,
+    /// The plot to write: .png or .svg
+    #[arg(
+        long,
+        short = 'o',
+        value_name = "FILE.png|FILE.svg",
+        default_value = "velocity.png"
+    )]
+    pub output: PathBuf,
+    /// Plot size, WIDTHxHEIGHT
+    #[arg(long, value_name = "WxH", default_value = "1024x720")]
+    pub size: String,
+}
+
+#[derive(Args, Debug)]
+pub struct FiguresArgs {
+    /// The directory for the PNGs (created if missing)
+    #[arg(long, value_name = "DIR", default_value = "screenshots")]
+    pub out: PathBuf,
+    /// Side of the square 3-D panels in pixels (plots are 10:7)
+    #[arg(long, value_name = "N", default_value_t = 1024)]
+    pub size: u32,
+    /// Render only these panels (e.g. 2.8c); repeatable
+    #[arg(long, value_name = "ID")]
+    pub only: Vec<String>,
+}
+
+/// Parses `WxH`.
+pub fn parse_size(s: &str) -> Result<(u32, u32), String> {
+    let bad = || {
+        format!("--size '{s}' is not a size; expected WIDTHxHEIGHT with positive whole numbers, e.g. 1024x768")
+    };
+    let (w, h) = s.split_once(['x', 'X']).ok_or_else(bad)?;
+    let w: u32 = w.trim().parse().map_err(|_| bad())?;
+    let h: u32 = h.trim().parse().map_err(|_| bad())?;
+    if w == 0 || h == 0 {
+        return Err(bad());
+    }
+    Ok((w, h))
+}
+
+fn painter() -> Result<Painter, String> {
+    Ok(Painter::new(Gpu::new(Api::from_env()?)?))
+}
+
+/// A scene for plain curve flags: the surface of the space and the curve with its keys.
+pub fn scene_for_curve(c: &CurveArgs) -> Result<SceneFile, String> {
+    let space: Space = c
+        .space
+        .parse()
+        .map_err(|e: slerpscope::Error| e.to_string())?;
+    let keys = super::parse_keys(&c.keys)?;
+    let surface = match space {
+        Space::Quaternion | Space::Sphere => "sphere",
+        Space::Split | Space::Hyperbolic => "hyperbolic",
+        Space::Lorentzian => "lorentzian",
+    };
+    Ok(SceneFile {
+        title: Some(format!("{} on {} ({})", c.method, space, c.variant)),
+        surface: vec![SurfaceSpec {
+            kind: surface.into(),
+            ..Default::default()
+        }],
+        curve: vec![CurveSpec {
+            space: c.space.clone(),
+            method: c.method.clone(),
+            variant: Some(c.variant.clone()),
+            keys,
+            samples: Some(usize::try_from(c.samples).unwrap_or(usize::MAX)),
+            reparam: Some(c.reparam),
+            normalize: Some(c.normalize),
+            show_inner: Some(c.method == "squad"),
+            ..Default::default()
+        }],
+        ..Default::default()
+    })
+}
+
+fn read_scene(path: &Path) -> Result<SceneFile, String> {
+    let text = std::fs::read_to_string(path)
+        .map_err(|e| format!("cannot read the scene '{}': {e}", path.display()))?;
+    scene::parse(&text).map_err(|e| format!("{}: {e}", path.display()))
+}
+
+pub fn run_render(a: &RenderArgs) -> Result<(), String> {
+    let size = a.size.as_deref().map(parse_size).transpose()?;
+    let (mut file, default_out) =
+        match (&a.scene, a.curve.given()) {
+            (Some(_), true) => return Err(
+                "give either a scene file or curve flags (--space, --method, --key …), not both"
+                    .into(),
+            ),
+            (Some(p), false) => (
+                read_scene(p)?,
+                PathBuf::from(format!(
+                    "{}.png",
+                    p.file_stem().and_then(|s| s.to_str()).unwrap_or("scene")
+                )),
+            ),
+            (None, _) => (
+                scene_for_curve(&a.curve.required()?)?,
+                PathBuf::from("curve.png"),
+            ),
+        };
+    if let Some((w, h)) = size {
+        file.size = Some([w, h]);
+    }
+    let out = a.output.clone().unwrap_or(default_out);
+    check_extension(&out, &["png"])?;
+    let built = scene::build(&file).map_err(|e| match &a.scene {
+        Some(p) => format!("{}: {e}", p.display()),
+        None => e,
+    })?;
+    let painter = painter()?;
+    let (w, h) = built.size;
+    let max = painter.gpu.max_texture_side();
+    if w > max || h > max {
+        return Err(format!(
+            "--size {w}x{h} exceeds the adapter's texture limit of {max} pixels per side"
+        ));
+    }
+    let px = painter.paint(&built)?;
+    let png = picture::png_bytes(&px, w, h)?;
+    write_atomically(&Destination::File(out.clone()), |wr| {
+        wr.write_all(&png)
+            .map_err(|e| format!("cannot write '{}': {e}", out.display()))
+    })
+}
+
+fn check_extension(p: &Path, allowed: &[&str]) -> Result<String, String> {
+    let ext = p
+        .extension()
+        .and_then(|e| e.to_str())
+        .map(str::to_ascii_lowercase)
+        .unwrap_or_default();
+    if allowed.contains(&ext.as_str()) {
+        Ok(ext)
+    } else {
+        Err(format!(
+            "the output '{}' must end in {}",
+            p.display(),
+            allowed
+                .iter()
+                .map(|e| format!(".{e}"))
+                .collect::<Vec<_>>()
+                .join(" or ")
+        ))
+    }
+}
+
+pub fn run_plot(a: &PlotArgs) -> Result<(), String> {
+    let (w, h) = parse_size(&a.size)?;
+    let ext = check_extension(&a.output, &["png", "svg"])?;
+    let metric: Metric = a
+        .metric
+        .parse()
+        .map_err(|e: slerpscope::Error| e.to_string())?;
+    let req = a.curve.build()?;
+    let (t, pts) = slerpscope::sample(req.curve.as_ref(), &req.plan).map_err(|e| e.to_string())?;
+    let v = angular_velocity(req.space, &pts, metric);
+    let plot = Plot {
+        title: format!(
+            "angular velocity: {} on {} ({})",
+            req.method, req.space, req.variant
+        ),
+        x_label: "t".into(),
+        y_label: if metric == Metric::Euclidean {
+            "V(q_i) = (‖q_i − q_i−1‖ + ‖q_i − q_i+1‖)/2".into()
+        } else {
+            "V(q_i), intrinsic".into()
+        },
+        series: vec![Series {
+            label: String::new(),
+            color: scene::PALETTE[0],
+            points: t.into_iter().zip(v).collect(),
+        }],
+        keys: (0..=req.plan.counts.len()).map(|k| k as f64).collect(),
+        size: (w, h),
+    };
+    let bytes = if ext == "svg" {
+        plot.svg()?.into_bytes()
+    } else {
+        picture::png_bytes(&plot.rgba()?, w, h)?
+    };
+    let out = &a.output;
+    write_atomically(&Destination::File(out.clone()), |wr| {
+        wr.write_all(&bytes)
+            .map_err(|e| format!("cannot write '{}': {e}", out.display()))
+    })
+}
+
+pub fn run_figures(a: &FiguresArgs) -> Result<(), String> {
+    if a.size < 64 {
+        return Err(format!(
+            "--size {} is too small; figures need at least 64 pixels",
+            a.size
+        ));
+    }
+    let panels = figures::all()?;
+    for id in &a.only {
+        if !panels.iter().any(|p| p.id == id) {
+            return Err(format!(
+                "--only {id}: no such panel; the panels are {}",
+                panels.iter().map(|p| p.id).collect::<Vec<_>>().join(", ")
+            ));
+        }
+    }
+    let painter = painter()?;
+    let max = painter.gpu.max_texture_side();
+    if a.size > max {
+        return Err(format!(
+            "--size {} exceeds the adapter's texture limit of {max}",
+            a.size
+        ));
+    }
+    std::fs::create_dir_all(&a.out)
+        .map_err(|e| format!("cannot create the directory '{}': {e}", a.out.display()))?;
+    eprintln!("rendering on {}", painter.gpu.describe());
+    let start = Instant::now();
+    let mut count = 0;
+    for p in panels
+        .iter()
+        .filter(|p| a.only.is_empty() || a.only.iter().any(|o| o == p.id))
+    {
+        let t = Instant::now();
+        let (px, w, h) = figures::render_panel(&painter, p, a.size)?;
+        let png = picture::png_bytes(&px, w, h)?;
+        let path = a.out.join(p.file_name());
+        write_atomically(&Destination::File(path.clone()), |wr| {
+            wr.write_all(&png)
+                .map_err(|e| format!("cannot write '{}': {e}", path.display()))
+        })?;
+        eprintln!("{} ({:.2} s)", path.display(), t.elapsed().as_secs_f64());
+        count += 1;
+    }
+    eprintln!("{count} panels in {:.1} s", start.elapsed().as_secs_f64());
+    Ok(())
+}

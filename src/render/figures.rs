@@ -1,0 +1,845 @@
+//! Every figure of the thesis (SPEC §7), panel by panel, as built-in scenes and plots.
+//! `slerpscope figures` renders them all; file names carry the figure and panel
+//! (`fig-2.8c-squad-with-inner-points.png`).
+
+use super::camera::Camera;
+use super::color::Color;
+use super::plot::{Plot, Series};
+use super::scene::{
+    self, ArrowSpec, Built, CameraSpec, CurveSpec, PointSpec, PolylineSpec, SceneFile, SurfaceSpec,
+    PALETTE,
+};
+use crate::arc::Arc;
+use crate::slerp::{sample_arc, Variant};
+use crate::velocity::{angular_velocity, Metric};
+use crate::{Coords, Point, Space};
+use glam::DVec3;
+
+/// What a panel is.
+pub enum PanelKind {
+    Scene(Box<SceneFile>),
+    Plot(Plot),
+}
+
+/// One panel of a figure.
+pub struct Panel {
+    /// `2.8c`
+    pub id: &'static str,
+    /// `squad-with-inner-points`
+    pub slug: &'static str,
+    pub kind: PanelKind,
+}
+
+impl Panel {
+    /// The file name, `fig-<id>-<slug>.png`.
+    pub fn file_name(&self) -> String {
+        format!("fig-{}-{}.png", self.id, self.slug)
+    }
+}
+
+fn n3(v: [f64; 3]) -> Vec<f64> {
+    let l = (v[0] * v[0] + v[1] * v[1] + v[2] * v[2]).sqrt();
+    v.iter().map(|x| x / l).collect()
+}
+
+/// H₀² point at rapidity `r` in direction `a` (radians in the y–z plane).
+fn hyp(r: f64, a: f64) -> Vec<f64> {
+    vec![r.cosh(), r.sinh() * a.cos(), r.sinh() * a.sin()]
+}
+
+/// S₁² point at height `x`, direction `b`.
+fn desitter(x: f64, b: f64) -> Vec<f64> {
+    let r = (1.0 + x * x).sqrt();
+    vec![x, r * b.cos(), r * b.sin()]
+}
+
+/// A point of S² at longitude / latitude in degrees.
+fn lonlat(lon: f64, lat: f64) -> Vec<f64> {
+    let (lo, la) = (lon.to_radians(), lat.to_radians());
+    n3([la.cos() * lo.cos(), la.cos() * lo.sin(), la.sin()])
+}
+
+/// Two keys 60° apart.
+fn sphere_two() -> Vec<Vec<f64>> {
+    vec![lonlat(-20.0, 5.0), lonlat(35.0, 40.0)]
+}
+
+/// Four keys with arcs of 42°, 66° and 56° (so that the velocity of piecewise slerp jumps).
+fn sphere_four() -> Vec<Vec<f64>> {
+    vec![
+        lonlat(-50.0, -5.0),
+        lonlat(-25.0, 30.0),
+        lonlat(55.0, 35.0),
+        lonlat(45.0, -20.0),
+    ]
+}
+
+fn hyp_two() -> Vec<Vec<f64>> {
+    vec![hyp(0.8, -0.5), hyp(1.15, 1.3)]
+}
+
+fn hyp_four() -> Vec<Vec<f64>> {
+    vec![
+        hyp(1.0, -0.75),
+        hyp(0.55, 0.2),
+        hyp(1.1, 0.95),
+        hyp(0.85, 1.9),
+    ]
+}
+
+fn desitter_four() -> Vec<Vec<f64>> {
+    vec![
+        desitter(-0.7, -0.35),
+        desitter(0.35, 0.35),
+        desitter(1.0, 0.95),
+        desitter(0.15, 1.75),
+    ]
+}
+
+fn surface(kind: &str) -> SurfaceSpec {
+    SurfaceSpec {
+        kind: kind.into(),
+        height: match kind {
+            "hyperbolic" => Some(1.9),
+            "lorentzian" => Some(1.6),
+            _ => None,
+        },
+        ..Default::default()
+    }
+}
+
+fn curve(space: &str, method: &str, keys: Vec<Vec<f64>>) -> CurveSpec {
+    CurveSpec {
+        space: space.into(),
+        method: method.into(),
+        keys,
+        normalize: Some(true),
+        ..Default::default()
+    }
+}
+
+fn scene(title: &str, surfaces: Vec<SurfaceSpec>, curves: Vec<CurveSpec>) -> SceneFile {
+    SceneFile {
+        title: Some(title.into()),
+        surface: surfaces,
+        curve: curves,
+        ..Default::default()
+    }
+}
+
+/// The hyperbolic sphere seen from inside: from high on its axis, looking down at the apex
+/// region where the keys are.
+fn from_inside(mut s: SceneFile, keys: &[Vec<f64>]) -> SceneFile {
+    let m = keys
+        .iter()
+        .fold(DVec3::ZERO, |a, k| a + DVec3::from_slice(k))
+        / keys.len() as f64;
+    s.camera = Some(CameraSpec {
+        eye: Some([m.x + 2.4, -0.2 * m.y, -0.2 * m.z]),
+        target: Some(m.to_array()),
+        up: Some([1.0, 0.0, 0.0]),
+        fov: Some(60.0),
+        ..Default::default()
+    });
+    s
+}
+
+fn minkowski_camera() -> Option<CameraSpec> {
+    None
+}
+
+fn gray(c: &mut CurveSpec) {
+    c.color = Some("#8a8a8a".into());
+    c.radius = Some(0.009);
+    c.label = Some("piecewise geodesics".into());
+}
+
+/// Velocity series of a scene's curve `i` (Euclidean coordinate norm, as the thesis).
+fn velocity_series(b: &Built, i: usize, metric: Metric, label: &str, color: Color) -> Series {
+    let c = &b.curves[i];
+    let v = angular_velocity(c.space, &c.points, metric);
+    Series {
+        label: label.into(),
+        color,
+        points: c.t.iter().copied().zip(v).collect(),
+    }
+}
+
+fn velocity_plot(
+    title: &str,
+    file: &SceneFile,
+    metrics: &[(Metric, &str)],
+) -> Result<Plot, String> {
+    let b = scene::build(file)?;
+    let keys = (0..b.curves[0].keys_drawn.len())
+        .map(|k| k as f64)
+        .collect();
+    let series = metrics
+        .iter()
+        .enumerate()
+        .map(|(i, (m, l))| velocity_series(&b, 0, *m, l, PALETTE[i]))
+        .collect();
+    Ok(Plot {
+        title: title.into(),
+        x_label: "t".into(),
+        y_label: "V(q_i)".into(),
+        series,
+        keys,
+        size: (1024, 720),
+    })
+}
+
+/// Sample points of one slerp between two keys by `variant`, as marked points, coloured by
+/// whether they came from the start (k ≤ N/2) or, mirrored, from the end (fast De Moivre).
+fn sample_points(
+    space: Space,
+    keys: &[Vec<f64>],
+    variant: Variant,
+    n: usize,
+    split_halves: bool,
+) -> Vec<PointSpec> {
+    let p: Vec<Coords> = keys
+        .iter()
+        .map(|k| Point::normalized(space, k).unwrap().coords())
+        .collect();
+    let arc = Arc::new(space, p[0], p[1]).unwrap();
+    let mut out = Vec::new();
+    sample_arc(&arc, variant, n, 0..n + 1, &mut out);
+    out.iter()
+        .enumerate()
+        .map(|(k, q)| PointSpec {
+            at: [q[1], q[2], q[3]],
+            color: Some(if split_halves && k > n / 2 {
+                "#1f77b4".into()
+            } else {
+                "#d62728".into()
+            }),
+            radius: Some(if space.is_minkowski() { 0.05 } else { 0.03 }),
+            label: None,
+        })
+        .collect()
+}
+
+fn samples_figure(
+    title: &str,
+    space: &str,
+    keys: Vec<Vec<f64>>,
+    variant: Variant,
+    split_halves: bool,
+) -> SceneFile {
+    let sp: Space = space.parse().unwrap();
+    let surf = if sp == Space::Sphere {
+        "sphere"
+    } else {
+        "hyperbolic"
+    };
+    let mut c = curve(space, "slerp", keys.clone());
+    c.variant = Some(variant.name().into());
+    c.radius = Some(if sp.is_minkowski() { 0.014 } else { 0.008 });
+    c.color = Some("#555555".into());
+    let mut s = scene(title, vec![surface(surf)], vec![c]);
+    s.point = sample_points(sp, &keys, variant, 10, split_halves);
+    if sp.is_minkowski() {
+        s.camera = minkowski_camera();
+    }
+    s
+}
+
+fn gram_schmidt_figure() -> SceneFile {
+    let k = sphere_two();
+    let q0 = DVec3::from_slice(&k[0]);
+    let q1 = DVec3::from_slice(&k[1]);
+    let qr = (q1 - q0.dot(q1) * q0).normalize();
+    let mut circle = Vec::new();
+    for i in 0..=128 {
+        let a = i as f64 / 128.0 * std::f64::consts::TAU;
+        let p = q0 * a.cos() + qr * a.sin();
+        circle.push(p.to_array());
+    }
+    let m = 0.12;
+    let corner = vec![
+        (q0 * m).to_array(),
+        (q0 * m + qr * m).to_array(),
+        (qr * m).to_array(),
+    ];
+    let mut c = curve("sphere", "slerp", k.clone());
+    c.show_keys = Some(false);
+    c.label = Some("slerp arc".into());
+    let mut s = scene(
+        "Fig. 2.2 — Gram–Schmidt: q_r = (q₁ − (q₀·q₁) q₀)/‖q₁ − (q₀·q₁) q₀‖ is orthogonal to q₀ in the plane of q₀, q₁",
+        vec![SurfaceSpec { opacity: Some(0.15), ..surface("sphere") }, SurfaceSpec {
+            kind: "plane".into(),
+            center: Some([0.0; 3]),
+            u: Some(q0.to_array()),
+            v: Some(qr.to_array()),
+            half: Some(1.15),
+            step: Some(0.25),
+            opacity: Some(0.18),
+            color: Some("#c0c8e0".into()),
+            ..Default::default()
+        }],
+        vec![c],
+    );
+    s.polyline = vec![
+        PolylineSpec {
+            points: circle,
+            color: Some("#777777".into()),
+            radius: Some(0.005),
+            style: None,
+            label: Some("great circle through q₀, q₁".into()),
+        },
+        PolylineSpec {
+            points: corner,
+            color: Some("#222222".into()),
+            radius: Some(0.004),
+            style: None,
+            label: None,
+        },
+    ];
+    let n = q0.cross(qr);
+    let eye = (n * 1.0 + (q0 + qr).normalize() * 0.45 + DVec3::Z * 0.2).normalize() * 5.2;
+    s.camera = Some(CameraSpec {
+        eye: Some(eye.to_array()),
+        target: Some((q0 * 0.1 + qr * 0.25).to_array()),
+        up: Some([0.0, 0.0, 1.0]),
+        fov: Some(30.0),
+        ..Default::default()
+    });
+    s.arrow = vec![
+        ArrowSpec {
+            from: [0.0; 3],
+            to: q0.to_array(),
+            color: Some("#222222".into()),
+            radius: Some(0.012),
+            label: Some("q₀".into()),
+        },
+        ArrowSpec {
+            from: [0.0; 3],
+            to: q1.to_array(),
+            color: Some("#1f77b4".into()),
+            radius: Some(0.012),
+            label: Some("q₁".into()),
+        },
+        ArrowSpec {
+            from: [0.0; 3],
+            to: qr.to_array(),
+            color: Some("#2ca02c".into()),
+            radius: Some(0.012),
+            label: Some("q_r".into()),
+        },
+        ArrowSpec {
+            from: (q0 * q0.dot(q1)).to_array(),
+            to: q1.to_array(),
+            color: Some("#9467bd".into()),
+            radius: Some(0.006),
+            label: None,
+        },
+    ];
+    s.point = vec![PointSpec {
+        at: (q0 * q0.dot(q1) * 0.5 + q1 * 0.5).to_array(),
+        color: Some("#9467bd".into()),
+        radius: Some(0.001),
+        label: Some("q₁ − (q₀·q₁)q₀".into()),
+    }];
+    s
+}
+
+/// Chapter 4, panel b: the projection plane with the projected piecewise curve, the control
+/// polygon and the Bézier curve in it.
+fn chapter4_plane(title: &str, space: Space, keys: Vec<Vec<f64>>) -> Result<SceneFile, String> {
+    let bz = scene::bezier_parts(space, &keys)?;
+    let chart = bz.chart();
+    let (b0, b1) = chart.plane_basis();
+    let to3 = |v: [f64; 2]| (b0 * v[0] + b1 * v[1]).to_array();
+    let pw = bz.piecewise().map_err(|e| e.to_string())?;
+    let (_, pts) = scene::sampled(&pw, 64)?;
+    let projected: Vec<[f64; 3]> = pts.iter().map(|p| to3(chart.project(p))).collect();
+    let control: Vec<[f64; 3]> = bz.spline().control().iter().map(|v| to3(*v)).collect();
+    let smooth: Vec<[f64; 3]> = (0..=256)
+        .map(|i| to3(bz.plane_point(i as f64 / 256.0 * (keys.len() - 1) as f64)))
+        .collect();
+    let surf_kind = match space {
+        Space::Sphere => "sphere",
+        Space::Hyperbolic => "hyperbolic",
+        _ => "lorentzian",
+    };
+    let r = if space.is_minkowski() { 0.02 } else { 0.01 };
+    let reach = bz
+        .spline()
+        .control()
+        .iter()
+        .map(|v| v[0].abs().max(v[1].abs()))
+        .fold(0.0, f64::max);
+    let half = match space {
+        Space::Sphere => 1.2,
+        _ => reach * 1.25 + 0.2,
+    };
+    let mut gray_curve = curve(space.name(), "slerp", keys.clone());
+    gray(&mut gray_curve);
+    gray_curve.label = Some("piecewise geodesics on the surface".into());
+    let mut s = scene(
+        title,
+        vec![
+            SurfaceSpec {
+                opacity: Some(0.14),
+                grid: Some(false),
+                ..surface(surf_kind)
+            },
+            SurfaceSpec {
+                kind: "plane".into(),
+                center: Some([0.0; 3]),
+                u: Some(b0.to_array()),
+                v: Some(b1.to_array()),
+                half: Some(half),
+                step: Some(0.5),
+                opacity: Some(0.22),
+                color: Some("#c8d0e8".into()),
+                ..Default::default()
+            },
+        ],
+        vec![gray_curve],
+    );
+    s.polyline = vec![
+        PolylineSpec {
+            points: projected,
+            color: Some("#9467bd".into()),
+            radius: Some(r * 0.8),
+            style: None,
+            label: Some("projected onto the plane".into()),
+        },
+        PolylineSpec {
+            points: control.clone(),
+            color: Some("#1f77b4".into()),
+            radius: Some(r * 0.5),
+            style: None,
+            label: Some("control polygon P₀…P₃".into()),
+        },
+        PolylineSpec {
+            points: smooth,
+            color: Some("#d62728".into()),
+            radius: Some(r * 1.3),
+            style: None,
+            label: Some("cubic Bézier (4.4) in the plane".into()),
+        },
+    ];
+    for (i, (k, c)) in keys.iter().zip(&control).enumerate() {
+        let kp = Point::normalized(space, k).unwrap().coords();
+        s.polyline.push(PolylineSpec {
+            points: vec![[kp[1], kp[2], kp[3]], *c],
+            color: Some("#b0b0b0".into()),
+            radius: Some(r * 0.3),
+            style: None,
+            label: None,
+        });
+        s.point.push(PointSpec {
+            at: *c,
+            color: Some("#1f77b4".into()),
+            radius: Some(r * 2.5),
+            label: Some(format!("P{}", scene::subscript(i))),
+        });
+    }
+    Ok(s)
+}
+
+fn chapter4_panels(
+    fig: &'static str,
+    space: Space,
+    keys: Vec<Vec<f64>>,
+    name: &str,
+) -> Result<Vec<Panel>, String> {
+    let surf = match space {
+        Space::Sphere => "sphere",
+        Space::Hyperbolic => "hyperbolic",
+        _ => "lorentzian",
+    };
+    let cam: Option<CameraSpec> = None;
+    let mut pw = curve(space.name(), "slerp", keys.clone());
+    pw.label = Some("piecewise geodesic interpolation".into());
+    let mut a = scene(
+        &format!("Fig. {fig}a — {name}: four keys with piecewise geodesic interpolation"),
+        vec![surface(surf)],
+        vec![pw],
+    );
+    a.camera = cam.clone();
+    let b = chapter4_plane(&format!("Fig. {fig}b — projected one to one onto a plane and smoothed there by a cubic Bézier curve"), space, keys.clone())?;
+    let mut g = curve(space.name(), "slerp", keys.clone());
+    gray(&mut g);
+    g.show_keys = Some(false);
+    let mut bz = curve(space.name(), "bezier", keys.clone());
+    bz.label = Some("smoothed curve lifted back onto the surface".into());
+    let mut c = scene(
+        &format!("Fig. {fig}c — the smoothed curve lifted back onto {name}"),
+        vec![surface(surf)],
+        vec![bz, g],
+    );
+    c.camera = cam;
+    Ok(vec![
+        Panel {
+            id: leak(format!("{fig}a")),
+            slug: "keys-piecewise",
+            kind: PanelKind::Scene(Box::new(a)),
+        },
+        Panel {
+            id: leak(format!("{fig}b")),
+            slug: "projected-bezier",
+            kind: PanelKind::Scene(Box::new(b)),
+        },
+        Panel {
+            id: leak(format!("{fig}c")),
+            slug: "lifted",
+            kind: PanelKind::Scene(Box::new(c)),
+        },
+    ])
+}
+
+fn leak(s: String) -> &'static str {
+    Box::leak(s.into_boxed_str())
+}
+
+fn squad_panels(
+    fig: &'static str,
+    space: &str,
+    keys: Vec<Vec<f64>>,
+    surf: &str,
+) -> Result<Vec<Panel>, String> {
+    let minkowski = space != "sphere";
+    let cam = if minkowski { minkowski_camera() } else { None };
+    let word = if minkowski { "MSquad" } else { "squad" };
+    let geo = if minkowski { "MSlerp" } else { "slerp" };
+    let mut out = Vec::new();
+    let mk = |title: String, curves: Vec<CurveSpec>| {
+        let mut s = scene(&title, vec![surface(surf)], curves);
+        s.camera = cam.clone();
+        s
+    };
+    let mut pw = curve(space, "slerp", keys.clone());
+    pw.label = Some(format!("piecewise {geo} through the keys"));
+    let panels: Vec<(&str, &str, SceneFile)> = if minkowski {
+        let mut inner = curve(space, "squad", keys.clone());
+        inner.show_inner = Some(true);
+        inner.hide_curve = Some(true);
+        inner.show_keys = Some(false);
+        inner.label = Some("inner quadrangle points s_i and their MSlerp".into());
+        inner.color = Some("#ff7f0e".into());
+        let mut inner_alone = inner.clone();
+        inner_alone.show_keys = Some(true);
+        inner_alone.key_labels = Some(true);
+        let mut comb_pw = pw.clone();
+        gray(&mut comb_pw);
+        comb_pw.label = Some(format!("piecewise {geo} (keys)"));
+        let mut smooth = curve(space, "squad", keys.clone());
+        smooth.show_inner = Some(true);
+        smooth.label = Some(format!("{word} with its inner quadrangle points"));
+        let mut sq = curve(space, "squad", keys.clone());
+        sq.label = Some(word.into());
+        vec![
+            ("a", "keys-piecewise", mk(format!("Fig. {fig}a — {word}: four keys on the hyperbolic sphere with piecewise {geo}"), vec![pw.clone()])),
+            ("b", "inner-quadrangle-points", mk(format!("Fig. {fig}b — the inner quadrangle points s_i (s₀ = q₀, s₃ = q₃) and the {geo} through them"), vec![inner_alone])),
+            ("c", "combination", mk(format!("Fig. {fig}c — keys and inner quadrangle interpolation combined"), vec![comb_pw, inner])),
+            ("d", "smoothed", mk(format!("Fig. {fig}d — the curve smoothed by the inner quadrangle points"), vec![smooth])),
+            ("e", "msquad", mk(format!("Fig. {fig}e — the {word} curve"), vec![sq])),
+        ]
+    } else {
+        let mut comb_pw = pw.clone();
+        gray(&mut comb_pw);
+        comb_pw.label = Some(format!("piecewise {geo} (keys)"));
+        let mut inner = curve(space, "squad", keys.clone());
+        inner.show_inner = Some(true);
+        inner.hide_curve = Some(true);
+        inner.show_keys = Some(false);
+        inner.label = Some("inner quadrangle points s_i and their slerp".into());
+        inner.color = Some("#ff7f0e".into());
+        let mut smooth = curve(space, "squad", keys.clone());
+        smooth.show_inner = Some(true);
+        smooth.label = Some(format!("{word} with its inner quadrangle points"));
+        let mut sq = curve(space, "squad", keys.clone());
+        sq.label = Some(word.into());
+        vec![
+            (
+                "a",
+                "keys-piecewise",
+                mk(
+                    format!("Fig. {fig}a — {word}: four keys on the sphere with piecewise {geo}"),
+                    vec![pw],
+                ),
+            ),
+            (
+                "b",
+                "keys-and-inner-quadrangle",
+                mk(
+                    format!("Fig. {fig}b — keys and the inner quadrangle interpolation combined"),
+                    vec![comb_pw, inner],
+                ),
+            ),
+            (
+                "c",
+                "smoothed-with-inner-points",
+                mk(
+                    format!("Fig. {fig}c — the curve smoothed by the inner quadrangle points"),
+                    vec![smooth],
+                ),
+            ),
+            (
+                "d",
+                "squad",
+                mk(format!("Fig. {fig}d — the {word} curve"), vec![sq]),
+            ),
+        ]
+    };
+    for (p, slug, s) in panels {
+        out.push(Panel {
+            id: leak(format!("{fig}{p}")),
+            slug,
+            kind: PanelKind::Scene(Box::new(s)),
+        });
+    }
+    if minkowski {
+        let sq = curve(space, "squad", keys);
+        let f = scene("", vec![], vec![sq]);
+        out.push(Panel {
+            id: leak(format!("{fig}f")),
+            slug: "angular-velocity",
+            kind: PanelKind::Plot(velocity_plot(
+                &format!("Fig. {fig}f — angular velocity of {word}"),
+                &f,
+                &[
+                    (Metric::Euclidean, "‖q_i − q_i±1‖ (thesis)"),
+                    (Metric::Intrinsic, "rapidity between samples"),
+                ],
+            )?),
+        });
+    }
+    Ok(out)
+}
+
+/// All panels of SPEC §7, in order.
+pub fn all() -> Result<Vec<Panel>, String> {
+    let mut v = Vec::new();
+    let scene_panel = |id: &'static str, slug: &'static str, s: SceneFile| Panel {
+        id,
+        slug,
+        kind: PanelKind::Scene(Box::new(s)),
+    };
+    // 2.1
+    let mut c = curve("sphere", "slerp", sphere_two());
+    c.label = Some("slerp(q₀, q₁, h)".into());
+    let s21 = scene(
+        "Fig. 2.1a — slerp between two quaternions on the sphere",
+        vec![surface("sphere")],
+        vec![c],
+    );
+    v.push(Panel {
+        id: "2.1b",
+        slug: "angular-velocity",
+        kind: PanelKind::Plot(velocity_plot(
+            "Fig. 2.1b — angular velocity of slerp: constant",
+            &s21,
+            &[(Metric::Euclidean, "V(q_i)")],
+        )?),
+    });
+    v.insert(0, scene_panel("2.1a", "slerp-two-keys", s21));
+    v.push(scene_panel("2.2", "gram-schmidt", gram_schmidt_figure()));
+    v.push(scene_panel(
+        "2.3",
+        "gram-schmidt-slerp",
+        samples_figure(
+            "Fig. 2.3 — fast slerp by Gram–Schmidt (2.18), N = 10 samples",
+            "sphere",
+            sphere_two(),
+            Variant::GramSchmidt,
+            false,
+        ),
+    ));
+    v.push(scene_panel(
+        "2.4",
+        "de-moivre-slerp",
+        samples_figure(
+            "Fig. 2.4 — slerp by De Moivre: q(n) = (q₀, q_r)·Zⁿ (2.23), N = 10",
+            "sphere",
+            sphere_two(),
+            Variant::DeMoivre,
+            false,
+        ),
+    ));
+    v.push(scene_panel(
+        "2.5",
+        "fast-de-moivre-slerp",
+        samples_figure(
+            "Fig. 2.5 — fast De Moivre (Leeney): red q(k), blue q(N−k) from the same Zᵏ",
+            "sphere",
+            sphere_two(),
+            Variant::FastDeMoivre,
+            true,
+        ),
+    ));
+    // 2.6 / 2.7
+    let mut pw = curve("sphere", "slerp", sphere_four());
+    pw.show_samples = Some(true);
+    pw.samples = Some(12);
+    pw.radius = Some(0.01);
+    pw.label = Some("piecewise slerp, 12 samples per segment".into());
+    let s26 = scene(
+        "Fig. 2.6a — piecewise slerp through four keys",
+        vec![surface("sphere")],
+        vec![pw.clone()],
+    );
+    let mut pw_fine = pw.clone();
+    pw_fine.samples = Some(64);
+    let p26 = velocity_plot(
+        "Fig. 2.6b — angular velocity: discontinuous at the keys",
+        &scene("", vec![], vec![pw_fine.clone()]),
+        &[(Metric::Euclidean, "V(q_i)")],
+    )?;
+    v.push(scene_panel("2.6a", "piecewise-slerp", s26));
+    v.push(Panel {
+        id: "2.6b",
+        slug: "angular-velocity",
+        kind: PanelKind::Plot(p26),
+    });
+    let mut rp = pw.clone();
+    rp.reparam = Some(true);
+    rp.label = Some("reparametrised: samples in proportion to angle".into());
+    let s27 = scene(
+        "Fig. 2.7a — the same curve reparametrised",
+        vec![surface("sphere")],
+        vec![rp],
+    );
+    let mut rp_fine = pw_fine;
+    rp_fine.reparam = Some(true);
+    let p27 = velocity_plot(
+        "Fig. 2.7b — angular velocity after reparametrisation: constant",
+        &scene("", vec![], vec![rp_fine]),
+        &[(Metric::Euclidean, "V(q_i)")],
+    )?;
+    v.push(scene_panel("2.7a", "reparametrised", s27));
+    v.push(Panel {
+        id: "2.7b",
+        slug: "angular-velocity",
+        kind: PanelKind::Plot(p27),
+    });
+    // 2.8
+    v.extend(squad_panels("2.8", "sphere", sphere_four(), "sphere")?);
+    // 3.1
+    let mut c = curve("hyperbolic", "slerp", hyp_two());
+    c.label = Some("MSlerp(q₀, q₁, h)".into());
+    let mut s31 = scene(
+        "Fig. 3.1a — MSlerp between two keys on the hyperbolic sphere H₀²",
+        vec![surface("hyperbolic")],
+        vec![c],
+    );
+    s31.camera = minkowski_camera();
+    let mut s31b = from_inside(s31.clone(), &hyp_two());
+    s31b.title = Some("Fig. 3.1b — the same seen from inside the hyperbolic sphere".into());
+    let p31 = velocity_plot(
+        "Fig. 3.1c — angular velocity of MSlerp",
+        &s31,
+        &[
+            (Metric::Euclidean, "‖q_i − q_i±1‖ (thesis)"),
+            (Metric::Intrinsic, "rapidity between samples"),
+        ],
+    )?;
+    v.push(scene_panel("3.1a", "mslerp-two-keys", s31));
+    v.push(scene_panel("3.1b", "from-inside", s31b));
+    v.push(Panel {
+        id: "3.1c",
+        slug: "angular-velocity",
+        kind: PanelKind::Plot(p31),
+    });
+    v.push(scene_panel(
+        "3.2",
+        "gram-schmidt-mslerp",
+        samples_figure(
+            "Fig. 3.2 — fast MSlerp by Gram–Schmidt (3.18) on H₀², N = 10",
+            "hyperbolic",
+            hyp_two(),
+            Variant::GramSchmidt,
+            false,
+        ),
+    ));
+    v.push(scene_panel(
+        "3.3",
+        "de-moivre-mslerp",
+        samples_figure(
+            "Fig. 3.3 — MSlerp by De Moivre with Z = cosh k_φ + j sinh k_φ (3.19–3.25)",
+            "hyperbolic",
+            hyp_two(),
+            Variant::DeMoivre,
+            false,
+        ),
+    ));
+    v.push(scene_panel(
+        "3.4",
+        "fast-de-moivre-mslerp",
+        samples_figure(
+            "Fig. 3.4 — fast De Moivre MSlerp: red q(k), blue q(N−k)",
+            "hyperbolic",
+            hyp_two(),
+            Variant::FastDeMoivre,
+            true,
+        ),
+    ));
+    // 3.5
+    let mut c = curve("hyperbolic", "slerp", hyp_four());
+    c.label = Some("piecewise MSlerp".into());
+    let mut s35 = scene(
+        "Fig. 3.5a — piecewise MSlerp through four keys on H₀²",
+        vec![surface("hyperbolic")],
+        vec![c],
+    );
+    s35.camera = minkowski_camera();
+    let mut s35b = from_inside(s35.clone(), &hyp_four());
+    s35b.title = Some("Fig. 3.5b — the same seen from inside".into());
+    v.push(scene_panel("3.5a", "piecewise-mslerp", s35));
+    v.push(scene_panel("3.5b", "from-inside", s35b));
+    // 3.6
+    v.extend(squad_panels("3.6", "hyperbolic", hyp_four(), "hyperbolic")?);
+    // 4.1–4.3
+    v.extend(chapter4_panels(
+        "4.1",
+        Space::Lorentzian,
+        desitter_four(),
+        "the Lorentzian sphere S₁²",
+    )?);
+    v.extend(chapter4_panels(
+        "4.2",
+        Space::Hyperbolic,
+        hyp_four(),
+        "the hyperbolic sphere H₀²",
+    )?);
+    v.extend(chapter4_panels(
+        "4.3",
+        Space::Sphere,
+        sphere_four(),
+        "the sphere S²",
+    )?);
+    Ok(v)
+}
+
+/// Renders a panel at `size` (the 3-D panels are square).
+pub fn render_panel(
+    painter: &super::Painter,
+    panel: &Panel,
+    size: u32,
+) -> Result<(Vec<u8>, u32, u32), String> {
+    match &panel.kind {
+        PanelKind::Scene(s) => {
+            let mut s = (**s).clone();
+            s.size = Some([size, size]);
+            let b = scene::build(&s).map_err(|e| format!("figure {}: {e}", panel.id))?;
+            Ok((painter.paint(&b)?, size, size))
+        }
+        PanelKind::Plot(p) => {
+            let mut p = p.clone();
+            p.size = (size, size * 7 / 10);
+            Ok((p.rgba()?, p.size.0, p.size.1))
+        }
+    }
+}
+
+/// The camera of a 3-D panel (for tests).
+pub fn camera_of(panel: &Panel) -> Option<Camera> {
+    match &panel.kind {
+        PanelKind::Scene(s) => scene::build(s).ok().map(|b| b.camera),
+        PanelKind::Plot(_) => None,
+    }
+}

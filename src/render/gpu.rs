@@ -1,0 +1,172 @@
+//! The GPU: an adapter and device on Vulkan (lavapipe on machines without a GPU) or, where no
+//! Vulkan driver exists, wgpu's GL backend (EGL surfaceless on Mesa llvmpipe).
+
+use std::fmt;
+
+/// Which graphics API to use.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Default)]
+pub enum Api {
+    /// Vulkan if an adapter exists, else GL (`SLERPSCOPE_GPU=vulkan|gl` overrides).
+    #[default]
+    Auto,
+    Vulkan,
+    Gl,
+}
+
+impl Api {
+    fn backends(self) -> wgpu::Backends {
+        match self {
+            Api::Auto => wgpu::Backends::VULKAN | wgpu::Backends::GL,
+            Api::Vulkan => wgpu::Backends::VULKAN,
+            Api::Gl => wgpu::Backends::GL,
+        }
+    }
+
+    /// From the environment variable `SLERPSCOPE_GPU` (`vulkan`, `gl`), else `Auto`.
+    pub fn from_env() -> Result<Api, String> {
+        match std::env::var("SLERPSCOPE_GPU").as_deref() {
+            Err(_) | Ok("") | Ok("auto") => Ok(Api::Auto),
+            Ok("vulkan") => Ok(Api::Vulkan),
+            Ok("gl") => Ok(Api::Gl),
+            Ok(other) => Err(format!(
+                "SLERPSCOPE_GPU is '{other}'; expected vulkan, gl or auto"
+            )),
+        }
+    }
+}
+
+/// An adapter, its device and queue.
+pub struct Gpu {
+    pub instance: wgpu::Instance,
+    pub adapter: wgpu::Adapter,
+    pub device: wgpu::Device,
+    pub queue: wgpu::Queue,
+    pub info: wgpu::AdapterInfo,
+}
+
+impl fmt::Debug for Gpu {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        write!(f, "Gpu({})", self.describe())
+    }
+}
+
+/// What to install when no adapter exists.
+pub const NO_ADAPTER: &str = "no GPU adapter: neither Vulkan nor OpenGL (EGL) is available; install Mesa's software drivers (apt-get install mesa-vulkan-drivers libvulkan1, or libegl1 libgl1-mesa-dri for OpenGL)";
+
+/// Mesa prints "error: XDG_RUNTIME_DIR is invalid or not set" when that variable does not
+/// name a private directory; give it one (under the temporary directory) so that the only
+/// lines starting `error:` are ours. Call before any threads are started.
+pub fn ensure_runtime_dir() {
+    #[cfg(unix)]
+    {
+        use std::os::unix::fs::{MetadataExt, PermissionsExt};
+        let ok = std::env::var_os("XDG_RUNTIME_DIR")
+            .map(std::path::PathBuf::from)
+            .and_then(|p| std::fs::metadata(p).ok())
+            .is_some_and(|m| m.is_dir() && m.permissions().mode() & 0o077 == 0);
+        if ok {
+            return;
+        }
+        let uid = std::fs::metadata("/proc/self")
+            .map(|m| m.uid())
+            .unwrap_or(0);
+        let dir = std::env::temp_dir().join(format!("slerpscope-runtime-{uid}"));
+        if std::fs::create_dir_all(&dir).is_ok()
+            && std::fs::set_permissions(&dir, std::fs::Permissions::from_mode(0o700)).is_ok()
+        {
+            std::env::set_var("XDG_RUNTIME_DIR", &dir);
+        }
+    }
+}
+
+fn instance(backends: wgpu::Backends) -> wgpu::Instance {
+    let mut desc = wgpu::InstanceDescriptor::new_without_display_handle();
+    desc.backends = backends;
+    desc.flags = wgpu::InstanceFlags::empty();
+    wgpu::Instance::new(desc)
+}
+
+impl Gpu {
+    /// Opens the device for `api`. `Auto` prefers Vulkan and falls back to GL.
+    pub fn new(api: Api) -> Result<Gpu, String> {
+        ensure_runtime_dir();
+        let order: &[Api] = match api {
+            Api::Auto => &[Api::Vulkan, Api::Gl],
+            Api::Vulkan => &[Api::Vulkan],
+            Api::Gl => &[Api::Gl],
+        };
+        let mut last = None;
+        for &a in order {
+            let instance = instance(a.backends());
+            let adapter =
+                pollster::block_on(instance.request_adapter(&wgpu::RequestAdapterOptions {
+                    power_preference: wgpu::PowerPreference::HighPerformance,
+                    force_fallback_adapter: false,
+                    compatible_surface: None,
+                    ..Default::default()
+                }));
+            match adapter {
+                Ok(adapter) => return Self::open(instance, adapter),
+                Err(e) => last = Some(e.to_string()),
+            }
+        }
+        Err(match api {
+            Api::Auto => NO_ADAPTER.to_string(),
+            Api::Vulkan => format!(
+                "no Vulkan adapter ({}); install mesa-vulkan-drivers and libvulkan1, or use SLERPSCOPE_GPU=gl",
+                last.unwrap_or_default()
+            ),
+            Api::Gl => format!(
+                "no OpenGL (EGL) adapter ({}); install libegl1 and libgl1-mesa-dri",
+                last.unwrap_or_default()
+            ),
+        })
+    }
+
+    /// Opens a device on an adapter already chosen (the viewer chooses one for its surface).
+    pub fn open(instance: wgpu::Instance, adapter: wgpu::Adapter) -> Result<Gpu, String> {
+        let info = adapter.get_info();
+        let (device, queue) = pollster::block_on(adapter.request_device(&wgpu::DeviceDescriptor {
+            label: Some("slerpscope"),
+            required_features: wgpu::Features::empty(),
+            required_limits: wgpu::Limits::downlevel_defaults().using_resolution(adapter.limits()),
+            experimental_features: wgpu::ExperimentalFeatures::disabled(),
+            memory_hints: wgpu::MemoryHints::Performance,
+            trace: wgpu::Trace::Off,
+        }))
+        .map_err(|e| format!("cannot open the GPU device on {}: {e}", info.name))?;
+        Ok(Gpu {
+            instance,
+            adapter,
+            device,
+            queue,
+            info,
+        })
+    }
+
+    /// `name (backend)`.
+    pub fn describe(&self) -> String {
+        format!("{} ({:?})", self.info.name, self.info.backend)
+    }
+
+    /// The largest texture side the device allows.
+    pub fn max_texture_side(&self) -> u32 {
+        self.device.limits().max_texture_dimension_2d
+    }
+
+    /// The MSAA sample count to use for `format`: 4 where supported, else 1
+    /// (`SLERPSCOPE_MSAA=1` turns it off).
+    pub fn msaa_for(&self, format: wgpu::TextureFormat) -> u32 {
+        if std::env::var("SLERPSCOPE_MSAA").as_deref() == Ok("1") {
+            return 1;
+        }
+        let f = self.adapter.get_texture_format_features(format).flags;
+        if f.sample_count_supported(4)
+            && f.contains(wgpu::TextureFormatFeatureFlags::MULTISAMPLE_RESOLVE)
+        {
+            4
+        } else {
+            1
+        }
+    }
+}

@@ -1,0 +1,134 @@
+//! Models turned by q(t): an axis triad, a non-symmetric airplane (so that orientation reads
+//! at a glance), and Wavefront OBJ files.
+
+use super::color::Color;
+use super::mesh::{self, Mesh, Vertex};
+use glam::{DVec3, Vec3};
+use std::path::Path;
+
+/// Three arrows: x red, y green, z blue, of length 1.
+pub fn triad() -> Mesh {
+    let mut m = Mesh::default();
+    for (axis, c) in [
+        (DVec3::X, Color::from_u8(0xd6, 0x27, 0x28)),
+        (DVec3::Y, Color::from_u8(0x2c, 0xa0, 0x2c)),
+        (DVec3::Z, Color::from_u8(0x1f, 0x77, 0xb4)),
+    ] {
+        m.append(&mesh::arrow(DVec3::ZERO, axis, 0.05, c));
+    }
+    m.append(&mesh::ball(DVec3::ZERO, 0.09, Color::rgb(0.2, 0.2, 0.2)));
+    m
+}
+
+/// A small airplane about the origin, nose along +x, up along +z, right wing along −y:
+/// grey fuselage, yellow nose, a red tail fin on top, a red left (port) and a green right
+/// (starboard) wing tip, as on real aircraft. Size about 1.
+pub fn airplane() -> Mesh {
+    let grey = Color::from_u8(0xd0, 0xd3, 0xd8);
+    let blue = Color::from_u8(0x3a, 0x5d, 0xa8);
+    let mut m = Mesh::default();
+    m.append(&mesh::cuboid(
+        DVec3::new(-0.5, -0.07, -0.07),
+        DVec3::new(0.38, 0.07, 0.07),
+        grey,
+    ));
+    m.append(&mesh::cone(
+        DVec3::new(0.38, 0.0, 0.0),
+        DVec3::new(0.58, 0.0, 0.0),
+        0.07,
+        Color::from_u8(0xf0, 0xc0, 0x20),
+    ));
+    m.append(&mesh::cuboid(
+        DVec3::new(-0.12, -0.5, -0.015),
+        DVec3::new(0.1, 0.5, 0.015),
+        blue,
+    ));
+    m.append(&mesh::cuboid(
+        DVec3::new(-0.12, 0.42, -0.02),
+        DVec3::new(0.1, 0.52, 0.02),
+        Color::from_u8(0xd6, 0x27, 0x28),
+    ));
+    m.append(&mesh::cuboid(
+        DVec3::new(-0.12, -0.52, -0.02),
+        DVec3::new(0.1, -0.42, 0.02),
+        Color::from_u8(0x2c, 0xa0, 0x2c),
+    ));
+    m.append(&mesh::cuboid(
+        DVec3::new(-0.5, -0.18, -0.012),
+        DVec3::new(-0.38, 0.18, 0.012),
+        blue,
+    ));
+    m.append(&mesh::cuboid(
+        DVec3::new(-0.5, -0.012, 0.0),
+        DVec3::new(-0.36, 0.012, 0.24),
+        Color::from_u8(0xd6, 0x27, 0x28),
+    ));
+    m
+}
+
+/// Loads a Wavefront OBJ file (all its objects), centres it at the origin and scales it to
+/// radius 1; missing normals are computed from the faces. Errors name the file.
+pub fn load_obj(path: &Path) -> Result<Mesh, String> {
+    let opts = tobj::LoadOptions {
+        triangulate: true,
+        single_index: true,
+        ..Default::default()
+    };
+    let (models, _) = tobj::load_obj(path, &opts)
+        .map_err(|e| format!("cannot read the OBJ file '{}': {e}", path.display()))?;
+    let mut out = Mesh::default();
+    let color = Color::from_u8(0xc8, 0xa0, 0x70).linear();
+    for model in &models {
+        let m = &model.mesh;
+        let base = out.vertices.len() as u32;
+        let n = m.positions.len() / 3;
+        for i in 0..n {
+            let normal = if m.normals.len() == m.positions.len() {
+                [m.normals[3 * i], m.normals[3 * i + 1], m.normals[3 * i + 2]]
+            } else {
+                [0.0; 3]
+            };
+            out.vertices.push(Vertex {
+                pos: [
+                    m.positions[3 * i],
+                    m.positions[3 * i + 1],
+                    m.positions[3 * i + 2],
+                ],
+                normal,
+                uv: [0.0, 0.0],
+                color,
+            });
+        }
+        out.indices.extend(m.indices.iter().map(|i| i + base));
+    }
+    if out.indices.is_empty() {
+        return Err(format!("the OBJ file '{}' has no faces", path.display()));
+    }
+    if out.vertices.iter().all(|v| v.normal == [0.0; 3]) {
+        for t in out.indices.chunks(3) {
+            let [a, b, c] = [t[0], t[1], t[2]].map(|k| Vec3::from(out.vertices[k as usize].pos));
+            let n = (b - a).cross(c - a);
+            for &k in t {
+                let v = &mut out.vertices[k as usize];
+                v.normal = (Vec3::from(v.normal) + n).to_array();
+            }
+        }
+        for v in &mut out.vertices {
+            v.normal = Vec3::from(v.normal).normalize_or_zero().to_array();
+        }
+    }
+    let (lo, hi) = out.bounds();
+    let c = 0.5 * (lo + hi);
+    let r = out
+        .vertices
+        .iter()
+        .map(|v| (Vec3::from(v.pos) - c).length())
+        .fold(0.0f32, f32::max);
+    if !(r > 0.0 && r.is_finite()) {
+        return Err(format!("the OBJ file '{}' has no extent", path.display()));
+    }
+    for v in &mut out.vertices {
+        v.pos = ((Vec3::from(v.pos) - c) / r).to_array();
+    }
+    Ok(out)
+}

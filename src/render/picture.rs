@@ -1,0 +1,138 @@
+//! From a built scene to a finished picture: render, then lay the caption, the key labels and
+//! the legend over it.
+
+use super::color::Color;
+use super::gpu::Gpu;
+use super::renderer::{Offscreen, Renderer, OFFSCREEN_FORMAT};
+use super::scene::Built;
+use super::text::{text_width, Canvas};
+
+/// A device with its offscreen renderer, reused for many pictures.
+pub struct Painter {
+    pub gpu: Gpu,
+    pub renderer: Renderer,
+}
+
+impl Painter {
+    pub fn new(gpu: Gpu) -> Painter {
+        let renderer = Renderer::new(&gpu, OFFSCREEN_FORMAT);
+        Painter { gpu, renderer }
+    }
+
+    /// Renders a scene to RGBA8 with its text, at the scene's size.
+    pub fn paint(&self, scene: &Built) -> Result<Vec<u8>, String> {
+        let (w, h) = scene.size;
+        let target = Offscreen::new(&self.gpu, &self.renderer, w, h)?;
+        let gs = self
+            .renderer
+            .upload(&self.gpu, &scene.list, scene.background);
+        let mut px = target.render(&self.gpu, &self.renderer, &gs, &scene.camera);
+        annotate(&mut px, scene);
+        Ok(px)
+    }
+}
+
+/// Font size for a picture of height `h`.
+fn font_px(w: u32, h: u32) -> f32 {
+    (w.min(h) as f32 / 40.0).clamp(10.0, 30.0)
+}
+
+/// Draws the labels, legend and caption of `scene` onto its rendered pixels.
+pub fn annotate(px: &mut [u8], scene: &Built) {
+    let (w, h) = scene.size;
+    let size = font_px(w, h);
+    let halo = Some(scene.background);
+    let ink = Color::rgb(0.1, 0.1, 0.12);
+    let mut canvas = Canvas {
+        pixels: px,
+        width: w,
+        height: h,
+    };
+    for l in &scene.labels {
+        if let Some((x, y, z)) = scene.camera.project(l.at, w, h) {
+            if (0.0..=1.0).contains(&z) {
+                canvas.text(
+                    x + 0.5 * size,
+                    y - 0.35 * size,
+                    size,
+                    &l.text,
+                    l.color,
+                    halo,
+                );
+            }
+        }
+    }
+    if !scene.legend.is_empty() {
+        let pad = 0.5 * size;
+        let line = 1.35 * size;
+        let wmax = scene
+            .legend
+            .iter()
+            .map(|(_, t)| text_width(t, size))
+            .fold(0.0, f32::max);
+        let bw = (wmax + 3.0 * size + 2.0 * pad) as i32;
+        let bh = (scene.legend.len() as f32 * line + 2.0 * pad) as i32;
+        canvas.fill_rect(8, 8, bw, bh, scene.background.with_alpha(0.85));
+        for (i, (c, t)) in scene.legend.iter().enumerate() {
+            let y = 8.0 + pad + (i as f32 + 0.75) * line;
+            canvas.fill_rect(
+                (8.0 + pad) as i32,
+                (y - 0.45 * size) as i32,
+                (2.0 * size) as i32,
+                (0.3 * size).max(3.0) as i32,
+                *c,
+            );
+            canvas.text(8.0 + pad + 2.6 * size, y, size, t, ink, None);
+        }
+    }
+    if let Some(t) = &scene.title {
+        let lines = wrap(t, size * 1.05, 0.94 * w as f32);
+        let n = lines.len() as f32;
+        for (i, l) in lines.iter().enumerate() {
+            let y = h as f32 - 0.6 * size - (n - 1.0 - i as f32) * 1.3 * size;
+            canvas.text_centred(0.5 * w as f32, y, size * 1.05, l, ink, halo);
+        }
+    }
+}
+
+/// Breaks `text` into lines no wider than `max` pixels at `size` (at spaces).
+pub fn wrap(text: &str, size: f32, max: f32) -> Vec<String> {
+    let mut lines = Vec::new();
+    let mut cur = String::new();
+    for word in text.split(' ') {
+        let trial = if cur.is_empty() {
+            word.to_string()
+        } else {
+            format!("{cur} {word}")
+        };
+        if text_width(&trial, size) > max && !cur.is_empty() {
+            lines.push(std::mem::replace(&mut cur, word.to_string()));
+        } else {
+            cur = trial;
+        }
+    }
+    if !cur.is_empty() {
+        lines.push(cur);
+    }
+    lines
+}
+
+/// Encodes RGBA8 pixels as PNG.
+pub fn png_bytes(px: &[u8], w: u32, h: u32) -> Result<Vec<u8>, String> {
+    let mut out = Vec::new();
+    image::codecs::png::PngEncoder::new(&mut out)
+        .write_image_rgba(px, w, h)
+        .map_err(|e| format!("cannot encode the PNG: {e}"))?;
+    Ok(out)
+}
+
+trait WriteRgba {
+    fn write_image_rgba(self, px: &[u8], w: u32, h: u32) -> image::ImageResult<()>;
+}
+
+impl<W: std::io::Write> WriteRgba for image::codecs::png::PngEncoder<W> {
+    fn write_image_rgba(self, px: &[u8], w: u32, h: u32) -> image::ImageResult<()> {
+        use image::ImageEncoder;
+        self.write_image(px, w, h, image::ExtendedColorType::Rgba8)
+    }
+}

@@ -1,0 +1,167 @@
+//! The 2-D plots of the thesis: angular velocity V(q_i) against t (SPEC §4), with labelled
+//! axes and the keys marked, as PNG (plotters' bitmap backend, DejaVu Sans) or SVG.
+
+use super::color::Color;
+use plotters::prelude::*;
+use plotters::style::Color as _;
+use plotters::style::FontStyle;
+use std::sync::Once;
+
+/// One series of a plot.
+#[derive(Clone, Debug)]
+pub struct Series {
+    pub label: String,
+    pub color: Color,
+    pub points: Vec<(f64, f64)>,
+}
+
+/// A plot of one or more series against t.
+#[derive(Clone, Debug)]
+pub struct Plot {
+    pub title: String,
+    pub x_label: String,
+    pub y_label: String,
+    pub series: Vec<Series>,
+    /// Where to draw vertical key markers (the integer t of the keys).
+    pub keys: Vec<f64>,
+    pub size: (u32, u32),
+}
+
+static FONT: Once = Once::new();
+
+fn register_font() {
+    FONT.call_once(|| {
+        let _ = plotters::style::register_font(
+            "sans-serif",
+            FontStyle::Normal,
+            super::text::FONT_BYTES,
+        );
+    });
+}
+
+fn rgb(c: Color) -> RGBColor {
+    let u = c.to_u8();
+    RGBColor(u[0], u[1], u[2])
+}
+
+fn draw<DB: DrawingBackend>(
+    plot: &Plot,
+    root: DrawingArea<DB, plotters::coord::Shift>,
+) -> Result<(), String>
+where
+    DB::ErrorType: 'static,
+{
+    let err = |e: DrawingAreaErrorKind<DB::ErrorType>| format!("cannot draw the plot: {e}");
+    root.fill(&WHITE).map_err(err)?;
+    let (x0, x1) = plot
+        .series
+        .iter()
+        .flat_map(|s| s.points.iter().map(|p| p.0))
+        .fold((f64::INFINITY, f64::NEG_INFINITY), |(a, b), x| {
+            (a.min(x), b.max(x))
+        });
+    let y1 = plot
+        .series
+        .iter()
+        .flat_map(|s| s.points.iter().map(|p| p.1))
+        .fold(0.0f64, f64::max);
+    let (x0, x1) = if x0.is_finite() && x1 > x0 {
+        (x0, x1)
+    } else {
+        (0.0, 1.0)
+    };
+    let y1 = if y1 > 0.0 { y1 * 1.15 } else { 1.0 };
+    let s = plot.size.1.min(plot.size.0) as f64;
+    let font = (s / 28.0).clamp(11.0, 28.0) as u32;
+    let mut chart = ChartBuilder::on(&root)
+        .caption(&plot.title, ("sans-serif", font + 2))
+        .margin((s / 40.0) as u32)
+        .x_label_area_size((font as f64 * 2.6) as u32)
+        .y_label_area_size((font as f64 * 4.2) as u32)
+        .build_cartesian_2d(x0..x1, 0.0..y1)
+        .map_err(err)?;
+    chart
+        .configure_mesh()
+        .x_desc(&plot.x_label)
+        .y_desc(&plot.y_label)
+        .label_style(("sans-serif", font))
+        .axis_desc_style(("sans-serif", font))
+        .light_line_style(RGBColor(235, 235, 235))
+        .bold_line_style(RGBColor(215, 215, 215))
+        .draw()
+        .map_err(err)?;
+    for &k in &plot.keys {
+        chart
+            .draw_series(LineSeries::new(
+                [(k, 0.0), (k, y1)],
+                RGBColor(150, 150, 150).stroke_width(1),
+            ))
+            .map_err(err)?;
+    }
+    let stroke = (s / 300.0).max(2.0) as u32;
+    for ser in &plot.series {
+        let c = rgb(ser.color);
+        chart
+            .draw_series(LineSeries::new(
+                ser.points.iter().copied(),
+                c.stroke_width(stroke),
+            ))
+            .map_err(err)?
+            .label(&ser.label)
+            .legend(move |(x, y)| PathElement::new(vec![(x, y), (x + 20, y)], c.stroke_width(3)));
+        // mark the samples at the keys
+        let marks: Vec<(f64, f64)> = ser
+            .points
+            .iter()
+            .copied()
+            .filter(|(t, _)| plot.keys.iter().any(|k| (k - t).abs() < 1e-9))
+            .collect();
+        chart
+            .draw_series(
+                marks
+                    .into_iter()
+                    .map(|p| Circle::new(p, stroke * 2 + 1, c.filled())),
+            )
+            .map_err(err)?;
+    }
+    if plot.series.len() > 1 || plot.series.iter().any(|s| !s.label.is_empty()) {
+        chart
+            .configure_series_labels()
+            .label_font(("sans-serif", font))
+            .background_style(WHITE.mix(0.85))
+            .border_style(RGBColor(180, 180, 180))
+            .position(SeriesLabelPosition::LowerRight)
+            .draw()
+            .map_err(err)?;
+    }
+    root.present().map_err(err)?;
+    Ok(())
+}
+
+impl Plot {
+    /// The plot as RGBA8 pixels.
+    pub fn rgba(&self) -> Result<Vec<u8>, String> {
+        register_font();
+        let (w, h) = self.size;
+        let mut rgb = vec![255u8; (w * h * 3) as usize];
+        {
+            let root = BitMapBackend::with_buffer(&mut rgb, (w, h)).into_drawing_area();
+            draw(self, root)?;
+        }
+        Ok(rgb
+            .chunks(3)
+            .flat_map(|c| [c[0], c[1], c[2], 255])
+            .collect())
+    }
+
+    /// The plot as an SVG document.
+    pub fn svg(&self) -> Result<String, String> {
+        register_font();
+        let mut out = String::new();
+        {
+            let root = SVGBackend::with_string(&mut out, self.size).into_drawing_area();
+            draw(self, root)?;
+        }
+        Ok(out)
+    }
+}

@@ -1,0 +1,852 @@
+//! The wgpu renderer: uploads a [`DrawList`] once and draws it with a camera into a texture
+//! (headless, read back to an image) or into a window's surface.
+//!
+//! Pass order, in one render pass with 4x MSAA and a depth buffer: opaque meshes, tubes and
+//! lines (depth written); opaque surfaces; then the translucent surfaces, farthest first,
+//! back faces before front faces, depth-tested against the opaque objects but not written.
+//! A curve behind a translucent surface is therefore tinted by the faces in front of it and
+//! reads as behind, and a curve on a surface never z-fights with it (the surface does not
+//! write depth, and the tube stands out of it by its radius).
+
+use super::camera::Camera;
+use super::color::Color;
+use super::gpu::Gpu;
+use super::mesh::{Mesh, Vertex};
+use super::scene_shader::{self, CurvePoint, Draw, Globals, Light, FLAG_GRID, FLAG_VERTEX_COLOR};
+use glam::{Mat4, Vec3};
+use std::sync::Arc;
+use wgpu::util::DeviceExt;
+
+/// The offscreen colour format (sRGB, so shading happens in linear light).
+pub const OFFSCREEN_FORMAT: wgpu::TextureFormat = wgpu::TextureFormat::Rgba8UnormSrgb;
+const DEPTH_FORMAT: wgpu::TextureFormat = wgpu::TextureFormat::Depth32Float;
+
+/// Where the points of a curve come from: the CPU, or a GPU buffer of [`CurvePoint`]s that a
+/// compute shader wrote (drawn with no read-back).
+#[derive(Clone, Debug)]
+pub enum CurveSource {
+    Cpu(Vec<CurvePoint>),
+    Gpu {
+        buffer: Arc<wgpu::Buffer>,
+        offset: u64,
+        count: u32,
+    },
+}
+
+impl CurveSource {
+    pub fn len(&self) -> usize {
+        match self {
+            CurveSource::Cpu(p) => p.len(),
+            CurveSource::Gpu { count, .. } => *count as usize,
+        }
+    }
+
+    pub fn is_empty(&self) -> bool {
+        self.len() == 0
+    }
+}
+
+/// Everything a picture contains, in world coordinates.
+#[derive(Clone, Debug, Default)]
+pub struct DrawList {
+    /// Opaque lit meshes with vertex colours.
+    pub meshes: Vec<Mesh>,
+    /// Surfaces: colour with opacity, optional grid colour (with its opacity).
+    pub surfaces: Vec<(Mesh, Color, Option<Color>)>,
+    /// Curves as lit tubes: points, radius, sides, a uniform colour (else per point).
+    pub tubes: Vec<(CurveSource, f32, u32, Option<Color>)>,
+    /// Curves as thin lines: points, uniform colour (else per point).
+    pub lines: Vec<(CurveSource, Option<Color>)>,
+    /// Meshes drawn with a model matrix that can change per frame (animated models).
+    pub models: Vec<(Mesh, Mat4)>,
+}
+
+impl DrawList {
+    /// A bounding sphere (centre of the bounds, largest distance from it) of everything drawn
+    /// from the CPU.
+    pub fn bounding_sphere(&self) -> Option<(glam::DVec3, f64)> {
+        let (lo, hi) = self.bounds()?;
+        let c = 0.5 * (lo + hi);
+        let mut r = 0.0f32;
+        self.for_each_point(|p| r = r.max((p - c).length()));
+        Some((c.as_dvec3(), r as f64))
+    }
+
+    /// Calls `f` with every point drawn from the CPU.
+    pub fn for_each_point(&self, mut f: impl FnMut(Vec3)) {
+        for m in self.meshes.iter().chain(self.surfaces.iter().map(|s| &s.0)) {
+            for v in &m.vertices {
+                f(Vec3::from(v.pos));
+            }
+        }
+        for (m, t) in &self.models {
+            for v in &m.vertices {
+                f(t.transform_point3(Vec3::from(v.pos)));
+            }
+        }
+        for src in self
+            .tubes
+            .iter()
+            .map(|t| &t.0)
+            .chain(self.lines.iter().map(|l| &l.0))
+        {
+            if let CurveSource::Cpu(p) = src {
+                for c in p {
+                    f(Vec3::from_slice(&c.pos[..3]));
+                }
+            }
+        }
+    }
+
+    /// Bounds of everything drawn from the CPU.
+    pub fn bounds(&self) -> Option<(Vec3, Vec3)> {
+        let mut lo = Vec3::splat(f32::INFINITY);
+        let mut hi = Vec3::splat(f32::NEG_INFINITY);
+        let mut any = false;
+        self.for_each_point(|p| {
+            lo = lo.min(p);
+            hi = hi.max(p);
+            any = true;
+        });
+        any.then_some((lo, hi))
+    }
+}
+
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+enum Kind {
+    Mesh,
+    Model,
+    SurfaceOpaque,
+    SurfaceTranslucent,
+    Tube,
+    Line,
+}
+
+struct Item {
+    kind: Kind,
+    vertices: Option<wgpu::Buffer>,
+    indices: Option<(wgpu::Buffer, u32)>,
+    uniform: wgpu::Buffer,
+    bind: wgpu::BindGroup,
+    draw: Draw,
+    centre: Vec3,
+}
+
+/// A [`DrawList`] on the GPU.
+pub struct GpuScene {
+    globals: wgpu::Buffer,
+    globals_bind: wgpu::BindGroup,
+    items: Vec<Item>,
+    pub background: Color,
+}
+
+impl GpuScene {
+    /// Changes the model matrix of animated model `index` (in [`DrawList::models`] order).
+    pub fn set_model(&mut self, queue: &wgpu::Queue, index: usize, model: Mat4) {
+        if let Some(item) = self
+            .items
+            .iter_mut()
+            .filter(|i| i.kind == Kind::Model)
+            .nth(index)
+        {
+            let color = item.draw.color;
+            let flags = item.draw.params[3] as u32;
+            item.draw = Draw::new(model, color, flags);
+            queue.write_buffer(&item.uniform, 0, bytemuck::bytes_of(&item.draw));
+        }
+    }
+
+    /// Limits the drawn part of every CPU tube and line to its first `fraction` (0..1) of
+    /// points (the animation draws the curve up to the current t).
+    pub fn set_curve_fraction(&mut self, queue: &wgpu::Queue, fraction: f32) {
+        for item in &mut self.items {
+            if matches!(item.kind, Kind::Tube | Kind::Line) {
+                let full = item.draw.grid[3];
+                let n = ((full - 1.0) * fraction.clamp(0.0, 1.0)).round() + 1.0;
+                item.draw.params[2] = n.max(1.0);
+                queue.write_buffer(&item.uniform, 0, bytemuck::bytes_of(&item.draw));
+            }
+        }
+    }
+}
+
+/// Pipelines for one colour format and sample count.
+pub struct Renderer {
+    pub format: wgpu::TextureFormat,
+    pub samples: u32,
+    globals_layout: wgpu::BindGroupLayout,
+    draw_layout: wgpu::BindGroupLayout,
+    mesh: wgpu::RenderPipeline,
+    surface_opaque: wgpu::RenderPipeline,
+    surface_back: wgpu::RenderPipeline,
+    surface_front: wgpu::RenderPipeline,
+    tube: wgpu::RenderPipeline,
+    line: wgpu::RenderPipeline,
+    empty_points: wgpu::Buffer,
+}
+
+fn vertex_layout() -> wgpu::VertexBufferLayout<'static> {
+    const ATTRS: [wgpu::VertexAttribute; 4] =
+        wgpu::vertex_attr_array![0 => Float32x3, 1 => Float32x3, 2 => Float32x2, 3 => Float32x4];
+    wgpu::VertexBufferLayout {
+        array_stride: std::mem::size_of::<Vertex>() as u64,
+        step_mode: wgpu::VertexStepMode::Vertex,
+        attributes: &ATTRS,
+    }
+}
+
+struct PipelineSpec<'a> {
+    vs: &'a str,
+    fs: &'a str,
+    topology: wgpu::PrimitiveTopology,
+    cull: Option<wgpu::Face>,
+    depth_write: bool,
+    blend: bool,
+    vertex_buffer: bool,
+}
+
+impl Renderer {
+    /// Builds the pipelines for `format` (the offscreen format, or a window surface's).
+    pub fn new(gpu: &Gpu, format: wgpu::TextureFormat) -> Renderer {
+        let device = &gpu.device;
+        let samples = gpu.msaa_for(format);
+        let module = device.create_shader_module(wgpu::ShaderModuleDescriptor {
+            label: Some("scene.wgsl"),
+            source: wgpu::ShaderSource::Wgsl(scene_shader::SOURCE.into()),
+        });
+        let globals_layout = device.create_bind_group_layout(&wgpu::BindGroupLayoutDescriptor {
+            label: Some("globals"),
+            entries: &[wgpu::BindGroupLayoutEntry {
+                binding: 0,
+                visibility: wgpu::ShaderStages::VERTEX_FRAGMENT,
+                ty: wgpu::BindingType::Buffer {
+                    ty: wgpu::BufferBindingType::Uniform,
+                    has_dynamic_offset: false,
+                    min_binding_size: None,
+                },
+                count: None,
+            }],
+        });
+        let draw_layout = device.create_bind_group_layout(&wgpu::BindGroupLayoutDescriptor {
+            label: Some("draw"),
+            entries: &[
+                wgpu::BindGroupLayoutEntry {
+                    binding: 0,
+                    visibility: wgpu::ShaderStages::VERTEX_FRAGMENT,
+                    ty: wgpu::BindingType::Buffer {
+                        ty: wgpu::BufferBindingType::Uniform,
+                        has_dynamic_offset: false,
+                        min_binding_size: None,
+                    },
+                    count: None,
+                },
+                wgpu::BindGroupLayoutEntry {
+                    binding: 1,
+                    visibility: wgpu::ShaderStages::VERTEX,
+                    ty: wgpu::BindingType::Buffer {
+                        ty: wgpu::BufferBindingType::Storage { read_only: true },
+                        has_dynamic_offset: false,
+                        min_binding_size: None,
+                    },
+                    count: None,
+                },
+            ],
+        });
+        let layout = device.create_pipeline_layout(&wgpu::PipelineLayoutDescriptor {
+            label: Some("scene"),
+            bind_group_layouts: &[Some(&globals_layout), Some(&draw_layout)],
+            immediate_size: 0,
+        });
+        let make = |s: PipelineSpec| {
+            let vbufs = [Some(vertex_layout())];
+            device.create_render_pipeline(&wgpu::RenderPipelineDescriptor {
+                label: Some(s.vs),
+                layout: Some(&layout),
+                vertex: wgpu::VertexState {
+                    module: &module,
+                    entry_point: Some(s.vs),
+                    compilation_options: Default::default(),
+                    buffers: if s.vertex_buffer { &vbufs } else { &[] },
+                },
+                primitive: wgpu::PrimitiveState {
+                    topology: s.topology,
+                    cull_mode: s.cull,
+                    ..Default::default()
+                },
+                depth_stencil: Some(wgpu::DepthStencilState {
+                    format: DEPTH_FORMAT,
+                    depth_write_enabled: Some(s.depth_write),
+                    depth_compare: Some(wgpu::CompareFunction::LessEqual),
+                    stencil: Default::default(),
+                    bias: Default::default(),
+                }),
+                multisample: wgpu::MultisampleState {
+                    count: samples,
+                    mask: !0,
+                    alpha_to_coverage_enabled: false,
+                },
+                fragment: Some(wgpu::FragmentState {
+                    module: &module,
+                    entry_point: Some(s.fs),
+                    compilation_options: Default::default(),
+                    targets: &[Some(wgpu::ColorTargetState {
+                        format,
+                        blend: Some(if s.blend {
+                            wgpu::BlendState::ALPHA_BLENDING
+                        } else {
+                            wgpu::BlendState::REPLACE
+                        }),
+                        write_mask: wgpu::ColorWrites::ALL,
+                    })],
+                }),
+                multiview_mask: None,
+                cache: None,
+            })
+        };
+        let tri = wgpu::PrimitiveTopology::TriangleList;
+        let mesh = make(PipelineSpec {
+            vs: "vs_mesh",
+            fs: "fs_lit",
+            topology: tri,
+            cull: None,
+            depth_write: true,
+            blend: false,
+            vertex_buffer: true,
+        });
+        let surface_opaque = make(PipelineSpec {
+            vs: "vs_mesh",
+            fs: "fs_surface",
+            topology: tri,
+            cull: None,
+            depth_write: true,
+            blend: false,
+            vertex_buffer: true,
+        });
+        let surface_back = make(PipelineSpec {
+            vs: "vs_mesh",
+            fs: "fs_surface",
+            topology: tri,
+            cull: Some(wgpu::Face::Front),
+            depth_write: false,
+            blend: true,
+            vertex_buffer: true,
+        });
+        let surface_front = make(PipelineSpec {
+            vs: "vs_mesh",
+            fs: "fs_surface",
+            topology: tri,
+            cull: Some(wgpu::Face::Back),
+            depth_write: false,
+            blend: true,
+            vertex_buffer: true,
+        });
+        let tube = make(PipelineSpec {
+            vs: "vs_tube",
+            fs: "fs_lit",
+            topology: tri,
+            cull: None,
+            depth_write: true,
+            blend: false,
+            vertex_buffer: false,
+        });
+        let line = make(PipelineSpec {
+            vs: "vs_line",
+            fs: "fs_flat",
+            topology: wgpu::PrimitiveTopology::LineStrip,
+            cull: None,
+            depth_write: true,
+            blend: false,
+            vertex_buffer: false,
+        });
+        let empty_points = device.create_buffer_init(&wgpu::util::BufferInitDescriptor {
+            label: Some("no points"),
+            contents: bytemuck::bytes_of(&CurvePoint::default()),
+            usage: wgpu::BufferUsages::STORAGE,
+        });
+        Renderer {
+            format,
+            samples,
+            globals_layout,
+            draw_layout,
+            mesh,
+            surface_opaque,
+            surface_back,
+            surface_front,
+            tube,
+            line,
+            empty_points,
+        }
+    }
+
+    fn item(
+        &self,
+        gpu: &Gpu,
+        kind: Kind,
+        draw: Draw,
+        mesh: Option<&Mesh>,
+        points: Option<&CurveSource>,
+    ) -> Option<Item> {
+        let device = &gpu.device;
+        let uniform = device.create_buffer_init(&wgpu::util::BufferInitDescriptor {
+            label: Some("draw"),
+            contents: bytemuck::bytes_of(&draw),
+            usage: wgpu::BufferUsages::UNIFORM | wgpu::BufferUsages::COPY_DST,
+        });
+        let mut owned = None;
+        let points_binding = match points {
+            Some(CurveSource::Cpu(p)) => {
+                owned = Some(
+                    device.create_buffer_init(&wgpu::util::BufferInitDescriptor {
+                        label: Some("curve points"),
+                        contents: bytemuck::cast_slice(p),
+                        usage: wgpu::BufferUsages::STORAGE,
+                    }),
+                );
+                owned.as_ref().unwrap().as_entire_binding()
+            }
+            Some(CurveSource::Gpu {
+                buffer,
+                offset,
+                count,
+            }) => wgpu::BindingResource::Buffer(wgpu::BufferBinding {
+                buffer,
+                offset: *offset,
+                size: wgpu::BufferSize::new(
+                    *count as u64 * std::mem::size_of::<CurvePoint>() as u64,
+                ),
+            }),
+            None => self.empty_points.as_entire_binding(),
+        };
+        let bind = device.create_bind_group(&wgpu::BindGroupDescriptor {
+            label: Some("draw"),
+            layout: &self.draw_layout,
+            entries: &[
+                wgpu::BindGroupEntry {
+                    binding: 0,
+                    resource: uniform.as_entire_binding(),
+                },
+                wgpu::BindGroupEntry {
+                    binding: 1,
+                    resource: points_binding,
+                },
+            ],
+        });
+        drop(owned);
+        let (vertices, indices, centre) = match mesh {
+            Some(m) if !m.indices.is_empty() => {
+                let (lo, hi) = m.bounds();
+                (
+                    Some(
+                        device.create_buffer_init(&wgpu::util::BufferInitDescriptor {
+                            label: Some("vertices"),
+                            contents: bytemuck::cast_slice(&m.vertices),
+                            usage: wgpu::BufferUsages::VERTEX,
+                        }),
+                    ),
+                    Some((
+                        device.create_buffer_init(&wgpu::util::BufferInitDescriptor {
+                            label: Some("indices"),
+                            contents: bytemuck::cast_slice(&m.indices),
+                            usage: wgpu::BufferUsages::INDEX,
+                        }),
+                        m.indices.len() as u32,
+                    )),
+                    0.5 * (lo + hi),
+                )
+            }
+            Some(_) => return None,
+            None => (None, None, Vec3::ZERO),
+        };
+        Some(Item {
+            kind,
+            vertices,
+            indices,
+            uniform,
+            bind,
+            draw,
+            centre,
+        })
+    }
+
+    /// Uploads a draw list.
+    pub fn upload(&self, gpu: &Gpu, list: &DrawList, background: Color) -> GpuScene {
+        let globals = gpu.device.create_buffer(&wgpu::BufferDescriptor {
+            label: Some("globals"),
+            size: std::mem::size_of::<Globals>() as u64,
+            usage: wgpu::BufferUsages::UNIFORM | wgpu::BufferUsages::COPY_DST,
+            mapped_at_creation: false,
+        });
+        let globals_bind = gpu.device.create_bind_group(&wgpu::BindGroupDescriptor {
+            label: Some("globals"),
+            layout: &self.globals_layout,
+            entries: &[wgpu::BindGroupEntry {
+                binding: 0,
+                resource: globals.as_entire_binding(),
+            }],
+        });
+        let mut items = Vec::new();
+        let id = Mat4::IDENTITY;
+        for m in &list.meshes {
+            items.extend(self.item(
+                gpu,
+                Kind::Mesh,
+                Draw::new(id, [1.0; 4], FLAG_VERTEX_COLOR),
+                Some(m),
+                None,
+            ));
+        }
+        for (m, model) in &list.models {
+            items.extend(self.item(
+                gpu,
+                Kind::Model,
+                Draw::new(*model, [1.0; 4], FLAG_VERTEX_COLOR),
+                Some(m),
+                None,
+            ));
+        }
+        for (m, color, grid) in &list.surfaces {
+            let mut d = Draw::new(
+                id,
+                color.linear(),
+                if grid.is_some() { FLAG_GRID } else { 0 },
+            );
+            if let Some(g) = grid {
+                d.grid = g.linear();
+            }
+            let kind = if color.a >= 0.999 {
+                Kind::SurfaceOpaque
+            } else {
+                Kind::SurfaceTranslucent
+            };
+            items.extend(self.item(gpu, kind, d, Some(m), None));
+        }
+        for (src, radius, sides, color) in &list.tubes {
+            if src.len() < 2 {
+                continue;
+            }
+            let mut d = Draw::new(
+                id,
+                color.map_or([1.0; 4], |c| c.linear()),
+                if color.is_none() {
+                    FLAG_VERTEX_COLOR
+                } else {
+                    0
+                },
+            );
+            d.params[0] = *radius;
+            d.params[1] = (*sides).max(3) as f32;
+            d.params[2] = src.len() as f32;
+            d.grid[3] = src.len() as f32; // the full count, for set_curve_fraction
+            items.extend(self.item(gpu, Kind::Tube, d, None, Some(src)));
+        }
+        for (src, color) in &list.lines {
+            if src.len() < 2 {
+                continue;
+            }
+            let mut d = Draw::new(
+                id,
+                color.map_or([1.0; 4], |c| c.linear()),
+                if color.is_none() {
+                    FLAG_VERTEX_COLOR
+                } else {
+                    0
+                },
+            );
+            d.params[2] = src.len() as f32;
+            d.grid[3] = src.len() as f32;
+            items.extend(self.item(gpu, Kind::Line, d, None, Some(src)));
+        }
+        GpuScene {
+            globals,
+            globals_bind,
+            items,
+            background,
+        }
+    }
+
+    /// The lights and camera uniforms for `camera` at `aspect`: a key light from the upper
+    /// left, a fill light from the right and a rim light from behind, fixed to the camera.
+    pub fn globals(camera: &Camera, aspect: f32) -> Globals {
+        let f = camera.direction();
+        let up0 = camera.up.as_vec3();
+        let right = f.cross(up0).normalize_or(Vec3::X);
+        let up = right.cross(f);
+        let dir = |v: Vec3, k: f32| {
+            let d = v.normalize();
+            [d.x, d.y, d.z, k]
+        };
+        let white = [1.0, 1.0, 1.0, 1.0];
+        Globals {
+            view_proj: camera.view_proj(aspect).to_cols_array_2d(),
+            eye: [
+                camera.eye.x as f32,
+                camera.eye.y as f32,
+                camera.eye.z as f32,
+                if camera.is_orthographic() { 1.0 } else { 0.0 },
+            ],
+            view_dir: [f.x, f.y, f.z, 0.0],
+            lights: [
+                Light {
+                    dir: dir(-f * 1.0 + up * 0.9 - right * 0.6, 0.75),
+                    color: white,
+                },
+                Light {
+                    dir: dir(-f * 0.8 + right * 1.0 - up * 0.2, 0.3),
+                    color: [0.95, 0.97, 1.0, 1.0],
+                },
+                Light {
+                    dir: dir(f * 1.0 + up * 0.8, 0.25),
+                    color: white,
+                },
+            ],
+            ambient: [0.28, 0.28, 0.30, 0.35],
+        }
+    }
+
+    /// Records the drawing of `scene` with `camera` into `color` (an MSAA texture resolved into
+    /// `resolve` when the renderer uses MSAA) with the depth buffer `depth`.
+    #[allow(clippy::too_many_arguments)]
+    pub fn encode(
+        &self,
+        gpu: &Gpu,
+        encoder: &mut wgpu::CommandEncoder,
+        scene: &GpuScene,
+        camera: &Camera,
+        color: &wgpu::TextureView,
+        resolve: Option<&wgpu::TextureView>,
+        depth: &wgpu::TextureView,
+        size: (u32, u32),
+    ) {
+        let g = Self::globals(camera, size.0 as f32 / size.1 as f32);
+        gpu.queue
+            .write_buffer(&scene.globals, 0, bytemuck::bytes_of(&g));
+        let bg = scene.background.linear();
+        let mut pass = encoder.begin_render_pass(&wgpu::RenderPassDescriptor {
+            label: Some("scene"),
+            color_attachments: &[Some(wgpu::RenderPassColorAttachment {
+                view: color,
+                depth_slice: None,
+                resolve_target: resolve,
+                ops: wgpu::Operations {
+                    load: wgpu::LoadOp::Clear(wgpu::Color {
+                        r: bg[0] as f64,
+                        g: bg[1] as f64,
+                        b: bg[2] as f64,
+                        a: 1.0,
+                    }),
+                    store: if resolve.is_some() {
+                        wgpu::StoreOp::Discard
+                    } else {
+                        wgpu::StoreOp::Store
+                    },
+                },
+            })],
+            depth_stencil_attachment: Some(wgpu::RenderPassDepthStencilAttachment {
+                view: depth,
+                depth_ops: Some(wgpu::Operations {
+                    load: wgpu::LoadOp::Clear(1.0),
+                    store: wgpu::StoreOp::Discard,
+                }),
+                stencil_ops: None,
+            }),
+            timestamp_writes: None,
+            occlusion_query_set: None,
+            multiview_mask: None,
+        });
+        pass.set_bind_group(0, &scene.globals_bind, &[]);
+        let draw_item =
+            |pass: &mut wgpu::RenderPass, it: &Item, pipeline: &wgpu::RenderPipeline| {
+                pass.set_pipeline(pipeline);
+                pass.set_bind_group(1, &it.bind, &[]);
+                match it.kind {
+                    Kind::Tube => {
+                        let n = it.draw.params[2] as u32;
+                        let sides = it.draw.params[1] as u32;
+                        pass.draw(0..scene_shader::tube_vertex_count(n, sides), 0..1);
+                    }
+                    Kind::Line => {
+                        pass.draw(0..it.draw.params[2] as u32, 0..1);
+                    }
+                    _ => {
+                        if let (Some(v), Some((i, n))) = (&it.vertices, &it.indices) {
+                            pass.set_vertex_buffer(0, v.slice(..));
+                            pass.set_index_buffer(i.slice(..), wgpu::IndexFormat::Uint32);
+                            pass.draw_indexed(0..*n, 0, 0..1);
+                        }
+                    }
+                }
+            };
+        for it in &scene.items {
+            match it.kind {
+                Kind::Mesh | Kind::Model => draw_item(&mut pass, it, &self.mesh),
+                Kind::Tube => draw_item(&mut pass, it, &self.tube),
+                Kind::Line => draw_item(&mut pass, it, &self.line),
+                Kind::SurfaceOpaque => draw_item(&mut pass, it, &self.surface_opaque),
+                Kind::SurfaceTranslucent => {}
+            }
+        }
+        let eye = camera.eye.as_vec3();
+        let mut translucent: Vec<&Item> = scene
+            .items
+            .iter()
+            .filter(|i| i.kind == Kind::SurfaceTranslucent)
+            .collect();
+        translucent.sort_by(|a, b| {
+            (b.centre - eye)
+                .length()
+                .total_cmp(&(a.centre - eye).length())
+        });
+        for it in &translucent {
+            draw_item(&mut pass, it, &self.surface_back);
+        }
+        for it in &translucent {
+            draw_item(&mut pass, it, &self.surface_front);
+        }
+    }
+}
+
+/// Offscreen render targets of one size, reusable across frames.
+pub struct Offscreen {
+    pub size: (u32, u32),
+    color: wgpu::Texture,
+    resolve: Option<wgpu::Texture>,
+    depth: wgpu::Texture,
+    readback: wgpu::Buffer,
+    padded_row: u32,
+}
+
+impl Offscreen {
+    /// Targets of `width × height` for `renderer`. Errors for a size of 0 or beyond the
+    /// device's texture limit.
+    pub fn new(
+        gpu: &Gpu,
+        renderer: &Renderer,
+        width: u32,
+        height: u32,
+    ) -> Result<Offscreen, String> {
+        let max = gpu.max_texture_side();
+        if width == 0 || height == 0 || width > max || height > max {
+            return Err(format!(
+                "image size {width}x{height} is not possible: each side must be between 1 and {max} (the adapter's texture limit)"
+            ));
+        }
+        let size = wgpu::Extent3d {
+            width,
+            height,
+            depth_or_array_layers: 1,
+        };
+        let tex = |samples: u32, format: wgpu::TextureFormat, usage: wgpu::TextureUsages| {
+            gpu.device.create_texture(&wgpu::TextureDescriptor {
+                label: Some("offscreen"),
+                size,
+                mip_level_count: 1,
+                sample_count: samples,
+                dimension: wgpu::TextureDimension::D2,
+                format,
+                usage,
+                view_formats: &[],
+            })
+        };
+        let s = renderer.samples;
+        let color = tex(
+            s,
+            renderer.format,
+            wgpu::TextureUsages::RENDER_ATTACHMENT
+                | if s == 1 {
+                    wgpu::TextureUsages::COPY_SRC
+                } else {
+                    wgpu::TextureUsages::empty()
+                },
+        );
+        let resolve = (s > 1).then(|| {
+            tex(
+                1,
+                renderer.format,
+                wgpu::TextureUsages::RENDER_ATTACHMENT | wgpu::TextureUsages::COPY_SRC,
+            )
+        });
+        let depth = tex(s, DEPTH_FORMAT, wgpu::TextureUsages::RENDER_ATTACHMENT);
+        let padded_row = (width * 4).div_ceil(wgpu::COPY_BYTES_PER_ROW_ALIGNMENT)
+            * wgpu::COPY_BYTES_PER_ROW_ALIGNMENT;
+        let readback = gpu.device.create_buffer(&wgpu::BufferDescriptor {
+            label: Some("readback"),
+            size: padded_row as u64 * height as u64,
+            usage: wgpu::BufferUsages::MAP_READ | wgpu::BufferUsages::COPY_DST,
+            mapped_at_creation: false,
+        });
+        Ok(Offscreen {
+            size: (width, height),
+            color,
+            resolve,
+            depth,
+            readback,
+            padded_row,
+        })
+    }
+
+    /// Renders `scene` and reads the picture back as tightly packed RGBA8 (sRGB) rows.
+    pub fn render(
+        &self,
+        gpu: &Gpu,
+        renderer: &Renderer,
+        scene: &GpuScene,
+        camera: &Camera,
+    ) -> Vec<u8> {
+        let cv = self.color.create_view(&Default::default());
+        let rv = self
+            .resolve
+            .as_ref()
+            .map(|t| t.create_view(&Default::default()));
+        let dv = self.depth.create_view(&Default::default());
+        let mut enc = gpu.device.create_command_encoder(&Default::default());
+        renderer.encode(
+            gpu,
+            &mut enc,
+            scene,
+            camera,
+            &cv,
+            rv.as_ref(),
+            &dv,
+            self.size,
+        );
+        let src = self.resolve.as_ref().unwrap_or(&self.color);
+        let (w, h) = self.size;
+        enc.copy_texture_to_buffer(
+            src.as_image_copy(),
+            wgpu::TexelCopyBufferInfo {
+                buffer: &self.readback,
+                layout: wgpu::TexelCopyBufferLayout {
+                    offset: 0,
+                    bytes_per_row: Some(self.padded_row),
+                    rows_per_image: Some(h),
+                },
+            },
+            wgpu::Extent3d {
+                width: w,
+                height: h,
+                depth_or_array_layers: 1,
+            },
+        );
+        let idx = gpu.queue.submit(Some(enc.finish()));
+        let (tx, rx) = std::sync::mpsc::channel();
+        self.readback
+            .slice(..)
+            .map_async(wgpu::MapMode::Read, move |r| {
+                let _ = tx.send(r);
+            });
+        let _ = gpu.device.poll(wgpu::PollType::Wait {
+            submission_index: Some(idx),
+            timeout: None,
+        });
+        let mut pixels = Vec::with_capacity((w * h * 4) as usize);
+        if let Ok(Ok(())) = rx.recv() {
+            if let Ok(data) = self.readback.slice(..).get_mapped_range() {
+                for row in data.chunks(self.padded_row as usize).take(h as usize) {
+                    pixels.extend_from_slice(&row[..(w * 4) as usize]);
+                }
+            }
+        }
+        self.readback.unmap();
+        pixels
+    }
+}

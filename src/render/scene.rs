@@ -1,0 +1,997 @@
+//! Scenes: what a picture shows, as a TOML file (see `examples/*.toml`) or built in code,
+//! turned into a [`DrawList`], a camera and the text laid over the picture.
+//!
+//! ```toml
+//! title = "slerp on S²"            # caption under the picture
+//! size = [1024, 1024]              # default 1024×1024
+//! background = "#ffffff"
+//!
+//! [camera]                          # optional: fitted to the scene when left out
+//! eye = [3.0, 2.0, 1.6]
+//! target = [0.0, 0.0, 0.0]
+//! up = [0.0, 0.0, 1.0]              # Minkowski scenes default to the timelike x axis up
+//! fov = 30.0                        # degrees; or projection = "orthographic", height = 3.0
+//!
+//! [[surface]]
+//! kind = "sphere"                   # sphere | hyperbolic | lorentzian | light-cone | plane
+//! opacity = 0.35
+//! grid = true
+//!
+//! [[curve]]
+//! space = "sphere"
+//! method = "slerp"                  # slerp | squad | bezier
+//! keys = [[1, 0, 0], [0, 0.6, 0.8]]
+//! color = "red"                     # or color_by = "velocity" | "segment"
+//! ```
+
+use super::color::{viridis, Color};
+use super::mesh::{self, Mesh};
+use super::models;
+use super::renderer::{CurveSource, DrawList};
+use super::scene_shader::CurvePoint;
+use crate::curve::{build_curve, key_lengths, sample, Curve, Method, SamplePlan};
+use crate::velocity::{angular_velocity, Metric};
+use crate::{Bezier, Coords, Point, Quaternion, Space, SplitQuaternion, Squad, Variant};
+use glam::{DMat3, DVec3, Mat4, Vec3};
+use serde::Deserialize;
+
+/// A scene as written in TOML.
+#[derive(Clone, Debug, Default, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct SceneFile {
+    pub title: Option<String>,
+    pub size: Option<[u32; 2]>,
+    pub background: Option<String>,
+    pub camera: Option<CameraSpec>,
+    #[serde(default)]
+    pub surface: Vec<SurfaceSpec>,
+    #[serde(default)]
+    pub curve: Vec<CurveSpec>,
+    #[serde(default)]
+    pub polyline: Vec<PolylineSpec>,
+    #[serde(default)]
+    pub point: Vec<PointSpec>,
+    #[serde(default)]
+    pub arrow: Vec<ArrowSpec>,
+    pub model: Option<ModelSpec>,
+    pub axes: Option<AxesSpec>,
+    /// Show a legend of the labelled curves (default true when any curve has a label).
+    pub legend: Option<bool>,
+}
+
+#[derive(Clone, Debug, Default, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct CameraSpec {
+    pub eye: Option<[f64; 3]>,
+    /// Instead of `eye`: the direction from the target towards the eye; the distance is
+    /// fitted to the scene.
+    pub direction: Option<[f64; 3]>,
+    pub target: Option<[f64; 3]>,
+    pub up: Option<[f64; 3]>,
+    /// Vertical field of view, degrees (perspective).
+    pub fov: Option<f32>,
+    /// `perspective` (default) or `orthographic`.
+    pub projection: Option<String>,
+    /// Visible height (orthographic).
+    pub height: Option<f32>,
+}
+
+#[derive(Clone, Debug, Default, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct SurfaceSpec {
+    /// `sphere`, `hyperbolic`, `lorentzian`, `light-cone` or `plane`.
+    pub kind: String,
+    pub color: Option<String>,
+    pub opacity: Option<f32>,
+    pub grid: Option<bool>,
+    pub grid_color: Option<String>,
+    /// Truncation `|x| ≤ height` of the hyperboloids and the cone (default 3 / 2 / 2).
+    pub height: Option<f64>,
+    /// Also draw the lower sheet of the two-sheeted hyperboloid.
+    pub lower_sheet: Option<bool>,
+    /// Plane: centre, two spanning directions, half-width, grid step.
+    pub center: Option<[f64; 3]>,
+    pub u: Option<[f64; 3]>,
+    pub v: Option<[f64; 3]>,
+    pub half: Option<f64>,
+    pub step: Option<f64>,
+}
+
+#[derive(Clone, Debug, Default, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct CurveSpec {
+    pub space: String,
+    pub method: String,
+    pub variant: Option<String>,
+    pub keys: Vec<Vec<f64>>,
+    pub samples: Option<usize>,
+    pub reparam: Option<bool>,
+    pub normalize: Option<bool>,
+    pub color: Option<String>,
+    /// `none` (default), `velocity` or `segment`.
+    pub color_by: Option<String>,
+    pub radius: Option<f32>,
+    /// `tube` (default) or `line`.
+    pub style: Option<String>,
+    pub label: Option<String>,
+    pub show_keys: Option<bool>,
+    pub key_color: Option<String>,
+    pub key_radius: Option<f32>,
+    /// Label the keys q₀, q₁, … (default true when keys are shown).
+    pub key_labels: Option<bool>,
+    /// Mark every sample with a dot.
+    pub show_samples: Option<bool>,
+    pub sample_color: Option<String>,
+    /// Squad: the inner quadrangle points s_i and the curve through them.
+    pub show_inner: Option<bool>,
+    /// Draw the curve only (no keys): for overlays of the same keys.
+    pub hide_curve: Option<bool>,
+    /// Group spaces: the reference point whose trace q(t) v q(t)⁻¹ is drawn (default
+    /// (0,0,1) on S², (1,0,0) on H₀²).
+    pub reference: Option<[f64; 3]>,
+    /// `trace` (default) or, for quaternions, `stereographic` (S³ → R³ from −1).
+    pub view: Option<String>,
+    /// Draw the curve only up to this global parameter t.
+    pub upto: Option<f64>,
+}
+
+#[derive(Clone, Debug, Default, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct PolylineSpec {
+    pub points: Vec<[f64; 3]>,
+    pub color: Option<String>,
+    pub radius: Option<f32>,
+    pub style: Option<String>,
+    pub label: Option<String>,
+}
+
+#[derive(Clone, Debug, Default, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct PointSpec {
+    pub at: [f64; 3],
+    pub color: Option<String>,
+    pub radius: Option<f32>,
+    pub label: Option<String>,
+}
+
+#[derive(Clone, Debug, Default, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct ArrowSpec {
+    pub from: [f64; 3],
+    pub to: [f64; 3],
+    pub color: Option<String>,
+    pub radius: Option<f32>,
+    pub label: Option<String>,
+}
+
+#[derive(Clone, Debug, Default, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct ModelSpec {
+    /// `airplane` (default), `triad`, or `obj` with `path`.
+    pub kind: Option<String>,
+    pub path: Option<String>,
+    /// Index of the curve (of space `quaternion` or `split`) whose rotations turn the model.
+    pub curve: Option<usize>,
+    /// Global parameters at which a copy is drawn (default: 5 evenly spaced).
+    pub at: Option<Vec<f64>>,
+    pub scale: Option<f64>,
+    /// Draw the copies on the trace of the reference point (default) or all at `position`.
+    pub position: Option<[f64; 3]>,
+}
+
+#[derive(Clone, Debug, Default, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct AxesSpec {
+    pub length: Option<f64>,
+    pub labels: Option<bool>,
+}
+
+/// A text label anchored at a 3-D point.
+#[derive(Clone, Debug, PartialEq)]
+pub struct Label {
+    pub at: DVec3,
+    pub text: String,
+    pub color: Color,
+}
+
+/// A scene ready to render.
+#[derive(Clone, Debug)]
+pub struct Built {
+    pub list: DrawList,
+    pub camera: super::camera::Camera,
+    pub size: (u32, u32),
+    pub background: Color,
+    pub title: Option<String>,
+    pub labels: Vec<Label>,
+    pub legend: Vec<(Color, String)>,
+    /// The sampled curves (for plots, animations and tests): global parameters and points.
+    pub curves: Vec<BuiltCurve>,
+    pub model: Option<BuiltModel>,
+}
+
+/// A sampled curve of a scene.
+#[derive(Clone, Debug)]
+pub struct BuiltCurve {
+    pub space: Space,
+    pub t: Vec<f64>,
+    pub points: Vec<Coords>,
+    /// Where each sample is drawn (the trace for group spaces).
+    pub positions: Vec<DVec3>,
+    pub keys_drawn: Vec<DVec3>,
+    pub color: Color,
+    pub label: Option<String>,
+    pub reference: DVec3,
+}
+
+/// A model to be placed along a curve.
+#[derive(Clone, Debug)]
+pub struct BuiltModel {
+    pub mesh: Mesh,
+    pub curve: usize,
+    pub scale: f64,
+    pub position: Option<DVec3>,
+}
+
+impl BuiltModel {
+    /// The model matrix of the model at the sample nearest to global parameter `t`.
+    pub fn matrix_at(&self, curve: &BuiltCurve, t: f64) -> Mat4 {
+        let i = nearest(&curve.t, t);
+        let q = curve.points[i];
+        let pos = self.position.unwrap_or(curve.positions[i]);
+        model_matrix(curve.space, &q, pos, self.scale)
+    }
+}
+
+fn nearest(ts: &[f64], t: f64) -> usize {
+    let i = ts.partition_point(|&x| x < t).min(ts.len() - 1);
+    if i > 0 && (t - ts[i - 1]).abs() < (ts[i] - t).abs() {
+        i - 1
+    } else {
+        i
+    }
+}
+
+/// `translate(pos) · R(q) · scale`: `R` the rotation (Hamilton) or Lorentz transformation
+/// (split) of `q`.
+pub fn model_matrix(space: Space, q: &Coords, pos: DVec3, scale: f64) -> Mat4 {
+    let m: DMat3 = match space {
+        Space::Split => SplitQuaternion::from_array(*q).to_lorentz_matrix(),
+        _ => Quaternion::from_array(*q).to_rotation_matrix(),
+    };
+    let m4 = glam::DMat4::from_translation(pos) * glam::DMat4::from_mat3(m * scale);
+    m4.as_mat4()
+}
+
+/// An error naming the key of the scene that is wrong.
+fn bad(key: &str, msg: impl std::fmt::Display) -> String {
+    format!("{key}: {msg}")
+}
+
+fn color_or(key: &str, v: &Option<String>, default: Color) -> Result<Color, String> {
+    match v {
+        Some(s) => Color::parse(s).map_err(|e| bad(key, e)),
+        None => Ok(default),
+    }
+}
+
+/// Parses scene TOML; the error is one line naming the place.
+pub fn parse(text: &str) -> Result<SceneFile, String> {
+    toml::from_str::<SceneFile>(text).map_err(|e| {
+        let (line, col) = e
+            .span()
+            .map(|s| {
+                let before = &text[..s.start.min(text.len())];
+                (
+                    before.matches('\n').count() + 1,
+                    before.len() - before.rfind('\n').map_or(0, |p| p + 1) + 1,
+                )
+            })
+            .unwrap_or((0, 0));
+        let msg = e.message().replace('\n', " ");
+        if line > 0 {
+            format!("line {line}, column {col}: {msg}")
+        } else {
+            msg
+        }
+    })
+}
+
+/// The palette used for curves without a colour.
+pub const PALETTE: [Color; 6] = [
+    Color::from_u8(0xd6, 0x27, 0x28),
+    Color::from_u8(0x1f, 0x77, 0xb4),
+    Color::from_u8(0x2c, 0xa0, 0x2c),
+    Color::from_u8(0xff, 0x7f, 0x0e),
+    Color::from_u8(0x94, 0x67, 0xbd),
+    Color::from_u8(0x8c, 0x56, 0x4b),
+];
+
+/// Subscript digits for key labels.
+pub fn subscript(i: usize) -> String {
+    i.to_string()
+        .chars()
+        .map(|c| char::from_u32(0x2080 + c.to_digit(10).unwrap()).unwrap())
+        .collect()
+}
+
+/// Euclidean surface normal of the surface a point of `space` lies on (the tube frame's
+/// reference direction).
+fn surface_normal(space: Space, p: DVec3) -> DVec3 {
+    match space {
+        Space::Hyperbolic | Space::Lorentzian | Space::Split => DVec3::new(-p.x, p.y, p.z),
+        _ => p,
+    }
+}
+
+/// Parallel-transport frame normals along a polyline, seeded by `seed` at the first point.
+pub fn transport_frames(pos: &[Vec3], seed: Vec3) -> Vec<Vec3> {
+    let n = pos.len();
+    let mut out = Vec::with_capacity(n);
+    if n == 0 {
+        return out;
+    }
+    let tangent = |i: usize| {
+        let a = pos[i.saturating_sub(1)];
+        let b = pos[(i + 1).min(n - 1)];
+        (b - a).normalize_or(Vec3::Z)
+    };
+    let mut t0 = tangent(0);
+    let mut r = (seed - seed.dot(t0) * t0).normalize_or(t0.any_orthonormal_vector());
+    out.push(r);
+    for i in 1..n {
+        let t1 = tangent(i);
+        let axis = t0.cross(t1);
+        if axis.length_squared() > 1e-16 {
+            let ang = t0.dot(t1).clamp(-1.0, 1.0).acos();
+            r = glam::Quat::from_axis_angle(axis.normalize(), ang) * r;
+        }
+        r = (r - r.dot(t1) * t1).normalize_or(t1.any_orthonormal_vector());
+        out.push(r);
+        t0 = t1;
+    }
+    out
+}
+
+/// Curve points for the renderer: positions with transported frames and colours.
+pub fn curve_points(pos: &[DVec3], colors: &[Color], seed: DVec3) -> Vec<CurvePoint> {
+    let p32: Vec<Vec3> = pos.iter().map(|p| p.as_vec3()).collect();
+    let frames = transport_frames(&p32, seed.as_vec3());
+    p32.iter()
+        .zip(&frames)
+        .zip(colors.iter().cycle())
+        .map(|((p, f), c)| CurvePoint {
+            pos: [p.x, p.y, p.z, 1.0],
+            nref: [f.x, f.y, f.z, 0.0],
+            color: c.linear(),
+        })
+        .collect()
+}
+
+/// Where a point of a curve is drawn: points of the surfaces as they are; rotations as the
+/// trace `q v q⁻¹` of the reference point `v`, or stereographically (S³ → R³ from −1).
+pub fn position_of(space: Space, q: &Coords, reference: DVec3, stereographic: bool) -> DVec3 {
+    match space {
+        Space::Quaternion if stereographic => {
+            let d = 1.0 + q[0];
+            DVec3::new(q[1], q[2], q[3]) / d.max(1e-9)
+        }
+        Space::Quaternion => Quaternion::from_array(*q).rotate(reference),
+        Space::Split => SplitQuaternion::from_array(*q).transform(reference),
+        _ => DVec3::new(q[1], q[2], q[3]),
+    }
+}
+
+/// Default reference point of the group spaces.
+pub fn default_reference(space: Space) -> DVec3 {
+    match space {
+        Space::Split => DVec3::X,
+        _ => DVec3::new(0.0, 0.0, 1.0),
+    }
+}
+
+fn default_radius(space: Space) -> f32 {
+    if space.is_minkowski() {
+        0.028
+    } else {
+        0.016
+    }
+}
+
+/// Builds a scene. Errors name the key of the scene (`curve[0].keys: …`).
+pub fn build(file: &SceneFile) -> Result<Built, String> {
+    let mut list = DrawList::default();
+    let mut labels = Vec::new();
+    let mut legend = Vec::new();
+    let mut curves = Vec::new();
+    let mut minkowski = false;
+    let background = color_or("background", &file.background, Color::rgb(1.0, 1.0, 1.0))?;
+    let size = match file.size {
+        Some([w, h]) if w > 0 && h > 0 => (w, h),
+        Some([w, h]) => {
+            return Err(bad(
+                "size",
+                format!("{w}x{h} is not a picture size; both sides must be positive"),
+            ))
+        }
+        None => (1024, 1024),
+    };
+
+    for (i, s) in file.surface.iter().enumerate() {
+        let key = |k: &str| format!("surface[{i}].{k}");
+        let default_color = match s.kind.as_str() {
+            "sphere" => Color::from_u8(0x9d, 0xb4, 0xd0),
+            "hyperbolic" => Color::from_u8(0xa9, 0xc8, 0xa0),
+            "lorentzian" => Color::from_u8(0xd8, 0xb4, 0x8c),
+            "light-cone" => Color::from_u8(0xe0, 0xd0, 0x70),
+            _ => Color::from_u8(0xc8, 0xc8, 0xd8),
+        };
+        let color = color_or(&key("color"), &s.color, default_color)?;
+        let opacity = s
+            .opacity
+            .unwrap_or(if s.kind == "light-cone" { 0.18 } else { 0.32 });
+        if !(0.0..=1.0).contains(&opacity) {
+            return Err(bad(&key("opacity"), format!("{opacity} is outside 0..1")));
+        }
+        let height = s.height.unwrap_or(match s.kind.as_str() {
+            "hyperbolic" => 3.0,
+            _ => 2.0,
+        });
+        if !(height > 0.0 && height.is_finite()) {
+            return Err(bad(&key("height"), format!("{height} must be positive")));
+        }
+        let mesh = match s.kind.as_str() {
+            "sphere" => mesh::sphere_surface(color),
+            "hyperbolic" => {
+                minkowski = true;
+                if height <= 1.0 {
+                    return Err(bad(&key("height"), format!("{height} must exceed 1 (the apex of H₀² is at x = 1)")));
+                }
+                let mut m = mesh::hyperbolic_surface(height, false, color);
+                if s.lower_sheet.unwrap_or(false) {
+                    m.append(&mesh::hyperbolic_surface(height, true, color));
+                }
+                m
+            }
+            "lorentzian" => {
+                minkowski = true;
+                mesh::lorentzian_surface(height, color)
+            }
+            "light-cone" => {
+                minkowski = true;
+                mesh::light_cone(height, color)
+            }
+            "plane" => {
+                let c = DVec3::from(s.center.unwrap_or([0.0; 3]));
+                let u = DVec3::from(s.u.unwrap_or([1.0, 0.0, 0.0])).normalize_or_zero();
+                let v = DVec3::from(s.v.unwrap_or([0.0, 1.0, 0.0])).normalize_or_zero();
+                if u == DVec3::ZERO || v == DVec3::ZERO || u.cross(v).length() < 1e-9 {
+                    return Err(bad(&key("u"), "u and v must be two independent directions"));
+                }
+                mesh::plane(c, u, v, s.half.unwrap_or(1.5), s.step.unwrap_or(0.5), color)
+            }
+            other => {
+                return Err(bad(
+                    &key("kind"),
+                    format!("'{other}' is not a surface; expected sphere, hyperbolic, lorentzian, light-cone or plane"),
+                ))
+            }
+        };
+        let grid = if s.grid.unwrap_or(true) {
+            Some(color_or(
+                &key("grid_color"),
+                &s.grid_color,
+                Color::rgb(0.36, 0.40, 0.48).with_alpha((opacity + 0.22).min(1.0)),
+            )?)
+        } else {
+            None
+        };
+        list.surfaces.push((mesh, color.with_alpha(opacity), grid));
+    }
+
+    for (ci, c) in file.curve.iter().enumerate() {
+        let key = |k: &str| format!("curve[{ci}].{k}");
+        let space: Space = c
+            .space
+            .parse()
+            .map_err(|e: crate::Error| bad(&key("space"), e))?;
+        minkowski |= space.is_minkowski();
+        let method: Method = c
+            .method
+            .parse()
+            .map_err(|e: crate::Error| bad(&key("method"), e))?;
+        let variant: Variant = match &c.variant {
+            Some(v) => v
+                .parse()
+                .map_err(|e: crate::Error| bad(&key("variant"), e))?,
+            None => Variant::default(),
+        };
+        let keys = Point::parse_keys(space, &c.keys, c.normalize.unwrap_or(false))
+            .map_err(|e| bad(&key("keys"), e))?;
+        let curve =
+            build_curve(method, &keys, variant).map_err(|e| bad(&format!("curve[{ci}]"), e))?;
+        let n = c.samples.unwrap_or(128);
+        let plan = if c.reparam.unwrap_or(false) {
+            let coords: Vec<Coords> = keys.iter().map(Point::coords).collect();
+            SamplePlan::reparametrised(&key_lengths(space, &coords), n)
+        } else {
+            SamplePlan::uniform(keys.len() - 1, n)
+        }
+        .map_err(|e| bad(&key("samples"), e))?;
+        let (t, pts) =
+            sample(curve.as_ref(), &plan).map_err(|e| bad(&format!("curve[{ci}]"), e))?;
+        let reference = match c.reference {
+            Some(r) => DVec3::from(r),
+            None => default_reference(space),
+        };
+        let stereo = match c.view.as_deref() {
+            None | Some("trace") => false,
+            Some("stereographic") if space == Space::Quaternion => true,
+            Some(v) => {
+                return Err(bad(
+                    &key("view"),
+                    format!(
+                    "'{v}' is not a view; expected trace, or stereographic for quaternion curves"
+                ),
+                ))
+            }
+        };
+        let positions: Vec<DVec3> = pts
+            .iter()
+            .map(|q| position_of(space, q, reference, stereo))
+            .collect();
+        let color = color_or(&key("color"), &c.color, PALETTE[ci % PALETTE.len()])?;
+        let radius = c.radius.unwrap_or(default_radius(space));
+        if !(radius > 0.0 && radius.is_finite()) {
+            return Err(bad(&key("radius"), format!("{radius} must be positive")));
+        }
+        let upto = c.upto.unwrap_or(f64::INFINITY);
+        let shown = t.iter().take_while(|&&x| x <= upto + 1e-12).count().max(1);
+        let colors: Vec<Color> = match c.color_by.as_deref() {
+            None | Some("none") => vec![color],
+            Some("velocity") => {
+                let v = angular_velocity(space, &pts, Metric::Euclidean);
+                let (lo, hi) = v
+                    .iter()
+                    .fold((f64::INFINITY, f64::NEG_INFINITY), |(a, b), &x| {
+                        (a.min(x), b.max(x))
+                    });
+                v.iter()
+                    .map(|x| {
+                        viridis(if hi > lo {
+                            ((x - lo) / (hi - lo)) as f32
+                        } else {
+                            0.5
+                        })
+                    })
+                    .collect()
+            }
+            Some("segment") => t
+                .iter()
+                .map(|x| PALETTE[(x.floor() as usize).min(keys.len() - 2) % PALETTE.len()])
+                .collect(),
+            Some(o) => {
+                return Err(bad(
+                    &key("color_by"),
+                    format!("'{o}' is not a colouring; expected none, velocity or segment"),
+                ))
+            }
+        };
+        let seed = surface_normal(space, positions[0]);
+        let cp = curve_points(&positions[..shown], &colors, seed);
+        let uniform = matches!(c.color_by.as_deref(), None | Some("none"));
+        if !c.hide_curve.unwrap_or(false) {
+            match c.style.as_deref() {
+                None | Some("tube") => {
+                    list.tubes
+                        .push((CurveSource::Cpu(cp), radius, 12, uniform.then_some(color)))
+                }
+                Some("line") => list
+                    .lines
+                    .push((CurveSource::Cpu(cp), uniform.then_some(color))),
+                Some(o) => {
+                    return Err(bad(
+                        &key("style"),
+                        format!("'{o}' is not a style; expected tube or line"),
+                    ))
+                }
+            }
+        }
+        if let Some(l) = &c.label {
+            legend.push((color, l.clone()));
+        }
+        let key_pos: Vec<DVec3> = curve
+            .keys()
+            .iter()
+            .map(|q| position_of(space, q, reference, stereo))
+            .collect();
+        if c.show_keys.unwrap_or(true) {
+            let kc = color_or(
+                &key("key_color"),
+                &c.key_color,
+                Color::from_u8(0x22, 0x22, 0x22),
+            )?;
+            let kr = c.key_radius.unwrap_or(radius * 2.4) as f64;
+            for (i, p) in key_pos.iter().enumerate() {
+                list.meshes.push(mesh::ball(*p, kr, kc));
+                if c.key_labels.unwrap_or(true) {
+                    labels.push(Label {
+                        at: *p,
+                        text: format!("q{}", subscript(i)),
+                        color: kc,
+                    });
+                }
+            }
+        }
+        if c.show_samples.unwrap_or(false) {
+            let sc = color_or(&key("sample_color"), &c.sample_color, color)?;
+            for p in &positions[..shown] {
+                list.meshes.push(mesh::ball(*p, (radius * 1.6) as f64, sc));
+            }
+        }
+        if c.show_inner.unwrap_or(false) {
+            if method != Method::Squad {
+                return Err(bad(
+                    &key("show_inner"),
+                    "inner quadrangle points exist only for method = \"squad\"",
+                ));
+            }
+            let sq = Squad::new(&keys, variant).map_err(|e| bad(&format!("curve[{ci}]"), e))?;
+            let ic = Color::from_u8(0xff, 0x7f, 0x0e);
+            let inner = sq.inner_points();
+            let mut ipos = Vec::new();
+            for seg in 0..inner.len() - 1 {
+                for k in 0..=64 {
+                    ipos.push(position_of(
+                        space,
+                        &sq.inner_curve(seg, k as f64 / 64.0),
+                        reference,
+                        stereo,
+                    ));
+                }
+            }
+            let seed = surface_normal(space, ipos[0]);
+            list.tubes.push((
+                CurveSource::Cpu(curve_points(&ipos, &[ic], seed)),
+                radius * 0.6,
+                10,
+                Some(ic),
+            ));
+            for (i, s) in inner
+                .iter()
+                .enumerate()
+                .skip(1)
+                .take(inner.len().saturating_sub(2))
+            {
+                let p = position_of(space, s, reference, stereo);
+                list.meshes.push(mesh::ball(p, (radius * 2.0) as f64, ic));
+                labels.push(Label {
+                    at: p,
+                    text: format!("s{}", subscript(i)),
+                    color: ic,
+                });
+            }
+        }
+        curves.push(BuiltCurve {
+            space,
+            t,
+            points: pts,
+            positions,
+            keys_drawn: key_pos,
+            color,
+            label: c.label.clone(),
+            reference,
+        });
+    }
+
+    for (i, p) in file.polyline.iter().enumerate() {
+        let key = |k: &str| format!("polyline[{i}].{k}");
+        let color = color_or(&key("color"), &p.color, Color::rgb(0.3, 0.3, 0.3))?;
+        let pos: Vec<DVec3> = p.points.iter().map(|x| DVec3::from(*x)).collect();
+        if pos.len() < 2 {
+            return Err(bad(&key("points"), "a polyline needs at least two points"));
+        }
+        let cp = curve_points(&pos, &[color], DVec3::Z);
+        match p.style.as_deref() {
+            None | Some("tube") => list.tubes.push((
+                CurveSource::Cpu(cp),
+                p.radius.unwrap_or(0.01),
+                10,
+                Some(color),
+            )),
+            Some("line") => list.lines.push((CurveSource::Cpu(cp), Some(color))),
+            Some(o) => {
+                return Err(bad(
+                    &key("style"),
+                    format!("'{o}' is not a style; expected tube or line"),
+                ))
+            }
+        }
+        if let Some(l) = &p.label {
+            legend.push((color, l.clone()));
+        }
+    }
+    for (i, p) in file.point.iter().enumerate() {
+        let color = color_or(
+            &format!("point[{i}].color"),
+            &p.color,
+            Color::rgb(0.1, 0.1, 0.1),
+        )?;
+        let at = DVec3::from(p.at);
+        list.meshes
+            .push(mesh::ball(at, p.radius.unwrap_or(0.035) as f64, color));
+        if let Some(l) = &p.label {
+            labels.push(Label {
+                at,
+                text: l.clone(),
+                color,
+            });
+        }
+    }
+    for (i, a) in file.arrow.iter().enumerate() {
+        let color = color_or(
+            &format!("arrow[{i}].color"),
+            &a.color,
+            Color::rgb(0.15, 0.15, 0.15),
+        )?;
+        let (from, to) = (DVec3::from(a.from), DVec3::from(a.to));
+        if (to - from).length() < 1e-12 {
+            return Err(bad(&format!("arrow[{i}].to"), "the arrow has zero length"));
+        }
+        list.meshes.push(mesh::arrow(
+            from,
+            to,
+            a.radius.unwrap_or(0.012) as f64,
+            color,
+        ));
+        if let Some(l) = &a.label {
+            labels.push(Label {
+                at: to,
+                text: l.clone(),
+                color,
+            });
+        }
+    }
+    if let Some(ax) = &file.axes {
+        let l = ax.length.unwrap_or(if minkowski { 2.0 } else { 1.4 });
+        let names: [&str; 3] = if minkowski {
+            ["x (time)", "y", "z"]
+        } else {
+            ["x", "y", "z"]
+        };
+        let cols = [
+            Color::from_u8(0xc0, 0x30, 0x30),
+            Color::from_u8(0x30, 0x90, 0x30),
+            Color::from_u8(0x30, 0x50, 0xc0),
+        ];
+        for (k, axis) in [DVec3::X, DVec3::Y, DVec3::Z].into_iter().enumerate() {
+            list.meshes
+                .push(mesh::arrow(DVec3::ZERO, axis * l, 0.008 * l, cols[k]));
+            if ax.labels.unwrap_or(true) {
+                labels.push(Label {
+                    at: axis * l * 1.06,
+                    text: names[k].to_string(),
+                    color: cols[k],
+                });
+            }
+        }
+    }
+    let model = match &file.model {
+        None => None,
+        Some(m) => Some(build_model(m, &curves)?),
+    };
+    if let Some(m) = &model {
+        let curve = &curves[m.curve];
+        let at = file
+            .model
+            .as_ref()
+            .and_then(|s| s.at.clone())
+            .unwrap_or_else(|| {
+                let end = curve.t.last().copied().unwrap_or(1.0);
+                (0..5).map(|i| end * i as f64 / 4.0).collect()
+            });
+        for t in at {
+            list.models.push((m.mesh.clone(), m.matrix_at(curve, t)));
+        }
+    }
+    // Look at the curves from the side they are on (sphere scenes): the mean direction of
+    // their samples from the centre of the scene.
+    let mean: DVec3 = curves
+        .iter()
+        .flat_map(|c| c.positions.iter().copied())
+        .sum::<DVec3>()
+        / curves
+            .iter()
+            .map(|c| c.positions.len())
+            .sum::<usize>()
+            .max(1) as f64;
+    // ... and from off the plane they lie in (the area vector Σ pᵢ × pᵢ₊₁), so that an arc is
+    // not seen edge-on.
+    let area: DVec3 = curves
+        .iter()
+        .flat_map(|c| c.positions.windows(2).map(|w| w[0].cross(w[1])))
+        .sum();
+    let camera = camera_for(file.camera.as_ref(), &list, minkowski, size, mean, area)?;
+    let show_legend = file.legend.unwrap_or(!legend.is_empty());
+    Ok(Built {
+        list,
+        camera,
+        size,
+        background,
+        title: file.title.clone(),
+        labels,
+        legend: if show_legend { legend } else { Vec::new() },
+        curves,
+        model,
+    })
+}
+
+/// The distance from `target` along `dir` at which every point of `list` is inside the
+/// perspective view (with a margin for the caption and legend).
+fn fit_distance(
+    list: &DrawList,
+    target: DVec3,
+    dir: DVec3,
+    up: DVec3,
+    fov_deg: f64,
+    aspect: f64,
+) -> Option<f64> {
+    let f = -dir;
+    let right = f.cross(up).normalize_or(f.any_orthonormal_vector());
+    let upv = right.cross(f);
+    let ty = (fov_deg.to_radians() * 0.5).tan() / 1.16;
+    let tx = ty * aspect;
+    let mut d: f64 = 0.0;
+    let mut any = false;
+    list.for_each_point(|p| {
+        let v = p.as_dvec3() - target;
+        let c = v.dot(dir); // towards the camera
+        let a = v.dot(right).abs();
+        let b = v.dot(upv).abs();
+        d = d.max(c + a / tx).max(c + b / ty);
+        any = true;
+    });
+    any.then_some(d * 1.02)
+}
+
+fn build_model(m: &ModelSpec, curves: &[BuiltCurve]) -> Result<BuiltModel, String> {
+    let ci = m.curve.unwrap_or(0);
+    let curve = curves.get(ci).ok_or_else(|| {
+        bad(
+            "model.curve",
+            format!("there is no curve {ci} (the scene has {})", curves.len()),
+        )
+    })?;
+    if !curve.space.is_group() {
+        return Err(bad(
+            "model.curve",
+            format!("curve {ci} is on the {} space; a model is turned by the rotations of a quaternion or split curve", curve.space),
+        ));
+    }
+    let mesh = match m.kind.as_deref() {
+        None | Some("airplane") => models::airplane(),
+        Some("triad") => models::triad(),
+        Some("obj") => {
+            let p = m
+                .path
+                .as_deref()
+                .ok_or_else(|| bad("model.path", "kind = \"obj\" needs path = \"file.obj\""))?;
+            models::load_obj(std::path::Path::new(p)).map_err(|e| bad("model.path", e))?
+        }
+        Some(o) => {
+            return Err(bad(
+                "model.kind",
+                format!("'{o}' is not a model; expected airplane, triad or obj"),
+            ))
+        }
+    };
+    let scale = m.scale.unwrap_or(if curve.space.is_minkowski() {
+        0.35
+    } else {
+        0.22
+    });
+    Ok(BuiltModel {
+        mesh,
+        curve: ci,
+        scale,
+        position: m.position.map(DVec3::from),
+    })
+}
+
+fn camera_for(
+    spec: Option<&CameraSpec>,
+    list: &DrawList,
+    minkowski: bool,
+    size: (u32, u32),
+    curve_mean: DVec3,
+    curve_normal: DVec3,
+) -> Result<super::camera::Camera, String> {
+    use super::camera::{Camera, Projection};
+    let (centre, radius) = list.bounding_sphere().unwrap_or((DVec3::ZERO, 1.0));
+    let radius = radius.max(0.5);
+    let spec = spec.cloned().unwrap_or_default();
+    let up = DVec3::from(spec.up.unwrap_or(if minkowski {
+        [1.0, 0.0, 0.0]
+    } else {
+        [0.0, 0.0, 1.0]
+    }));
+    if up.length() < 1e-12 {
+        return Err(bad("camera.up", "the up direction is zero"));
+    }
+    let fov = spec.fov.unwrap_or(30.0);
+    if !(1.0..=170.0).contains(&fov) {
+        return Err(bad(
+            "camera.fov",
+            format!("{fov} degrees is outside 1..170"),
+        ));
+    }
+    let target = spec.target.map(DVec3::from).unwrap_or(centre);
+    let aspect = size.0 as f64 / size.1 as f64;
+    let eye = match spec.eye {
+        Some(e) => DVec3::from(e),
+        None => {
+            let m = curve_mean - target;
+            let dir = match spec.direction {
+                Some(d) => DVec3::from(d).normalize_or(DVec3::X),
+                None if minkowski => {
+                    // timelike x up: look from the side the curves are on, from a little above
+                    let h = DVec3::new(0.0, m.y, m.z);
+                    let h = if h.length() > 0.2 {
+                        h.normalize()
+                    } else {
+                        DVec3::new(0.0, 0.85, 0.53)
+                    };
+                    (h + DVec3::X * 0.32).normalize()
+                }
+                None => {
+                    let d = DVec3::new(1.0, 0.72, 0.55).normalize();
+                    if m.length() > 0.2 {
+                        let mut n = curve_normal.normalize_or_zero();
+                        if n.dot(up) < 0.0 {
+                            n = -n;
+                        }
+                        let n = n - n.dot(m.normalize()) * m.normalize();
+                        (m.normalize() * 0.8 + n * 0.55 + up.normalize() * 0.15).normalize()
+                    } else {
+                        d
+                    }
+                }
+            };
+            target
+                + dir
+                    * fit_distance(list, target, dir, up, fov as f64, aspect)
+                        .unwrap_or(radius * 4.0)
+        }
+    };
+    if (eye - target).length() < 1e-9 {
+        return Err(bad("camera.eye", "the eye is at the target"));
+    }
+    let mut cam = Camera::perspective(eye, target, up, fov);
+    match spec.projection.as_deref() {
+        None | Some("perspective") => {}
+        Some("orthographic") => {
+            cam.projection = Projection::Orthographic {
+                height: spec.height.unwrap_or((2.2 * radius) as f32),
+            };
+        }
+        Some(o) => {
+            return Err(bad(
+                "camera.projection",
+                format!("'{o}' is not a projection; expected perspective or orthographic"),
+            ))
+        }
+    }
+    Ok(cam)
+}
+
+/// The keys and scene of a chapter-4 curve, for figures: the projection chart and the
+/// smoothing in its plane.
+pub fn bezier_parts(space: Space, keys: &[Vec<f64>]) -> Result<Bezier, String> {
+    let pts = Point::parse_keys(space, keys, true).map_err(|e| e.to_string())?;
+    Bezier::new(&pts, Variant::default()).map_err(|e| e.to_string())
+}
+
+/// Samples of any curve (a helper for figures).
+pub fn sampled(curve: &dyn Curve, n: usize) -> Result<(Vec<f64>, Vec<Coords>), String> {
+    let plan = SamplePlan::uniform(curve.segment_count(), n).map_err(|e| e.to_string())?;
+    sample(curve, &plan).map_err(|e| e.to_string())
+}

@@ -1,0 +1,117 @@
+//! Shared helpers of the rendering tests: the GPU, rendering a scene, FLIP against goldens.
+
+#![allow(dead_code)]
+
+use slerpscope::render::{scene, Api, Gpu, Painter};
+use std::path::{Path, PathBuf};
+use std::sync::{Mutex, OnceLock};
+
+/// One painter per backend for the whole test binary (lavapipe is happiest with few devices).
+pub fn painter(api: Api) -> Option<&'static Mutex<Painter>> {
+    static VK: OnceLock<Option<Mutex<Painter>>> = OnceLock::new();
+    static GL: OnceLock<Option<Mutex<Painter>>> = OnceLock::new();
+    let cell = match api {
+        Api::Gl => &GL,
+        _ => &VK,
+    };
+    cell.get_or_init(|| Gpu::new(api).ok().map(|g| Mutex::new(Painter::new(g))))
+        .as_ref()
+}
+
+/// The default painter (Vulkan, else GL); panics with the install hint when there is none.
+pub fn default_painter() -> &'static Mutex<Painter> {
+    painter(Api::Vulkan)
+        .or_else(|| painter(Api::Gl))
+        .unwrap_or_else(|| panic!("{}", slerpscope::render::gpu::NO_ADAPTER))
+}
+
+/// Renders scene TOML at `size`² with a painter.
+pub fn render_with(p: &Mutex<Painter>, toml: &str, size: u32) -> (Vec<u8>, scene::Built) {
+    let mut f = scene::parse(toml).unwrap();
+    f.size = Some([size, size]);
+    let b = scene::build(&f).unwrap();
+    let px = p.lock().unwrap().paint(&b).unwrap();
+    (px, b)
+}
+
+pub fn render(toml: &str, size: u32) -> (Vec<u8>, scene::Built) {
+    render_with(default_painter(), toml, size)
+}
+
+pub fn rgb(px: &[u8]) -> Vec<u8> {
+    px.chunks(4).flat_map(|c| [c[0], c[1], c[2]]).collect()
+}
+
+/// Mean FLIP error between two RGBA8 images of the same size (0 = identical).
+pub fn flip_mean(a: &[u8], b: &[u8], w: u32, h: u32) -> f32 {
+    let (fa, fb) = (
+        nv_flip::FlipImageRgb8::with_data(w, h, &rgb(a)),
+        nv_flip::FlipImageRgb8::with_data(w, h, &rgb(b)),
+    );
+    let err = nv_flip::flip(fa, fb, nv_flip::DEFAULT_PIXELS_PER_DEGREE);
+    nv_flip::FlipPool::from_image(&err).mean()
+}
+
+/// The FLIP error map of two images, as an RGB8 heat map.
+pub fn flip_map(a: &[u8], b: &[u8], w: u32, h: u32) -> Vec<u8> {
+    let (fa, fb) = (
+        nv_flip::FlipImageRgb8::with_data(w, h, &rgb(a)),
+        nv_flip::FlipImageRgb8::with_data(w, h, &rgb(b)),
+    );
+    let err = nv_flip::flip(fa, fb, nv_flip::DEFAULT_PIXELS_PER_DEGREE);
+    err.apply_color_lut(&nv_flip::magma_lut()).to_vec()
+}
+
+pub fn golden_dir() -> PathBuf {
+    Path::new(env!("CARGO_MANIFEST_DIR")).join("tests/golden")
+}
+
+/// The largest mean FLIP error a render may have against its golden.
+///
+/// Justification (measured, see `the_golden_threshold_sees_real_changes` in tests/render.rs):
+/// the same renderer on the same backend is bit-exact (FLIP 0); lavapipe and the GL backend
+/// differ in a handful of edge pixels (mean FLIP 1e-5 to 6e-5 at 256²); recolouring one curve
+/// from #d62728 to #c03030 gives 0.010 and turning the camera by under a degree 0.06.
+/// 0.002 is 30× above the backend noise and 5× below the smallest real change measured.
+pub const FLIP_THRESHOLD: f32 = 0.002;
+
+/// Compares `px` with `tests/golden/<name>.png`. On a mismatch, or when the golden is
+/// missing, writes `<name>.actual.png` (and `<name>.diff.png`) next to it and fails; goldens
+/// are never written by the tests.
+pub fn check_golden(name: &str, px: &[u8], w: u32, h: u32) {
+    let dir = golden_dir();
+    let golden = dir.join(format!("{name}.png"));
+    let actual = dir.join(format!("{name}.actual.png"));
+    let save = |p: &Path, data: &[u8], color: image::ExtendedColorType| {
+        image::save_buffer(p, data, w, h, color).unwrap();
+    };
+    let Ok(img) = image::open(&golden) else {
+        save(&actual, px, image::ExtendedColorType::Rgba8);
+        panic!(
+            "missing golden {}: the render was written to {} — look at it, and if it is right, rename it to {name}.png and commit it",
+            golden.display(),
+            actual.display()
+        );
+    };
+    let g = img.to_rgba8();
+    assert_eq!(
+        (g.width(), g.height()),
+        (w, h),
+        "golden {name} has another size"
+    );
+    let m = flip_mean(g.as_raw(), px, w, h);
+    if m > FLIP_THRESHOLD {
+        save(&actual, px, image::ExtendedColorType::Rgba8);
+        save(
+            &dir.join(format!("{name}.diff.png")),
+            &flip_map(g.as_raw(), px, w, h),
+            image::ExtendedColorType::Rgb8,
+        );
+        panic!(
+            "{name}: mean FLIP {m} > {FLIP_THRESHOLD}; wrote {} and the difference map",
+            actual.display()
+        );
+    }
+    let _ = std::fs::remove_file(&actual);
+    let _ = std::fs::remove_file(dir.join(format!("{name}.diff.png")));
+}

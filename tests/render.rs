@@ -1,0 +1,213 @@
+//! The renderer on lavapipe (or the GL backend): golden images compared by FLIP, geometry
+//! checks that do not depend on goldens, and the two backends against each other.
+
+mod common;
+
+use common::*;
+use slerpscope::render::plot::{Plot, Series};
+use slerpscope::render::{Api, Color};
+
+const SIZE: u32 = 256;
+
+fn cam(eye: &str, target: &str, up: &str) -> String {
+    format!("[camera]\neye = {eye}\ntarget = {target}\nup = {up}\nfov = 32.0\n")
+}
+
+fn sphere_cam() -> String {
+    cam("[3.2, 2.2, 1.8]", "[0.0, 0.0, 0.0]", "[0.0, 0.0, 1.0]")
+}
+
+/// A camera fitted to the scene, looking from `direction`, timelike x up.
+fn dir_cam(direction: &str) -> String {
+    format!("[camera]\ndirection = {direction}\nup = [1.0, 0.0, 0.0]\nfov = 32.0\n")
+}
+
+fn mink_cam() -> String {
+    dir_cam("[0.5, 1.0, 0.7]")
+}
+
+fn golden_scenes() -> Vec<(&'static str, String)> {
+    vec![
+        ("surface-sphere", format!("{}[[surface]]\nkind = \"sphere\"\n", sphere_cam())),
+        ("surface-hyperbolic", format!("{}[[surface]]\nkind = \"hyperbolic\"\nheight = 2.5\nlower_sheet = true\n", dir_cam("[0.15, 1.0, 0.6]"))),
+        ("surface-lorentzian", format!("{}[[surface]]\nkind = \"lorentzian\"\nheight = 1.5\n[[surface]]\nkind = \"light-cone\"\nheight = 1.5\n", dir_cam("[0.25, 1.0, 0.6]"))),
+        ("curve-quaternion", format!("{}[[surface]]\nkind = \"sphere\"\nopacity = 0.2\n[[curve]]\nspace = \"quaternion\"\nmethod = \"squad\"\nkeys = [[1,0,0,0],[0.7071,0.7071,0,0],[0.5,0.5,0.5,0.5]]\nnormalize = true\nkey_labels = false\nradius = 0.03\n", sphere_cam())),
+        ("curve-sphere", format!("{}[[surface]]\nkind = \"sphere\"\n[[curve]]\nspace = \"sphere\"\nmethod = \"slerp\"\nkeys = [[1,0,0],[0,0.6,0.8],[0,1,0]]\ncolor = \"red\"\nkey_labels = false\nradius = 0.03\n", sphere_cam())),
+        ("curve-split", format!("{}[[surface]]\nkind = \"hyperbolic\"\nheight = 2.2\n[[curve]]\nspace = \"split\"\nmethod = \"slerp\"\nkeys = [[1,0,0,0],[1.1276259652063807,0,0.5210953054937474,0],[0.9,0.3,0.2,0.1]]\nnormalize = true\nkey_labels = false\nradius = 0.04\n", mink_cam())),
+        ("curve-hyperbolic", format!("{}[[surface]]\nkind = \"hyperbolic\"\nheight = 2.2\n[[curve]]\nspace = \"hyperbolic\"\nmethod = \"squad\"\nkeys = [[1,0,0],[1.5,1,0.5],[2,0,1.7320508075688772]]\nnormalize = true\ncolor_by = \"velocity\"\nkey_labels = false\nradius = 0.04\n", mink_cam())),
+        ("curve-lorentzian", format!("{}[[surface]]\nkind = \"lorentzian\"\nheight = 1.5\n[[curve]]\nspace = \"lorentzian\"\nmethod = \"bezier\"\nkeys = [[-0.7, 1.1469, -0.4180], [0.35, 1.0, 0.3620], [1.0, 0.8216, 1.1534], [0.15, -0.1801, 1.0003]]\nnormalize = true\nkey_labels = false\nradius = 0.04\n", dir_cam("[0.3, 1.0, 0.7]"))),
+        ("model-airplane", format!("{}[[surface]]\nkind = \"sphere\"\nopacity = 0.15\ngrid = false\n[[curve]]\nspace = \"quaternion\"\nmethod = \"slerp\"\nkeys = [[1,0,0,0],[0.7071,0.7071,0,0]]\nnormalize = true\nkey_labels = false\n[model]\nkind = \"airplane\"\nat = [0.0, 0.5, 1.0]\nscale = 0.45\n", sphere_cam())),
+    ]
+}
+
+#[test]
+fn scenes_match_their_goldens() {
+    let mut failures = Vec::new();
+    for (name, toml) in golden_scenes() {
+        let (px, _) = render(&toml, SIZE);
+        if let Err(e) = std::panic::catch_unwind(|| check_golden(name, &px, SIZE, SIZE)) {
+            failures.push(format!(
+                "{name}: {}",
+                e.downcast_ref::<String>().cloned().unwrap_or_default()
+            ));
+        }
+    }
+    assert!(failures.is_empty(), "{}", failures.join("\n"));
+}
+
+#[test]
+fn the_velocity_plot_matches_its_golden() {
+    let plot = Plot {
+        title: "V(q_i)".into(),
+        x_label: "t".into(),
+        y_label: "V".into(),
+        series: vec![Series {
+            label: "slerp".into(),
+            color: Color::parse("red").unwrap(),
+            points: (0..=40)
+                .map(|i| (i as f64 / 20.0, if i < 20 { 0.5 } else { 0.8 }))
+                .collect(),
+        }],
+        keys: vec![0.0, 1.0, 2.0],
+        size: (SIZE, 180),
+    };
+    check_golden("plot-velocity", &plot.rgba().unwrap(), SIZE, 180);
+    let svg = plot.svg().unwrap();
+    assert!(svg.starts_with("<svg") && svg.contains("V(q_i)") && svg.contains("<polyline"));
+}
+
+#[test]
+fn the_golden_threshold_sees_real_changes() {
+    // A recoloured curve and a camera turned by one degree must both exceed the threshold.
+    let (_, base_toml) = golden_scenes()
+        .into_iter()
+        .find(|(n, _)| *n == "curve-sphere")
+        .unwrap();
+    let (a, _) = render(&base_toml, SIZE);
+    let (b, _) = render(
+        &base_toml.replace("color = \"red\"", "color = \"#c03030\""),
+        SIZE,
+    );
+    let (c, _) = render(
+        &base_toml.replace("eye = [3.2, 2.2, 1.8]", "eye = [3.2, 2.25, 1.8]"),
+        SIZE,
+    );
+    let (d, _) = render(&base_toml, SIZE);
+    assert_eq!(
+        flip_mean(&a, &d, SIZE, SIZE),
+        0.0,
+        "renders are deterministic"
+    );
+    let mb = flip_mean(&a, &b, SIZE, SIZE);
+    let mc = flip_mean(&a, &c, SIZE, SIZE);
+    eprintln!("mean FLIP: recoloured curve {mb}, camera moved {mc}");
+    assert!(
+        mb > FLIP_THRESHOLD && mc > FLIP_THRESHOLD,
+        "recolour {mb}, camera {mc}"
+    );
+}
+
+fn pixel(px: &[u8], x: f32, y: f32) -> [u8; 3] {
+    let (xi, yi) = (x.floor() as u32, y.floor() as u32);
+    let i = ((yi * SIZE + xi) * 4) as usize;
+    [px[i], px[i + 1], px[i + 2]]
+}
+
+#[test]
+fn a_key_is_drawn_where_the_camera_projects_it() {
+    for (space, key) in [
+        ("sphere", [0.0, 0.6, 0.8]),
+        ("hyperbolic", [1.5430806348152437, 1.1752011936438014, 0.0]),
+    ] {
+        let surf = if space == "sphere" {
+            "sphere"
+        } else {
+            "hyperbolic"
+        };
+        let toml = format!(
+            "[[surface]]\nkind = \"{surf}\"\nopacity = 0.0\ngrid = false\n[[curve]]\nspace = \"{space}\"\nmethod = \"slerp\"\nkeys = [[1.0, 0.0, 0.0], {:?}]\nkey_color = \"#00ff00\"\nkey_labels = false\nkey_radius = 0.08\ncolor = \"#0000ff\"\nradius = 0.01\n",
+            key
+        );
+        let (px, b) = render(&toml, SIZE);
+        let (x, y, _) = b
+            .camera
+            .project(glam::DVec3::from(key), SIZE, SIZE)
+            .unwrap();
+        let c = pixel(&px, x, y);
+        assert!(
+            c[1] > c[0].saturating_add(60) && c[1] > c[2].saturating_add(60),
+            "{space}: pixel at the key ({x},{y}) is {c:?}"
+        );
+    }
+}
+
+#[test]
+fn the_sphere_silhouette_is_where_the_camera_says() {
+    let toml = "[camera]\neye = [5.0, 0.0, 0.0]\ntarget = [0.0, 0.0, 0.0]\nup = [0.0, 0.0, 1.0]\nprojection = \"orthographic\"\nheight = 3.0\n[[surface]]\nkind = \"sphere\"\nopacity = 1.0\ngrid = false\ncolor = \"#ff0000\"\n";
+    let (px, b) = render(toml, SIZE);
+    let centre = b.camera.project(glam::DVec3::ZERO, SIZE, SIZE).unwrap();
+    let edge = b
+        .camera
+        .project(glam::DVec3::new(0.0, 1.0, 0.0), SIZE, SIZE)
+        .unwrap();
+    let r = (edge.0 - centre.0).abs();
+    assert!((r - SIZE as f32 / 3.0).abs() < 0.5, "radius {r}");
+    for k in 0..16 {
+        let a = k as f32 / 16.0 * std::f32::consts::TAU;
+        let inside = pixel(
+            &px,
+            centre.0 + 0.93 * r * a.cos(),
+            centre.1 + 0.93 * r * a.sin(),
+        );
+        let outside = pixel(
+            &px,
+            centre.0 + 1.07 * r * a.cos(),
+            centre.1 + 1.07 * r * a.sin(),
+        );
+        assert!(
+            inside[0] > inside[1].saturating_add(60) && inside[0] > inside[2].saturating_add(60),
+            "inside at {a}: {inside:?}"
+        );
+        assert_eq!(outside, [255, 255, 255], "outside at {a}");
+    }
+}
+
+#[test]
+fn a_curve_behind_a_translucent_surface_is_tinted_by_it() {
+    // The same half great circle, seen in front of the sphere and through it (behind).
+    let toml = |eye: &str| {
+        format!("[camera]\neye = {eye}\ntarget = [0.0, 0.0, 0.0]\nup = [0.0, 0.0, 1.0]\nfov = 30.0\n[[surface]]\nkind = \"sphere\"\nopacity = 0.5\ngrid = false\ncolor = \"#4060ff\"\n[[curve]]\nspace = \"sphere\"\nmethod = \"slerp\"\nkeys = [[0,-1,0],[1,0,0],[0,1,0]]\ncolor = \"#ff0000\"\nshow_keys = false\nradius = 0.05\n")
+    };
+    let front = render(&toml("[5.0, 0.0, 0.0]"), SIZE);
+    let back = render(&toml("[-5.0, 0.0, 0.0]"), SIZE);
+    // a point of the curve facing the camera in `front` and away from it in `back`
+    let p = glam::DVec3::new(0.9239, 0.3827, 0.0);
+    let (xf, yf, _) = front.1.camera.project(p, SIZE, SIZE).unwrap();
+    let (xb, yb, _) = back.1.camera.project(p, SIZE, SIZE).unwrap();
+    let cf = pixel(&front.0, xf, yf);
+    let cb = pixel(&back.0, xb, yb);
+    assert!(cf[0] > 180 && cf[2] < 110, "front {cf:?}");
+    assert!(
+        cb[2] as i32 > cf[2] as i32 + 40,
+        "behind the surface the curve is tinted blue: {cb:?} vs {cf:?}"
+    );
+    assert!(cb[0] > cb[1], "but still reads as the red curve: {cb:?}");
+}
+
+#[test]
+fn vulkan_and_gl_give_the_same_picture() {
+    let (Some(vk), Some(gl)) = (painter(Api::Vulkan), painter(Api::Gl)) else {
+        eprintln!("only one backend here: nothing to compare");
+        return;
+    };
+    for (name, toml) in golden_scenes()
+        .into_iter()
+        .filter(|(n, _)| ["curve-sphere", "curve-hyperbolic", "surface-lorentzian"].contains(n))
+    {
+        let (a, _) = render_with(vk, &toml, SIZE);
+        let (b, _) = render_with(gl, &toml, SIZE);
+        let m = flip_mean(&a, &b, SIZE, SIZE);
+        eprintln!("{name}: Vulkan vs GL mean FLIP {m}");
+        assert!(m < FLIP_THRESHOLD, "{name}: Vulkan vs GL mean FLIP {m}");
+    }
+}
