@@ -17,7 +17,7 @@ use std::ops::Range;
 use std::str::FromStr;
 
 /// A curve through keys of one space (the `ParamCurve` of this crate).
-pub trait Curve {
+pub trait Curve: std::any::Any {
     /// The space the curve lies in.
     fn space(&self) -> Space;
     /// The keys as the curve uses them (group keys sign-fixed, SPEC §5).

@@ -89,6 +89,16 @@ impl Squad {
         })
     }
 
+    /// The arcs between consecutive (sign-fixed) keys.
+    pub fn key_arcs(&self) -> &[Arc] {
+        &self.key_arcs
+    }
+
+    /// The arcs between consecutive inner quadrangle points.
+    pub fn inner_arcs(&self) -> &[Arc] {
+        &self.inner_arcs
+    }
+
     /// The inner quadrangle points `s_i`.
     pub fn inner_points(&self) -> &[Coords] {
         &self.inner

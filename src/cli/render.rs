@@ -94,6 +94,9 @@ pub struct RenderArgs {
     /// Picture size, WIDTHxHEIGHT (default: the scene's, or 1024x1024)
     #[arg(long, value_name = "WxH")]
     pub size: Option<String>,
+    /// Evaluate the curves in the WGSL compute shader and draw them from its output buffer (gpu), or on the CPU
+    #[arg(long, value_name = "BACKEND", value_parser = ["cpu", "gpu"])]
+    pub backend: Option<String>,
 }
 
 #[derive(Args, Debug)]
@@ -209,6 +212,12 @@ pub fn run_render(a: &RenderArgs) -> Result<(), String> {
     if let Some((w, h)) = size {
         file.size = Some([w, h]);
     }
+    // the GPU evaluates the curves unless the flag or the scene says otherwise
+    file.backend = a
+        .backend
+        .clone()
+        .or(file.backend.take())
+        .or(Some("gpu".into()));
     let out = a.output.clone().unwrap_or(default_out);
     check_extension(&out, &["png"])?;
     let built = scene::build(&file).map_err(|e| match &a.scene {

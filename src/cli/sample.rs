@@ -31,6 +31,9 @@ pub const VELOCITY_EXAMPLES: &str = "Examples:
 pub struct SampleArgs {
     #[command(flatten)]
     pub curve: CurveArgs,
+    /// Evaluate on the CPU (f64) or in the WGSL compute shader (f32, within 2e-6 of the CPU; the variant does not apply there)
+    #[arg(long, value_name = "BACKEND", default_value = "cpu", value_parser = ["cpu", "gpu"])]
+    pub backend: String,
     /// Output format: CSV with a header `t,w,x,y,z` / `t,x,y,z`, or one JSON object
     #[arg(long, value_name = "FORMAT", default_value = "csv", value_parser = ["csv", "json"])]
     pub format: String,
@@ -43,6 +46,9 @@ pub struct SampleArgs {
 pub struct VelocityArgs {
     #[command(flatten)]
     pub curve: CurveArgs,
+    /// Evaluate the samples on the CPU (f64) or in the WGSL compute shader (f32)
+    #[arg(long, value_name = "BACKEND", default_value = "cpu", value_parser = ["cpu", "gpu"])]
+    pub backend: String,
     /// Distance between consecutive samples: the Euclidean coordinate norm (as the thesis), or the geodesic angle/rapidity
     #[arg(long, value_name = "METRIC", default_value = "euclidean", value_parser = ["euclidean", "intrinsic"])]
     pub metric: String,
@@ -61,6 +67,66 @@ pub fn num(buf: &mut ryu::Buffer, v: f64) -> &str {
     } else {
         "null"
     }
+}
+
+/// A consumer of chunks of samples.
+type Sink<'a> = dyn FnMut(&[f64], &[Coords]) -> Result<(), slerpscope::Error> + 'a;
+
+/// Samples of a request in chunks of `(t, points)`, from the CPU (f64) or the GPU (f32
+/// values widened to f64, which round-trip when printed as f32).
+fn for_each_chunk(
+    req: &super::CurveRequest,
+    backend: &str,
+    mut sink: impl FnMut(&[f64], &[Coords]) -> Result<(), slerpscope::Error>,
+) -> Result<(), String> {
+    if backend == "cpu" {
+        return sample_chunked(req.curve.as_ref(), &req.plan, CHUNK, sink)
+            .map_err(|e| e.to_string());
+    }
+    gpu_chunks(req, &mut sink)
+}
+
+#[cfg(feature = "render")]
+fn gpu_chunks(
+    req: &super::CurveRequest,
+    sink: &mut Sink,
+) -> Result<(), String> {
+    use slerpscope::render::eval::{EvalCurve, Evaluator};
+    use slerpscope::render::{Api, Gpu};
+    let gpu = Gpu::new(Api::from_env()?)?;
+    let ev = Evaluator::new(&gpu);
+    let curve = EvalCurve {
+        curve: req.curve.as_ref(),
+        plan: &req.plan,
+        reference: glam::DVec3::Z,
+        stereographic: false,
+        color: [1.0; 4],
+    };
+    let mut ts = req.plan.parameters();
+    let mut bad = None;
+    ev.coords_chunked(&gpu, &[curve], |_, data| {
+        let t: Vec<f64> = ts.by_ref().take(data.len()).collect();
+        let pts: Vec<Coords> = data.iter().map(|q| q.map(f64::from)).collect();
+        if bad.is_none() {
+            if let Some(i) = pts.iter().position(|p| p.iter().any(|v| !v.is_finite())) {
+                bad = Some(t[i]);
+            }
+        }
+        if let Some(t) = bad {
+            return Err(format!(
+                "the GPU produced a non-finite sample at t = {t}; use --backend cpu for these keys"
+            ));
+        }
+        sink(&t, &pts).map_err(|e| e.to_string())
+    })
+}
+
+#[cfg(not(feature = "render"))]
+fn gpu_chunks(
+    _req: &super::CurveRequest,
+    _sink: &mut Sink,
+) -> Result<(), String> {
+    Err("--backend gpu needs slerpscope built with the render feature".into())
 }
 
 fn io_err(e: std::io::Error) -> String {
@@ -97,6 +163,38 @@ fn write_sample(
         for v in c {
             w.write_all(b",")?;
             w.write_all(num(buf, *v).as_bytes())?;
+        }
+        w.write_all(b"\n")
+    }
+}
+
+/// One sample of f32 values (GPU): the coordinates in their shortest f32 form.
+fn write_sample32(
+    w: &mut dyn Write,
+    json: bool,
+    first: bool,
+    t: f64,
+    c: &[f64],
+) -> std::io::Result<()> {
+    let mut b64 = ryu::Buffer::new();
+    let mut b32 = ryu::Buffer::new();
+    if json {
+        if !first {
+            w.write_all(b",")?;
+        }
+        write!(w, "{{\"t\":{},\"point\":[", num(&mut b64, t))?;
+        for (j, v) in c.iter().enumerate() {
+            if j > 0 {
+                w.write_all(b",")?;
+            }
+            w.write_all(b32.format_finite(*v as f32).as_bytes())?;
+        }
+        w.write_all(b"]}")
+    } else {
+        w.write_all(num(&mut b64, t).as_bytes())?;
+        for v in c {
+            w.write_all(b",")?;
+            w.write_all(b32.format_finite(*v as f32).as_bytes())?;
         }
         w.write_all(b"\n")
     }
@@ -145,14 +243,19 @@ pub fn run_sample(a: &SampleArgs) -> Result<(), String> {
             writeln!(w, "t,{names}").map_err(io_err)?;
         }
         let mut first = true;
-        sample_chunked(req.curve.as_ref(), &req.plan, CHUNK, |ts, pts| {
+        let single = a.backend == "gpu";
+        for_each_chunk(&req, &a.backend, |ts, pts| {
             for (t, p) in ts.iter().zip(pts) {
-                write_sample(w, &mut buf, json, first, *t, &p[4 - dim..]).map_err(io_e)?;
+                let c = &p[4 - dim..];
+                if single {
+                    write_sample32(w, json, first, *t, c).map_err(io_e)?;
+                } else {
+                    write_sample(w, &mut buf, json, first, *t, c).map_err(io_e)?;
+                }
                 first = false;
             }
             Ok(())
-        })
-        .map_err(|e| e.to_string())?;
+        })?;
         if json {
             w.write_all(b"]}\n").map_err(io_err)?;
         }
@@ -185,7 +288,7 @@ pub fn run_velocity(a: &VelocityArgs) -> Result<(), String> {
         let mut rows = 0usize;
         let mut prev: Option<(f64, Coords)> = None;
         let mut prev_d: Option<f64> = None;
-        sample_chunked(req.curve.as_ref(), &req.plan, CHUNK, |ts, pts| {
+        for_each_chunk(&req, &a.backend, |ts, pts| {
             for (t, p) in ts.iter().zip(pts) {
                 if let Some((tp, pp)) = prev {
                     let d = metric.distance(space, &pp, p);
@@ -197,8 +300,7 @@ pub fn run_velocity(a: &VelocityArgs) -> Result<(), String> {
                 prev = Some((*t, *p));
             }
             Ok(())
-        })
-        .map_err(|e| e.to_string())?;
+        })?;
         if let Some((t, _)) = prev {
             write_speed(w, &mut buf, json, rows == 0, t, prev_d.unwrap_or(0.0)).map_err(io_err)?;
         }

@@ -50,6 +50,18 @@ impl fmt::Debug for Gpu {
     }
 }
 
+/// The limits asked for: WebGPU's downlevel defaults, with the adapter's texture sizes, up to
+/// 8 storage buffers per stage (the compute kernel binds six) and the adapter's largest
+/// storage binding and buffer.
+fn limits(adapter: &wgpu::Adapter) -> wgpu::Limits {
+    let a = adapter.limits();
+    let mut l = wgpu::Limits::downlevel_defaults().using_resolution(a.clone());
+    l.max_storage_buffers_per_shader_stage = a.max_storage_buffers_per_shader_stage.min(8);
+    l.max_storage_buffer_binding_size = a.max_storage_buffer_binding_size;
+    l.max_buffer_size = a.max_buffer_size;
+    l
+}
+
 /// What to install when no adapter exists.
 pub const NO_ADAPTER: &str = "no GPU adapter: neither Vulkan nor OpenGL (EGL) is available; install Mesa's software drivers (apt-get install mesa-vulkan-drivers libvulkan1, or libegl1 libgl1-mesa-dri for OpenGL)";
 
@@ -129,7 +141,7 @@ impl Gpu {
         let (device, queue) = pollster::block_on(adapter.request_device(&wgpu::DeviceDescriptor {
             label: Some("slerpscope"),
             required_features: wgpu::Features::empty(),
-            required_limits: wgpu::Limits::downlevel_defaults().using_resolution(adapter.limits()),
+            required_limits: limits(&adapter),
             experimental_features: wgpu::ExperimentalFeatures::disabled(),
             memory_hints: wgpu::MemoryHints::Performance,
             trace: wgpu::Trace::Off,

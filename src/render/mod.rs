@@ -4,6 +4,7 @@
 
 pub mod camera;
 pub mod color;
+pub mod eval;
 pub mod figures;
 pub mod gpu;
 pub mod mesh;

@@ -2,30 +2,84 @@
 //! the legend over it.
 
 use super::color::Color;
+use super::eval::{EvalCurve, Evaluator};
 use super::gpu::Gpu;
+use super::renderer::{CurveSource, DrawList};
 use super::renderer::{Offscreen, Renderer, OFFSCREEN_FORMAT};
-use super::scene::Built;
+use super::scene::{Built, GpuJob};
 use super::text::{text_width, Canvas};
+use crate::curve::build_curve;
 
 /// A device with its offscreen renderer, reused for many pictures.
 pub struct Painter {
     pub gpu: Gpu,
     pub renderer: Renderer,
+    evaluator: std::sync::OnceLock<Evaluator>,
+}
+
+/// Replaces every curve of `list` that is still to be evaluated by the compute shader with
+/// the GPU buffers the shader writes (no read-back).
+pub fn resolve_jobs(gpu: &Gpu, evaluator: &Evaluator, list: &DrawList) -> Result<DrawList, String> {
+    let run = |job: &GpuJob| -> Result<Vec<CurveSource>, String> {
+        let curve = build_curve(job.method, &job.keys, job.variant).map_err(|e| e.to_string())?;
+        let ec = EvalCurve {
+            curve: curve.as_ref(),
+            plan: &job.plan,
+            reference: job.reference,
+            stereographic: job.stereographic,
+            color: job.color.linear(),
+        };
+        Ok(evaluator
+            .points(gpu, &ec)?
+            .into_iter()
+            .map(|(buffer, count)| CurveSource::Gpu {
+                buffer,
+                offset: 0,
+                count,
+            })
+            .collect())
+    };
+    let mut out = list.clone();
+    out.tubes.clear();
+    for (src, r, sides, c) in &list.tubes {
+        match src {
+            CurveSource::Job(j) => out
+                .tubes
+                .extend(run(j)?.into_iter().map(|s| (s, *r, *sides, *c))),
+            s => out.tubes.push((s.clone(), *r, *sides, *c)),
+        }
+    }
+    out.lines.clear();
+    for (src, c) in &list.lines {
+        match src {
+            CurveSource::Job(j) => out.lines.extend(run(j)?.into_iter().map(|s| (s, *c))),
+            s => out.lines.push((s.clone(), *c)),
+        }
+    }
+    Ok(out)
 }
 
 impl Painter {
     pub fn new(gpu: Gpu) -> Painter {
         let renderer = Renderer::new(&gpu, OFFSCREEN_FORMAT);
-        Painter { gpu, renderer }
+        Painter {
+            gpu,
+            renderer,
+            evaluator: Default::default(),
+        }
+    }
+
+    /// The compute pipelines (built on first use).
+    pub fn evaluator(&self) -> &Evaluator {
+        self.evaluator.get_or_init(|| Evaluator::new(&self.gpu))
     }
 
     /// Renders a scene to RGBA8 with its text, at the scene's size.
     pub fn paint(&self, scene: &Built) -> Result<Vec<u8>, String> {
         let (w, h) = scene.size;
         let target = Offscreen::new(&self.gpu, &self.renderer, w, h)?;
-        let gs = self
-            .renderer
-            .upload(&self.gpu, &scene.list, scene.background);
+        let list = resolve_jobs(&self.gpu, self.evaluator(), &scene.list)?;
+        let gs = self.renderer.upload(&self.gpu, &list, scene.background);
         let mut px = target.render(&self.gpu, &self.renderer, &gs, &scene.camera);
         annotate(&mut px, scene);
         Ok(px)

@@ -31,6 +31,8 @@ pub enum CurveSource {
         offset: u64,
         count: u32,
     },
+    /// A curve still to be evaluated by the compute shader when the scene is painted.
+    Job(Box<super::scene::GpuJob>),
 }
 
 impl CurveSource {
@@ -38,6 +40,7 @@ impl CurveSource {
         match self {
             CurveSource::Cpu(p) => p.len(),
             CurveSource::Gpu { count, .. } => *count as usize,
+            CurveSource::Job(j) => j.plan.total(),
         }
     }
 
@@ -90,10 +93,14 @@ impl DrawList {
             .map(|t| &t.0)
             .chain(self.lines.iter().map(|l| &l.0))
         {
-            if let CurveSource::Cpu(p) = src {
-                for c in p {
-                    f(Vec3::from_slice(&c.pos[..3]));
+            match src {
+                CurveSource::Cpu(p) => {
+                    for c in p {
+                        f(Vec3::from_slice(&c.pos[..3]));
+                    }
                 }
+                CurveSource::Job(j) => j.preview.iter().copied().for_each(&mut f),
+                CurveSource::Gpu { .. } => {}
             }
         }
     }
@@ -415,7 +422,7 @@ impl Renderer {
                     *count as u64 * std::mem::size_of::<CurvePoint>() as u64,
                 ),
             }),
-            None => self.empty_points.as_entire_binding(),
+            Some(CurveSource::Job(_)) | None => self.empty_points.as_entire_binding(),
         };
         let bind = device.create_bind_group(&wgpu::BindGroupDescriptor {
             label: Some("draw"),

@@ -57,6 +57,24 @@ pub struct SceneFile {
     pub axes: Option<AxesSpec>,
     /// Show a legend of the labelled curves (default true when any curve has a label).
     pub legend: Option<bool>,
+    /// Where the curves are evaluated: `gpu` (the compute shader, drawn from its output
+    /// buffer with no read-back; curves coloured by velocity or segment stay on the CPU) or
+    /// `cpu` (default).
+    pub backend: Option<String>,
+}
+
+/// A curve to be evaluated by the compute shader at paint time.
+#[derive(Clone, Debug)]
+pub struct GpuJob {
+    pub keys: Vec<Point>,
+    pub method: Method,
+    pub variant: Variant,
+    pub plan: SamplePlan,
+    pub reference: DVec3,
+    pub stereographic: bool,
+    pub color: Color,
+    /// A coarse CPU sampling of where the curve is drawn (for bounds and the camera).
+    pub preview: Vec<Vec3>,
 }
 
 #[derive(Clone, Debug, Default, Deserialize)]
@@ -352,6 +370,23 @@ pub fn transport_frames(pos: &[Vec3], seed: Vec3) -> Vec<Vec3> {
     out
 }
 
+/// Curve points of a curve on a surface: the tube frame's reference is the surface normal
+/// (exactly what the compute shader writes, so CPU and GPU tubes are built alike).
+pub fn surface_curve_points(space: Space, pos: &[DVec3], colors: &[Color]) -> Vec<CurvePoint> {
+    pos.iter()
+        .zip(colors.iter().cycle())
+        .map(|(p, c)| {
+            let p = p.as_vec3();
+            let n = surface_normal(space, p.as_dvec3()).as_vec3();
+            CurvePoint {
+                pos: [p.x, p.y, p.z, 1.0],
+                nref: [n.x, n.y, n.z, 0.0],
+                color: c.linear(),
+            }
+        })
+        .collect()
+}
+
 /// Curve points for the renderer: positions with transported frames and colours.
 pub fn curve_points(pos: &[DVec3], colors: &[Color], seed: DVec3) -> Vec<CurvePoint> {
     let p32: Vec<Vec3> = pos.iter().map(|p| p.as_vec3()).collect();
@@ -404,6 +439,17 @@ pub fn build(file: &SceneFile) -> Result<Built, String> {
     let mut legend = Vec::new();
     let mut curves = Vec::new();
     let mut minkowski = false;
+    let mut camera_points: Vec<DVec3> = Vec::new();
+    let gpu = match file.backend.as_deref() {
+        None | Some("cpu") => false,
+        Some("gpu") => true,
+        Some(o) => {
+            return Err(bad(
+                "backend",
+                format!("'{o}' is not a backend; expected cpu or gpu"),
+            ))
+        }
+    };
     let background = color_or("background", &file.background, Color::rgb(1.0, 1.0, 1.0))?;
     let size = match file.size {
         Some([w, h]) if w > 0 && h > 0 => (w, h),
@@ -517,8 +563,16 @@ pub fn build(file: &SceneFile) -> Result<Built, String> {
             SamplePlan::uniform(keys.len() - 1, n)
         }
         .map_err(|e| bad(&key("samples"), e))?;
+        let uniform = matches!(c.color_by.as_deref(), None | Some("none"));
+        let on_gpu = gpu && uniform;
+        // On the GPU the CPU keeps a coarse sampling only (camera, models, labels).
+        let cpu_plan = if on_gpu && plan.counts.iter().any(|&n| n > 64) {
+            SamplePlan::uniform(keys.len() - 1, 64).map_err(|e| bad(&key("samples"), e))?
+        } else {
+            plan.clone()
+        };
         let (t, pts) =
-            sample(curve.as_ref(), &plan).map_err(|e| bad(&format!("curve[{ci}]"), e))?;
+            sample(curve.as_ref(), &cpu_plan).map_err(|e| bad(&format!("curve[{ci}]"), e))?;
         let reference = match c.reference {
             Some(r) => DVec3::from(r),
             None => default_reference(space),
@@ -539,6 +593,17 @@ pub fn build(file: &SceneFile) -> Result<Built, String> {
             .iter()
             .map(|q| position_of(space, q, reference, stereo))
             .collect();
+        // A coarse sampling, the same whichever backend draws the curve: the camera is fitted
+        // to it, so that CPU- and GPU-drawn pictures of a scene are framed alike.
+        let coarse: Vec<DVec3> = {
+            let cp =
+                SamplePlan::uniform(keys.len() - 1, 32).map_err(|e| bad(&key("samples"), e))?;
+            let (_, q) =
+                sample(curve.as_ref(), &cp).map_err(|e| bad(&format!("curve[{ci}]"), e))?;
+            q.iter()
+                .map(|q| position_of(space, q, reference, stereo))
+                .collect()
+        };
         let color = color_or(&key("color"), &c.color, PALETTE[ci % PALETTE.len()])?;
         let radius = c.radius.unwrap_or(default_radius(space));
         if !(radius > 0.0 && radius.is_finite()) {
@@ -576,18 +641,30 @@ pub fn build(file: &SceneFile) -> Result<Built, String> {
                 ))
             }
         };
-        let seed = surface_normal(space, positions[0]);
-        let cp = curve_points(&positions[..shown], &colors, seed);
-        let uniform = matches!(c.color_by.as_deref(), None | Some("none"));
+        let src = if on_gpu && upto.is_infinite() {
+            CurveSource::Job(Box::new(GpuJob {
+                keys: keys.clone(),
+                method,
+                variant,
+                plan: plan.clone(),
+                reference,
+                stereographic: stereo,
+                color,
+                preview: coarse.iter().map(|p| p.as_vec3()).collect(),
+            }))
+        } else if stereo {
+            CurveSource::Cpu(curve_points(
+                &positions[..shown],
+                &colors,
+                surface_normal(space, positions[0]),
+            ))
+        } else {
+            CurveSource::Cpu(surface_curve_points(space, &positions[..shown], &colors))
+        };
         if !c.hide_curve.unwrap_or(false) {
             match c.style.as_deref() {
-                None | Some("tube") => {
-                    list.tubes
-                        .push((CurveSource::Cpu(cp), radius, 12, uniform.then_some(color)))
-                }
-                Some("line") => list
-                    .lines
-                    .push((CurveSource::Cpu(cp), uniform.then_some(color))),
+                None | Some("tube") => list.tubes.push((src, radius, 12, uniform.then_some(color))),
+                Some("line") => list.lines.push((src, uniform.then_some(color))),
                 Some(o) => {
                     return Err(bad(
                         &key("style"),
@@ -649,9 +726,8 @@ pub fn build(file: &SceneFile) -> Result<Built, String> {
                     ));
                 }
             }
-            let seed = surface_normal(space, ipos[0]);
             list.tubes.push((
-                CurveSource::Cpu(curve_points(&ipos, &[ic], seed)),
+                CurveSource::Cpu(surface_curve_points(space, &ipos, &[ic])),
                 radius * 0.6,
                 10,
                 Some(ic),
@@ -671,6 +747,7 @@ pub fn build(file: &SceneFile) -> Result<Built, String> {
                 });
             }
         }
+        camera_points.extend(coarse);
         curves.push(BuiltCurve {
             space,
             t,
@@ -795,21 +872,11 @@ pub fn build(file: &SceneFile) -> Result<Built, String> {
     }
     // Look at the curves from the side they are on (sphere scenes): the mean direction of
     // their samples from the centre of the scene.
-    let mean: DVec3 = curves
-        .iter()
-        .flat_map(|c| c.positions.iter().copied())
-        .sum::<DVec3>()
-        / curves
-            .iter()
-            .map(|c| c.positions.len())
-            .sum::<usize>()
-            .max(1) as f64;
+    let mean: DVec3 =
+        camera_points.iter().copied().sum::<DVec3>() / camera_points.len().max(1) as f64;
     // ... and from off the plane they lie in (the area vector Σ pᵢ × pᵢ₊₁), so that an arc is
     // not seen edge-on.
-    let area: DVec3 = curves
-        .iter()
-        .flat_map(|c| c.positions.windows(2).map(|w| w[0].cross(w[1])))
-        .sum();
+    let area: DVec3 = camera_points.windows(2).map(|w| w[0].cross(w[1])).sum();
     let camera = camera_for(file.camera.as_ref(), &list, minkowski, size, mean, area)?;
     let show_legend = file.legend.unwrap_or(!legend.is_empty());
     Ok(Built {

@@ -1,0 +1,130 @@
+//! The compute path against the CPU path: samples per second for one curve of N = 10³ … 10⁷
+//! samples and for many curves in one dispatch, in one run. On lavapipe the "GPU" is Mesa's
+//! CPU emulation, so this measures that; the same benchmark on a real GPU gives the figures
+//! in README.
+//!
+//! `cargo bench --bench gpu`
+
+use criterion::{criterion_group, criterion_main, BenchmarkId, Criterion, Throughput};
+use slerpscope::curve::sample_chunked;
+use slerpscope::render::eval::{EvalCurve, Evaluator};
+use slerpscope::render::{Api, Gpu};
+use slerpscope::{build_curve, Method, Point, SamplePlan, Space, Variant};
+use std::time::Duration;
+
+fn bench(c: &mut Criterion) {
+    let gpu = Gpu::new(Api::from_env().unwrap()).unwrap();
+    eprintln!("adapter: {}", gpu.describe());
+    let ev = Evaluator::new(&gpu);
+    let keys = Point::parse_keys(
+        Space::Quaternion,
+        &[vec![1.0, 0.0, 0.0, 0.0], vec![0.3, 0.5, -0.6, 0.55]],
+        true,
+    )
+    .unwrap();
+    let curve = build_curve(Method::Slerp, &keys, Variant::DeMoivre).unwrap();
+    let mut g = c.benchmark_group("eval");
+    g.sample_size(10)
+        .warm_up_time(Duration::from_millis(500))
+        .measurement_time(Duration::from_secs(4));
+    for n in [1_000usize, 10_000, 100_000, 1_000_000, 10_000_000] {
+        let plan = SamplePlan::uniform(1, n).unwrap();
+        g.throughput(Throughput::Elements(plan.total() as u64));
+        g.bench_with_input(BenchmarkId::new("cpu-f64", n), &n, |b, _| {
+            b.iter(|| {
+                let mut count = 0;
+                sample_chunked(curve.as_ref(), &plan, 1 << 16, |_, p| {
+                    count += p.len();
+                    Ok(())
+                })
+                .unwrap();
+                count
+            })
+        });
+        let ec = EvalCurve {
+            curve: curve.as_ref(),
+            plan: &plan,
+            reference: glam::DVec3::Z,
+            stereographic: false,
+            color: [1.0; 4],
+        };
+        g.bench_with_input(BenchmarkId::new("gpu-f32-readback", n), &n, |b, _| {
+            b.iter(|| {
+                let mut count = 0;
+                ev.coords_chunked(&gpu, std::slice::from_ref(&ec), |_, d| {
+                    count += d.len();
+                    Ok(())
+                })
+                .unwrap();
+                count
+            })
+        });
+        g.bench_with_input(
+            BenchmarkId::new("gpu-f32-points-for-drawing", n),
+            &n,
+            |b, _| {
+                b.iter(|| {
+                    let bufs = ev.points(&gpu, &ec).unwrap();
+                    let _ = gpu.device.poll(wgpu::PollType::wait_indefinitely());
+                    bufs.len()
+                })
+            },
+        );
+    }
+    // many curves: 1000 squad curves of 4 keys and 250 samples per segment
+    let squads: Vec<_> = (0..1000)
+        .map(|i| {
+            let a = i as f64 * 0.01;
+            let k = Point::parse_keys(
+                Space::Sphere,
+                &[
+                    vec![1.0, a, 0.0],
+                    vec![0.0, 1.0, a],
+                    vec![a, 0.0, 1.0],
+                    vec![1.0, 1.0, a],
+                ],
+                true,
+            )
+            .unwrap();
+            (
+                build_curve(Method::Squad, &k, Variant::DeMoivre).unwrap(),
+                SamplePlan::uniform(3, 250).unwrap(),
+            )
+        })
+        .collect();
+    let total: usize = squads.iter().map(|(_, p)| p.total()).sum();
+    g.throughput(Throughput::Elements(total as u64));
+    g.bench_function("cpu-f64/1000-squads", |b| {
+        b.iter(|| {
+            squads
+                .iter()
+                .map(|(c, p)| {
+                    let mut n = 0;
+                    sample_chunked(c.as_ref(), p, 1 << 16, |_, x| {
+                        n += x.len();
+                        Ok(())
+                    })
+                    .unwrap();
+                    n
+                })
+                .sum::<usize>()
+        })
+    });
+    let ecs: Vec<EvalCurve> = squads
+        .iter()
+        .map(|(c, p)| EvalCurve {
+            curve: c.as_ref(),
+            plan: p,
+            reference: glam::DVec3::Z,
+            stereographic: false,
+            color: [1.0; 4],
+        })
+        .collect();
+    g.bench_function("gpu-f32-readback/1000-squads", |b| {
+        b.iter(|| ev.coords(&gpu, &ecs).unwrap().len())
+    });
+    g.finish();
+}
+
+criterion_group!(benches, bench);
+criterion_main!(benches);
