@@ -35,6 +35,8 @@ pub mod velocity;
 
 #[cfg(feature = "render")]
 pub mod render;
+#[cfg(feature = "window")]
+pub mod view;
 
 pub use arc::{Arc, Regime};
 pub use bezier::{Bezier, Chart, Spline};

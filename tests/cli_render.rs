@@ -240,20 +240,45 @@ fn render_errors_are_one_line_and_touch_nothing() {
 #[test]
 fn sample_and_velocity_on_the_gpu_match_the_cpu() {
     let d = tempfile::tempdir().unwrap();
-    let base = ["--space", "hyperbolic", "--method", "squad", "--key", "1,0,0", "--key", "1.5,1,0.5", "--key", "2,0,1.7320508075688772", "--normalize", "--samples", "50"];
+    let base = [
+        "--space",
+        "hyperbolic",
+        "--method",
+        "squad",
+        "--key",
+        "1,0,0",
+        "--key",
+        "1.5,1,0.5",
+        "--key",
+        "2,0,1.7320508075688772",
+        "--normalize",
+        "--samples",
+        "50",
+    ];
     for sub in ["sample", "velocity"] {
         let mut cpu = vec![sub];
         cpu.extend_from_slice(&base);
         let mut gpu = cpu.clone();
         gpu.extend(["--backend", "gpu"]);
         let (a, b) = (run(&cpu, d.path()), run(&gpu, d.path()));
-        assert!(a.status.success() && b.status.success(), "{}", String::from_utf8_lossy(&b.stderr));
-        let (ta, tb) = (String::from_utf8(a.stdout).unwrap(), String::from_utf8(b.stdout).unwrap());
+        assert!(
+            a.status.success() && b.status.success(),
+            "{}",
+            String::from_utf8_lossy(&b.stderr)
+        );
+        let (ta, tb) = (
+            String::from_utf8(a.stdout).unwrap(),
+            String::from_utf8(b.stdout).unwrap(),
+        );
         assert_eq!(ta.lines().count(), tb.lines().count());
         for (x, y) in ta.lines().zip(tb.lines()).skip(1) {
             for (p, q) in x.split(',').zip(y.split(',')) {
                 let (p, q): (f64, f64) = (p.parse().unwrap(), q.parse().unwrap());
-                let tol = if sub == "sample" { 2e-6 * p.abs().max(1.0) } else { 1e-5 };
+                let tol = if sub == "sample" {
+                    2e-6 * p.abs().max(1.0)
+                } else {
+                    1e-5
+                };
                 assert!((p - q).abs() <= tol, "{sub}: {x} vs {y}");
             }
         }

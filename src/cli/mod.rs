@@ -41,6 +41,14 @@ enum Command {
     #[cfg(feature = "render")]
     #[command(after_help = render::PLOT_EXAMPLES)]
     Plot(render::PlotArgs),
+    /// Animate a model turned along a curve (GIF, numbered PNGs, or MP4 with ffmpeg), headlessly
+    #[cfg(feature = "render")]
+    #[command(after_help = render::ANIMATE_EXAMPLES)]
+    Animate(render::AnimateArgs),
+    /// Look at a scene or a curve in a window: orbit, play the model along the curve, edit the keys
+    #[cfg(feature = "window")]
+    #[command(after_help = render::VIEW_EXAMPLES)]
+    View(render::ViewArgs),
     /// Render every figure of the thesis (SPEC §7) into a directory
     #[cfg(feature = "render")]
     #[command(after_help = render::FIGURES_EXAMPLES)]
@@ -197,6 +205,10 @@ pub fn run() -> ExitCode {
         Command::Plot(a) => render::run_plot(&a),
         #[cfg(feature = "render")]
         Command::Figures(a) => render::run_figures(&a),
+        #[cfg(feature = "render")]
+        Command::Animate(a) => render::run_animate(&a),
+        #[cfg(feature = "window")]
+        Command::View(a) => render::run_view(&a),
     };
     match result {
         Ok(()) => ExitCode::SUCCESS,

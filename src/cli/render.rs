@@ -24,6 +24,22 @@ pub const PLOT_EXAMPLES: &str = "Examples:
   slerpscope plot --space sphere --method slerp --key 1,0,0 --key 0,1,0 --key 0,0.6,0.8 --output velocity.svg
   slerpscope plot --space hyperbolic --method squad --metric intrinsic --key 1,0,0 --key 1.5,1,0.5 --key 2,0,1.7320508075688772 --normalize";
 
+pub const ANIMATE_EXAMPLES: &str = "Examples:
+  # the airplane of the scene turned along its squad, 48 frames at 24 fps
+  slerpscope animate examples/airplane-quaternion.toml --output plane.gif --frames 48
+  # a boost squeezing a triad, with the camera orbiting 90°, as numbered PNGs in boost/
+  slerpscope animate examples/boost-split.toml --output boost.png --orbit 90
+  # from curve flags, as MP4 (needs ffmpeg on the PATH)
+  slerpscope animate --space quaternion --method squad --key 1,0,0,0 --key 0.7071,0.7071,0,0 --key 0.5,0.5,0.5,0.5 --normalize --output squad.mp4";
+
+pub const VIEW_EXAMPLES: &str = "Examples:
+  slerpscope view examples/squad-sphere.toml
+  slerpscope view --space hyperbolic --method squad --key 1,0,0 --key 1.5,1,0.5 --key 2,0,1.7320508075688772 --normalize
+  # scripts and tests: 30 frames turning the camera 2° a frame, save the last one, exit
+  slerpscope view examples/airplane-quaternion.toml --frames 30 --orbit 2 --screenshot shot.png
+Controls: drag to turn, right- or shift-drag to pan, wheel to zoom, R or double-click to reset,
+space to play/pause the model, arrow keys to step, +/- for speed, S for a screenshot, Esc to quit.";
+
 pub const FIGURES_EXAMPLES: &str = "Examples:
   slerpscope figures                       # every panel of the thesis into screenshots/
   slerpscope figures --out /tmp/figs --size 512 --only 2.8c --only 3.6f";
@@ -97,6 +113,108 @@ pub struct RenderArgs {
     /// Evaluate the curves in the WGSL compute shader and draw them from its output buffer (gpu), or on the CPU
     #[arg(long, value_name = "BACKEND", value_parser = ["cpu", "gpu"])]
     pub backend: Option<String>,
+}
+
+#[derive(Args, Debug)]
+pub struct AnimateArgs {
+    /// A scene file (TOML); or give curve flags instead
+    #[arg(value_name = "SCENE.toml")]
+    pub scene: Option<PathBuf>,
+    #[command(flatten)]
+    pub curve: OptCurveArgs,
+    /// .gif (animated GIF), .png (a directory of numbered frames named after it) or .mp4 (needs ffmpeg)
+    #[arg(long, short = 'o', value_name = "OUT")]
+    pub output: PathBuf,
+    /// Number of frames
+    #[arg(long, value_name = "N", default_value_t = 60)]
+    pub frames: usize,
+    /// Frames per second
+    #[arg(
+        long,
+        value_name = "F",
+        default_value_t = 24.0,
+        allow_hyphen_values = true
+    )]
+    pub fps: f64,
+    /// Frame size, WIDTHxHEIGHT
+    #[arg(long, value_name = "WxH", default_value = "480x480")]
+    pub size: String,
+    /// Degrees the camera orbits about its up axis over the animation
+    #[arg(
+        long,
+        value_name = "DEG",
+        default_value_t = 0.0,
+        allow_hyphen_values = true
+    )]
+    pub orbit: f64,
+    /// Evaluate the curves on the GPU (default) or the CPU
+    #[arg(long, value_name = "BACKEND", value_parser = ["cpu", "gpu"])]
+    pub backend: Option<String>,
+}
+
+#[cfg(feature = "window")]
+#[derive(Args, Debug)]
+pub struct ViewArgs {
+    /// A scene file (TOML); or give curve flags instead
+    #[arg(value_name = "SCENE.toml")]
+    pub scene: Option<PathBuf>,
+    #[command(flatten)]
+    pub curve: OptCurveArgs,
+    /// Render this many frames, save the last one to --screenshot, and exit
+    #[arg(long, value_name = "N")]
+    pub frames: Option<u64>,
+    /// Where --frames saves the last frame (the 3-D view with its labels, without the panel)
+    #[arg(long, value_name = "FILE.png")]
+    pub screenshot: Option<PathBuf>,
+    /// Turn the camera by DEG degrees every frame (a scripted orbit)
+    #[arg(
+        long,
+        value_name = "DEG",
+        default_value_t = 0.0,
+        allow_hyphen_values = true
+    )]
+    pub orbit: f64,
+    /// Start with the model playing along the curve
+    #[arg(long)]
+    pub play: bool,
+    /// Window size, WIDTHxHEIGHT
+    #[arg(long, value_name = "WxH", default_value = "1100x800")]
+    pub size: String,
+}
+
+#[cfg(feature = "window")]
+pub fn run_view(a: &ViewArgs) -> Result<(), String> {
+    let size = parse_size(&a.size)?;
+    if a.screenshot.is_some() != a.frames.is_some() {
+        return Err(
+            "--frames and --screenshot go together: render N frames, save the last one".into(),
+        );
+    }
+    if let Some(p) = &a.screenshot {
+        check_extension(p, &["png"])?;
+    }
+    if a.frames == Some(0) {
+        return Err("--frames 0: give at least one frame".into());
+    }
+    let (file, name) = scene_from(&a.scene, &a.curve)?;
+    // check the scene before opening a window
+    scene::build(&file).map_err(|e| {
+        if name.is_empty() {
+            e
+        } else {
+            format!("{name}: {e}")
+        }
+    })?;
+    slerpscope::view::run(
+        file,
+        slerpscope::view::Options {
+            frames: a.frames,
+            screenshot: a.screenshot.clone(),
+            orbit_per_frame: a.orbit,
+            play: a.play,
+            size,
+        },
+    )
 }
 
 #[derive(Args, Debug)]
@@ -259,6 +377,83 @@ fn check_extension(p: &Path, allowed: &[&str]) -> Result<String, String> {
                 .join(" or ")
         ))
     }
+}
+
+/// The scene of `render`/`animate`/`view`: a file, or the curve flags.
+pub fn scene_from(
+    scene: &Option<PathBuf>,
+    curve: &OptCurveArgs,
+) -> Result<(SceneFile, String), String> {
+    match (scene, curve.given()) {
+        (Some(_), true) => Err(
+            "give either a scene file or curve flags (--space, --method, --key …), not both".into(),
+        ),
+        (Some(p), false) => Ok((read_scene(p)?, format!("{}", p.display()))),
+        (None, _) => Ok((scene_for_curve(&curve.required()?)?, String::new())),
+    }
+}
+
+pub fn run_animate(a: &AnimateArgs) -> Result<(), String> {
+    let (w, h) = parse_size(&a.size)?;
+    if a.frames == 0 || a.frames > 100_000 {
+        return Err(format!(
+            "--frames {} is not possible; give 1 to 100000 frames",
+            a.frames
+        ));
+    }
+    if !(a.fps > 0.0 && a.fps <= 1000.0) {
+        return Err(format!(
+            "--fps {} is not possible; give a rate above 0 and at most 1000",
+            a.fps
+        ));
+    }
+    if !a.orbit.is_finite() {
+        return Err(format!("--orbit {} is not a number of degrees", a.orbit));
+    }
+    let out = slerpscope::render::animation::Output::from_path(&a.output)?;
+    let (mut file, name) = scene_from(&a.scene, &a.curve)?;
+    file.size = Some([w, h]);
+    file.backend = a
+        .backend
+        .clone()
+        .or(file.backend.take())
+        .or(Some("gpu".into()));
+    let file = slerpscope::render::animation::animated_scene(file);
+    let built = scene::build(&file).map_err(|e| {
+        if name.is_empty() {
+            e
+        } else {
+            format!("{name}: {e}")
+        }
+    })?;
+    let built = slerpscope::render::animation::one_model(built);
+    let painter = painter()?;
+    let max = painter.gpu.max_texture_side();
+    if w > max || h > max {
+        return Err(format!(
+            "--size {w}x{h} exceeds the adapter's texture limit of {max} pixels per side"
+        ));
+    }
+    let timeline = slerpscope::render::animation::Timeline {
+        frames: a.frames,
+        orbit_deg: a.orbit,
+    };
+    use std::io::IsTerminal;
+    let bar = if std::io::stderr().is_terminal() {
+        let b = indicatif::ProgressBar::new(a.frames as u64);
+        b.set_style(
+            indicatif::ProgressStyle::with_template("{bar:40} {pos}/{len} frames {eta}")
+                .unwrap_or_else(|_| indicatif::ProgressStyle::default_bar()),
+        );
+        b
+    } else {
+        indicatif::ProgressBar::hidden()
+    };
+    let res = slerpscope::render::animation::write(&painter, &built, &timeline, a.fps, &out, |i| {
+        bar.set_position(i as u64 + 1)
+    });
+    bar.finish_and_clear();
+    res
 }
 
 pub fn run_plot(a: &PlotArgs) -> Result<(), String> {

@@ -87,10 +87,7 @@ fn for_each_chunk(
 }
 
 #[cfg(feature = "render")]
-fn gpu_chunks(
-    req: &super::CurveRequest,
-    sink: &mut Sink,
-) -> Result<(), String> {
+fn gpu_chunks(req: &super::CurveRequest, sink: &mut Sink) -> Result<(), String> {
     use slerpscope::render::eval::{EvalCurve, Evaluator};
     use slerpscope::render::{Api, Gpu};
     let gpu = Gpu::new(Api::from_env()?)?;
@@ -122,10 +119,7 @@ fn gpu_chunks(
 }
 
 #[cfg(not(feature = "render"))]
-fn gpu_chunks(
-    _req: &super::CurveRequest,
-    _sink: &mut Sink,
-) -> Result<(), String> {
+fn gpu_chunks(_req: &super::CurveRequest, _sink: &mut Sink) -> Result<(), String> {
     Err("--backend gpu needs slerpscope built with the render feature".into())
 }
 

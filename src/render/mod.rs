@@ -2,6 +2,7 @@
 //! curves as lit tubes, models turned by q(t), TOML scenes, plots and the thesis's figures.
 //! It sits on top of the math core and is the only part that needs wgpu.
 
+pub mod animation;
 pub mod camera;
 pub mod color;
 pub mod eval;
@@ -9,6 +10,7 @@ pub mod figures;
 pub mod gpu;
 pub mod mesh;
 pub mod models;
+pub mod orbit;
 pub mod picture;
 pub mod plot;
 pub mod renderer;

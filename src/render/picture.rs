@@ -93,6 +93,11 @@ fn font_px(w: u32, h: u32) -> f32 {
 
 /// Draws the labels, legend and caption of `scene` onto its rendered pixels.
 pub fn annotate(px: &mut [u8], scene: &Built) {
+    annotate_with(px, scene, &scene.camera)
+}
+
+/// [`annotate`] for a picture taken with another camera (animations, the viewer).
+pub fn annotate_with(px: &mut [u8], scene: &Built, camera: &super::camera::Camera) {
     let (w, h) = scene.size;
     let size = font_px(w, h);
     let halo = Some(scene.background);
@@ -103,7 +108,7 @@ pub fn annotate(px: &mut [u8], scene: &Built) {
         height: h,
     };
     for l in &scene.labels {
-        if let Some((x, y, z)) = scene.camera.project(l.at, w, h) {
+        if let Some((x, y, z)) = camera.project(l.at, w, h) {
             if (0.0..=1.0).contains(&z) {
                 canvas.text(
                     x + 0.5 * size,
@@ -169,6 +174,19 @@ pub fn wrap(text: &str, size: f32, max: f32) -> Vec<String> {
         lines.push(cur);
     }
     lines
+}
+
+/// A temporary file beside `path`, to be persisted onto it when complete.
+pub fn temp_png(path: &std::path::Path) -> Result<tempfile::NamedTempFile, String> {
+    let dir = match path.parent() {
+        Some(d) if !d.as_os_str().is_empty() => d,
+        _ => std::path::Path::new("."),
+    };
+    tempfile::Builder::new()
+        .prefix(".slerpscope-")
+        .suffix(".png")
+        .tempfile_in(dir)
+        .map_err(|e| format!("cannot create the output file in '{}': {e}", dir.display()))
 }
 
 /// Encodes RGBA8 pixels as PNG.

@@ -624,7 +624,28 @@ impl Renderer {
         depth: &wgpu::TextureView,
         size: (u32, u32),
     ) {
-        let g = Self::globals(camera, size.0 as f32 / size.1 as f32);
+        self.encode_in(
+            gpu, encoder, scene, camera, color, resolve, depth, size, None,
+        )
+    }
+
+    /// [`Renderer::encode`] into the part `viewport = (x, y, width, height)` of the target
+    /// (the rest is cleared to the background).
+    #[allow(clippy::too_many_arguments)]
+    pub fn encode_in(
+        &self,
+        gpu: &Gpu,
+        encoder: &mut wgpu::CommandEncoder,
+        scene: &GpuScene,
+        camera: &Camera,
+        color: &wgpu::TextureView,
+        resolve: Option<&wgpu::TextureView>,
+        depth: &wgpu::TextureView,
+        size: (u32, u32),
+        viewport: Option<(f32, f32, f32, f32)>,
+    ) {
+        let vp = viewport.unwrap_or((0.0, 0.0, size.0 as f32, size.1 as f32));
+        let g = Self::globals(camera, vp.2 / vp.3.max(1.0));
         gpu.queue
             .write_buffer(&scene.globals, 0, bytemuck::bytes_of(&g));
         let bg = scene.background.linear();
@@ -661,6 +682,9 @@ impl Renderer {
             multiview_mask: None,
         });
         pass.set_bind_group(0, &scene.globals_bind, &[]);
+        if viewport.is_some() {
+            pass.set_viewport(vp.0, vp.1, vp.2, vp.3, 0.0, 1.0);
+        }
         let draw_item =
             |pass: &mut wgpu::RenderPass, it: &Item, pipeline: &wgpu::RenderPipeline| {
                 pass.set_pipeline(pipeline);

@@ -251,12 +251,23 @@ pub struct BuiltModel {
 }
 
 impl BuiltModel {
-    /// The model matrix of the model at the sample nearest to global parameter `t`.
+    /// The model matrix of the model at the sample nearest to global parameter `t`: turned by
+    /// q(t) on the group spaces; on the surfaces, carried along by the curve's moving frame
+    /// (x along the tangent, z along the surface normal).
     pub fn matrix_at(&self, curve: &BuiltCurve, t: f64) -> Mat4 {
         let i = nearest(&curve.t, t);
-        let q = curve.points[i];
         let pos = self.position.unwrap_or(curve.positions[i]);
-        model_matrix(curve.space, &q, pos, self.scale)
+        if curve.space.is_group() {
+            return model_matrix(curve.space, &curve.points[i], pos, self.scale);
+        }
+        let p = &curve.positions;
+        let (a, b) = (p[i.saturating_sub(1)], p[(i + 1).min(p.len() - 1)]);
+        let n = surface_normal(curve.space, curve.positions[i]).normalize_or(DVec3::Z);
+        let x = (b - a).normalize_or(n.any_orthonormal_vector());
+        let x = (x - x.dot(n) * n).normalize_or(n.any_orthonormal_vector());
+        let y = n.cross(x);
+        let m = DMat3::from_cols(x, y, n) * self.scale;
+        (glam::DMat4::from_translation(pos) * glam::DMat4::from_mat3(m)).as_mat4()
     }
 }
 
@@ -928,12 +939,6 @@ fn build_model(m: &ModelSpec, curves: &[BuiltCurve]) -> Result<BuiltModel, Strin
             format!("there is no curve {ci} (the scene has {})", curves.len()),
         )
     })?;
-    if !curve.space.is_group() {
-        return Err(bad(
-            "model.curve",
-            format!("curve {ci} is on the {} space; a model is turned by the rotations of a quaternion or split curve", curve.space),
-        ));
-    }
     let mesh = match m.kind.as_deref() {
         None | Some("airplane") => models::airplane(),
         Some("triad") => models::triad(),

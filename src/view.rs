@@ -1,0 +1,927 @@
+//! The interactive viewer (feature `window`): a winit window drawing a scene with the same
+//! renderer as `render`, an orbit camera, playback of the model along the curve, and an egui
+//! panel to edit the curve live.
+
+use crate::curve::Method;
+use crate::render::camera::Camera;
+use crate::render::gpu::{ensure_runtime_dir, Api, Gpu};
+use crate::render::orbit::{Action, Button, Input, Key, OrbitCamera, Playback};
+use crate::render::picture::{annotate_with, png_bytes, resolve_jobs};
+use crate::render::renderer::{GpuScene, Offscreen, Renderer, OFFSCREEN_FORMAT};
+use crate::render::scene::{self, Built, CurveSpec, ModelSpec, SceneFile, SurfaceSpec};
+use crate::render::{eval::Evaluator, text};
+use crate::slerp::Variant;
+use crate::space::Space;
+use crate::velocity::{angular_velocity, Metric};
+use std::path::PathBuf;
+use std::sync::Arc;
+use std::time::Instant;
+use winit::application::ApplicationHandler;
+use winit::event::{ElementState, MouseButton, MouseScrollDelta, WindowEvent};
+use winit::event_loop::{ActiveEventLoop, ControlFlow, EventLoop, OwnedDisplayHandle};
+use winit::keyboard::{Key as WKey, NamedKey};
+use winit::window::{Window, WindowId};
+
+/// How the viewer runs.
+#[derive(Clone, Debug, Default)]
+pub struct Options {
+    /// Render this many frames, save the last one to `screenshot`, and exit.
+    pub frames: Option<u64>,
+    pub screenshot: Option<PathBuf>,
+    /// Turn the camera by this many degrees per frame (scripted orbit, for tests).
+    pub orbit_per_frame: f64,
+    /// Start with the playback running.
+    pub play: bool,
+    pub size: (u32, u32),
+}
+
+/// The editable state of the panel: the first curve of the scene and the display toggles.
+#[derive(Clone, Debug)]
+pub struct Edit {
+    pub space: Space,
+    pub method: Method,
+    pub variant: Variant,
+    pub samples: usize,
+    pub reparam: bool,
+    pub normalize: bool,
+    pub keys: Vec<Vec<f64>>,
+    pub show_surface: bool,
+    pub show_grid: bool,
+    pub show_cone: bool,
+    pub show_inner: bool,
+    pub show_model: bool,
+    /// The message of the last edit that could not be drawn (the last good curve stays).
+    pub error: Option<String>,
+}
+
+/// Example keys for a space (the panel's "example keys").
+pub fn example_keys(space: Space) -> Vec<Vec<f64>> {
+    match space {
+        Space::Quaternion => vec![
+            vec![1.0, 0.0, 0.0, 0.0],
+            vec![0.7, 0.7, 0.0, 0.0],
+            vec![0.5, 0.5, 0.5, 0.5],
+            vec![0.7, 0.0, 0.7, 0.0],
+        ],
+        Space::Sphere => vec![
+            vec![0.6403, -0.7631, -0.0872],
+            vec![0.7849, -0.366, 0.5],
+            vec![0.4698, 0.671, 0.5736],
+            vec![0.6645, 0.6645, -0.342],
+        ],
+        Space::Split => vec![
+            vec![1.0, 0.0, 0.0, 0.0],
+            vec![1.1276, 0.0, 0.5211, 0.0],
+            vec![1.1276, 0.3, 0.0, 0.5],
+            vec![1.0, 0.2, 0.2, 0.0],
+        ],
+        Space::Hyperbolic => vec![
+            vec![1.5431, 0.9, -0.8511],
+            vec![1.1545, 0.5674, 0.1150],
+            vec![1.6685, 0.7753, 1.0921],
+            vec![1.3836, -0.3115, 0.9068],
+        ],
+        Space::Lorentzian => vec![
+            vec![-0.7, 1.1469, -0.4180],
+            vec![0.35, 1.0, 0.3620],
+            vec![1.0, 0.8216, 1.1534],
+            vec![0.15, -0.1801, 1.0003],
+        ],
+    }
+}
+
+impl Edit {
+    /// From the first curve of a scene (or an example when it has none).
+    pub fn from_scene(f: &SceneFile) -> Edit {
+        let c = f.curve.first().cloned().unwrap_or(CurveSpec {
+            space: "sphere".into(),
+            method: "squad".into(),
+            keys: example_keys(Space::Sphere),
+            normalize: Some(true),
+            ..Default::default()
+        });
+        let space = c.space.parse().unwrap_or(Space::Sphere);
+        Edit {
+            space,
+            method: c.method.parse().unwrap_or(Method::Slerp),
+            variant: c
+                .variant
+                .as_deref()
+                .and_then(|v| v.parse().ok())
+                .unwrap_or_default(),
+            samples: c.samples.unwrap_or(128),
+            reparam: c.reparam.unwrap_or(false),
+            normalize: c.normalize.unwrap_or(false),
+            keys: c.keys.clone(),
+            show_surface: !f.surface.is_empty() || f.curve.is_empty(),
+            show_grid: f
+                .surface
+                .iter()
+                .filter(|s| s.kind != "light-cone")
+                .all(|s| s.grid.unwrap_or(true)),
+            show_cone: f.surface.iter().any(|s| s.kind == "light-cone"),
+            show_inner: c.show_inner.unwrap_or(false),
+            show_model: f.model.is_some() || space.is_group(),
+            error: None,
+        }
+    }
+
+    /// The scene: `base` with its first curve replaced by the edited one, the toggles applied,
+    /// and one model copy (moved by the playback).
+    pub fn to_scene(&self, base: &SceneFile) -> SceneFile {
+        let mut f = base.clone();
+        let mut c = f.curve.first().cloned().unwrap_or_default();
+        c.space = self.space.name().into();
+        c.method = self.method.name().into();
+        c.variant = Some(self.variant.name().into());
+        c.samples = Some(self.samples);
+        c.reparam = Some(self.reparam);
+        c.normalize = Some(self.normalize);
+        c.keys = self.keys.clone();
+        c.show_inner = Some(self.show_inner && self.method == Method::Squad);
+        if f.curve.is_empty() {
+            f.curve.push(c);
+        } else {
+            f.curve[0] = c;
+        }
+        let kind = match self.space {
+            Space::Quaternion | Space::Sphere => "sphere",
+            Space::Split | Space::Hyperbolic => "hyperbolic",
+            Space::Lorentzian => "lorentzian",
+        };
+        f.surface.retain(|s| s.kind != "light-cone");
+        if f.surface.is_empty() || !f.surface.iter().any(|s| s.kind == kind) {
+            f.surface
+                .retain(|s| !matches!(s.kind.as_str(), "sphere" | "hyperbolic" | "lorentzian"));
+            f.surface.push(SurfaceSpec {
+                kind: kind.into(),
+                ..Default::default()
+            });
+        }
+        if !self.show_surface {
+            f.surface.clear();
+        }
+        if self.show_cone && self.space.is_minkowski() {
+            f.surface.push(SurfaceSpec {
+                kind: "light-cone".into(),
+                grid: Some(false),
+                ..Default::default()
+            });
+        }
+        for s in &mut f.surface {
+            s.grid = Some(self.show_grid && s.kind != "light-cone");
+        }
+        f.model = if self.show_model {
+            let mut m = f.model.clone().unwrap_or(ModelSpec {
+                curve: Some(0),
+                ..Default::default()
+            });
+            m.at = None; // copies along the curve for the camera fit; the viewer keeps one
+            Some(m)
+        } else {
+            None
+        };
+        f
+    }
+}
+
+/// The scene on the GPU for one window.
+struct Gfx {
+    window: Arc<Window>,
+    gpu: Gpu,
+    surface: wgpu::Surface<'static>,
+    config: wgpu::SurfaceConfiguration,
+    renderer: Renderer,
+    evaluator: Evaluator,
+    color: Option<wgpu::Texture>,
+    depth: wgpu::Texture,
+    scene: Option<(Built, GpuScene)>,
+    egui_ctx: egui::Context,
+    egui_state: egui_winit::State,
+    egui_renderer: egui_wgpu::Renderer,
+}
+
+fn targets(
+    gpu: &Gpu,
+    r: &Renderer,
+    config: &wgpu::SurfaceConfiguration,
+) -> (Option<wgpu::Texture>, wgpu::Texture) {
+    let size = wgpu::Extent3d {
+        width: config.width,
+        height: config.height,
+        depth_or_array_layers: 1,
+    };
+    let tex = |format, samples| {
+        gpu.device.create_texture(&wgpu::TextureDescriptor {
+            label: Some("view"),
+            size,
+            mip_level_count: 1,
+            sample_count: samples,
+            dimension: wgpu::TextureDimension::D2,
+            format,
+            usage: wgpu::TextureUsages::RENDER_ATTACHMENT,
+            view_formats: &[],
+        })
+    };
+    let color = (r.samples > 1).then(|| tex(config.format, r.samples));
+    (color, tex(wgpu::TextureFormat::Depth32Float, r.samples))
+}
+
+/// The viewer.
+struct App {
+    display: OwnedDisplayHandle,
+    base: SceneFile,
+    edit: Edit,
+    opts: Options,
+    gfx: Option<Gfx>,
+    orbit: Option<OrbitCamera>,
+    input: Input,
+    play: Playback,
+    start: Instant,
+    last_frame: Instant,
+    frames: u64,
+    error: Option<String>,
+    status: String,
+}
+
+impl App {
+    /// (Re)builds the scene from the edit; on error keeps the last good one.
+    fn rebuild(&mut self) {
+        let Some(g) = self.gfx.as_mut() else { return };
+        let mut f = self.edit.to_scene(&self.base);
+        f.size = Some([g.config.width, g.config.height]);
+        f.backend = Some("gpu".into());
+        match scene::build(&f)
+            .map(crate::render::animation::one_model)
+            .and_then(|b| {
+                let list = resolve_jobs(&g.gpu, &g.evaluator, &b.list)?;
+                let gs = g.renderer.upload(&g.gpu, &list, b.background);
+                Ok((b, gs))
+            }) {
+            Ok((b, gs)) => {
+                let end = b
+                    .curves
+                    .first()
+                    .and_then(|c| c.t.last().copied())
+                    .unwrap_or(0.0);
+                if self.orbit.is_none() {
+                    self.orbit = Some(OrbitCamera::from_camera(&b.camera));
+                }
+                if (self.play.end - end).abs() > 1e-12 {
+                    let playing = self.play.playing;
+                    self.play = Playback::new(end);
+                    self.play.playing = playing;
+                }
+                g.scene = Some((b, gs));
+                self.edit.error = None;
+            }
+            Err(e) => self.edit.error = Some(e),
+        }
+    }
+
+    fn camera(&self) -> Option<Camera> {
+        self.orbit.map(|o| o.camera())
+    }
+
+    fn apply(&mut self, a: Action, el: &ActiveEventLoop) {
+        let h = self.gfx.as_ref().map_or(600.0, |g| g.config.height as f64);
+        match a {
+            Action::Quit => el.exit(),
+            Action::Screenshot => {
+                let path = PathBuf::from(format!("slerpscope-{}.png", chrono_stamp()));
+                self.status = match self.save_screenshot(&path) {
+                    Ok(()) => format!("saved {}", path.display()),
+                    Err(e) => format!("screenshot failed: {e}"),
+                };
+            }
+            _ => {}
+        }
+        if let Some(o) = self.orbit.as_mut() {
+            match a {
+                Action::Rotate(dx, dy) => o.rotate(dx, dy),
+                Action::Pan(dx, dy) => o.pan(dx, dy, h),
+                Action::Zoom(l) => o.zoom(l),
+                Action::Reset => o.reset(),
+                _ => {}
+            }
+        }
+        self.play.apply(a);
+    }
+
+    /// Model and curve of the current playback time.
+    fn update_scene(&mut self) {
+        let t = self.play.t;
+        let Some(g) = self.gfx.as_mut() else { return };
+        let Some((b, gs)) = g.scene.as_mut() else {
+            return;
+        };
+        if let (Some(m), Some(c)) = (&b.model, b.curves.first()) {
+            gs.set_model(&g.gpu.queue, 0, m.matrix_at(c, t));
+        }
+    }
+
+    /// The scene as the window shows it (without the panel), rendered offscreen, with its
+    /// labels, written as PNG.
+    fn save_screenshot(&self, path: &std::path::Path) -> Result<(), String> {
+        let g = self.gfx.as_ref().ok_or("no window")?;
+        let (b, _) = g.scene.as_ref().ok_or("nothing to draw")?;
+        let cam = self.camera().ok_or("no camera")?;
+        let (w, h) = (g.config.width, g.config.height);
+        let r = Renderer::new(&g.gpu, OFFSCREEN_FORMAT);
+        let target = Offscreen::new(&g.gpu, &r, w, h)?;
+        let list = resolve_jobs(&g.gpu, &g.evaluator, &b.list)?;
+        let mut gs = r.upload(&g.gpu, &list, b.background);
+        if let (Some(m), Some(c)) = (&b.model, b.curves.first()) {
+            gs.set_model(&g.gpu.queue, 0, m.matrix_at(c, self.play.t));
+        }
+        let mut px = target.render(&g.gpu, &r, &gs, &cam);
+        annotate_with(&mut px, b, &cam);
+        let png = png_bytes(&px, w, h)?;
+        let tmp = crate::render::picture::temp_png(path)?;
+        std::fs::write(tmp.path(), png)
+            .map_err(|e| format!("cannot write '{}': {e}", path.display()))?;
+        tmp.persist(path)
+            .map(|_| ())
+            .map_err(|e| format!("cannot write '{}': {}", path.display(), e.error))
+    }
+
+    fn draw(&mut self) {
+        self.update_scene();
+        let cam = self.camera();
+        let info = self.info();
+        let Some(g) = self.gfx.as_mut() else { return };
+        let frame = match g.surface.get_current_texture() {
+            wgpu::CurrentSurfaceTexture::Success(t)
+            | wgpu::CurrentSurfaceTexture::Suboptimal(t) => t,
+            wgpu::CurrentSurfaceTexture::Timeout | wgpu::CurrentSurfaceTexture::Occluded => return,
+            wgpu::CurrentSurfaceTexture::Outdated
+            | wgpu::CurrentSurfaceTexture::Lost
+            | wgpu::CurrentSurfaceTexture::Validation => {
+                // recover: reconfigure and try again next frame
+                g.surface.configure(&g.gpu.device, &g.config);
+                g.window.request_redraw();
+                return;
+            }
+        };
+        let view = frame.texture.create_view(&Default::default());
+        let mut enc = g.gpu.device.create_command_encoder(&Default::default());
+        // the panel first, to know how much of the window it takes
+        let raw = g.egui_state.take_egui_input(&g.window);
+        let mut edit = self.edit.clone();
+        let mut play = self.play;
+        let mut changed = false;
+        let mut panel_width = 0.0f32;
+        let labels: Vec<(glam::DVec3, String, [u8; 4])> = g
+            .scene
+            .as_ref()
+            .map(|(b, _)| {
+                b.labels
+                    .iter()
+                    .map(|l| (l.at, l.text.clone(), l.color.to_u8()))
+                    .collect()
+            })
+            .unwrap_or_default();
+        let (ww, wh) = (g.config.width as f32, g.config.height as f32);
+        let mut out = g.egui_ctx.run_ui(raw, |ui| {
+            let (c, w) = panel(ui, &mut edit, &mut play, &info);
+            changed = c;
+            panel_width = w;
+            // the key labels over the 3-D view, where the camera projects the keys
+            if let Some(cam) = cam {
+                let ppp = ui.ctx().pixels_per_point();
+                let x0 = w * ppp;
+                let painter = ui.ctx().layer_painter(egui::LayerId::new(
+                    egui::Order::Foreground,
+                    egui::Id::unique("labels"),
+                ));
+                for (at, text, c) in &labels {
+                    if let Some((x, y, z)) = cam.project(*at, (ww - x0).max(1.0) as u32, wh as u32)
+                    {
+                        if (0.0..=1.0).contains(&z) {
+                            let pos = egui::pos2((x0 + x) / ppp + 8.0, y / ppp - 10.0);
+                            painter.text(
+                                pos,
+                                egui::Align2::LEFT_CENTER,
+                                text,
+                                egui::FontId::proportional(15.0),
+                                egui::Color32::from_rgb(c[0], c[1], c[2]),
+                            );
+                        }
+                    }
+                }
+            }
+        });
+        let x0 = (panel_width * out.pixels_per_point)
+            .min(g.config.width as f32 - 1.0)
+            .max(0.0);
+        let vp = Some((x0, 0.0, g.config.width as f32 - x0, g.config.height as f32));
+        if let (Some((_, gs)), Some(cam)) = (g.scene.as_ref(), cam) {
+            let dv = g.depth.create_view(&Default::default());
+            let size = (g.config.width, g.config.height);
+            match &g.color {
+                Some(c) => {
+                    let cv = c.create_view(&Default::default());
+                    g.renderer.encode_in(
+                        &g.gpu,
+                        &mut enc,
+                        gs,
+                        &cam,
+                        &cv,
+                        Some(&view),
+                        &dv,
+                        size,
+                        vp,
+                    );
+                }
+                None => g
+                    .renderer
+                    .encode_in(&g.gpu, &mut enc, gs, &cam, &view, None, &dv, size, vp),
+            }
+        }
+        g.egui_state
+            .handle_platform_output(&g.window, std::mem::take(&mut out.platform_output));
+        let jobs = g
+            .egui_ctx
+            .tessellate(std::mem::take(&mut out.shapes), out.pixels_per_point);
+        let mut td = std::mem::take(&mut out.textures_delta);
+        for (id, deltas) in td.set.drain() {
+            for d in &deltas {
+                g.egui_renderer
+                    .update_texture(&g.gpu.device, &g.gpu.queue, id, d);
+            }
+        }
+        let screen = egui_wgpu::ScreenDescriptor {
+            size_in_pixels: [g.config.width, g.config.height],
+            pixels_per_point: out.pixels_per_point,
+        };
+        let extra =
+            g.egui_renderer
+                .update_buffers(&g.gpu.device, &g.gpu.queue, &mut enc, &jobs, &screen);
+        {
+            let mut pass = enc
+                .begin_render_pass(&wgpu::RenderPassDescriptor {
+                    label: Some("panel"),
+                    color_attachments: &[Some(wgpu::RenderPassColorAttachment {
+                        view: &view,
+                        depth_slice: None,
+                        resolve_target: None,
+                        ops: wgpu::Operations {
+                            load: wgpu::LoadOp::Load,
+                            store: wgpu::StoreOp::Store,
+                        },
+                    })],
+                    ..Default::default()
+                })
+                .forget_lifetime();
+            g.egui_renderer.render(&mut pass, &jobs, &screen);
+        }
+        g.gpu.queue.submit(extra.into_iter().chain([enc.finish()]));
+        for id in td.free.drain() {
+            g.egui_renderer.free_texture(&id);
+        }
+        g.window.pre_present_notify();
+        g.gpu.queue.present(frame);
+        self.play = play;
+        if changed {
+            self.edit = edit;
+            self.rebuild();
+        }
+    }
+
+    /// t, q(t) and the angular velocity at t.
+    fn info(&self) -> String {
+        let Some((b, _)) = self.gfx.as_ref().and_then(|g| g.scene.as_ref()) else {
+            return String::new();
+        };
+        let Some(c) = b.curves.first() else {
+            return String::new();
+        };
+        let i =
+            c.t.partition_point(|&x| x < self.play.t - 1e-12)
+                .min(c.t.len() - 1);
+        let q = &c.points[i][4 - c.space.dim()..];
+        let v = angular_velocity(
+            c.space,
+            &c.points[i.saturating_sub(1)..(i + 2).min(c.points.len())],
+            Metric::Intrinsic,
+        );
+        let vi = if i == 0 { v[0] } else { v[1.min(v.len() - 1)] };
+        format!(
+            "t = {:.3}\nq(t) = ({})\nangular velocity ≈ {:.4} per sample\n{}",
+            c.t[i],
+            q.iter()
+                .map(|x| format!("{x:.4}"))
+                .collect::<Vec<_>>()
+                .join(", "),
+            vi,
+            self.status
+        )
+    }
+}
+
+fn chrono_stamp() -> String {
+    let s = std::time::SystemTime::now()
+        .duration_since(std::time::UNIX_EPOCH)
+        .map(|d| d.as_secs())
+        .unwrap_or(0);
+    format!("{s}")
+}
+
+/// The panel; returns whether the curve was edited, and the panel's width in points.
+fn panel(ui: &mut egui::Ui, e: &mut Edit, play: &mut Playback, info: &str) -> (bool, f32) {
+    let before = format!(
+        "{:?}",
+        (
+            e.space,
+            e.method,
+            e.variant,
+            e.samples,
+            e.reparam,
+            e.normalize,
+            &e.keys,
+            e.show_surface,
+            e.show_grid,
+            e.show_cone,
+            e.show_inner,
+            e.show_model
+        )
+    );
+    let r = egui::Panel::left("controls").show(ui, |ui| {
+        ui.heading("slerpscope");
+        egui::ComboBox::from_label("space").selected_text(e.space.name()).show_ui(ui, |ui| {
+            for s in Space::ALL {
+                ui.selectable_value(&mut e.space, s, s.name());
+            }
+        });
+        egui::ComboBox::from_label("method").selected_text(e.method.name()).show_ui(ui, |ui| {
+            for m in Method::ALL {
+                ui.selectable_value(&mut e.method, m, m.name());
+            }
+        });
+        egui::ComboBox::from_label("variant").selected_text(e.variant.name()).show_ui(ui, |ui| {
+            for v in Variant::ALL {
+                ui.selectable_value(&mut e.variant, v, v.name());
+            }
+        });
+        ui.add(egui::Slider::new(&mut e.samples, 2..=2000).text("samples").logarithmic(true));
+        ui.checkbox(&mut e.reparam, "reparametrise by angle");
+        ui.checkbox(&mut e.normalize, "normalize keys");
+        ui.separator();
+        ui.label(format!("keys ({})", e.space.coordinate_names().join(", ")));
+        let mut remove = None;
+        for (i, k) in e.keys.iter_mut().enumerate() {
+            ui.horizontal(|ui| {
+                ui.label(format!("q{}", scene::subscript(i)));
+                for v in k.iter_mut() {
+                    ui.add(egui::DragValue::new(v).speed(0.01).max_decimals(4));
+                }
+                if ui.small_button("✕").clicked() {
+                    remove = Some(i);
+                }
+            });
+        }
+        if let Some(i) = remove {
+            e.keys.remove(i);
+        }
+        ui.horizontal(|ui| {
+            if ui.button("add key").clicked() {
+                let mut k = e.keys.last().cloned().unwrap_or_else(|| example_keys(e.space)[0].clone());
+                if let Some(v) = k.last_mut() {
+                    *v += 0.2;
+                }
+                e.keys.push(k);
+                e.normalize = true;
+            }
+            if ui.button("example keys").clicked() {
+                e.keys = example_keys(e.space);
+                e.normalize = true;
+            }
+        });
+        ui.separator();
+        ui.checkbox(&mut e.show_surface, "surface");
+        ui.checkbox(&mut e.show_grid, "grid");
+        ui.checkbox(&mut e.show_cone, "light cone");
+        ui.checkbox(&mut e.show_inner, "inner quadrangle points");
+        ui.checkbox(&mut e.show_model, "model");
+        ui.separator();
+        ui.horizontal(|ui| {
+            if ui.button(if play.playing { "pause" } else { "play" }).clicked() {
+                play.playing = !play.playing;
+            }
+            ui.add(egui::Slider::new(&mut play.speed, 0.05..=5.0).text("speed").logarithmic(true));
+        });
+        ui.add(egui::Slider::new(&mut play.t, 0.0..=play.end.max(1e-9)).text("t"));
+        ui.label(info);
+        if let Some(err) = &e.error {
+            ui.colored_label(egui::Color32::from_rgb(200, 40, 40), err);
+        }
+        ui.small("drag: turn · right/shift-drag: pan · wheel: zoom · R or double-click: reset · space: play · ←/→: step · S: screenshot · Esc: quit");
+    });
+    let after = format!(
+        "{:?}",
+        (
+            e.space,
+            e.method,
+            e.variant,
+            e.samples,
+            e.reparam,
+            e.normalize,
+            &e.keys,
+            e.show_surface,
+            e.show_grid,
+            e.show_cone,
+            e.show_inner,
+            e.show_model
+        )
+    );
+    (before != after, r.response.rect.width())
+}
+
+impl ApplicationHandler for App {
+    fn resumed(&mut self, el: &ActiveEventLoop) {
+        if self.gfx.is_some() {
+            return;
+        }
+        match self.open(el) {
+            Ok(g) => {
+                self.gfx = Some(g);
+                self.rebuild();
+                if let Some(e) = self.edit.error.clone() {
+                    self.error = Some(e);
+                    el.exit();
+                }
+            }
+            Err(e) => {
+                self.error = Some(e);
+                el.exit();
+            }
+        }
+    }
+
+    fn window_event(&mut self, el: &ActiveEventLoop, _id: WindowId, event: WindowEvent) {
+        let consumed = match self.gfx.as_mut() {
+            Some(g) => {
+                let r = g.egui_state.on_window_event(&g.window, &event);
+                if r.repaint {
+                    g.window.request_redraw();
+                }
+                r.consumed
+            }
+            None => return,
+        };
+        let now = self.start.elapsed().as_secs_f64();
+        let action = match &event {
+            WindowEvent::CloseRequested => Some(Action::Quit),
+            WindowEvent::Resized(s) => {
+                if let Some(g) = self.gfx.as_mut() {
+                    if s.width > 0 && s.height > 0 {
+                        g.config.width = s.width;
+                        g.config.height = s.height;
+                        g.surface.configure(&g.gpu.device, &g.config);
+                        (g.color, g.depth) = targets(&g.gpu, &g.renderer, &g.config);
+                    }
+                }
+                None
+            }
+            WindowEvent::ModifiersChanged(m) => {
+                self.input.set_shift(m.state().shift_key());
+                None
+            }
+            WindowEvent::CursorMoved { position, .. } if !consumed => {
+                self.input.moved(position.x, position.y)
+            }
+            WindowEvent::MouseInput { state, button, .. } if !consumed => {
+                let b = match button {
+                    MouseButton::Left => Some(Button::Left),
+                    MouseButton::Right => Some(Button::Right),
+                    MouseButton::Middle => Some(Button::Middle),
+                    _ => None,
+                };
+                b.and_then(|b| self.input.button(b, *state == ElementState::Pressed, now))
+            }
+            WindowEvent::MouseWheel { delta, .. } if !consumed => self.input.wheel(match delta {
+                MouseScrollDelta::LineDelta(_, y) => *y as f64,
+                MouseScrollDelta::PixelDelta(p) => p.y / 50.0,
+            }),
+            WindowEvent::KeyboardInput { event: k, .. }
+                if !consumed && k.state == ElementState::Pressed =>
+            {
+                let key = match &k.logical_key {
+                    WKey::Named(NamedKey::Space) => Key::Space,
+                    WKey::Named(NamedKey::ArrowLeft) => Key::Left,
+                    WKey::Named(NamedKey::ArrowRight) => Key::Right,
+                    WKey::Named(NamedKey::Escape) => Key::Escape,
+                    WKey::Character(s) => s.chars().next().map_or(Key::Other, Key::Char),
+                    _ => Key::Other,
+                };
+                self.input.key(key)
+            }
+            WindowEvent::RedrawRequested => {
+                let dt = self.last_frame.elapsed().as_secs_f64();
+                self.last_frame = Instant::now();
+                self.play.advance(dt);
+                if let Some(o) = self.orbit.as_mut() {
+                    o.orbit(self.opts.orbit_per_frame);
+                }
+                self.draw();
+                self.frames += 1;
+                if self.opts.frames.is_some_and(|n| self.frames >= n) {
+                    if let Some(p) = self.opts.screenshot.clone() {
+                        if let Err(e) = self.save_screenshot(&p) {
+                            self.error = Some(e);
+                        }
+                    }
+                    el.exit();
+                }
+                None
+            }
+            _ => None,
+        };
+        if let Some(a) = action {
+            self.apply(a, el);
+            if let Some(g) = &self.gfx {
+                g.window.request_redraw();
+            }
+        }
+    }
+
+    fn about_to_wait(&mut self, _el: &ActiveEventLoop) {
+        if let Some(g) = &self.gfx {
+            if self.play.playing || self.opts.frames.is_some() || self.opts.orbit_per_frame != 0.0 {
+                g.window.request_redraw();
+            }
+        }
+    }
+}
+
+impl App {
+    fn open(&mut self, el: &ActiveEventLoop) -> Result<Gfx, String> {
+        let attrs = Window::default_attributes()
+            .with_title("slerpscope")
+            .with_inner_size(winit::dpi::PhysicalSize::new(
+                self.opts.size.0,
+                self.opts.size.1,
+            ));
+        let window = Arc::new(
+            el.create_window(attrs)
+                .map_err(|e| format!("cannot open a window: {e}"))?,
+        );
+        let api = Api::from_env()?;
+        let order: &[wgpu::Backends] = match api {
+            Api::Auto => &[wgpu::Backends::VULKAN, wgpu::Backends::GL],
+            Api::Vulkan => &[wgpu::Backends::VULKAN],
+            Api::Gl => &[wgpu::Backends::GL],
+        };
+        let mut last = String::from(crate::render::gpu::NO_ADAPTER);
+        for &b in order {
+            let mut desc =
+                wgpu::InstanceDescriptor::new_with_display_handle(Box::new(self.display.clone()));
+            desc.backends = b;
+            desc.flags = wgpu::InstanceFlags::empty();
+            let instance = wgpu::Instance::new(desc);
+            let Ok(surface) = instance.create_surface(window.clone()) else {
+                continue;
+            };
+            let adapter =
+                match pollster::block_on(instance.request_adapter(&wgpu::RequestAdapterOptions {
+                    compatible_surface: Some(&surface),
+                    ..Default::default()
+                })) {
+                    Ok(a) => a,
+                    Err(e) => {
+                        last = format!("no adapter for the window on {b:?}: {e}");
+                        continue;
+                    }
+                };
+            let caps = surface.get_capabilities(&adapter);
+            let gpu = Gpu::open(instance, adapter)?;
+            let format = caps
+                .formats
+                .iter()
+                .copied()
+                .find(|f| f.is_srgb())
+                .unwrap_or(caps.formats[0]);
+            let size = window.inner_size();
+            let config = wgpu::SurfaceConfiguration {
+                usage: wgpu::TextureUsages::RENDER_ATTACHMENT,
+                format,
+                color_space: Default::default(),
+                width: size.width.max(1),
+                height: size.height.max(1),
+                present_mode: wgpu::PresentMode::AutoVsync,
+                desired_maximum_frame_latency: 2,
+                alpha_mode: caps.alpha_modes[0],
+                view_formats: vec![],
+            };
+            surface.configure(&gpu.device, &config);
+            let renderer = Renderer::new(&gpu, format);
+            let evaluator = Evaluator::new(&gpu);
+            let (color, depth) = targets(&gpu, &renderer, &config);
+            let egui_ctx = egui::Context::default();
+            let mut fonts = egui::FontDefinitions::empty();
+            fonts.font_data.insert(
+                "dejavu".into(),
+                Arc::new(egui::FontData::from_static(text::FONT_BYTES)),
+            );
+            for fam in [egui::FontFamily::Proportional, egui::FontFamily::Monospace] {
+                fonts.families.entry(fam).or_default().push("dejavu".into());
+            }
+            egui_ctx.set_fonts(fonts);
+            let egui_state = egui_winit::State::new(
+                egui_ctx.clone(),
+                egui::ViewportId::ROOT,
+                &window,
+                Some(window.scale_factor() as f32),
+                window.theme(),
+                Some(gpu.device.limits().max_texture_dimension_2d as usize),
+            );
+            let egui_renderer = egui_wgpu::Renderer::new(
+                &gpu.device,
+                format,
+                egui_wgpu::RendererOptions::default(),
+            );
+            return Ok(Gfx {
+                window,
+                gpu,
+                surface,
+                config,
+                renderer,
+                evaluator,
+                color,
+                depth,
+                scene: None,
+                egui_ctx,
+                egui_state,
+                egui_renderer,
+            });
+        }
+        Err(last)
+    }
+}
+
+/// Whether a display is there to open a window on.
+pub fn has_display() -> bool {
+    std::env::var_os("DISPLAY").is_some_and(|d| !d.is_empty())
+        || std::env::var_os("WAYLAND_DISPLAY").is_some_and(|d| !d.is_empty())
+}
+
+/// Opens the viewer on `scene` and runs it until the window is closed.
+pub fn run(scene: SceneFile, opts: Options) -> Result<(), String> {
+    if !has_display() {
+        return Err("no display to open a window on (neither DISPLAY nor WAYLAND_DISPLAY is set); use `slerpscope render` for a picture or `slerpscope animate` for an animation".into());
+    }
+    ensure_runtime_dir();
+    let el = EventLoop::new().map_err(|e| format!("cannot connect to the display: {e}; use `slerpscope render` or `slerpscope animate` instead"))?;
+    el.set_control_flow(ControlFlow::Poll);
+    let edit = Edit::from_scene(&scene);
+    let mut app = App {
+        display: el.owned_display_handle(),
+        base: scene,
+        edit,
+        play: Playback::new(0.0),
+        opts: opts.clone(),
+        gfx: None,
+        orbit: None,
+        input: Input::default(),
+        start: Instant::now(),
+        last_frame: Instant::now(),
+        frames: 0,
+        error: None,
+        status: String::new(),
+    };
+    app.play.playing = opts.play;
+    el.run_app(&mut app)
+        .map_err(|e| format!("the window's event loop failed: {e}"))?;
+    match app.error {
+        Some(e) => Err(e),
+        None => Ok(()),
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn edits_become_scenes() {
+        let f = scene::parse("[[surface]]\nkind = \"sphere\"\n[[curve]]\nspace = \"sphere\"\nmethod = \"slerp\"\nkeys = [[1,0,0],[0,1,0]]\n").unwrap();
+        let mut e = Edit::from_scene(&f);
+        assert_eq!(
+            (e.space, e.method, e.keys.len()),
+            (Space::Sphere, Method::Slerp, 2)
+        );
+        e.space = Space::Hyperbolic;
+        e.keys = example_keys(Space::Hyperbolic);
+        e.normalize = true;
+        e.show_cone = true;
+        let s = e.to_scene(&f);
+        assert!(
+            s.surface.iter().any(|s| s.kind == "hyperbolic")
+                && s.surface.iter().any(|s| s.kind == "light-cone")
+        );
+        assert!(scene::build(&s).is_ok());
+        // a bad edit is an error of the scene, which the viewer shows and survives
+        e.keys[1] = vec![1.0, 2.0];
+        assert!(scene::build(&e.to_scene(&f)).unwrap_err().contains("key 1"));
+    }
+}

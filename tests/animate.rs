@@ -1,0 +1,175 @@
+//! `slerpscope animate`: frame count and size, frames that differ, and first and last frames
+//! that match single renders of the model at q(0) and q(1).
+
+mod common;
+
+use std::process::Command;
+
+fn example(name: &str) -> String {
+    format!("{}/examples/{name}", env!("CARGO_MANIFEST_DIR"))
+}
+
+fn run(args: &[&str], dir: &std::path::Path) -> std::process::Output {
+    Command::new(env!("CARGO_BIN_EXE_slerpscope"))
+        .args(args)
+        .current_dir(dir)
+        .output()
+        .unwrap()
+}
+
+#[test]
+fn gif_has_the_frames_asked_for() {
+    use image::AnimationDecoder;
+    let d = tempfile::tempdir().unwrap();
+    let o = run(
+        &[
+            "animate",
+            &example("airplane-quaternion.toml"),
+            "--output",
+            "a.gif",
+            "--frames",
+            "8",
+            "--size",
+            "96x80",
+            "--orbit",
+            "45",
+        ],
+        d.path(),
+    );
+    assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
+    assert!(
+        o.stderr.is_empty(),
+        "no progress bar when stderr is not a terminal"
+    );
+    let f = std::fs::File::open(d.path().join("a.gif")).unwrap();
+    let frames = image::codecs::gif::GifDecoder::new(std::io::BufReader::new(f))
+        .unwrap()
+        .into_frames()
+        .collect_frames()
+        .unwrap();
+    assert_eq!(frames.len(), 8);
+    assert!(frames.iter().all(|fr| fr.buffer().dimensions() == (96, 80)));
+    assert_ne!(
+        frames[0].buffer().as_raw(),
+        frames[4].buffer().as_raw(),
+        "the frames change"
+    );
+    let (n, dd) = frames[1].delay().numer_denom_ms();
+    assert!(
+        (n as f64 / dd as f64 - 1000.0 / 24.0).abs() < 10.5,
+        "24 fps: {n}/{dd} ms"
+    );
+}
+
+#[test]
+fn first_and_last_frames_match_single_renders() {
+    let d = tempfile::tempdir().unwrap();
+    // the example with a fixed camera, so that single renders are framed like the animation
+    let scene = std::fs::read_to_string(example("airplane-quaternion.toml")).unwrap()
+        + "\n[camera]\neye = [3.0, 2.2, 2.0]\ntarget = [0.0, 0.0, 0.0]\nup = [0.0, 0.0, 1.0]\nfov = 35.0\n";
+    std::fs::write(d.path().join("s.toml"), &scene).unwrap();
+    let o = run(
+        &[
+            "animate",
+            "s.toml",
+            "--output",
+            "f.png",
+            "--frames",
+            "5",
+            "--size",
+            "128x128",
+            "--backend",
+            "cpu",
+        ],
+        d.path(),
+    );
+    assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
+    let dir = d.path().join("f");
+    let names: Vec<_> = std::fs::read_dir(&dir)
+        .unwrap()
+        .map(|e| e.unwrap().file_name().into_string().unwrap())
+        .collect();
+    assert_eq!(names.len(), 5, "{names:?}");
+    let load = |n: &str| image::open(dir.join(n)).unwrap().to_rgba8().into_raw();
+    let (first, last) = (load("frame-0000.png"), load("frame-0004.png"));
+    // single renders: the model at q(0) with no curve drawn yet, and at q(3) with all of it
+    let single = |at: &str, hide: bool| {
+        let mut s = scene.replace("at = [0.0, 0.75, 1.5, 2.25, 3.0]", &format!("at = [{at}]"));
+        if hide {
+            s = s.replace(
+                "reference = [0.0, 0.0, 1.0]",
+                "reference = [0.0, 0.0, 1.0]\nhide_curve = true",
+            );
+        }
+        common::render(&s, 128).0
+    };
+    let (s0, s1) = (single("0.0", true), single("3.0", false));
+    let m0 = common::flip_mean(&first, &s0, 128, 128);
+    let m1 = common::flip_mean(&last, &s1, 128, 128);
+    let cross = common::flip_mean(&first, &s1, 128, 128);
+    assert!(
+        m0 < common::FLIP_THRESHOLD && m1 < common::FLIP_THRESHOLD,
+        "first {m0}, last {m1}"
+    );
+    assert!(
+        cross > 10.0 * common::FLIP_THRESHOLD,
+        "the comparison tells the frames apart: {cross}"
+    );
+}
+
+#[test]
+fn bad_animate_requests_are_refused() {
+    let d = tempfile::tempdir().unwrap();
+    std::fs::create_dir(d.path().join("taken")).unwrap();
+    for (args, needle) in [
+        (
+            vec![
+                "animate",
+                &*example("airplane-quaternion.toml"),
+                "--output",
+                "x.avi",
+            ],
+            "must end in .gif, .png",
+        ),
+        (
+            vec![
+                "animate",
+                &*example("airplane-quaternion.toml"),
+                "--output",
+                "taken.png",
+            ],
+            "already exists",
+        ),
+        (
+            vec![
+                "animate",
+                &*example("airplane-quaternion.toml"),
+                "--output",
+                "x.gif",
+                "--frames",
+                "0",
+            ],
+            "--frames 0",
+        ),
+        (
+            vec![
+                "animate",
+                &*example("airplane-quaternion.toml"),
+                "--output",
+                "x.gif",
+                "--fps",
+                "-1",
+            ],
+            "--fps -1",
+        ),
+    ] {
+        let o = run(&args, d.path());
+        let err = String::from_utf8_lossy(&o.stderr);
+        assert_eq!(o.status.code(), Some(2), "{args:?}");
+        assert!(
+            err.starts_with("error: ") && err.contains(needle) && err.lines().count() == 1,
+            "{args:?}: {err}"
+        );
+    }
+    assert_eq!(std::fs::read_dir(d.path()).unwrap().count(), 1);
+}
