@@ -23,6 +23,7 @@ pub mod algebra;
 pub mod arc;
 pub mod bezier;
 pub mod curve;
+pub mod dense;
 pub mod error;
 pub mod minkowski;
 mod num;

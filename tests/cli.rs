@@ -591,3 +591,44 @@ fn help_has_worked_examples() {
         assert!(t.contains("Example"), "{sub:?}: {t}");
     }
 }
+
+#[test]
+fn bench_json_has_the_documented_shape() {
+    let o = run(&["bench", "--json", "--samples", "500"]);
+    assert!(o.status.success(), "{}", stderr(&o));
+    let v: serde_json::Value = serde_json::from_str(&stdout(&o)).unwrap();
+    for table in ["euclidean", "minkowski"] {
+        let rows = v[table].as_array().unwrap();
+        let names: Vec<&str> = rows.iter().map(|r| r["method"].as_str().unwrap()).collect();
+        for m in [
+            "definition",
+            "sine",
+            "gram-schmidt",
+            "de-moivre",
+            "fast-de-moivre",
+            "dense-f64",
+            "dense-f32",
+            "glam-slerp",
+            "glam-dslerp",
+        ] {
+            assert!(names.contains(&m), "{table} lacks {m}: {names:?}");
+        }
+        for r in rows {
+            for k in [
+                "ns_per_sample",
+                "samples_per_s",
+                "ratio_to_definition",
+                "max_error",
+            ] {
+                assert!(
+                    r[k].as_f64().is_some_and(|x| x.is_finite() && x >= 0.0),
+                    "{table} {k}: {r}"
+                );
+            }
+        }
+        let def = rows.iter().find(|r| r["method"] == "definition").unwrap();
+        assert_eq!(def["ratio_to_definition"].as_f64(), Some(1.0));
+        let dense = rows.iter().find(|r| r["method"] == "dense-f64").unwrap();
+        assert!(dense["max_error"].as_f64().unwrap() < 1e-13);
+    }
+}

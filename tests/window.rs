@@ -61,7 +61,10 @@ fn display() -> Display {
             }
             std::thread::sleep(std::time::Duration::from_millis(50));
         }
-        let _ = Display { name: String::new(), child: Some(child) }; // killed and waited for
+        let _ = Display {
+            name: String::new(),
+            child: Some(child),
+        }; // killed and waited for
         panic!("Xvfb :{n} did not start");
     }
     panic!("no free X display number");

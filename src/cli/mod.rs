@@ -1,5 +1,6 @@
 //! The `slerpscope` command line.
 
+mod bench;
 mod output;
 #[cfg(feature = "render")]
 mod render;
@@ -33,6 +34,9 @@ enum Command {
     /// Approximate angular velocity V(q_i) of the sampled curve (thesis 2.1, 3.2)
     #[command(after_help = sample::VELOCITY_EXAMPLES)]
     Velocity(sample::VelocityArgs),
+    /// Measure the five methods, the fast kernels and glam's slerp (the thesis's Tables 2.1/3.1)
+    #[command(after_help = bench::BENCH_EXAMPLES)]
+    Bench(bench::BenchArgs),
     /// Render a scene (TOML file) or a curve to PNG on the GPU (Vulkan/lavapipe, else GL)
     #[cfg(feature = "render")]
     #[command(after_help = render::RENDER_EXAMPLES)]
@@ -199,6 +203,7 @@ pub fn run() -> ExitCode {
     let result = match cli.command {
         Command::Sample(a) => sample::run_sample(&a),
         Command::Velocity(a) => sample::run_velocity(&a),
+        Command::Bench(a) => bench::run_bench(&a),
         #[cfg(feature = "render")]
         Command::Render(a) => render::run_render(&a),
         #[cfg(feature = "render")]

@@ -1,0 +1,262 @@
+//! `slerpscope bench`: the thesis-shaped tables (2.1 Euclidean, 3.1 Minkowski) measured here.
+
+use clap::Args;
+use slerpscope::dense::{self, Isa};
+use slerpscope::slerp::{eval_arc, sample_arc, Variant};
+use slerpscope::{build_curve, Arc, Coords, Method, Point, Space, Squad};
+use std::hint::black_box;
+use std::time::{Duration, Instant};
+
+pub const BENCH_EXAMPLES: &str = "Examples:
+  slerpscope bench                      # both tables, N = 10000 samples between two keys
+  slerpscope bench --samples 1000000    # output out of cache
+  slerpscope bench --json > bench.json";
+
+#[derive(Args, Debug)]
+pub struct BenchArgs {
+    /// Samples per curve (N)
+    #[arg(long, value_name = "N", default_value_t = 10_000)]
+    pub samples: usize,
+    /// One JSON object {"euclidean": [...], "minkowski": [...]} instead of the tables
+    #[arg(long)]
+    pub json: bool,
+}
+
+struct Row {
+    method: String,
+    ns: f64,
+    err: f64,
+}
+
+/// The fastest of repeated runs of `f` (≥ 120 ms of runs), in ns per sample.
+fn time(n: usize, mut f: impl FnMut()) -> f64 {
+    f();
+    let mut best = f64::INFINITY;
+    let start = Instant::now();
+    let mut runs = 0;
+    while start.elapsed() < Duration::from_millis(120) || runs < 3 {
+        let t = Instant::now();
+        f();
+        best = best.min(t.elapsed().as_secs_f64());
+        runs += 1;
+    }
+    best * 1e9 / n as f64
+}
+
+fn keys(space: Space) -> (Coords, Coords) {
+    let nrm = |q: [f64; 4]| {
+        let n = q.iter().map(|v| v * v).sum::<f64>().sqrt();
+        q.map(|v| v / n)
+    };
+    match space {
+        Space::Quaternion => (nrm([0.9, 0.1, -0.3, 0.3]), nrm([0.2, 0.7, 0.5, -0.45])),
+        _ => {
+            let (r0, r1) = (0.3f64, 2.0f64);
+            (
+                [0.0, r0.cosh(), r0.sinh(), 0.0],
+                [0.0, r1.cosh(), r1.sinh() * 0.6, r1.sinh() * 0.8],
+            )
+        }
+    }
+}
+
+/// Largest error of `got[k]` against the f64 definition, relative to max(1, |q|).
+fn max_err<T: Copy + Into<f64>>(arc: &Arc, n: usize, got: &[[T; 4]]) -> f64 {
+    let step = (n / 4000).max(1);
+    (0..got.len())
+        .step_by(step)
+        .chain(std::iter::once(got.len() - 1))
+        .map(|k| {
+            let r = eval_arc(arc, Variant::Definition, k as f64 / n as f64);
+            let s = r.iter().fold(1.0f64, |m, v| m.max(v.abs()));
+            (0..4)
+                .map(|i| (got[k][i].into() - r[i]).abs())
+                .fold(0.0, f64::max)
+                / s
+        })
+        .fold(0.0, f64::max)
+}
+
+fn table(space: Space, n: usize) -> Vec<Row> {
+    let (a, b) = keys(space);
+    let arc = Arc::new(space, a, b).unwrap();
+    let mut rows = Vec::new();
+    let mut out: Vec<Coords> = Vec::with_capacity(n + 1);
+    for v in Variant::ALL {
+        let ns = time(n + 1, || {
+            out.clear();
+            sample_arc(black_box(&arc), v, n, 0..n + 1, &mut out);
+        });
+        rows.push(Row {
+            method: v.name().into(),
+            ns,
+            err: max_err(&arc, n, &out),
+        });
+    }
+    let isa = Isa::detect();
+    let da = dense::DenseArc::new(&arc, n);
+    let mut o64 = vec![[0.0f64; 4]; n + 1];
+    let ns = time(n + 1, || {
+        dense::slerp_with(isa, black_box(&da), 0, &mut o64)
+    });
+    rows.push(Row {
+        method: "dense-f64".into(),
+        ns,
+        err: max_err(&arc, n, &o64),
+    });
+    let mut o32 = vec![[0.0f32; 4]; n + 1];
+    let ns = time(n + 1, || {
+        dense::slerp_with(isa, black_box(&da), 0, &mut o32)
+    });
+    rows.push(Row {
+        method: "dense-f32".into(),
+        ns,
+        err: max_err(&arc, n, &o32),
+    });
+    // squad through four keys, one segment's worth of samples per segment
+    let sq_keys: Vec<Vec<f64>> = if space == Space::Quaternion {
+        vec![
+            a.to_vec(),
+            b.to_vec(),
+            vec![0.5, 0.5, 0.5, 0.5],
+            vec![0.1, 0.9, 0.3, -0.3],
+        ]
+    } else {
+        let h = |r: f64, t: f64| vec![r.cosh(), r.sinh() * t.cos(), r.sinh() * t.sin()];
+        vec![h(1.0, -0.75), h(0.55, 0.2), h(1.1, 0.95), h(0.85, 1.9)]
+    };
+    let pts = Point::parse_keys(space, &sq_keys, true).unwrap();
+    let squad = Squad::new(&pts, Variant::DeMoivre).unwrap();
+    let per = n.div_ceil(3).max(1);
+    if space == Space::Quaternion {
+        let mut o = vec![[0.0f32; 4]; per];
+        let ns = time(3 * per, || {
+            for i in 0..3 {
+                dense::squad_with(isa, black_box(&squad), i, per, &mut o);
+            }
+        });
+        dense::squad_with(isa, &squad, 1, per, &mut o);
+        let err = (0..per)
+            .step_by((per / 2000).max(1))
+            .map(|k| {
+                use slerpscope::Curve;
+                let r = squad.eval(1, k as f64 / per as f64).unwrap();
+                (0..4)
+                    .map(|i| (o[k][i] as f64 - r[i]).abs())
+                    .fold(0.0, f64::max)
+            })
+            .fold(0.0, f64::max);
+        rows.push(Row {
+            method: "dense-f32-squad".into(),
+            ns,
+            err,
+        });
+    } else {
+        use slerpscope::Curve;
+        let c = build_curve(Method::Squad, &pts, Variant::DeMoivre).unwrap();
+        let mut o = Vec::with_capacity(per);
+        let ns = time(3 * per, || {
+            for i in 0..3 {
+                o.clear();
+                c.sample_range(i, per, 0..per, &mut o).unwrap();
+            }
+        });
+        let _ = squad.segment_count();
+        rows.push(Row {
+            method: "squad (msquad, f64)".into(),
+            ns,
+            err: 0.0,
+        });
+    }
+    // glam: one slerp call per sample between the S³ keys
+    let (qa, qb) = keys(Space::Quaternion);
+    let s3 = Arc::new(Space::Quaternion, qa, qb).unwrap();
+    let fa = glam::Quat::from_xyzw(qa[1] as f32, qa[2] as f32, qa[3] as f32, qa[0] as f32);
+    let fb = glam::Quat::from_xyzw(qb[1] as f32, qb[2] as f32, qb[3] as f32, qb[0] as f32);
+    let mut gv: Vec<glam::Quat> = Vec::with_capacity(n + 1);
+    let ns = time(n + 1, || {
+        gv.clear();
+        let inv = 1.0 / n as f32;
+        gv.extend((0..=n).map(|k| black_box(fa).slerp(black_box(fb), k as f32 * inv)));
+    });
+    let g32: Vec<[f32; 4]> = gv.iter().map(|q| [q.w, q.x, q.y, q.z]).collect();
+    rows.push(Row {
+        method: "glam-slerp".into(),
+        ns,
+        err: max_err(&s3, n, &g32),
+    });
+    let da64 = glam::DQuat::from_xyzw(qa[1], qa[2], qa[3], qa[0]);
+    let db64 = glam::DQuat::from_xyzw(qb[1], qb[2], qb[3], qb[0]);
+    let mut dv: Vec<glam::DQuat> = Vec::with_capacity(n + 1);
+    let ns = time(n + 1, || {
+        dv.clear();
+        let inv = 1.0 / n as f64;
+        dv.extend((0..=n).map(|k| black_box(da64).slerp(black_box(db64), k as f64 * inv)));
+    });
+    let g64: Vec<[f64; 4]> = dv.iter().map(|q| [q.w, q.x, q.y, q.z]).collect();
+    rows.push(Row {
+        method: "glam-dslerp".into(),
+        ns,
+        err: max_err(&s3, n, &g64),
+    });
+    rows
+}
+
+pub fn run_bench(a: &BenchArgs) -> Result<(), String> {
+    if a.samples < 2 || a.samples > 20_000_000 {
+        return Err(format!("--samples {} is outside 2..20000000", a.samples));
+    }
+    let n = a.samples;
+    let e = table(Space::Quaternion, n);
+    let m = table(Space::Hyperbolic, n);
+    let def = |rows: &[Row]| {
+        rows.iter()
+            .find(|r| r.method == "definition")
+            .map_or(1.0, |r| r.ns)
+    };
+    if a.json {
+        let js = |rows: &[Row]| {
+            let d = def(rows);
+            serde_json::Value::Array(
+                rows.iter()
+                    .map(|r| {
+                        serde_json::json!({
+                            "method": r.method,
+                            "ns_per_sample": r.ns,
+                            "samples_per_s": 1e9 / r.ns,
+                            "ratio_to_definition": d / r.ns,
+                            "max_error": r.err,
+                        })
+                    })
+                    .collect(),
+            )
+        };
+        let v = serde_json::json!({ "samples": n, "isa": format!("{:?}", Isa::detect()), "euclidean": js(&e), "minkowski": js(&m) });
+        println!("{v}");
+        return Ok(());
+    }
+    for (title, rows) in [
+        ("Euclidean: slerp on S³ (Table 2.1)", &e),
+        ("Minkowski: MSlerp on H₀² (Table 3.1)", &m),
+    ] {
+        let d = def(rows);
+        println!("{title}, N = {n}, {:?}", Isa::detect());
+        println!(
+            "{:<22} {:>12} {:>14} {:>10} {:>11}",
+            "method", "ns/sample", "samples/s", "÷ def.", "max error"
+        );
+        for r in rows.iter() {
+            println!(
+                "{:<22} {:>12.3} {:>14.3e} {:>9.1}× {:>11.1e}",
+                r.method,
+                r.ns,
+                1e9 / r.ns,
+                d / r.ns,
+                r.err
+            );
+        }
+        println!();
+    }
+    println!("(glam rows: glam's per-sample slerp between the S³ keys, in both tables; errors against the f64 definition; the Minkowski squad row is the f64 path)");
+    Ok(())
+}

@@ -1,0 +1,667 @@
+//! Dense evaluation at memory speed: the samples `q(k/N)` of a slerp / MSlerp (and of squad)
+//! written straight into an output slice of f32 or f64 quaternions.
+//!
+//! **Method.** `q(h) = a(h) q₀ + b(h) u` (SPEC §3) with `(a, b·sin θ) = Zᵏ`, the powers of the
+//! unit complex, dual or split-complex number `Z = (cos δ, sin δ)` (`δ = θ/N`). The powers are
+//! produced by [`LANES`] independent De Moivre recurrences in f64 — lane `l` computes
+//! `Z^(l + LANES·j)` by multiplying with `Z^LANES` — so that the loop over the lanes is a
+//! vector loop with no dependency between its iterations; the samples are then formed as
+//! `a q₀ + b u` and rounded once to the output type. Every [`RESEED`] samples the lanes are
+//! re-seeded from `sin`/`cos` (or `sinh`/`cosh`) of the exact angle, so no error accumulates
+//! with N.
+//!
+//! **Error bound.** A lane makes at most `RESEED/LANES = 512` steps from an exact seed; each
+//! step adds at most about `3ε·|Zᵏ|` (ε = 2⁻⁵³), so the powers are within `1.6e-13·|Zᵏ|` and a
+//! sample is within `(1.6e-13 + 2ε)·(|a||q₀| + |b||u|)` of the exact value before the final
+//! rounding: ≤ 1e-13 in angle for f64 output on S³, and the f32 rounding (≤ 2⁻²⁴ per
+//! component) dominates for f32 output: ≤ 6e-8 in angle. `tests/dense.rs` measures both for N
+//! up to 10⁷.
+//!
+//! **Portability.** Plain Rust loops written for auto-vectorisation, compiled three times
+//! (baseline, AVX2, AVX-512 where the CPU has them, picked at run time). There is no FMA
+//! contraction in Rust, so all three perform the same IEEE operations in the same order and
+//! give bit-identical answers (`tests/dense.rs` checks this).
+
+use crate::arc::{Arc, Regime};
+use crate::slerp::Variant;
+use crate::space::Coords;
+use crate::squad::Squad;
+
+/// Independent recurrences (vector lanes).
+pub const LANES: usize = 8;
+/// Samples between exact re-seeds.
+pub const RESEED: usize = 4096;
+/// Samples per inner block (coefficients kept in L1).
+const BLOCK: usize = 256;
+
+/// An output component type.
+pub trait Component: Copy + Default + Send + Sync + 'static {
+    fn from_f64(v: f64) -> Self;
+
+    /// [`combine`] with non-temporal (streaming) stores where the CPU and the output allow
+    /// it; `false` when not done. Same operations, same answers.
+    #[inline(always)]
+    fn combine_streaming(
+        _q0: &[f64; 4],
+        _us: &[f64; 4],
+        _a: &[f64],
+        _b: &[f64],
+        _out: &mut [[Self; 4]],
+    ) -> bool {
+        false
+    }
+}
+
+/// Outputs of at least this many samples (32 MB of f32) bypass the caches (streaming stores,
+/// f32 on x86-64).
+pub const STREAM_FROM: usize = 1 << 21;
+
+impl Component for f32 {
+    #[inline(always)]
+    fn from_f64(v: f64) -> Self {
+        v as f32
+    }
+
+    #[inline(always)]
+    fn combine_streaming(
+        q0: &[f64; 4],
+        us: &[f64; 4],
+        a: &[f64],
+        b: &[f64],
+        out: &mut [[f32; 4]],
+    ) -> bool {
+        #[cfg(target_arch = "x86_64")]
+        {
+            if std::arch::is_x86_feature_detected!("avx") && (out.as_ptr() as usize) % 16 == 0 {
+                // SAFETY: AVX is present (checked above), `out` is 16-byte aligned, and the
+                // loop stays inside `out`, `a` and `b`.
+                unsafe { stream_f32(q0, us, a, b, out) };
+                return true;
+            }
+        }
+        let _ = (q0, us, a, b, out);
+        false
+    }
+}
+
+/// `out[k] = (a[k] q₀ + b[k] u_s) as f32` with `_mm_stream_ps`: the operations of
+/// [`combine`] (two products, one sum, one rounding to f32), in the same order.
+#[cfg(target_arch = "x86_64")]
+#[target_feature(enable = "avx")]
+unsafe fn stream_f32(q0: &[f64; 4], us: &[f64; 4], a: &[f64], b: &[f64], out: &mut [[f32; 4]]) {
+    use std::arch::x86_64::*;
+    let q = _mm256_loadu_pd(q0.as_ptr());
+    let u = _mm256_loadu_pd(us.as_ptr());
+    let n = out.len().min(a.len()).min(b.len());
+    let p = out.as_mut_ptr() as *mut f32;
+    for k in 0..n {
+        let r = _mm256_add_pd(
+            _mm256_mul_pd(_mm256_set1_pd(*a.get_unchecked(k)), q),
+            _mm256_mul_pd(_mm256_set1_pd(*b.get_unchecked(k)), u),
+        );
+        _mm_stream_ps(p.add(4 * k), _mm256_cvtpd_ps(r));
+    }
+    _mm_sfence();
+}
+
+impl Component for f64 {
+    #[inline(always)]
+    fn from_f64(v: f64) -> Self {
+        v
+    }
+}
+
+/// The implementation picked at run time.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum Isa {
+    Baseline,
+    Avx2,
+    Avx512,
+}
+
+impl Isa {
+    /// The best the CPU supports (`SLERPSCOPE_ISA=baseline|avx2|avx512` caps it).
+    pub fn detect() -> Isa {
+        let cap = std::env::var("SLERPSCOPE_ISA").ok();
+        #[cfg(target_arch = "x86_64")]
+        {
+            let want = |n: &str| {
+                cap.as_deref()
+                    .is_none_or(|c| c == n || (n == "avx2" && c == "avx512"))
+            };
+            if want("avx512") && std::arch::is_x86_feature_detected!("avx512f") {
+                return Isa::Avx512;
+            }
+            if want("avx2") && std::arch::is_x86_feature_detected!("avx2") {
+                return Isa::Avx2;
+            }
+        }
+        let _ = cap;
+        Isa::Baseline
+    }
+}
+
+/// Everything the kernel needs of one arc sampled `n` times.
+#[derive(Clone, Copy, Debug)]
+pub struct DenseArc {
+    q0: [f64; 4],
+    /// `u / sin θ` (`u / sinh φ`; `u` parabolic), so that `q = a q₀ + s·u_s`.
+    us: [f64; 4],
+    sigma: f64,
+    regime: Regime,
+    delta: f64,
+    end: [f64; 4],
+    n: usize,
+}
+
+impl DenseArc {
+    pub fn new(arc: &Arc, n: usize) -> DenseArc {
+        let s1 = arc.regime.trig(arc.angle).1;
+        DenseArc {
+            q0: arc.q0,
+            us: arc.u.map(|v| v / s1),
+            sigma: match arc.regime {
+                Regime::Elliptic => -1.0,
+                Regime::Parabolic => 0.0,
+                Regime::Hyperbolic => 1.0,
+            },
+            regime: arc.regime,
+            delta: arc.angle / n as f64,
+            end: arc.q1,
+            n,
+        }
+    }
+}
+
+/// `(cos, sin)` of the regime at `x`, exactly (libm).
+#[inline]
+fn exact(regime: Regime, x: f64) -> (f64, f64) {
+    regime.trig(x)
+}
+
+/// The coefficients `(a_k, s_k)` of samples `k0 .. k0+len` (`len ≤ BLOCK`), given the lane
+/// states at `k0` (`c[l], s[l] = Z^(k0+l)`) and `Z^LANES = (cl, sl)`; leaves the states at
+/// `k0 + len` (rounded up to a multiple of LANES).
+#[inline(always)]
+#[allow(clippy::too_many_arguments)]
+fn coefficients(
+    c: &mut [f64; LANES],
+    s: &mut [f64; LANES],
+    cl: f64,
+    sl: f64,
+    sigma: f64,
+    a: &mut [f64; BLOCK],
+    b: &mut [f64; BLOCK],
+    len: usize,
+) {
+    let steps = len.div_ceil(LANES);
+    for j in 0..steps {
+        let (aa, bb) = (
+            &mut a[j * LANES..j * LANES + LANES],
+            &mut b[j * LANES..j * LANES + LANES],
+        );
+        for l in 0..LANES {
+            aa[l] = c[l];
+            bb[l] = s[l];
+            let (cn, sn) = (c[l] * cl + sigma * (s[l] * sl), s[l] * cl + c[l] * sl);
+            c[l] = cn;
+            s[l] = sn;
+        }
+    }
+}
+
+/// `out[k] = a[k] q₀ + b[k] u_s`, rounded to `T`.
+#[inline(always)]
+fn combine<T: Component>(q0: &[f64; 4], us: &[f64; 4], a: &[f64], b: &[f64], out: &mut [[T; 4]]) {
+    for ((o, &ak), &bk) in out.iter_mut().zip(a).zip(b) {
+        *o = [
+            T::from_f64(ak * q0[0] + bk * us[0]),
+            T::from_f64(ak * q0[1] + bk * us[1]),
+            T::from_f64(ak * q0[2] + bk * us[2]),
+            T::from_f64(ak * q0[3] + bk * us[3]),
+        ];
+    }
+}
+
+#[inline(always)]
+fn slerp_generic<T: Component>(arc: &DenseArc, k_start: usize, out: &mut [[T; 4]]) {
+    let mut a = [0.0f64; BLOCK];
+    let mut b = [0.0f64; BLOCK];
+    let (cl, sl) = exact(arc.regime, arc.delta * LANES as f64);
+    let stream = out.len() >= STREAM_FROM;
+    let mut k = k_start;
+    let mut done = 0;
+    while done < out.len() {
+        // re-seed exactly at multiples of RESEED (and at the start)
+        let mut c = [0.0; LANES];
+        let mut s = [0.0; LANES];
+        for l in 0..LANES {
+            (c[l], s[l]) = exact(arc.regime, (k + l) as f64 * arc.delta);
+        }
+        let stop = ((k / RESEED + 1) * RESEED).min(k_start + out.len());
+        while k < stop {
+            let len = (stop - k).min(BLOCK);
+            coefficients(&mut c, &mut s, cl, sl, arc.sigma, &mut a, &mut b, len);
+            let o = &mut out[done..done + len];
+            if !(stream && T::combine_streaming(&arc.q0, &arc.us, &a[..len], &b[..len], o)) {
+                combine(&arc.q0, &arc.us, &a[..len], &b[..len], o);
+            }
+            done += len;
+            k += len;
+        }
+    }
+    // the end point is the key itself
+    if k_start + out.len() == arc.n + 1 {
+        if let Some(last) = out.last_mut() {
+            *last = arc.end.map(T::from_f64);
+        }
+    }
+}
+
+#[cfg(target_arch = "x86_64")]
+#[target_feature(enable = "avx2")]
+unsafe fn slerp_avx2<T: Component>(arc: &DenseArc, k0: usize, out: &mut [[T; 4]]) {
+    slerp_generic(arc, k0, out)
+}
+
+#[cfg(target_arch = "x86_64")]
+#[target_feature(enable = "avx512f")]
+unsafe fn slerp_avx512<T: Component>(arc: &DenseArc, k0: usize, out: &mut [[T; 4]]) {
+    slerp_generic(arc, k0, out)
+}
+
+/// Samples `k0 .. k0 + out.len()` of `arc` (at `h = k/n`) into `out`, with `isa`.
+pub fn slerp_with<T: Component>(isa: Isa, arc: &DenseArc, k0: usize, out: &mut [[T; 4]]) {
+    match isa {
+        #[cfg(target_arch = "x86_64")]
+        // SAFETY: `Isa::detect` returns Avx2/Avx512 only when the CPU has the feature.
+        Isa::Avx2 if std::arch::is_x86_feature_detected!("avx2") => unsafe {
+            slerp_avx2(arc, k0, out)
+        },
+        #[cfg(target_arch = "x86_64")]
+        // SAFETY: as above.
+        Isa::Avx512 if std::arch::is_x86_feature_detected!("avx512f") => unsafe {
+            slerp_avx512(arc, k0, out)
+        },
+        _ => slerp_generic(arc, k0, out),
+    }
+}
+
+/// Samples `k = 0 .. out.len()` of one arc sampled `n` times (`out.len() ≤ n + 1`) with the
+/// best implementation of this CPU.
+pub fn slerp_into<T: Component>(arc: &Arc, n: usize, out: &mut [[T; 4]]) {
+    slerp_with(Isa::detect(), &DenseArc::new(arc, n), 0, out)
+}
+
+// ---------------------------------------------------------------------------------------
+// Squad: the two inner slerps densely, the outer slerp by branch-free polynomials
+
+/// `atan t` for `t ∈ [0, 1]` in f64: `t > tan π/8` is reduced by `π/4 + atan((t−1)/(t+1))`,
+/// then halved by `atan w = 2 atan(w / (1 + √(1 + w²)))` to `|w| ≤ 0.2`, and the Taylor series
+/// to `w²³` (truncation < 1e-17).
+#[inline(always)]
+pub fn atan_unit(t: f64) -> f64 {
+    let big = t > 0.414_213_562_373_095_1;
+    let w = if big { (t - 1.0) / (t + 1.0) } else { t };
+    let base = if big {
+        std::f64::consts::FRAC_PI_4
+    } else {
+        0.0
+    };
+    let w = w / (1.0 + (1.0 + w * w).sqrt());
+    let z = w * w;
+    // Horner in z of Σ (−1)^k z^k / (2k+1), k = 0..11
+    const C: [f64; 12] = [
+        1.0,
+        -1.0 / 3.0,
+        1.0 / 5.0,
+        -1.0 / 7.0,
+        1.0 / 9.0,
+        -1.0 / 11.0,
+        1.0 / 13.0,
+        -1.0 / 15.0,
+        1.0 / 17.0,
+        -1.0 / 19.0,
+        1.0 / 21.0,
+        -1.0 / 23.0,
+    ];
+    let mut h = C[11];
+    for &c in C[..11].iter().rev() {
+        h = c + z * h;
+    }
+    base + 2.0 * w * h
+}
+
+/// `atan2(y, x)` for `y ≥ 0`, branch-free.
+#[inline(always)]
+pub fn atan2_pos(y: f64, x: f64) -> f64 {
+    let ax = x.abs();
+    let (num, den) = if y <= ax { (y, ax) } else { (ax, y) };
+    let r = if den > 0.0 { atan_unit(num / den) } else { 0.0 };
+    let a = if y <= ax {
+        r
+    } else {
+        std::f64::consts::FRAC_PI_2 - r
+    };
+    if x < 0.0 {
+        std::f64::consts::PI - a
+    } else {
+        a
+    }
+}
+
+/// `(cos x, sin x)` for `|x| ≤ π/2` in f64: reduced to `|r| ≤ π/4` by the quarter turn, Taylor
+/// to `r¹⁸` / `r¹⁹` (truncation < 2e-17).
+#[inline(always)]
+pub fn cos_sin(x: f64) -> (f64, f64) {
+    let q = x > std::f64::consts::FRAC_PI_4;
+    let r = if q {
+        std::f64::consts::FRAC_PI_2 - x
+    } else {
+        x
+    };
+    let z = r * r;
+    // Horner with the exact reciprocal factorials
+    const CC: [f64; 10] = [
+        1.0,
+        -0.5,
+        1.0 / 24.0,
+        -1.0 / 720.0,
+        1.0 / 40320.0,
+        -1.0 / 3628800.0,
+        1.0 / 479001600.0,
+        -1.0 / 87178291200.0,
+        1.0 / 20922789888000.0,
+        -1.0 / 6402373705728000.0,
+    ];
+    const SS: [f64; 10] = [
+        1.0,
+        -1.0 / 6.0,
+        1.0 / 120.0,
+        -1.0 / 5040.0,
+        1.0 / 362880.0,
+        -1.0 / 39916800.0,
+        1.0 / 6227020800.0,
+        -1.0 / 1307674368000.0,
+        1.0 / 355687428096000.0,
+        -1.0 / 121645100408832000.0,
+    ];
+    let mut hc = CC[9];
+    let mut hs = SS[9];
+    for k in (0..9).rev() {
+        hc = CC[k] + z * hc;
+        hs = SS[k] + z * hs;
+    }
+    let (c, s) = (hc, r * hs);
+    if q {
+        (s, c)
+    } else {
+        (c, s)
+    }
+}
+
+/// The outer slerp of squad, `slerp(a, b, τ)` on S³ or S² (definite form, no sign flip),
+/// branch-free in f64.
+#[inline(always)]
+fn outer(a: &[f64; 4], b: &[f64; 4], tau: f64) -> [f64; 4] {
+    let c = a[0] * b[0] + a[1] * b[1] + a[2] * b[2] + a[3] * b[3];
+    let u = [
+        b[0] - c * a[0],
+        b[1] - c * a[1],
+        b[2] - c * a[2],
+        b[3] - c * a[3],
+    ];
+    let n = (u[0] * u[0] + u[1] * u[1] + u[2] * u[2] + u[3] * u[3]).sqrt();
+    let th = atan2_pos(n, c);
+    let (ct, st) = cos_sin(tau * th);
+    // sin(τθ)/sin θ with sin θ = n/√(c² + n²); → τ as θ → 0
+    let s1 = n / (c * c + n * n).sqrt();
+    let k = if n > 1e-300 { st / s1 } else { tau };
+    [
+        ct * a[0] + k * u[0],
+        ct * a[1] + k * u[1],
+        ct * a[2] + k * u[2],
+        ct * a[3] + k * u[3],
+    ]
+}
+
+// The same functions on four lanes at once (`wide::f64x4`, exact IEEE operations per lane,
+// no fused multiply-add): the very operations of the scalar versions above, so both give
+// the same answers.
+use wide::f64x4;
+
+#[inline(always)]
+fn atan_unit_x4(t: f64x4) -> f64x4 {
+    let one = f64x4::splat(1.0);
+    let big = t.simd_gt(f64x4::splat(0.414_213_562_373_095_1));
+    let w = big.bitselect((t - one) / (t + one), t);
+    let base = big.bitselect(f64x4::splat(std::f64::consts::FRAC_PI_4), f64x4::splat(0.0));
+    let w = w / (one + (one + w * w).sqrt());
+    let z = w * w;
+    const C: [f64; 12] = [
+        1.0,
+        -1.0 / 3.0,
+        1.0 / 5.0,
+        -1.0 / 7.0,
+        1.0 / 9.0,
+        -1.0 / 11.0,
+        1.0 / 13.0,
+        -1.0 / 15.0,
+        1.0 / 17.0,
+        -1.0 / 19.0,
+        1.0 / 21.0,
+        -1.0 / 23.0,
+    ];
+    let mut h = f64x4::splat(C[11]);
+    for &c in C[..11].iter().rev() {
+        h = f64x4::splat(c) + z * h;
+    }
+    base + f64x4::splat(2.0) * w * h
+}
+
+#[inline(always)]
+fn atan2_pos_x4(y: f64x4, x: f64x4) -> f64x4 {
+    let ax = x.abs();
+    let le = y.simd_le(ax);
+    let (num, den) = (le.bitselect(y, ax), le.bitselect(ax, y));
+    let pos = den.simd_gt(f64x4::splat(0.0));
+    let r = pos.bitselect(
+        atan_unit_x4(num / pos.bitselect(den, f64x4::splat(1.0))),
+        f64x4::splat(0.0),
+    );
+    let a = le.bitselect(r, f64x4::splat(std::f64::consts::FRAC_PI_2) - r);
+    x.simd_lt(f64x4::splat(0.0))
+        .bitselect(f64x4::splat(std::f64::consts::PI) - a, a)
+}
+
+#[inline(always)]
+fn cos_sin_x4(x: f64x4) -> (f64x4, f64x4) {
+    let q = x.simd_gt(f64x4::splat(std::f64::consts::FRAC_PI_4));
+    let r = q.bitselect(f64x4::splat(std::f64::consts::FRAC_PI_2) - x, x);
+    let z = r * r;
+    const CC: [f64; 10] = [
+        1.0,
+        -0.5,
+        1.0 / 24.0,
+        -1.0 / 720.0,
+        1.0 / 40320.0,
+        -1.0 / 3628800.0,
+        1.0 / 479001600.0,
+        -1.0 / 87178291200.0,
+        1.0 / 20922789888000.0,
+        -1.0 / 6402373705728000.0,
+    ];
+    const SS: [f64; 10] = [
+        1.0,
+        -1.0 / 6.0,
+        1.0 / 120.0,
+        -1.0 / 5040.0,
+        1.0 / 362880.0,
+        -1.0 / 39916800.0,
+        1.0 / 6227020800.0,
+        -1.0 / 1307674368000.0,
+        1.0 / 355687428096000.0,
+        -1.0 / 121645100408832000.0,
+    ];
+    let mut hc = f64x4::splat(CC[9]);
+    let mut hs = f64x4::splat(SS[9]);
+    for k in (0..9).rev() {
+        hc = f64x4::splat(CC[k]) + z * hc;
+        hs = f64x4::splat(SS[k]) + z * hs;
+    }
+    let (c, s) = (hc, r * hs);
+    (q.bitselect(s, c), q.bitselect(c, s))
+}
+
+/// [`outer`] on four samples.
+#[inline(always)]
+fn outer_x4(a: [f64x4; 4], b: [f64x4; 4], tau: f64x4) -> [f64x4; 4] {
+    let c = a[0] * b[0] + a[1] * b[1] + a[2] * b[2] + a[3] * b[3];
+    let u = [
+        b[0] - c * a[0],
+        b[1] - c * a[1],
+        b[2] - c * a[2],
+        b[3] - c * a[3],
+    ];
+    let n = (u[0] * u[0] + u[1] * u[1] + u[2] * u[2] + u[3] * u[3]).sqrt();
+    let th = atan2_pos_x4(n, c);
+    let (ct, st) = cos_sin_x4(tau * th);
+    let s1 = n / (c * c + n * n).sqrt();
+    let tiny = n.simd_gt(f64x4::splat(1e-300));
+    let k = tiny.bitselect(st / tiny.bitselect(s1, f64x4::splat(1.0)), tau);
+    [
+        ct * a[0] + k * u[0],
+        ct * a[1] + k * u[1],
+        ct * a[2] + k * u[2],
+        ct * a[3] + k * u[3],
+    ]
+}
+
+/// Squad's outer slerp over a run of samples (`a[i]`, `b[i]`, parameter `tau[i]`), four at a
+/// time; the result replaces `a`.
+#[inline(always)]
+fn outer_run(a: &mut [[f64; 4]], b: &[[f64; 4]], tau: &[f64]) {
+    let len = tau.len();
+    let full = len / 4 * 4;
+    for i in (0..full).step_by(4) {
+        let lane = |v: &[[f64; 4]], c: usize| {
+            f64x4::from([v[i][c], v[i + 1][c], v[i + 2][c], v[i + 3][c]])
+        };
+        let av = [lane(a, 0), lane(a, 1), lane(a, 2), lane(a, 3)];
+        let bv = [lane(b, 0), lane(b, 1), lane(b, 2), lane(b, 3)];
+        let r = outer_x4(
+            av,
+            bv,
+            f64x4::from([tau[i], tau[i + 1], tau[i + 2], tau[i + 3]]),
+        );
+        let r = r.map(|x| x.to_array());
+        for j in 0..4 {
+            a[i + j] = [r[0][j], r[1][j], r[2][j], r[3][j]];
+        }
+    }
+    for i in full..len {
+        a[i] = outer(&a[i], &b[i], tau[i]);
+    }
+}
+
+#[inline(always)]
+fn squad_generic<T: Component>(key: &DenseArc, inner: &DenseArc, out: &mut [[T; 4]]) {
+    let n = key.n;
+    // the two inner slerps, RESEED samples at a time (one exact seed per run), then the
+    // outer slerp as one straight-line vector loop over the samples
+    let chunk = RESEED.min(out.len().max(1));
+    let mut qa = vec![[0.0f64; 4]; chunk];
+    let mut qb = vec![[0.0f64; 4]; chunk];
+    let mut tau = vec![0.0; chunk];
+    let inv_n = 1.0 / n as f64;
+    let mut k = 0;
+    while k < out.len() {
+        let len = (out.len() - k).min(chunk);
+        slerp_generic(key, k, &mut qa[..len]);
+        slerp_generic(inner, k, &mut qb[..len]);
+        for (i, t) in tau[..len].iter_mut().enumerate() {
+            let h = (k + i) as f64 * inv_n;
+            *t = 2.0 * h * (1.0 - h);
+        }
+        outer_run(&mut qa[..len], &qb[..len], &tau[..len]);
+        for (o, q) in out[k..k + len].iter_mut().zip(&qa) {
+            *o = q.map(T::from_f64);
+        }
+        k += len;
+    }
+    if out.len() == n + 1 {
+        if let Some(last) = out.last_mut() {
+            *last = key.end.map(T::from_f64);
+        }
+    }
+}
+
+#[cfg(target_arch = "x86_64")]
+#[target_feature(enable = "avx2")]
+unsafe fn squad_avx2<T: Component>(key: &DenseArc, inner: &DenseArc, out: &mut [[T; 4]]) {
+    squad_generic(key, inner, out)
+}
+
+#[cfg(target_arch = "x86_64")]
+#[target_feature(enable = "avx512f")]
+unsafe fn squad_avx512<T: Component>(key: &DenseArc, inner: &DenseArc, out: &mut [[T; 4]]) {
+    squad_generic(key, inner, out)
+}
+
+/// Samples `k = 0 .. out.len()` of segment `i` of a squad on `quaternion` or `sphere`
+/// (sampled `n` times) with `isa`. `None` for the Minkowski spaces, whose outer slerp can
+/// change regime from sample to sample (use [`crate::curve::Curve::sample_range`] there).
+pub fn squad_with<T: Component>(
+    isa: Isa,
+    squad: &Squad,
+    i: usize,
+    n: usize,
+    out: &mut [[T; 4]],
+) -> Option<()> {
+    use crate::curve::Curve;
+    if squad.space().is_minkowski() {
+        return None;
+    }
+    let key = DenseArc::new(&squad.key_arcs()[i], n);
+    let inner = DenseArc::new(&squad.inner_arcs()[i], n);
+    match isa {
+        #[cfg(target_arch = "x86_64")]
+        // SAFETY: checked at run time.
+        Isa::Avx2 if std::arch::is_x86_feature_detected!("avx2") => unsafe {
+            squad_avx2(&key, &inner, out)
+        },
+        #[cfg(target_arch = "x86_64")]
+        // SAFETY: checked at run time.
+        Isa::Avx512 if std::arch::is_x86_feature_detected!("avx512f") => unsafe {
+            squad_avx512(&key, &inner, out)
+        },
+        _ => squad_generic(&key, &inner, out),
+    }
+    Some(())
+}
+
+/// Many arcs at once on `threads` threads (std threads, each taking a contiguous share of the
+/// arcs): `arcs[i]` sampled `n` times into `outs[i]`.
+pub fn slerp_batch<T: Component>(arcs: &[Arc], n: usize, outs: &mut [Vec<[T; 4]>], threads: usize) {
+    let isa = Isa::detect();
+    let threads = threads.max(1).min(arcs.len().max(1));
+    let per = arcs.len().div_ceil(threads);
+    std::thread::scope(|sc| {
+        for (ac, oc) in arcs.chunks(per).zip(outs.chunks_mut(per)) {
+            sc.spawn(move || {
+                for (a, o) in ac.iter().zip(oc.iter_mut()) {
+                    o.resize(n + 1, [T::default(); 4]);
+                    slerp_with(isa, &DenseArc::new(a, n), 0, o);
+                }
+            });
+        }
+    });
+}
+
+/// The variant that these kernels compute (for tables): De Moivre.
+pub const VARIANT: Variant = Variant::DeMoivre;
+
+/// Samples of `arc` as `[w,x,y,z]` f64 by the exact closed form (for tests: the reference).
+pub fn reference(arc: &Arc, n: usize, k: usize) -> Coords {
+    crate::slerp::eval_arc(arc, Variant::Definition, k as f64 / n as f64)
+}
