@@ -36,7 +36,7 @@ pub struct Options {
 }
 
 /// The editable state of the panel: the first curve of the scene and the display toggles.
-#[derive(Clone, Debug)]
+#[derive(Clone, Debug, PartialEq)]
 pub struct Edit {
     pub space: Space,
     pub method: Method,
@@ -529,23 +529,7 @@ fn chrono_stamp() -> String {
 
 /// The panel; returns whether the curve was edited, and the panel's width in points.
 fn panel(ui: &mut egui::Ui, e: &mut Edit, play: &mut Playback, info: &str) -> (bool, f32) {
-    let before = format!(
-        "{:?}",
-        (
-            e.space,
-            e.method,
-            e.variant,
-            e.samples,
-            e.reparam,
-            e.normalize,
-            &e.keys,
-            e.show_surface,
-            e.show_grid,
-            e.show_cone,
-            e.show_inner,
-            e.show_model
-        )
-    );
+    let before = e.clone();
     let r = egui::Panel::left("controls").show(ui, |ui| {
         ui.heading("slerpscope");
         egui::ComboBox::from_label("space").selected_text(e.space.name()).show_ui(ui, |ui| {
@@ -617,24 +601,7 @@ fn panel(ui: &mut egui::Ui, e: &mut Edit, play: &mut Playback, info: &str) -> (b
         }
         ui.small("drag: turn · right/shift-drag: pan · wheel: zoom · R or double-click: reset · space: play · ←/→: step · S: screenshot · Esc: quit");
     });
-    let after = format!(
-        "{:?}",
-        (
-            e.space,
-            e.method,
-            e.variant,
-            e.samples,
-            e.reparam,
-            e.normalize,
-            &e.keys,
-            e.show_surface,
-            e.show_grid,
-            e.show_cone,
-            e.show_inner,
-            e.show_model
-        )
-    );
-    (before != after, r.response.rect.width())
+    (*e != before, r.response.rect.width())
 }
 
 impl ApplicationHandler for App {

@@ -284,3 +284,30 @@ fn sample_and_velocity_on_the_gpu_match_the_cpu() {
         }
     }
 }
+
+#[test]
+fn an_obj_model_is_turned_along_the_curve() {
+    let d = tempfile::tempdir().unwrap();
+    std::fs::write(
+        d.path().join("tet.obj"),
+        "v 0 0 0\nv 1 0 0\nv 0 1 0\nv 0 0 1\nf 1 3 2\nf 1 2 4\nf 1 4 3\nf 2 3 4\n",
+    )
+    .unwrap();
+    let scene = "[[curve]]\nspace = \"quaternion\"\nmethod = \"slerp\"\nkeys = [[1,0,0,0],[0.7071,0.7071,0,0]]\nnormalize = true\n[model]\nkind = \"obj\"\npath = \"tet.obj\"\nat = [0.0, 1.0]\nscale = 0.4\n";
+    std::fs::write(d.path().join("s.toml"), scene).unwrap();
+    let o = run(&["render", "s.toml", "--size", "96x96"], d.path());
+    assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
+    assert_eq!(png_size(&d.path().join("s.png")), (96, 96));
+    std::fs::write(
+        d.path().join("bad.toml"),
+        scene.replace("tet.obj", "missing.obj"),
+    )
+    .unwrap();
+    let o = run(&["render", "bad.toml", "--size", "96x96"], d.path());
+    let err = String::from_utf8_lossy(&o.stderr);
+    assert_eq!(o.status.code(), Some(2));
+    assert!(
+        err.contains("model.path: cannot read the OBJ file 'missing.obj'"),
+        "{err}"
+    );
+}
