@@ -311,3 +311,30 @@ fn an_obj_model_is_turned_along_the_curve() {
         "{err}"
     );
 }
+
+#[test]
+fn a_3d_panel_with_its_plot_in_one_picture() {
+    let d = tempfile::tempdir().unwrap();
+    let o = run(
+        &[
+            "render",
+            &example("slerp-with-velocity.toml"),
+            "--size",
+            "200x160",
+            "--output",
+            "f.png",
+        ],
+        d.path(),
+    );
+    assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
+    // the plot (half the height) goes under the 3-D panel
+    assert_eq!(png_size(&d.path().join("f.png")), (200, 240));
+    std::fs::write(
+        d.path().join("bad.toml"),
+        "[[light]]\ndirection = [0, 0, 0]\n",
+    )
+    .unwrap();
+    let o = run(&["render", "bad.toml", "--size", "64x64"], d.path());
+    assert!(String::from_utf8_lossy(&o.stderr)
+        .contains("light[0].direction: must be a non-zero direction"));
+}

@@ -351,6 +351,7 @@ pub fn run_render(a: &RenderArgs) -> Result<(), String> {
         ));
     }
     let px = painter.paint(&built)?;
+    let (w, h) = built.output_size();
     let png = picture::png_bytes(&px, w, h)?;
     write_atomically(&Destination::File(out.clone()), |wr| {
         wr.write_all(&png)

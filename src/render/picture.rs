@@ -74,7 +74,8 @@ impl Painter {
         self.evaluator.get_or_init(|| Evaluator::new(&self.gpu))
     }
 
-    /// Renders a scene to RGBA8 with its text, at the scene's size.
+    /// Renders a scene to RGBA8 with its text (and its plot under it), at
+    /// [`Built::output_size`].
     pub fn paint(&self, scene: &Built) -> Result<Vec<u8>, String> {
         let (w, h) = scene.size;
         let target = Offscreen::new(&self.gpu, &self.renderer, w, h)?;
@@ -82,6 +83,10 @@ impl Painter {
         let gs = self.renderer.upload(&self.gpu, &list, scene.background);
         let mut px = target.render(&self.gpu, &self.renderer, &gs, &scene.camera);
         annotate(&mut px, scene);
+        if let Some(p) = &scene.plot {
+            // the plot under the picture, same width (RGBA rows append)
+            px.extend_from_slice(&p.rgba()?);
+        }
         Ok(px)
     }
 }

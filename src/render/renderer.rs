@@ -62,6 +62,9 @@ pub struct DrawList {
     pub lines: Vec<(CurveSource, Option<Color>)>,
     /// Meshes drawn with a model matrix that can change per frame (animated models).
     pub models: Vec<(Mesh, Mat4)>,
+    /// Lights in world coordinates (direction towards the light, colour, intensity), at most
+    /// three; empty: the default rig fixed to the camera (key, fill and rim light).
+    pub lights: Vec<(Vec3, Color, f32)>,
 }
 
 impl DrawList {
@@ -145,6 +148,7 @@ pub struct GpuScene {
     globals_bind: wgpu::BindGroup,
     items: Vec<Item>,
     pub background: Color,
+    lights: Vec<(Vec3, Color, f32)>,
 }
 
 impl GpuScene {
@@ -564,6 +568,7 @@ impl Renderer {
             items.extend(self.item(gpu, Kind::Line, d, None, Some(src)));
         }
         GpuScene {
+            lights: list.lights.clone(),
             globals,
             globals_bind,
             items,
@@ -645,7 +650,25 @@ impl Renderer {
         viewport: Option<(f32, f32, f32, f32)>,
     ) {
         let vp = viewport.unwrap_or((0.0, 0.0, size.0 as f32, size.1 as f32));
-        let g = Self::globals(camera, vp.2 / vp.3.max(1.0));
+        let mut g = Self::globals(camera, vp.2 / vp.3.max(1.0));
+        if !scene.lights.is_empty() {
+            for (i, l) in g.lights.iter_mut().enumerate() {
+                *l = match scene.lights.get(i) {
+                    Some((d, c, k)) => {
+                        let d = d.normalize_or(Vec3::Z);
+                        let c = c.linear();
+                        Light {
+                            dir: [d.x, d.y, d.z, *k],
+                            color: [c[0], c[1], c[2], 1.0],
+                        }
+                    }
+                    None => Light {
+                        dir: [0.0, 0.0, 1.0, 0.0],
+                        color: [0.0; 4],
+                    },
+                };
+            }
+        }
         gpu.queue
             .write_buffer(&scene.globals, 0, bytemuck::bytes_of(&g));
         let bg = scene.background.linear();

@@ -57,6 +57,11 @@ pub struct SceneFile {
     pub axes: Option<AxesSpec>,
     /// Show a legend of the labelled curves (default true when any curve has a label).
     pub legend: Option<bool>,
+    /// Up to three lights (default: a key, a fill and a rim light fixed to the camera).
+    #[serde(default)]
+    pub light: Vec<LightSpec>,
+    /// A plot of the angular velocity of a curve under the picture, in the same PNG.
+    pub plot: Option<PlotSpec>,
     /// Where the curves are evaluated: `gpu` (the compute shader, drawn from its output
     /// buffer with no read-back; curves coloured by velocity or segment stay on the CPU) or
     /// `cpu` (default).
@@ -199,6 +204,28 @@ pub struct ModelSpec {
 
 #[derive(Clone, Debug, Default, Deserialize)]
 #[serde(deny_unknown_fields)]
+pub struct LightSpec {
+    /// Direction towards the light, in world coordinates.
+    pub direction: [f64; 3],
+    pub color: Option<String>,
+    /// Default 0.8.
+    pub intensity: Option<f32>,
+}
+
+#[derive(Clone, Debug, Default, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct PlotSpec {
+    /// Which curve (default 0).
+    pub curve: Option<usize>,
+    /// `euclidean` (default, as the thesis) or `intrinsic`.
+    pub metric: Option<String>,
+    /// Height of the plot as a fraction of the picture's height (default 0.45).
+    pub height: Option<f32>,
+    pub title: Option<String>,
+}
+
+#[derive(Clone, Debug, Default, Deserialize)]
+#[serde(deny_unknown_fields)]
 pub struct AxesSpec {
     pub length: Option<f64>,
     pub labels: Option<bool>,
@@ -225,6 +252,18 @@ pub struct Built {
     /// The sampled curves (for plots, animations and tests): global parameters and points.
     pub curves: Vec<BuiltCurve>,
     pub model: Option<BuiltModel>,
+    /// The plot laid under the picture, if any.
+    pub plot: Option<super::plot::Plot>,
+}
+
+impl Built {
+    /// The size of the finished picture: the scene's, plus the plot under it.
+    pub fn output_size(&self) -> (u32, u32) {
+        (
+            self.size.0,
+            self.size.1 + self.plot.as_ref().map_or(0, |p| p.size.1),
+        )
+    }
 }
 
 /// A sampled curve of a scene.
@@ -889,6 +928,61 @@ pub fn build(file: &SceneFile) -> Result<Built, String> {
     // not seen edge-on.
     let area: DVec3 = camera_points.windows(2).map(|w| w[0].cross(w[1])).sum();
     let camera = camera_for(file.camera.as_ref(), &list, minkowski, size, mean, area)?;
+    for (i, l) in file.light.iter().enumerate() {
+        if i >= 3 {
+            return Err(bad("light", "at most three lights"));
+        }
+        let d = DVec3::from(l.direction);
+        if !(d.length() > 0.0 && d.is_finite()) {
+            return Err(bad(
+                &format!("light[{i}].direction"),
+                "must be a non-zero direction",
+            ));
+        }
+        let c = color_or(
+            &format!("light[{i}].color"),
+            &l.color,
+            Color::rgb(1.0, 1.0, 1.0),
+        )?;
+        list.lights
+            .push((d.as_vec3(), c, l.intensity.unwrap_or(0.8)));
+    }
+    let plot = match &file.plot {
+        None => None,
+        Some(p) => {
+            let ci = p.curve.unwrap_or(0);
+            let c = curves
+                .get(ci)
+                .ok_or_else(|| bad("plot.curve", format!("there is no curve {ci}")))?;
+            let metric = match p.metric.as_deref() {
+                None | Some("euclidean") => Metric::Euclidean,
+                Some("intrinsic") => Metric::Intrinsic,
+                Some(o) => {
+                    return Err(bad(
+                        "plot.metric",
+                        format!("'{o}' is not a metric; expected euclidean or intrinsic"),
+                    ))
+                }
+            };
+            let frac = p.height.unwrap_or(0.45);
+            if !(0.1..=2.0).contains(&frac) {
+                return Err(bad("plot.height", format!("{frac} is outside 0.1..2")));
+            }
+            let v = angular_velocity(c.space, &c.points, metric);
+            Some(super::plot::Plot {
+                title: p.title.clone().unwrap_or_else(|| "angular velocity".into()),
+                x_label: "t".into(),
+                y_label: "V(q_i)".into(),
+                series: vec![super::plot::Series {
+                    label: c.label.clone().unwrap_or_default(),
+                    color: c.color,
+                    points: c.t.iter().copied().zip(v).collect(),
+                }],
+                keys: (0..c.keys_drawn.len()).map(|k| k as f64).collect(),
+                size: (size.0, ((size.1 as f32 * frac) as u32).max(64)),
+            })
+        }
+    };
     let show_legend = file.legend.unwrap_or(!legend.is_empty());
     Ok(Built {
         list,
@@ -900,6 +994,7 @@ pub fn build(file: &SceneFile) -> Result<Built, String> {
         legend: if show_legend { legend } else { Vec::new() },
         curves,
         model,
+        plot,
     })
 }
 
