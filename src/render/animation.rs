@@ -4,7 +4,7 @@
 
 use super::camera::Camera;
 use super::orbit::OrbitCamera;
-use super::picture::{annotate_with, png_bytes, resolve_jobs, Painter};
+use super::picture::{annotate_with, png_bytes, resolve_jobs, temp_beside, Painter};
 use super::renderer::Offscreen;
 use super::scene::{Built, ModelSpec, SceneFile};
 use glam::Mat4;
@@ -179,16 +179,7 @@ pub fn write(
     let (w, h) = built.size;
     match out {
         Output::Gif(path) => {
-            let tmp = tempfile::Builder::new()
-                .prefix(".slerpscope-")
-                .suffix(".gif")
-                .tempfile_in(parent_of(path))
-                .map_err(|e| {
-                    format!(
-                        "cannot create the output file in '{}': {e}",
-                        parent_of(path).display()
-                    )
-                })?;
+            let tmp = temp_beside(path, ".gif")?;
             {
                 let file = std::io::BufWriter::new(tmp.as_file());
                 let mut enc = image::codecs::gif::GifEncoder::new_with_speed(file, 10);
@@ -230,16 +221,7 @@ pub fn write(
             })
         }
         Output::Mp4(path) => {
-            let tmp = tempfile::Builder::new()
-                .prefix(".slerpscope-")
-                .suffix(".mp4")
-                .tempfile_in(parent_of(path))
-                .map_err(|e| {
-                    format!(
-                        "cannot create the output file in '{}': {e}",
-                        parent_of(path).display()
-                    )
-                })?;
+            let tmp = temp_beside(path, ".mp4")?;
             let mut child = std::process::Command::new("ffmpeg")
                 .args([
                     "-loglevel",
