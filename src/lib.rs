@@ -42,7 +42,7 @@ pub mod view;
 pub use arc::{Arc, Regime};
 pub use bezier::{Bezier, Chart, Spline};
 pub use curve::{build_curve, key_lengths, sample, Curve, Method, PiecewiseSlerp, SamplePlan};
-pub use error::{Error, Result};
+pub use error::{fmt_num, Error, Result};
 pub use quaternion::Quaternion;
 pub use slerp::Variant;
 pub use space::{Coords, Point, Space};

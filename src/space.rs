@@ -172,7 +172,7 @@ pub struct Point {
 /// Formats coordinates as given, `a,b,c`, for messages.
 pub fn format_coords(c: &[f64]) -> String {
     c.iter()
-        .map(|v| format!("{v}"))
+        .map(|v| crate::error::fmt_num(*v))
         .collect::<Vec<_>>()
         .join(",")
 }
