@@ -12,6 +12,7 @@
 //! of `κ⟨u,u⟩` as computed; the three formulas agree in the limit, so a nearly parabolic pair
 //! is evaluated continuously whichever side of zero rounding puts it.
 
+use crate::num::two_prod;
 use crate::space::{Coords, Space};
 
 /// Keys closer than this (in `‖u‖`, i.e. radians) to antipodal are refused: the arc between
@@ -106,7 +107,7 @@ pub struct Arc {
     pub q0: Coords,
     /// End point, after the shortest-path sign flip where one was made.
     pub q1: Coords,
-    /// `c = ⟨q₀,q₁⟩/κ` (after the flip).
+    /// `c = ⟨q₀,q₁⟩/κ` (after the flip), rounded from the double-length value used inside.
     pub c: f64,
     /// The tangent `u = q₁ − c q₀`.
     pub u: Coords,
@@ -119,6 +120,32 @@ pub struct Arc {
     pub angle: f64,
     /// Whether `q1` was negated (groups only, when `c < 0`).
     pub flipped: bool,
+    /// The unit tangent `u/‖u‖` (elliptic), `u` (parabolic), unused (hyperbolic).
+    e1: Coords,
+    /// `(cos θ, sin θ)`, `(cosh φ, sinh φ)` or `(1, 1)`: [`Regime::trig`] of the angle.
+    t1: (f64, f64),
+    /// `t1.1`.
+    s1: f64,
+    /// `(e^φ, e^{−φ})` for hyperbolic arcs with `φ > 1`, where powers are kept in the light-cone
+    /// basis (see [`Power::Cone`]).
+    cone: Option<(f64, f64)>,
+}
+
+/// A power `Zᵏ` of the generalised complex number of an arc, i.e. the pair
+/// `(C(x), S(x))` = `(cos x, sin x)`, `(1, x)` or `(cosh x, sinh x)` at `x = kθ/N`, as a
+/// variant computes it (directly or by De Moivre's recurrence).
+///
+/// Hyperbolic arcs longer than `φ = 1` keep their powers in the light-cone (idempotent)
+/// basis `(1 ± j)/2` of the split-complex numbers, `Cone(eˣ, e⁻ˣ)`: there the product is
+/// componentwise, and the sample `(sinh((1−h)φ) q₀ + sinh(hφ) q₁)/sinh φ` is formed from
+/// exponentials with no cancellation, while `sinh φ cosh x − cosh φ sinh x` would cancel
+/// catastrophically.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub enum Power {
+    /// `(C(x), S(x))`.
+    Trig(f64, f64),
+    /// `(eˣ, e⁻ˣ)` (hyperbolic arcs with `φ > 1`).
+    Cone(f64, f64),
 }
 
 #[inline]
@@ -131,30 +158,6 @@ pub(crate) fn axpy(a: f64, x: &Coords, b: f64, y: &Coords) -> Coords {
     ]
 }
 
-fn euclid_norm_squared(p: &Coords) -> f64 {
-    p.iter().map(|v| v * v).sum()
-}
-
-/// `κ⟨u,u⟩` (`= 1 − c²` for points on the quadric), computed the more accurate of two ways.
-///
-/// From `u` itself the absolute error is about `ε|u|²` (Euclidean): exact in relative terms on
-/// the definite spaces and for close keys, where `1 − c²` loses everything (SPEC §3). On the
-/// indefinite forms a large `u` can have a small Lorentz norm (points far out on H₀² or S₁²),
-/// and then `(1 − c)(1 + c)`, with error about `2|c|·ε|q₀||q₁|`, is the accurate one.
-fn tangent_norm_squared(space: Space, q0: &Coords, q1: &Coords, u: &Coords, c: f64) -> f64 {
-    let from_u = space.kappa() * space.form(u, u);
-    if matches!(space, Space::Quaternion | Space::Sphere) {
-        return from_u;
-    }
-    let err_u = euclid_norm_squared(u);
-    let err_c = 2.0 * c.abs() * (euclid_norm_squared(q0) * euclid_norm_squared(q1)).sqrt() + 1.0;
-    if err_c < err_u {
-        (1.0 - c) * (1.0 + c)
-    } else {
-        from_u
-    }
-}
-
 impl Arc {
     /// The shortest arc: on `quaternion` and `split`, `q1` is replaced by `−q1` when `c < 0`
     /// (same rotation). Errors: antipodal points of the sphere; `c ≤ −1` on the de Sitter
@@ -163,34 +166,42 @@ impl Arc {
         Self::build(space, q0, q1, space.is_group())
     }
 
-    /// The arc from `q0` to `q1` as given, with no sign flip (the slerps inside squad, SPEC
-    /// §5). Errors as [`Arc::new`], and also `q1 = −q0` on `quaternion` and `c ≤ −1` on
-    /// `split`.
+    /// The arc from `q0` to `q1` as given, with no sign flip (the slerps inside squad).
+    /// Errors as [`Arc::new`], and also `q1 = −q0` on `quaternion` and `c ≤ −1` on `split`.
     pub fn unflipped(space: Space, q0: Coords, q1: Coords) -> Result<Arc, ArcError> {
         Self::build(space, q0, q1, false)
     }
 
     fn build(space: Space, q0: Coords, q1: Coords, flip: bool) -> Result<Arc, ArcError> {
         let kappa = space.kappa();
-        let mut c = space.form(&q0, &q1) / kappa;
+        // c = ⟨q₀,q₁⟩/κ and u = q₁ − c q₀ in twice the working precision: far from the
+        // origin (and for nearly antipodal keys) the plain forms lose everything.
+        let (mut c, mut c_lo) = space.form2(&q0, &q1);
+        if kappa < 0.0 {
+            c = -c;
+            c_lo = -c_lo;
+        }
         let mut q1 = q1;
         let mut flipped = false;
         if flip && c < 0.0 {
             q1 = q1.map(|v| -v);
             c = -c;
+            c_lo = -c_lo;
             flipped = true;
         }
-        let u = axpy(1.0, &q1, -c, &q0);
-        let sq = tangent_norm_squared(space, &q0, &q1, &u, c);
+        let u: Coords = std::array::from_fn(|i| {
+            let (p, e) = two_prod(c, q0[i]);
+            (q1[i] - p) - (e + c_lo * q0[i])
+        });
+        let c = c + c_lo;
+        let sq = kappa * space.form_accurate(&u, &u);
         let norm_u = sq.abs().sqrt();
         if c < 0.0 && sq <= 0.0 {
-            return Err(
-                if space.form(&u, &u) == 0.0 && u.iter().all(|&v| v == 0.0) {
-                    ArcError::Antipodal { c }
-                } else {
-                    ArcError::NoGeodesic { c }
-                },
-            );
+            return Err(if u.iter().all(|&v| v == 0.0) {
+                ArcError::Antipodal { c }
+            } else {
+                ArcError::NoGeodesic { c }
+            });
         }
         if c < 0.0 && norm_u <= ANTIPODAL_TOLERANCE {
             return Err(ArcError::Antipodal { c });
@@ -202,6 +213,14 @@ impl Arc {
         } else {
             (Regime::Parabolic, 1.0)
         };
+        let t1 = regime.trig(angle);
+        let s1 = t1.1;
+        let e1 = match regime {
+            Regime::Elliptic => u.map(|v| v / norm_u),
+            _ => u,
+        };
+        let cone =
+            (regime == Regime::Hyperbolic && angle > 1.0).then(|| (angle.exp(), (-angle).exp()));
         Ok(Arc {
             space,
             q0,
@@ -212,6 +231,10 @@ impl Arc {
             regime,
             angle,
             flipped,
+            e1,
+            t1,
+            s1,
+            cone,
         })
     }
 
@@ -224,19 +247,105 @@ impl Arc {
     }
 
     /// `(a, b)` with `q(h) = a q₀ + b u`: `(cos hθ, sin hθ / sin θ)`, `(1, h)` or
-    /// `(cosh hφ, sinh hφ / sinh φ)`.
+    /// `(cosh hφ, sinh hφ / sinh φ)` — the closed form as the thesis writes it, (2.10)/(3.11)
+    /// rearranged. [`Arc::eval`] evaluates the same curve in a better-conditioned basis.
     #[inline]
     pub fn coefficients(&self, h: f64) -> (f64, f64) {
         let (ch, sh) = self.regime.trig(h * self.angle);
-        let s1 = self.regime.trig(self.angle).1;
-        (ch, sh / s1)
+        (ch, sh / self.s1)
     }
 
-    /// The point at `h` by the closed form (exact at `h = 0`; `q1` to rounding at `h = 1`).
+    /// The power `Z^x` computed directly: `(cos x, sin x)`, `(1, x)`, `(cosh x, sinh x)` or,
+    /// for hyperbolic arcs with `φ > 1`, `(eˣ, e⁻ˣ)`.
+    #[inline]
+    pub fn power(&self, x: f64) -> Power {
+        if self.cone.is_some() {
+            Power::Cone(x.exp(), (-x).exp())
+        } else {
+            let (c, s) = self.regime.trig(x);
+            Power::Trig(c, s)
+        }
+    }
+
+    /// `a b` for two powers of this arc (one De Moivre step).
+    #[inline]
+    pub fn power_mul(&self, a: Power, b: Power) -> Power {
+        match (a, b) {
+            (Power::Cone(a0, a1), Power::Cone(b0, b1)) => Power::Cone(a0 * b0, a1 * b1),
+            (Power::Trig(a0, a1), Power::Trig(b0, b1)) => {
+                let (c, s) = self.regime.mul((a0, a1), (b0, b1));
+                Power::Trig(c, s)
+            }
+            _ => unreachable!("powers of one arc share their basis"),
+        }
+    }
+
+    /// The point whose power is `z = Z^x` (`x = hθ`), in the basis that is well conditioned
+    /// for the regime:
+    /// - elliptic: `C(x) q₀ + S(x) u/‖u‖` — the coefficients are bounded by 1, and the unit
+    ///   tangent is accurate even for nearly antipodal keys because `u` is computed in twice
+    ///   the working precision;
+    /// - parabolic: `q₀ + x u`;
+    /// - hyperbolic: `(sinh(φ − x) q₀ + sinh(x) q₁)/sinh φ`, whose coefficients lie in
+    ///   `[0, 1]`; the tangent form `cosh x q₀ + sinh x u/‖u‖` would cancel by `e^{2r}` for
+    ///   keys at distance `r` from the origin.
+    #[inline]
+    pub fn point(&self, z: Power) -> Coords {
+        let (a, b) = self.chord_coefficients(z);
+        match self.regime {
+            Regime::Hyperbolic => axpy(a, &self.q0, b, &self.q1),
+            _ => axpy(a, &self.q0, b, &self.e1),
+        }
+    }
+
+    /// The point `N − k` of a run of `N` samples whose point `k` has power `z` (Leeney's
+    /// symmetry, 2.26–2.34): one power serves two samples.
+    #[inline]
+    pub fn mirrored_point(&self, z: Power) -> Coords {
+        match self.regime {
+            Regime::Hyperbolic => {
+                let (a, b) = self.chord_coefficients(z);
+                axpy(b, &self.q0, a, &self.q1)
+            }
+            Regime::Elliptic => {
+                let Power::Trig(c, s) = z else { unreachable!() };
+                let (ct, st) = self.t1;
+                // cos(θ − x) = cos θ cos x + sin θ sin x, sin(θ − x) = sin θ cos x − cos θ sin x
+                axpy(ct * c + st * s, &self.q0, st * c - ct * s, &self.e1)
+            }
+            Regime::Parabolic => {
+                let Power::Trig(_, s) = z else { unreachable!() };
+                axpy(1.0, &self.q0, 1.0 - s, &self.e1)
+            }
+        }
+    }
+
+    /// The coefficients of [`Arc::point`] in its basis.
+    #[inline]
+    fn chord_coefficients(&self, z: Power) -> (f64, f64) {
+        match (z, self.cone) {
+            (Power::Cone(e, f), Some((g, hinv))) => {
+                // sinh(φ−x)/sinh φ = (e^φ e^{−x} − e^{−φ} eˣ)/(e^φ − e^{−φ}), sinh x/sinh φ
+                let d = g - hinv;
+                ((g * f - hinv * e) / d, (e - f) / d)
+            }
+            (Power::Trig(c, s), _) if self.regime == Regime::Hyperbolic => {
+                // sinh x/sinh φ, and sinh(φ−x)/sinh φ = cosh x − cosh φ·sinh x/sinh φ
+                let b = s / self.s1;
+                (c - self.t1.0 * b, b)
+            }
+            (Power::Trig(c, s), _) => (c, s),
+            (Power::Cone(..), None) => unreachable!("cone powers belong to long hyperbolic arcs"),
+        }
+    }
+
+    /// The point at `h` (exact at `h = 0`, the end key itself at `h = 1`).
     #[inline]
     pub fn eval(&self, h: f64) -> Coords {
-        let (a, b) = self.coefficients(h);
-        axpy(a, &self.q0, b, &self.u)
+        if h == 1.0 {
+            return self.q1;
+        }
+        self.point(self.power(h * self.angle))
     }
 }
 

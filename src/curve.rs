@@ -289,6 +289,7 @@ pub fn sample_chunked(
     mut sink: impl FnMut(&[f64], &[Coords]) -> Result<()>,
 ) -> Result<()> {
     let chunk = chunk.max(1);
+    let space = curve.space();
     let mut pts = Vec::with_capacity(chunk.min(plan.total()));
     let mut ts = Vec::with_capacity(chunk.min(plan.total()));
     let last = plan.counts.len() - 1;
@@ -307,9 +308,26 @@ pub fn sample_chunked(
                     i as f64 + k as f64 / n as f64
                 }
             }));
+            check_samples(space, &ts, &pts)?;
             sink(&ts, &pts)?;
             k = k1;
         }
+    }
+    Ok(())
+}
+
+/// Refuses a chunk of samples of which one is not a valid point of `space` (see
+/// [`Space::check_sample`]): non-finite, on the wrong side of the light cone, or beyond the
+/// supported range. No curve is printed or drawn with such a point.
+pub fn check_samples(space: Space, ts: &[f64], pts: &[Coords]) -> Result<()> {
+    for (t, p) in ts.iter().zip(pts) {
+        space.check_sample(p).map_err(|why| {
+            Error::Request(format!(
+                "the curve cannot be evaluated in f64 at t = {}: its point ({}) {why}",
+                crate::error::fmt_num(*t),
+                crate::space::format_coords(&p[4 - space.dim()..])
+            ))
+        })?;
     }
     Ok(())
 }

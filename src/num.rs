@@ -49,9 +49,66 @@ pub fn asinhc(x: f64) -> f64 {
     }
 }
 
+/// Veltkamp's split of `a` into two halves of 26 bits each (`a = hi + lo` exactly).
+/// Valid while `|a| < 2^995`.
+#[inline]
+fn split(a: f64) -> (f64, f64) {
+    let c = 134_217_729.0 * a; // 2^27 + 1
+    let hi = c - (c - a);
+    (hi, a - hi)
+}
+
+/// `a·b = p + e` exactly, with `p` the rounded product (Dekker's TwoProduct, no FMA needed).
+/// Valid while no partial product overflows or underflows (`|a|, |b| < 2^995`).
+#[inline]
+pub fn two_prod(a: f64, b: f64) -> (f64, f64) {
+    let p = a * b;
+    let (ah, al) = split(a);
+    let (bh, bl) = split(b);
+    (p, ((ah * bh - p) + ah * bl + al * bh) + al * bl)
+}
+
+/// `a + b = s + e` exactly, with `s` the rounded sum (Knuth's TwoSum).
+#[inline]
+pub fn two_sum(a: f64, b: f64) -> (f64, f64) {
+    let s = a + b;
+    let bb = s - a;
+    (s, (a - (s - bb)) + (b - bb))
+}
+
+/// `Σ aᵢ bᵢ` as an unevaluated sum `hi + lo`, computed as if in twice the working precision
+/// (Ogita, Rump and Oishi's Dot2, 2005): the error of `hi + lo` is at most about
+/// `ε² Σ|aᵢ bᵢ|` plus the rounding of the result. This is what keeps the forms of the
+/// indefinite spaces exact enough far from the origin, where `⟨p,q⟩` is a small difference of
+/// huge products.
+#[inline]
+pub fn dot2(pairs: &[(f64, f64)]) -> (f64, f64) {
+    let mut s = 0.0;
+    let mut c = 0.0;
+    for &(a, b) in pairs {
+        let (p, e) = two_prod(a, b);
+        let (t, f) = two_sum(s, p);
+        s = t;
+        c += f + e;
+    }
+    two_sum(s, c)
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    #[test]
+    fn dot2_is_exact_where_the_plain_sum_cancels() {
+        // (1e8+1)² − (1e8)² − 2e8 = 1, with products near 1e16 where f64 spacing is 2.
+        let a = 1e8 + 1.0;
+        let (hi, lo) = dot2(&[(a, a), (-1e8, 1e8), (-2e8, 1.0)]);
+        assert_eq!(hi + lo, 1.0);
+        let (p, e) = two_prod(0.1, 0.3);
+        assert_eq!(p, 0.1 * 0.3);
+        assert!(e != 0.0 && e.abs() < 1e-17);
+        assert_eq!(two_sum(1e16, 1.0), (1e16, 1.0));
+    }
 
     #[test]
     fn series_match_closed_forms_at_the_switch() {

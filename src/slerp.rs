@@ -93,13 +93,10 @@ struct DefinitionArc {
 
 impl DefinitionArc {
     fn new(arc: &Arc) -> DefinitionArc {
-        // `Arc` has already refused every pair whose quotient has no logarithm, so the
-        // fallback (a zero log) is unreachable for arcs made by `Arc::new`/`Arc::unflipped`.
-        let log = algebra::log_quotient(arc.space, &arc.q0, &arc.q1).unwrap_or([0.0; 4]);
         DefinitionArc {
             space: arc.space,
             q0: arc.q0,
-            log,
+            log: algebra::log_quotient_accurate(arc.space, &arc.q0, &arc.q1),
         }
     }
 
@@ -115,27 +112,60 @@ impl DefinitionArc {
     }
 }
 
-/// The basis `(e₀, e₁)` and total angle that the Gram–Schmidt / De Moivre forms use:
-/// `q = e₀ Re(Z) + e₁ Im(Z)`; in the parabolic case `e₁ = u` and the dual angle is 1.
-#[inline]
-fn gram_schmidt_basis(arc: &Arc) -> (Coords, Coords) {
-    let qr = if arc.regime == Regime::Parabolic {
-        arc.u
-    } else {
-        arc.u.map(|v| v / arc.norm_u)
-    };
-    (arc.q0, qr)
+/// The ratio form (2.10, 3.11): `(q₀ S((1−h)θ) + q₁ S(hθ))/S(θ)` with `S = sin`, `sinh`, or
+/// the dual `S(x) = x`. For elliptic arcs longer than a quarter turn (`c < 0`), where
+/// `1/sin θ` grows without bound towards antipodal keys, the arc is split at its midpoint
+/// `m = q₀ cos(θ/2) + (u/‖u‖) sin(θ/2)` and the ratio form is applied to each half, whose angle
+/// is at most a quarter turn.
+struct SineArc {
+    r: Regime,
+    q0: Coords,
+    q1: Coords,
+    angle: f64,
+    /// `Some(m)` when the arc is split at its midpoint.
+    mid: Option<Coords>,
 }
 
-/// The fast De Moivre basis `(q̂₀, q̂₁) = (q₀, q₁)/sin θ` and `(cos θ, sin θ)` (dual: (1, 1)).
-#[inline]
-fn fast_basis(arc: &Arc) -> (Coords, Coords, f64, f64) {
-    let (c, s) = arc.regime.trig(arc.angle);
-    (arc.q0.map(|v| v / s), arc.q1.map(|v| v / s), c, s)
+impl SineArc {
+    fn new(arc: &Arc) -> SineArc {
+        let split = arc.regime == Regime::Elliptic && arc.c < 0.0;
+        SineArc {
+            r: arc.regime,
+            q0: arc.q0,
+            q1: arc.q1,
+            angle: arc.angle,
+            mid: split.then(|| arc.point(arc.power(0.5 * arc.angle))),
+        }
+    }
+
+    #[inline]
+    fn ratio(&self, a: &Coords, b: &Coords, angle: f64, h: f64) -> Coords {
+        let s = self.r.trig(angle).1;
+        let ca = self.r.trig((1.0 - h) * angle).1 / s;
+        let cb = self.r.trig(h * angle).1 / s;
+        axpy(ca, a, cb, b)
+    }
+
+    #[inline]
+    fn eval(&self, h: f64) -> Coords {
+        match &self.mid {
+            None => self.ratio(&self.q0, &self.q1, self.angle, h),
+            Some(m) if h <= 0.5 => self.ratio(&self.q0, m, 0.5 * self.angle, 2.0 * h),
+            Some(m) => self.ratio(m, &self.q1, 0.5 * self.angle, 2.0 * h - 1.0),
+        }
+    }
 }
 
 /// Computes samples `k ∈ range` of the arc at `h = k/n` with `variant`, appending them to
-/// `out` in order. `range.end ≤ n + 1` (sample `n` is the end point).
+/// `out` in order. `range.end ≤ n + 1` (sample `n` is the end point, returned as the key
+/// itself; sample 0 is the start key).
+///
+/// Every variant combines its powers in the well-conditioned basis of [`Arc::point`] (or, for
+/// `sine`, in the split ratio form of its own), so the five agree to a few units in the last
+/// place of the terms in every regime. On the Minkowski spaces a sample that is more than
+/// `8ε·Σcᵢ²` off its quadric (far from the origin) is then put back onto it by
+/// [`Space::project`] (the lift along the timelike axis on H₀²), which moves it by no more
+/// than its rounding error.
 pub fn sample_arc(
     arc: &Arc,
     variant: Variant,
@@ -147,6 +177,7 @@ pub fn sample_arc(
     let end = range.end;
     let inv_n = 1.0 / n as f64;
     let start = out.len();
+    let first = range.start;
     out.reserve(range.len());
     match variant {
         Variant::Definition => {
@@ -154,60 +185,69 @@ pub fn sample_arc(
             out.extend(range.map(|k| d.eval(k as f64 * inv_n)));
         }
         Variant::Sine => {
-            let r = arc.regime;
-            let s = r.trig(arc.angle).1;
-            out.extend(range.map(|k| {
-                let h = k as f64 * inv_n;
-                let a = r.trig((1.0 - h) * arc.angle).1 / s;
-                let b = r.trig(h * arc.angle).1 / s;
-                axpy(a, &arc.q0, b, &arc.q1)
-            }));
+            let s = SineArc::new(arc);
+            out.extend(range.map(|k| s.eval(k as f64 * inv_n)));
         }
         Variant::GramSchmidt => {
-            let (e0, e1) = gram_schmidt_basis(arc);
             let step = arc.angle * inv_n;
-            out.extend(range.map(|k| {
-                let (c, s) = arc.regime.trig(k as f64 * step);
-                axpy(c, &e0, s, &e1)
-            }));
+            out.extend(range.map(|k| arc.point(arc.power(k as f64 * step))));
         }
         Variant::DeMoivre => {
-            let (e0, e1) = gram_schmidt_basis(arc);
             let step = arc.angle * inv_n;
-            let r = arc.regime;
-            let z = r.trig(step);
-            let mut zk = (1.0, 0.0);
+            let z = arc.power(step);
+            let mut zk = arc.power(0.0);
             for k in range {
                 zk = if k % RESEED_BLOCK == 0 || out.len() == start {
-                    r.trig(k as f64 * step)
+                    arc.power(k as f64 * step)
                 } else {
-                    r.mul(zk, z)
+                    arc.power_mul(zk, z)
                 };
-                out.push(axpy(zk.0, &e0, zk.1, &e1));
+                out.push(arc.point(zk));
             }
         }
         Variant::FastDeMoivre => fast_de_moivre(arc, n, range, out),
     }
-    if !arc.space.is_group() {
-        for p in &mut out[start..] {
+    finish(arc, &mut out[start..], first == 0, end == n + 1);
+}
+
+/// The common end of every evaluation: pure parts dropped on the point spaces, Minkowski
+/// samples projected onto their quadric, and the end points replaced by the keys themselves.
+#[inline]
+fn finish(arc: &Arc, pts: &mut [Coords], starts: bool, ends: bool) {
+    let space = arc.space;
+    if !space.is_group() {
+        for p in pts.iter_mut() {
             p[0] = 0.0;
         }
     }
-    // The end point is the (sign-fixed) key itself, not its rounding.
-    if end == n + 1 && out.len() > start {
-        if let Some(last) = out.last_mut() {
-            *last = arc.q1;
+    if space.is_minkowski() {
+        for p in pts.iter_mut() {
+            // Only samples visibly off the quadric are moved (far from the origin); near it
+            // the samples are already exact to an ulp or two and stay as computed.
+            let e: f64 = p.iter().map(|v| v * v).sum();
+            if (space.form(p, p) - space.kappa()).abs() > 8.0 * f64::EPSILON * e {
+                *p = space.project(p);
+            }
+        }
+    }
+    if starts {
+        if let Some(p) = pts.first_mut() {
+            *p = arc.q0;
+        }
+    }
+    if ends {
+        if let Some(p) = pts.last_mut() {
+            *p = arc.q1;
         }
     }
 }
 
 /// Leeney's fast De Moivre (2.26–2.34): the powers `Zʲ` for `j ≤ n/2` give both `q(j)` and
-/// `q(n−j)`. For a partial `range` only the powers it needs are formed.
+/// `q(n−j)` ([`Arc::mirrored_point`]). For a partial `range` only the powers it needs are
+/// formed.
 fn fast_de_moivre(arc: &Arc, n: usize, range: Range<usize>, out: &mut Vec<Coords>) {
-    let (h0, h1, c, s) = fast_basis(arc);
-    let r = arc.regime;
     let step = arc.angle / n as f64;
-    let z = r.trig(step);
+    let z = arc.power(step);
     let start = out.len();
     let len = range.len();
     out.resize(start + len, [0.0; 4]);
@@ -222,66 +262,35 @@ fn fast_de_moivre(arc: &Arc, n: usize, range: Range<usize>, out: &mut Vec<Coords
         (true, false) => (hi.start, hi.end),
         (false, false) => (lo.start.min(hi.start), lo.end.max(hi.end)),
     };
-    // Split-complex powers are kept in the idempotent (light-cone) basis (1 ± j)/2, where
-    // Zʲ = (e^{jx}, e^{−jx}) and the product is componentwise: (3.32) then reads
-    // sinh((n−j)x) = (e^{nx} e^{−jx} − e^{−nx} e^{jx})/2 and loses no precision, whereas
-    // sinh φ cosh jx − cosh φ sinh jx cancels catastrophically for large φ. (For φ ≤ 1 the
-    // usual form is the accurate one: e^{x} − e^{−x} would cancel for small x.)
-    let hyperbolic = r == Regime::Hyperbolic && arc.angle > 1.0;
-    let (ep, em) = (step.exp(), (-step).exp());
-    let (en, emn) = (arc.angle.exp(), (-arc.angle).exp());
-    let mut zj = (1.0, 0.0);
+    let mut zj = arc.power(0.0);
     for j in jlo..jhi {
-        let seed = j % RESEED_BLOCK == 0 || j == jlo;
-        zj = match (hyperbolic, seed) {
-            (true, true) => ((j as f64 * step).exp(), (-(j as f64) * step).exp()),
-            (true, false) => (zj.0 * ep, zj.1 * em),
-            (false, true) => r.trig(j as f64 * step),
-            (false, false) => r.mul(zj, z),
-        };
-        let (a, b) = if hyperbolic {
-            (0.5 * (en * zj.1 - emn * zj.0), 0.5 * (zj.0 - zj.1))
+        zj = if j % RESEED_BLOCK == 0 || j == jlo {
+            arc.power(j as f64 * step)
         } else {
-            // sin((n−j)θ_n) = sin θ cos jθ_n − cos θ sin jθ_n  (2.32)
-            (s * zj.0 - c * zj.1, zj.1)
+            arc.power_mul(zj, z)
         };
         if range.contains(&j) {
-            out[start + j - range.start] = axpy(a, &h0, b, &h1);
+            out[start + j - range.start] = arc.point(zj);
         }
         let m = n - j;
         if m != j && range.contains(&m) {
-            out[start + m - range.start] = axpy(b, &h0, a, &h1);
+            out[start + m - range.start] = arc.mirrored_point(zj);
         }
     }
 }
 
 /// The point at `h` of one slerp, evaluated the way `variant` evaluates a single point:
-/// `definition` through exp/log, `sine` by the ratio form, the other three by the
-/// Gram–Schmidt form with direct trigonometry (a recurrence needs a run of equally spaced
-/// samples, which a single point does not have).
+/// `definition` through exp/log, `sine` by the ratio form, the other three by
+/// [`Arc::point`] with direct trigonometry (a recurrence needs a run of equally spaced
+/// samples, which a single point does not have). Projected like [`sample_arc`]'s samples.
 pub fn eval_arc(arc: &Arc, variant: Variant, h: f64) -> Coords {
-    if h == 1.0 {
-        return arc.q1;
-    }
-    let mut p = match variant {
+    let mut p = [match variant {
         Variant::Definition => DefinitionArc::new(arc).eval(h),
-        Variant::Sine => {
-            let r = arc.regime;
-            let s = r.trig(arc.angle).1;
-            let a = r.trig((1.0 - h) * arc.angle).1 / s;
-            let b = r.trig(h * arc.angle).1 / s;
-            axpy(a, &arc.q0, b, &arc.q1)
-        }
-        _ => {
-            let (e0, e1) = gram_schmidt_basis(arc);
-            let (c, s) = arc.regime.trig(h * arc.angle);
-            axpy(c, &e0, s, &e1)
-        }
-    };
-    if !arc.space.is_group() {
-        p[0] = 0.0;
-    }
-    p
+        Variant::Sine => SineArc::new(arc).eval(h),
+        _ => arc.point(arc.power(h * arc.angle)),
+    }];
+    finish(arc, &mut p, h == 0.0, h == 1.0);
+    p[0]
 }
 
 /// Make the signs of group keys consistent: each `q_{i+1}` is negated when

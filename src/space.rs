@@ -10,15 +10,62 @@
 //!
 //! Every point is stored as `[w, x, y, z]`; the point spaces keep `w = 0` (pure quaternions).
 
-use crate::error::{Error, Result};
+use crate::error::{fmt_num, Error, Result};
+use crate::num::dot2;
 use std::fmt;
 use std::str::FromStr;
 
 /// Four coordinates `[w, x, y, z]`; `w = 0` on the point spaces.
 pub type Coords = [f64; 4];
 
-/// Relative tolerance of [`Point::new`]: `|Q(p) − κ| ≤ KEY_TOLERANCE · Σ coordinates²`.
+/// Relative tolerance of [`Point::new`]: a key is accepted when it is within
+/// `KEY_TOLERANCE·|p|∞` of the quadric (for keys near the origin,
+/// `|Q(p) − κ| ≲ 2·KEY_TOLERANCE·Σ coordinates²`).
 pub const KEY_TOLERANCE: f64 = 1e-9;
+
+/// The largest coordinate, in absolute value, of a key or a sample on the Minkowski spaces
+/// (`split`, `hyperbolic`, `lorentzian`): 2²⁴ ≈ 1.68e7. On H₀² that is the distance
+/// `acosh 2²⁴ ≈ 17.3` from `(1,0,0)`. Beyond it a point and the light cone are less than a few
+/// units in the last place apart (`x − √(y²+z²) ≈ 1/(2x)`), so f64 can no longer keep the
+/// samples of a curve on the right side of the cone; such keys are refused, and a curve that
+/// would leave the range ends in an error.
+pub const MINKOWSKI_LIMIT: f64 = 16_777_216.0;
+
+/// `k` with `2ᵏ ≤ a < 2ᵏ⁺¹` for finite `a > 0` (subnormals included).
+fn binary_exponent(a: f64) -> i32 {
+    let bits = a.to_bits();
+    let e = ((bits >> 52) & 0x7ff) as i32;
+    if e == 0 {
+        // subnormal: a = m·2⁻¹⁰⁷⁴ with m < 2⁵²
+        let m = bits & ((1u64 << 52) - 1);
+        63 - m.leading_zeros() as i32 - 1074
+    } else {
+        e - 1023
+    }
+}
+
+/// `v·2ᵏ`, exact unless the result overflows or underflows (two steps, so that `k` may be as
+/// large as ±2098).
+fn scale_pow2(v: f64, k: i32) -> f64 {
+    let pow = |e: i32| f64::from_bits(((e + 1023) as u64) << 52);
+    let k1 = (k / 2).clamp(-1022, 1023);
+    let k2 = (k - k1).clamp(-1022, 1023);
+    v * pow(k1) * pow(k2)
+}
+
+/// `m·2ᵏ` as text, also where it overflows f64 (`≈ 4e400`).
+fn fmt_scaled(m: f64, k: i32) -> String {
+    let v = scale_pow2(m, k);
+    if v.is_finite() && (v != 0.0 || m == 0.0) {
+        return fmt_num(v);
+    }
+    let l = m.abs().log10() + k as f64 * std::f64::consts::LOG10_2;
+    let e = l.floor();
+    let sign = if m < 0.0 { "-" } else { "" };
+    let mant = format!("{:.3}", 10f64.powf(l - e));
+    let mant = mant.trim_end_matches('0').trim_end_matches('.');
+    format!("{sign}{mant}e{} (approximately)", e as i64)
+}
 
 /// One of the five spaces of SPEC §1.
 #[derive(Clone, Copy, Debug, PartialEq, Eq, Hash)]
@@ -95,6 +142,127 @@ impl Space {
             }
             Space::Split => a[0] * b[0] + a[1] * b[1] - a[2] * b[2] - a[3] * b[3],
             Space::Hyperbolic | Space::Lorentzian => -a[1] * b[1] + a[2] * b[2] + a[3] * b[3],
+        }
+    }
+
+    /// The signs `sᵢ` of the form: `⟨a,b⟩ = Σ sᵢ aᵢ bᵢ`.
+    #[inline]
+    pub fn signature(self) -> [f64; 4] {
+        match self {
+            Space::Quaternion | Space::Sphere => [1.0, 1.0, 1.0, 1.0],
+            Space::Split => [1.0, 1.0, -1.0, -1.0],
+            Space::Hyperbolic | Space::Lorentzian => [0.0, -1.0, 1.0, 1.0],
+        }
+    }
+
+    /// [`Space::form`] as an unevaluated sum `hi + lo` in twice the working precision
+    /// (error about `ε²·Σ|aᵢbᵢ|`): exact enough to decide signs and to subtract `κ` far from
+    /// the origin, where the plain form cancels.
+    #[inline]
+    pub fn form2(self, a: &Coords, b: &Coords) -> (f64, f64) {
+        let s = self.signature();
+        dot2(&[
+            (s[0] * a[0], b[0]),
+            (s[1] * a[1], b[1]),
+            (s[2] * a[2], b[2]),
+            (s[3] * a[3], b[3]),
+        ])
+    }
+
+    /// [`Space::form2`] rounded to one f64.
+    #[inline]
+    pub fn form_accurate(self, a: &Coords, b: &Coords) -> f64 {
+        let (hi, lo) = self.form2(a, b);
+        hi + lo
+    }
+
+    /// The nearest point of the quadric to `p`, in the well-conditioned form of each space:
+    /// - `quaternion`, `sphere`: `p/|p|`;
+    /// - `hyperbolic`: `x = √(1 + y² + z²)` (the lift along the timelike axis, which also puts
+    ///   the point on the upper sheet);
+    /// - `lorentzian`: `(y, z)` scaled to length `√(1 + x²)`;
+    /// - `split`: `(w, x)` scaled to length `√(1 + y² + z²)`.
+    ///
+    /// Far from the origin these move a point by about its distance from the quadric, while
+    /// scaling the whole vector would move it along a ray that meets the quadric at a shallow
+    /// angle. A point with no such projection (`(y,z) = 0` on `lorentzian`, `(w,x) = 0` on
+    /// `split`, the zero vector) is returned unchanged; [`Space::check_sample`] refuses it.
+    /// `p` must be finite and its squares must not overflow.
+    #[inline]
+    pub fn project(self, p: &Coords) -> Coords {
+        let h2 = |a: f64, b: f64| a * a + b * b;
+        let scaled = |a: f64, b: f64, target: f64| {
+            let r = h2(a, b).sqrt();
+            if r > 0.0 {
+                (a * (target / r), b * (target / r))
+            } else {
+                (a, b)
+            }
+        };
+        match self {
+            Space::Quaternion | Space::Sphere => {
+                let n = p.iter().map(|v| v * v).sum::<f64>().sqrt();
+                if n > 0.0 {
+                    p.map(|v| v / n)
+                } else {
+                    *p
+                }
+            }
+            Space::Hyperbolic => [0.0, (1.0 + h2(p[2], p[3])).sqrt(), p[2], p[3]],
+            Space::Lorentzian => {
+                let (y, z) = scaled(p[2], p[3], (1.0 + p[1] * p[1]).sqrt());
+                [0.0, p[1], y, z]
+            }
+            Space::Split => {
+                let (w, x) = scaled(p[0], p[1], (1.0 + h2(p[2], p[3])).sqrt());
+                [w, x, p[2], p[3]]
+            }
+        }
+    }
+
+    /// Checks a computed point of the space: finite, on the right side of the light cone
+    /// (strictly, as f64 sees it: `x > √(y²+z²)` on `hyperbolic`, `√(y²+z²) > |x|` on
+    /// `lorentzian`, `√(w²+x²) > √(y²+z²)` on `split`), non-zero, and on the Minkowski
+    /// spaces within [`MINKOWSKI_LIMIT`]. Returns the reason when it is not.
+    pub fn check_sample(self, p: &Coords) -> std::result::Result<(), String> {
+        if let Some(v) = p.iter().find(|v| !v.is_finite()) {
+            return Err(format!("has a non-finite coordinate ({})", fmt_num(*v)));
+        }
+        let big = p.iter().fold(0.0f64, |m, v| m.max(v.abs()));
+        if self.is_minkowski() && big > MINKOWSKI_LIMIT {
+            return Err(format!(
+                "has a coordinate of {}, beyond the supported {} ({})",
+                fmt_num(big),
+                fmt_num(MINKOWSKI_LIMIT),
+                self.limit_meaning()
+            ));
+        }
+        let h = |a: f64, b: f64| (a * a + b * b).sqrt();
+        let ok = match self {
+            Space::Quaternion | Space::Sphere => p.iter().map(|v| v * v).sum::<f64>() > 0.25,
+            Space::Hyperbolic => p[1] > h(p[2], p[3]),
+            Space::Lorentzian => h(p[2], p[3]) > p[1].abs(),
+            Space::Split => h(p[0], p[1]) > h(p[2], p[3]),
+        };
+        if ok {
+            Ok(())
+        } else {
+            Err(format!(
+                "is not {} to f64 precision ({} = {})",
+                self.describe(),
+                self.quadric_lhs(),
+                fmt_num(self.form(p, p))
+            ))
+        }
+    }
+
+    /// What [`MINKOWSKI_LIMIT`] means on this space, for messages.
+    fn limit_meaning(self) -> &'static str {
+        match self {
+            Space::Hyperbolic => "distance ≈ 17.3 from (1,0,0)",
+            Space::Lorentzian => "timelike distance ≈ 17.3 from the waist x = 0",
+            Space::Split => "boosts of rapidity up to ≈ 34.6",
+            _ => "no limit",
         }
     }
 
@@ -212,52 +380,95 @@ impl Point {
         }
         for (v, n) in c.iter().zip(space.coordinate_names()) {
             if !v.is_finite() {
-                return Err(format!("has {n} = {v}; coordinates must be finite"));
+                return Err(format!(
+                    "has {n} = {}; coordinates must be finite",
+                    fmt_num(*v)
+                ));
             }
         }
         let mut p: Coords = [0.0; 4];
         p[4 - d..].copy_from_slice(c);
-        let q = space.form(&p, &p);
-        let e: f64 = p.iter().map(|v| v * v).sum();
-        let kappa = space.kappa();
-        if e == 0.0 {
+        let big = p.iter().fold(0.0f64, |m, v| m.max(v.abs()));
+        if big == 0.0 {
             return Err(format!("is zero; expected {}", space.describe()));
         }
         if space == Space::Hyperbolic && p[1] <= 0.0 {
             return Err(format!(
                 "has x = {} ≤ 0: it is not on the upper sheet H₀²⁺ (x > 0) of the hyperbolic sphere",
-                p[1]
+                fmt_num(p[1])
             ));
         }
-        let on_quadric = (q - kappa).abs() <= KEY_TOLERANCE * e;
-        if !on_quadric {
-            let lhs = space.quadric_lhs();
-            if !normalize || q * kappa <= KEY_TOLERANCE * e {
-                let why = match space {
-                    Space::Split if q <= 0.0 => format!(
-                        "is not timelike: {lhs} = {q} ≤ 0 (split keys must have {lhs} > 0; no scaling fixes this)"
-                    ),
-                    Space::Hyperbolic if q >= 0.0 => format!(
-                        "is not timelike: {lhs} = {q} ≥ 0 (hyperbolic points have {lhs} = −1; no scaling fixes this)"
-                    ),
-                    Space::Lorentzian if q <= 0.0 => format!(
-                        "is not spacelike: {lhs} = {q} ≤ 0 (Lorentzian-sphere points have {lhs} = 1; no scaling fixes this)"
-                    ),
-                    _ => format!(
-                        "is not {}: {lhs} = {q}, expected {} (pass --normalize to project keys onto the quadric)",
-                        space.describe(),
-                        kappa
-                    ),
-                };
-                return Err(why);
+        // Work with p̂ = p·2⁻ᵏ, whose largest coordinate is in [1, 2): an exact scaling, so
+        // that neither huge nor tiny keys overflow or underflow, and the form of p̂ in twice
+        // the working precision, so that its sign (the causal character) is decided exactly
+        // even when the key is close to the light cone.
+        let k = binary_exponent(big);
+        let ph = p.map(|v| scale_pow2(v, -k));
+        let eh: f64 = ph.iter().map(|v| v * v).sum();
+        let qh = space.form_accurate(&ph, &ph);
+        let kappa = space.kappa();
+        let lhs = space.quadric_lhs();
+        // Q(p) = qh·4ᵏ, printed without overflowing.
+        let q_text = || fmt_scaled(qh, 2 * k);
+        if space.is_minkowski() && qh * kappa <= 4.0 * f64::EPSILON * f64::EPSILON * eh {
+            let value = if qh.abs() <= 4.0 * f64::EPSILON * f64::EPSILON * eh {
+                "0 to f64 precision (the key is lightlike)".to_string()
+            } else {
+                q_text()
+            };
+            return Err(match space {
+                Space::Split => format!(
+                    "is not timelike: {lhs} = {value} (split keys must have {lhs} > 0; no scaling fixes this)"
+                ),
+                Space::Hyperbolic => format!(
+                    "is not timelike: {lhs} = {value} (hyperbolic points have {lhs} = −1; no scaling fixes this)"
+                ),
+                _ => format!(
+                    "is not spacelike: {lhs} = {value} (Lorentzian-sphere points have {lhs} = 1; no scaling fixes this)"
+                ),
+            });
+        }
+        // The nearest point of the quadric (see `Space::project`), or with `normalize` the
+        // point on the ray through p: p̂/√(qh/κ), exact to rounding at any scale.
+        let on = if normalize {
+            let r = (qh / kappa).sqrt();
+            space.project(&ph.map(|v| v / r))
+        } else {
+            // p itself must be on the quadric to KEY_TOLERANCE relative to its size:
+            // |p − π(p)|∞ ≤ KEY_TOLERANCE·|p|∞ (for points near the origin this is
+            // |Q(p) − κ| ≲ 2·KEY_TOLERANCE·Σcᵢ²). Huge or tiny keys cannot be.
+            // Every point of the five quadrics has a coordinate of at least 1/√2, and keys far
+            // beyond the supported range are refused below: outside these sizes p is off the
+            // quadric, and inside them its squares neither overflow nor underflow.
+            let fits = (0.25..=1e15).contains(&big) && {
+                let proj = space.project(&p);
+                let off = p
+                    .iter()
+                    .zip(&proj)
+                    .fold(0.0f64, |m, (a, b)| m.max((a - b).abs()));
+                proj.iter().all(|v| v.is_finite()) && off <= KEY_TOLERANCE * big
+            };
+            if !fits {
+                return Err(format!(
+                    "is not {}: {lhs} = {}, expected {} (pass --normalize to project keys onto the quadric)",
+                    space.describe(),
+                    q_text(),
+                    fmt_num(kappa)
+                ));
             }
+            space.project(&p)
+        };
+        let far = on.iter().fold(0.0f64, |m, v| m.max(v.abs()));
+        if space.is_minkowski() && !(far <= MINKOWSKI_LIMIT) {
+            return Err(format!(
+                "is too far from the origin: its largest coordinate is {} after projection; {} points are supported up to {} in every coordinate ({}), beyond which f64 cannot tell the samples of a curve from the light cone",
+                fmt_num(far),
+                space,
+                fmt_num(MINKOWSKI_LIMIT),
+                space.limit_meaning()
+            ));
         }
-        // Scale exactly onto the quadric (within rounding).
-        let s = 1.0 / (q / kappa).sqrt();
-        for v in &mut p {
-            *v *= s;
-        }
-        Ok(Point { space, coords: p })
+        Ok(Point { space, coords: on })
     }
 
     /// Wrap coordinates that are already on the quadric (no check). Used for samples of a
@@ -326,9 +537,50 @@ mod tests {
         assert!(Point::new(Space::Sphere, &[0.0, 0.0, 0.0])
             .unwrap_err()
             .contains("zero"));
-        // far out on H₀²: relative tolerance
-        let r = 40.0f64;
-        assert!(Point::new(Space::Hyperbolic, &[r.cosh(), r.sinh(), 0.0]).is_ok());
+        // far out on H₀²: accepted within the supported range, refused beyond it (at distance
+        // 40, cosh and sinh are the same f64: the key is on the light cone)
+        let r = 15.0f64;
+        let p = Point::new(Space::Hyperbolic, &[r.cosh(), r.sinh(), 0.0]).unwrap();
+        assert!(p.coords()[1] > p.coords()[2]);
+        let e = Point::new(Space::Hyperbolic, &[40f64.cosh(), 40f64.sinh(), 0.0]).unwrap_err();
+        assert!(
+            e.contains("is not timelike") && e.contains("lightlike"),
+            "{e}"
+        );
+        let r = 17.5f64;
+        let e = Point::new(Space::Hyperbolic, &[r.cosh(), r.sinh(), 0.0]).unwrap_err();
+        assert!(e.contains("too far") && e.contains("16777216"), "{e}");
+        // huge and tiny keys: exact with normalisation, refused without; no overflow
+        for s in [1e308, 1e-160, 1e-310, 3e-320] {
+            let e = Point::new(Space::Sphere, &[s, 0.0, 0.0]).unwrap_err();
+            assert!(e.contains("is not a point of the unit sphere"), "{e}");
+            let n = Point::normalized(Space::Sphere, &[s, s, 0.0])
+                .unwrap()
+                .coords();
+            assert_eq!(n[1], std::f64::consts::FRAC_1_SQRT_2, "{s}");
+            assert_eq!(n[2], n[1]);
+            let h = Point::normalized(Space::Hyperbolic, &[s, 0.5 * s, 0.0])
+                .unwrap()
+                .coords();
+            assert!(
+                (Space::Hyperbolic.form(&h, &h) + 1.0).abs() < 1e-15,
+                "{s} {h:?}"
+            );
+        }
+        let e = Point::new(Space::Sphere, &[1e300, 1e300, 0.0]).unwrap_err();
+        assert!(e.contains("= 2e600 (approximately)"), "{e}");
+        // the sign character is decided exactly, also near the light cone and at any scale
+        for s in [1.0, 1e6, 1e200, 1e-200] {
+            let e = Point::normalized(Space::Hyperbolic, &[s, s, 0.0]).unwrap_err();
+            assert!(e.contains("lightlike"), "{s}: {e}");
+            let x = s * (1.0 + 4.0 * f64::EPSILON);
+            let e = Point::normalized(Space::Lorentzian, &[x, s, 0.0]).unwrap_err();
+            assert!(e.contains("not spacelike"), "{s}: {e}");
+            let e = Point::normalized(Space::Split, &[s, 0.0, x, 0.0]).unwrap_err();
+            assert!(e.contains("not timelike"), "{s}: {e}");
+        }
+        let e = Point::new(Space::Hyperbolic, &[1e6, 1e6, 0.0]).unwrap_err();
+        assert!(e.contains("lightlike"), "{e}");
     }
 
     #[test]

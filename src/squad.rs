@@ -55,6 +55,13 @@ pub fn inner_quadrangle_points(space: Space, keys: &[Coords]) -> Result<Vec<Coor
         if !space.is_group() {
             p[0] = 0.0;
         }
+        // Back onto the quadric (far from the origin the products above round visibly).
+        if space.is_minkowski() {
+            p = space.project(&p);
+        }
+        space
+            .check_sample(&p)
+            .map_err(|why| Error::Request(format!("the inner quadrangle point s_{i} {why}")))?;
         s[i] = p;
     }
     Ok(s)
