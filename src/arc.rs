@@ -158,6 +158,46 @@ pub(crate) fn axpy(a: f64, x: &Coords, b: f64, y: &Coords) -> Coords {
     ]
 }
 
+fn euclid_norm_squared(p: &Coords) -> f64 {
+    p.iter().map(|v| v * v).sum()
+}
+
+/// `κ⟨u,u⟩` (`= 1 − c²` for points on the quadric), computed the more accurate of two ways.
+///
+/// Both are formed in twice the working precision; what limits them is the rounding of the
+/// keys themselves, whose forms are `κ(1 ± ε·|q|²)`. From `u` the error is then about
+/// `ε(|q₁|² + c²|q₀|²)`: exact in relative terms on the definite spaces and for close keys,
+/// where `1 − c²` loses everything. On the indefinite forms a large `u` can have a small
+/// Lorentz norm (points far out on H₀² or S₁²), and then `(1 − c)(1 + c)`, with error about
+/// `2|c|·ε|q₀||q₁|`, is the accurate one.
+fn tangent_norm_squared(space: Space, q0: &Coords, q1: &Coords, u: &Coords, c: (f64, f64)) -> f64 {
+    let from_u = space.kappa() * space.form_accurate(u, u);
+    if matches!(space, Space::Quaternion | Space::Sphere) {
+        return from_u;
+    }
+    let (n0, n1) = (euclid_norm_squared(q0), euclid_norm_squared(q1));
+    let cc = c.0 + c.1;
+    let err_u = n1 + cc * cc * n0;
+    let err_c = 2.0 * cc.abs() * (n0 * n1).sqrt() + 1.0;
+    if err_c < err_u {
+        // (1 − c)(1 + c) with c = c_hi + c_lo; 1 − c_hi is exact near c = 1 (Sterbenz)
+        ((1.0 - c.0) - c.1) * ((1.0 + c.0) + c.1)
+    } else {
+        from_u
+    }
+}
+
+/// `(a_hi + a_lo)/(b_hi + b_lo)` as a double-length value (one Newton correction).
+#[inline]
+fn div2(a: (f64, f64), b: (f64, f64)) -> (f64, f64) {
+    let q1 = a.0 / b.0;
+    let (p, e) = two_prod(q1, b.0);
+    let r = ((a.0 - p) - e) + a.1 - q1 * b.1;
+    let q2 = r / b.0;
+    let s = q1 + q2;
+    (s, q2 - (s - q1))
+}
+
 impl Arc {
     /// The shortest arc: on `quaternion` and `split`, `q1` is replaced by `−q1` when `c < 0`
     /// (same rotation). Errors: antipodal points of the sphere; `c ≤ −1` on the de Sitter
@@ -176,25 +216,34 @@ impl Arc {
         let kappa = space.kappa();
         // c = ⟨q₀,q₁⟩/κ and u = q₁ − c q₀ in twice the working precision: far from the
         // origin (and for nearly antipodal keys) the plain forms lose everything.
+        // c = ⟨q₀,q₁⟩/κ, the generalised cosine, in twice the working precision: far from the
+        // origin (and for nearly antipodal keys) the plain form loses everything.
         let (mut c, mut c_lo) = space.form2(&q0, &q1);
         if kappa < 0.0 {
             c = -c;
             c_lo = -c_lo;
         }
+        // The tangent u = q₁ − g q₀ uses the Gram–Schmidt coefficient g = ⟨q₀,q₁⟩/⟨q₀,q₀⟩,
+        // which makes u orthogonal to q₀ to double length even where the keys' own rounding
+        // (⟨q₀,q₀⟩ = κ(1 ± ε)) is larger than ‖u‖², as for nearly antipodal keys. (g and c
+        // differ by that rounding; c, not g, is the accurate cosine far from the origin.)
+        let (mut g, mut g_lo) = div2(space.form2(&q0, &q1), space.form2(&q0, &q0));
         let mut q1 = q1;
         let mut flipped = false;
         if flip && c < 0.0 {
             q1 = q1.map(|v| -v);
             c = -c;
             c_lo = -c_lo;
+            g = -g;
+            g_lo = -g_lo;
             flipped = true;
         }
         let u: Coords = std::array::from_fn(|i| {
-            let (p, e) = two_prod(c, q0[i]);
-            (q1[i] - p) - (e + c_lo * q0[i])
+            let (p, e) = two_prod(g, q0[i]);
+            (q1[i] - p) - (e + g_lo * q0[i])
         });
+        let sq = tangent_norm_squared(space, &q0, &q1, &u, (c, c_lo));
         let c = c + c_lo;
-        let sq = kappa * space.form_accurate(&u, &u);
         let norm_u = sq.abs().sqrt();
         if c < 0.0 && sq <= 0.0 {
             return Err(if u.iter().all(|&v| v == 0.0) {

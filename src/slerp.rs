@@ -83,12 +83,26 @@ impl FromStr for Variant {
     }
 }
 
-/// `q₀` and `log(q₀⁻¹q₁)` in the algebra of the space: what the `definition` method needs.
+/// `q₀`, `q₁` and the logarithms `log(q₀⁻¹q₁)`, `log(q₁⁻¹q₀)` in the algebra of the space:
+/// what the `definition` method needs.
+///
+/// The definition (2.9, 3.10) is evaluated as `q₀ (q₀⁻¹q₁)^h` or as `q₁ (q₁⁻¹q₀)^{1−h}` (the
+/// same curve, by the symmetry of (2.9)), whichever multiplies the smaller factors: the
+/// products of group elements in it are the size of `|q₀|·e^{hφ}`, which far from the origin is
+/// much larger than the point they sum to; the choice keeps that at most about `|q₀|·|q₁|`
+/// instead of `|q₀|²·|q₁|`. Elliptic arcs switch at `h = 1/2`.
 #[derive(Clone, Copy, Debug)]
 struct DefinitionArc {
     space: Space,
     q0: Coords,
-    log: Coords,
+    q1: Coords,
+    log01: Coords,
+    log10: Coords,
+    /// `φ` for hyperbolic arcs, else 0.
+    phi: f64,
+    /// `ln |q₀|`, `ln |q₁|` (Euclidean).
+    ln_n0: f64,
+    ln_n1: f64,
 }
 
 impl DefinitionArc {
@@ -96,15 +110,35 @@ impl DefinitionArc {
         DefinitionArc {
             space: arc.space,
             q0: arc.q0,
-            log: algebra::log_quotient_accurate(arc.space, &arc.q0, &arc.q1),
+            q1: arc.q1,
+            log01: algebra::log_quotient_accurate(arc.space, &arc.q0, &arc.q1),
+            log10: algebra::log_quotient_accurate(arc.space, &arc.q1, &arc.q0),
+            phi: if arc.regime == Regime::Hyperbolic {
+                arc.angle
+            } else {
+                0.0
+            },
+            ln_n0: arc.q0.iter().map(|v| v * v).sum::<f64>().ln() * 0.5,
+            ln_n1: arc.q1.iter().map(|v| v * v).sum::<f64>().ln() * 0.5,
         }
     }
 
-    /// `q₀ exp(h log(q₀⁻¹q₁))`.
+    /// `q₀ exp(h log(q₀⁻¹q₁))`, from the key whose product is the smaller.
     #[inline]
     fn eval(&self, h: f64) -> Coords {
-        let l = self.log.map(|v| v * h);
-        let mut p = algebra::mul(self.space, &self.q0, &algebra::exp(self.space, &l));
+        let from_q0 = if self.phi > 0.0 {
+            // |q₀|·e^{hφ} against |q₁|·e^{(1−h)φ}, the sizes of the two products
+            self.ln_n0 + h * self.phi <= self.ln_n1 + (1.0 - h) * self.phi
+        } else {
+            h <= 0.5
+        };
+        let (base, log, h) = if from_q0 {
+            (&self.q0, &self.log01, h)
+        } else {
+            (&self.q1, &self.log10, 1.0 - h)
+        };
+        let l = log.map(|v| v * h);
+        let mut p = algebra::mul(self.space, base, &algebra::exp(self.space, &l));
         if !self.space.is_group() {
             p[0] = 0.0; // pure by construction; drop the rounding
         }

@@ -358,12 +358,22 @@ impl Point {
         Self::build(space, c, false)
     }
 
-    /// Like [`Point::new`] but first projects `c` onto the quadric by scaling
-    /// (`c / √|Q(c)/κ|`). This never crosses a sheet or a sign of the norm: a split
+    /// Like [`Point::new`] but a key off the quadric is first projected onto it by scaling
+    /// (`c / √|Q(c)/κ|`, exact for huge and tiny keys too); a key already on the quadric within
+    /// the tolerance of [`Point::new`] is treated as there. This never crosses a sheet or a sign of the norm: a split
     /// quaternion that is not timelike, a Lorentzian-sphere point with `−x²+y²+z² ≤ 0`, a
     /// hyperbolic point with `−x²+y²+z² ≥ 0` or `x ≤ 0`, and the zero vector stay errors.
     pub fn normalized(space: Space, c: &[f64]) -> std::result::Result<Point, String> {
         Self::build(space, c, true)
+    }
+
+    /// [`Point::normalized`] if `normalize`, else [`Point::new`].
+    pub fn new_or_normalized(
+        space: Space,
+        c: &[f64],
+        normalize: bool,
+    ) -> std::result::Result<Point, String> {
+        Self::build(space, c, normalize)
     }
 
     fn build(space: Space, c: &[f64], normalize: bool) -> std::result::Result<Point, String> {
@@ -416,6 +426,14 @@ impl Point {
             } else {
                 q_text()
             };
+            if qh.abs() <= 2.0 * KEY_TOLERANCE * eh && big > 0.5 * MINKOWSKI_LIMIT {
+                return Err(format!(
+                    "cannot be told from the light cone in f64: {lhs} = {value}, which for coordinates as large as {} is within rounding of 0; {space} points are supported up to {} in every coordinate ({})",
+                    fmt_num(big),
+                    fmt_num(MINKOWSKI_LIMIT),
+                    space.limit_meaning()
+                ));
+            }
             return Err(match space {
                 Space::Split => format!(
                     "is not timelike: {lhs} = {value} (split keys must have {lhs} > 0; no scaling fixes this)"
@@ -428,45 +446,64 @@ impl Point {
                 ),
             });
         }
-        // The nearest point of the quadric (see `Space::project`), or with `normalize` the
-        // point on the ray through p: p̂/√(qh/κ), exact to rounding at any scale.
-        let on = if normalize {
-            let r = (qh / kappa).sqrt();
-            space.project(&ph.map(|v| v / r))
-        } else {
-            // p itself must be on the quadric to KEY_TOLERANCE relative to its size:
-            // |p − π(p)|∞ ≤ KEY_TOLERANCE·|p|∞ (for points near the origin this is
-            // |Q(p) − κ| ≲ 2·KEY_TOLERANCE·Σcᵢ²). Huge or tiny keys cannot be.
-            // Every point of the five quadrics has a coordinate of at least 1/√2, and keys far
-            // beyond the supported range are refused below: outside these sizes p is off the
-            // quadric, and inside them its squares neither overflow nor underflow.
-            let fits = (0.25..=1e15).contains(&big) && {
-                let proj = space.project(&p);
-                let off = p
-                    .iter()
-                    .zip(&proj)
-                    .fold(0.0f64, |m, (a, b)| m.max((a - b).abs()));
-                proj.iter().all(|v| v.is_finite()) && off <= KEY_TOLERANCE * big
-            };
-            if !fits {
-                return Err(format!(
-                    "is not {}: {lhs} = {}, expected {} (pass --normalize to project keys onto the quadric)",
-                    space.describe(),
-                    q_text(),
-                    fmt_num(kappa)
-                ));
-            }
-            space.project(&p)
-        };
-        let far = on.iter().fold(0.0f64, |m, v| m.max(v.abs()));
-        if space.is_minkowski() && !(far <= MINKOWSKI_LIMIT) {
-            return Err(format!(
-                "is too far from the origin: its largest coordinate is {} after projection; {} points are supported up to {} in every coordinate ({}), beyond which f64 cannot tell the samples of a curve from the light cone",
+        let too_far = |far: f64| {
+            format!(
+                "is too far from the origin: its largest coordinate is {} on the quadric; {} points are supported up to {} in every coordinate ({}), beyond which f64 cannot tell the samples of a curve from the light cone",
                 fmt_num(far),
                 space,
                 fmt_num(MINKOWSKI_LIMIT),
                 space.limit_meaning()
+            )
+        };
+        if space.is_minkowski() && !normalize && big > 2.0 * MINKOWSKI_LIMIT {
+            // On the right side of the light cone but far outside the range: a point of the
+            // quadric there has |Q|/Σcᵢ² ≈ 0 — say it is too far rather than report the
+            // rounding of its form. Otherwise it is simply not on the quadric.
+            if qh.abs() <= 2.0 * KEY_TOLERANCE * eh {
+                return Err(too_far(big));
+            }
+            return Err(format!(
+                "is not {}: {lhs} = {}, expected {} (pass --normalize to project keys onto the quadric)",
+                space.describe(),
+                q_text(),
+                fmt_num(kappa)
             ));
+        }
+        // The nearest point of the quadric (see `Space::project`), or with `normalize` the
+        // point on the ray through p: p̂/√(qh/κ), exact to rounding at any scale.
+        // A key on the quadric to KEY_TOLERANCE relative to its size,
+        // |p − π(p)|∞ ≤ KEY_TOLERANCE·|p|∞ (near the origin: |Q(p) − κ| ≲ 2·KEY_TOLERANCE·Σcᵢ²),
+        // is taken to its nearest point π(p) (see `Space::project`), with or without
+        // normalisation: far from the origin, scaling such a key onto the quadric would move it
+        // along a ray that meets the quadric at a shallow angle, by far more than its rounding.
+        // Every point of the five quadrics has a coordinate of at least 1/√2, and keys far
+        // beyond the supported range are refused below: outside these sizes p is off the
+        // quadric, and inside them its squares neither overflow nor underflow.
+        let fits = (0.25..=1e15).contains(&big) && {
+            let proj = space.project(&p);
+            let off = p
+                .iter()
+                .zip(&proj)
+                .fold(0.0f64, |m, (a, b)| m.max((a - b).abs()));
+            proj.iter().all(|v| v.is_finite()) && off <= KEY_TOLERANCE * big
+        };
+        let on = if fits {
+            space.project(&p)
+        } else if normalize {
+            // the point on the ray through p: p̂/√(qh/κ), exact to rounding at any scale
+            let r = (qh / kappa).sqrt();
+            space.project(&ph.map(|v| v / r))
+        } else {
+            return Err(format!(
+                "is not {}: {lhs} = {}, expected {} (pass --normalize to project keys onto the quadric)",
+                space.describe(),
+                q_text(),
+                fmt_num(kappa)
+            ));
+        };
+        let far = on.iter().fold(0.0f64, |m, v| m.max(v.abs()));
+        if space.is_minkowski() && (far > MINKOWSKI_LIMIT || far.is_nan()) {
+            return Err(too_far(far));
         }
         Ok(Point { space, coords: on })
     }

@@ -6,8 +6,8 @@ use proptest::prelude::*;
 use slerpscope::slerp::sample_arc;
 use slerpscope::squad::Squad;
 use slerpscope::{
-    build_curve, Arc, Bezier, Coords, Curve, Method, Point, Regime, SamplePlan, Space,
-    SplitQuaternion, Variant,
+    build_curve, Arc, Bezier, Coords, Curve, Method, Point, SamplePlan, Space, SplitQuaternion,
+    Variant,
 };
 
 fn norm_e(p: &Coords) -> f64 {
@@ -183,10 +183,12 @@ fn pair(space: Space, mode: Mode, r: [f64; 8]) -> Option<(Coords, Coords)> {
         }
         Mode::Far => match space {
             Space::Hyperbolic => {
-                // distance up to 50 from a point near the apex, along a tangent
+                // distance 8–17 from a point near the apex, along a tangent (the supported
+                // range ends at ≈ 17.3; `keys_beyond_the_supported_range_are_refused` covers
+                // what lies beyond)
                 let r0 = 0.3 * r[0].abs();
                 let q0 = [0.0, r0.cosh(), r0.sinh(), 0.0];
-                let d = 25.0 + 25.0 * r[1].abs();
+                let d = 8.0 + 8.5 * r[1].abs();
                 let tang = [0.0, r0.sinh(), r0.cosh(), 0.0]; // unit, ⟂_L q0
                 let b = r[2] * 3.0;
                 // rotate the tangent in the plane ⟂ q0: mix with z
@@ -197,27 +199,40 @@ fn pair(space: Space, mode: Mode, r: [f64; 8]) -> Option<(Coords, Coords)> {
                     q0[2] * d.cosh() + t[2] * d.sinh(),
                     t[3] * d.sinh(),
                 ];
-                (q0, q1)
+                (q0, project(space, q1))
+            }
+            Space::Lorentzian => {
+                // timelike distance 8–17 from the waist, either half
+                let d = (8.0 + 8.5 * r[1].abs()) * r[3].signum();
+                let (a0, a1) = (3.2 * r[2], 3.2 * r[4]);
+                let x0 = 0.5 * r[5];
+                let q0 = [
+                    0.0,
+                    x0,
+                    (1.0 + x0 * x0).sqrt() * a0.cos(),
+                    (1.0 + x0 * x0).sqrt() * a0.sin(),
+                ];
+                (
+                    q0,
+                    [0.0, d.sinh(), d.cosh() * a1.cos(), d.cosh() * a1.sin()],
+                )
             }
             _ => return None,
         },
     })
 }
 
-/// The tolerance scale of sample `h` of `arc`: the size of the terms of the closed form,
-/// times the conditioning `1/sin θ` of nearly antipodal pairs.
+/// The tolerance scale of sample `h` of `arc`: the size of the terms of the closed form, and
+/// for the `definition` variant, whose products of group elements are the size of
+/// `|q₀|·|q₁|`, that product. (Nearly antipodal pairs need no factor `1/sin θ`: the tangent is
+/// formed in double length.)
 fn scale(arc: &Arc, h: f64) -> f64 {
     let (a, b) = arc.coefficients(h);
     let s = norm_e(&arc.q0) * a.abs()
         + norm_e(&arc.u) * b.abs()
         + norm_e(&arc.q0)
         + norm_e(&arc.q1) * b.abs();
-    let s1 = arc.regime.trig(arc.angle).1.abs();
-    if arc.c < 0.0 && arc.regime == Regime::Elliptic {
-        s / s1
-    } else {
-        s
-    }
+    s.max(norm_e(&arc.q0) * norm_e(&arc.q1))
 }
 
 proptest! {
@@ -230,7 +245,9 @@ proptest! {
         r in prop::array::uniform8(-1.0f64..1.0),
         n in prop_oneof![Just(1usize), Just(2), Just(7), Just(64), Just(1000)],
     ) {
-        let Some((p0, p1)) = pair(space, mode, r) else { return Ok(()) };
+        let pair = pair(space, mode, r);
+        prop_assume!(pair.is_some(), "the mode does not apply to the space");
+        let (p0, p1) = pair.unwrap();
         let arc = match Arc::new(space, p0, p1) {
             Ok(a) => a,
             Err(_) => {
@@ -270,8 +287,15 @@ proptest! {
     ) {
         // d²/dh² q = −θ² q (elliptic, 2.6), +φ² q (hyperbolic, 3.6), 0 (parabolic, 3.7), with θ, φ
         // from c = ⟨q₀,q₁⟩/κ alone.
-        let Some((p0, p1)) = pair(space, Mode::Random, r) else { return Ok(()) };
-        let Ok(arc) = Arc::new(space, p0, p1) else { return Ok(()) };
+        let (p0, p1) = pair(space, Mode::Random, r).unwrap();
+        let arc = match Arc::new(space, p0, p1) {
+            Ok(a) => a,
+            Err(e) => {
+                // only de Sitter pairs with ⟨p,q⟩_L ≤ −1 have no geodesic
+                prop_assert!(space == Space::Lorentzian && space.form(&p0, &p1) <= -1.0 + 1e-9, "{space}: {e:?}");
+                return Ok(());
+            }
+        };
         let c = space.form(&arc.q0, &arc.q1) / space.kappa();
         let (sigma, a2) = if c < 1.0 { (-1.0, c.acos().powi(2)) } else { (1.0, c.acosh().powi(2)) };
         let q = |h: f64| slerpscope::slerp::eval_arc(&arc, Variant::Definition, h);
@@ -297,8 +321,9 @@ proptest! {
         let squad = match Squad::new(&pts, Variant::DeMoivre) {
             Ok(s) => s,
             Err(e) => {
-                // Sphere: antipodal keys; Lorentzian and split: logs that do not exist.
-                prop_assert!(matches!(space, Space::Sphere | Space::Lorentzian | Space::Split), "{space}: {e}");
+                // Only the documented refusals: on the de Sitter sphere and the split
+                // quaternions a log or a geodesic that does not exist; antipodal sphere keys.
+                prop_assert!(documented_squad_refusal(space, &e.to_string()), "{space}: {e}");
                 return Ok(());
             }
         };
@@ -306,21 +331,31 @@ proptest! {
         // Rounding is relative to the largest coordinates involved (far points of H₀² and S₁²
         // are large vectors); the inner quadrangle points can be farther out than the keys.
         let big = fixed.iter().chain(squad.inner_points()).map(norm_e).fold(1.0, f64::max);
+        let mut broken = vec![false; k - 1];
         for i in 0..k - 1 {
-            let a = match squad.eval(i, 0.0) { Ok(a) => a, Err(_) => return Ok(()) };
-            let b = match squad.eval(i, 1.0) { Ok(b) => b, Err(_) => return Ok(()) };
+            let a = squad.eval(i, 0.0);
+            let b = squad.eval(i, 1.0);
+            prop_assert!(a.is_ok() && b.is_ok(), "{space}: squad fails at a key: {a:?} {b:?}");
+            let (a, b) = (a.unwrap(), b.unwrap());
             let s = norm_e(&fixed[i]).max(norm_e(&fixed[i + 1]));
             prop_assert!(max_diff(&a, &fixed[i]) <= 1e-12 * s);
             prop_assert!(max_diff(&b, &fixed[i + 1]) <= 1e-11 * s * s, "{space} end of {i}: {b:?} {:?}", fixed[i + 1]);
             for j in 0..=8 {
-                if let Ok(p) = squad.eval(i, j as f64 / 8.0) {
-                    prop_assert!(on_quadric_within(space, &p, 1e-12 * big * big), "{space} {p:?}");
+                match squad.eval(i, j as f64 / 8.0) {
+                    Ok(p) => prop_assert!(on_quadric_within(space, &p, 1e-12 * big * big), "{space} {p:?}"),
+                    Err(e) => {
+                        // the outer slerp between the inner curves may have no geodesic there
+                        prop_assert!(documented_squad_refusal(space, &e.to_string()) && space != Space::Sphere, "{space}: {e}");
+                        broken[i] = true;
+                    }
                 }
             }
         }
         // C¹: one-sided derivatives agree at inner keys.
         for (i, key) in fixed.iter().enumerate().take(k - 1).skip(1) {
-            let Some((left, right)) = one_sided_derivatives(&squad, i) else { return Ok(()) };
+            let d = one_sided_derivatives(&squad, i);
+            prop_assert!(d.is_some() || broken[i - 1] || broken[i], "{space}: squad fails next to key {i}");
+            let Some((left, right)) = d else { continue };
             let mag = left.iter().chain(&right).map(|v| v.abs()).fold(norm_e(key), f64::max);
             for c in 0..4 {
                 prop_assert!((right[c] - left[c]).abs() <= 1e-4 * mag, "{space} key {i} coord {c}: {left:?} vs {right:?}");
@@ -365,13 +400,29 @@ proptest! {
         }).collect();
         let curve = match Bezier::new(&keys, Variant::Sine) {
             Ok(c) => c,
-            Err(e) => { prop_assert!(space == Space::Lorentzian, "{e}"); return Ok(()) }
+            Err(e) => {
+                // only the de Sitter sphere has keys no chart holds (or whose smoothed curve
+                // leaves every chart); the sphere keys lie in a cap and H₀² has one global chart
+                prop_assert!(space == Space::Lorentzian && e.to_string().contains("chart"), "{e}");
+                return Ok(());
+            }
         };
         let (_, pts) = slerpscope::sample(&curve, &SamplePlan::uniform(k - 1, 16).unwrap()).unwrap();
         for p in &pts { prop_assert!(on_quadric(space, p), "{p:?}"); }
         let s = norm_e(&keys[k - 1].coords());
         prop_assert!(max_diff(&pts[0], &keys[0].coords()) <= 1e-12 * norm_e(&keys[0].coords()));
         prop_assert!(max_diff(&pts[pts.len() - 1], &keys[k - 1].coords()) <= 1e-12 * s);
+    }
+}
+
+/// Whether a squad error is one of the documented refusals of `space`.
+fn documented_squad_refusal(space: Space, e: &str) -> bool {
+    match space {
+        Space::Lorentzian | Space::Split => ["logarithm", "no geodesic", "no MSlerp"]
+            .iter()
+            .any(|m| e.contains(m)),
+        Space::Sphere => e.contains("antipodal"),
+        _ => false,
     }
 }
 
@@ -437,6 +488,130 @@ fn every_method_samples_every_space() {
                 slerpscope::sample(c.as_ref(), &SamplePlan::uniform(3, 10).unwrap()).unwrap();
             assert_eq!(t.len(), 31);
             assert!(p.iter().all(|q| on_quadric(space, q)), "{space} {m}");
+        }
+    }
+}
+
+/// A point of the closed-form geodesic of each space at parameter `t` (independent of the
+/// library): through the apex of H₀² at rapidity `t` along the y or z axis; the timelike
+/// geodesic of S₁² through the waist; the one-parameter subgroup `exp(t ε)` of the split
+/// quaternions (a boost about `ε = j` or `k`); a great circle of S² and S³ in a coordinate
+/// plane.
+fn geodesic(space: Space, t: f64, axis: usize) -> Coords {
+    let (a, b) = match space {
+        Space::Hyperbolic => (t.cosh(), t.sinh()),
+        Space::Lorentzian => (t.sinh(), t.cosh()),
+        Space::Split => (t.cosh(), t.sinh()),
+        _ => (t.cos(), t.sin()),
+    };
+    let mut p = [0.0; 4];
+    match space {
+        Space::Split | Space::Quaternion => {
+            p[0] = a;
+            p[2 + axis] = b;
+        }
+        _ => {
+            p[1] = a;
+            p[2 + axis] = b;
+        }
+    }
+    p
+}
+
+/// `cosh(m ln 2)` and `sinh(m ln 2)`, exact in f64 for |m| ≤ 26: `(2^m ± 2^−m)/2`.
+fn exact_cosh_sinh(m: i32) -> (f64, f64) {
+    let (p, q) = (2f64.powi(m), 2f64.powi(-m));
+    (0.5 * (p + q), 0.5 * (p - q))
+}
+
+proptest! {
+    #![proptest_config(ProptestConfig { cases: 400, ..ProptestConfig::default() })]
+
+    /// Far from the origin and near antipodal, every variant follows the closed-form geodesic
+    /// through two keys on it, within a few units in the last place of the keys' size (of their
+    /// product for the `definition` variant, whose group products are that large).
+    ///
+    /// The keys are exact points of their quadric, so that the reference does not inherit
+    /// their rounding: on the Minkowski spaces `t = m ln 2` with integer `m` up to ±24 (distance
+    /// up to 16.6, coordinates up to 2²³), where `cosh t = (2^m + 2^−m)/2` is exact; on S² and
+    /// S³ arcs in a coordinate plane up to 1e-9 from antipodal, whose reference angle is taken
+    /// from the stored key itself.
+    #[test]
+    fn far_and_near_antipodal_slerps_follow_the_closed_form(
+        space in space_strategy(),
+        m0 in -24i32..=24,
+        m1 in -24i32..=24,
+        delta_exp in -9.0f64..0.0,
+        axis in 0usize..2,
+        n in prop_oneof![Just(1usize), Just(2), Just(5), Just(64), Just(333)],
+    ) {
+        let ln2 = std::f64::consts::LN_2;
+        let (k0, k1, t0, t1) = if space.is_minkowski() {
+            let key = |m: i32| {
+                let (c, s) = exact_cosh_sinh(m);
+                let (a, b) = if space == Space::Lorentzian { (s, c) } else { (c, s) };
+                let mut p = [0.0; 4];
+                let i = if space == Space::Split { 0 } else { 1 };
+                p[i] = a;
+                p[2 + axis] = b;
+                p
+            };
+            prop_assume!(m0 != m1);
+            (key(m0), key(m1), m0 as f64 * ln2, m1 as f64 * ln2)
+        } else {
+            let d = 10f64.powf(delta_exp);
+            let mut k1 = geodesic(space, std::f64::consts::PI - d, axis);
+            // the stored key's own angle is the reference end point
+            let i = if space == Space::Quaternion { 0 } else { 1 };
+            let t1 = k1[2 + axis].atan2(k1[i]);
+            k1 = geodesic(space, t1, axis);
+            (geodesic(space, 0.0, axis), k1, 0.0, t1)
+        };
+        let keys = Point::parse_keys(space, &[k0[4 - space.dim()..].to_vec(), k1[4 - space.dim()..].to_vec()], true).unwrap();
+        let (q0, q1) = (keys[0].coords(), keys[1].coords());
+        prop_assert!(max_diff(&q0, &k0) <= 2.0 * f64::EPSILON * norm_e(&k0));
+        let size = norm_e(&q0) + norm_e(&q1);
+        // the group curves are the shortest arcs: on S³, q₁ → −q₁ (angle t₁ − π) when ⟨q₀,q₁⟩ < 0
+        let t1 = if space == Space::Quaternion && t1.cos() < 0.0 { t1 - std::f64::consts::PI } else { t1 };
+        for v in Variant::ALL {
+            let curve = build_curve(Method::Slerp, &keys, v).unwrap();
+            let (ts, pts) = slerpscope::sample(curve.as_ref(), &SamplePlan::uniform(1, n).unwrap()).unwrap();
+            for (t, p) in ts.iter().zip(&pts) {
+                let exact = geodesic(space, t0 + t * (t1 - t0), axis);
+                let tol = if v == Variant::Definition {
+                    64.0 * f64::EPSILON * norm_e(&q0).max(1.0) * norm_e(&q1).max(1.0)
+                } else {
+                    64.0 * f64::EPSILON * size
+                };
+                // the reference is exact to a few ulps of its own coordinates times |t|
+                let tol = tol + 8.0 * f64::EPSILON * (1.0 + t0.abs().max(t1.abs())) * norm_e(&exact);
+                let d = max_diff(p, &exact);
+                prop_assert!(d <= tol, "{space} {v} n={n} t={t}: {p:?} vs {exact:?}: {d:e} > {tol:e}");
+            }
+        }
+    }
+
+    /// Keys beyond the supported range of the Minkowski spaces, or on the light cone to f64
+    /// precision, are refused with a message that names the limit; keys inside it are taken.
+    #[test]
+    fn keys_beyond_the_supported_range_are_refused(
+        space in prop_oneof![Just(Space::Split), Just(Space::Hyperbolic), Just(Space::Lorentzian)],
+        t in 0.0f64..50.0,
+        axis in 0usize..2,
+        normalize in any::<bool>(),
+    ) {
+        let k = geodesic(space, t, axis);
+        let size = k.iter().fold(0.0f64, |m, v| m.max(v.abs()));
+        match Point::new_or_normalized(space, &k[4 - space.dim()..], normalize) {
+            Ok(p) => {
+                prop_assert!(size <= 1.01 * slerpscope::space::MINKOWSKI_LIMIT, "{space} t={t} accepted");
+                let c = p.coords();
+                prop_assert!(max_diff(&c, &k) <= 1e-9 * size, "{space} t={t}: {c:?} vs {k:?}");
+            }
+            Err(e) => {
+                prop_assert!(size > 0.99 * slerpscope::space::MINKOWSKI_LIMIT, "{space} t={t} refused: {e}");
+                prop_assert!(e.contains("16777216") || e.contains("lightlike"), "{e}");
+            }
         }
     }
 }

@@ -1,0 +1,625 @@
+//! A census of the hard regions: many thousands of generated inputs over every space and
+//! category — near the origin, far from it (distance 8–40), huge and tiny scales,
+//! lightlike-adjacent keys, near-antipodal and near-null pairs — each run through the public
+//! API as the CLI runs it (`Point::parse_keys` → `build_curve` → `sample`).
+//!
+//! Every input must end in one of two ways:
+//! - **accepted**: every sample finite, non-zero, within the supported range, on the right
+//!   side of the light cone, on its quadric within `|Q(p) − κ| ≤ 1e-12·Σpᵢ²` (the form
+//!   evaluated here in double length, independently of the library), the first and last
+//!   samples equal to the (scaled, sign-fixed) keys, and — for slerp and squad — the five
+//!   variants in agreement (see [`AGREE`]);
+//! - **refused** with an error whose reason this test can confirm on its own: a key beyond
+//!   the supported range or on the light cone, antipodal keys, no geodesic, no chart.
+//!
+//! Anything else is counted as WRONG, printed with its input, and fails the test. The table of
+//! counts per space and category is printed (`cargo test --test census -- --nocapture`).
+
+use slerpscope::{build_curve, sample, Coords, Method, Point, SamplePlan, Space, Variant};
+use std::collections::BTreeMap;
+
+/// The supported range of the Minkowski spaces (README, "Supported ranges"): 2²⁴.
+const LIMIT: f64 = 16_777_216.0;
+
+/// The five variants agree with the `sine` variant within `AGREE · K^m` in every coordinate,
+/// where `K ≥ 1` is the largest Euclidean norm of the points the slerps join — the keys, and
+/// for squad its inner quadrangle points (`K = 1` on the unit spaces; `≈ e^r` for points at
+/// distance `r` on H₀² and S₁²) — and `m` counts the factors of `K` in the rounding: 1 for the
+/// power-based variants (a sum of key-sized terms), 2 for `definition` (a product of two
+/// key-sized group elements), one more for squad, whose outer slerp moves with its inner
+/// ones' end points.
+const AGREE: f64 = 1e-12;
+
+thread_local! {
+    /// The largest disagreement seen, in units of `ε·K^power` (power-based variants,
+    /// definition).
+    static WORST: std::cell::RefCell<[f64; 2]> = const { std::cell::RefCell::new([0.0; 2]) };
+}
+
+/// Cases per space and category.
+const CASES: usize = 320;
+
+struct Rng(u64);
+impl Rng {
+    fn next(&mut self) -> u64 {
+        self.0 = self.0.wrapping_add(0x9e37_79b9_7f4a_7c15);
+        let mut z = self.0;
+        z = (z ^ (z >> 30)).wrapping_mul(0xbf58_476d_1ce4_e5b9);
+        z = (z ^ (z >> 27)).wrapping_mul(0x94d0_49bb_1331_11eb);
+        z ^ (z >> 31)
+    }
+    /// Uniform in [a, b).
+    fn uni(&mut self, a: f64, b: f64) -> f64 {
+        a + (b - a) * ((self.next() >> 11) as f64 / (1u64 << 53) as f64)
+    }
+    fn int(&mut self, n: u64) -> u64 {
+        self.next() % n
+    }
+    fn sign(&mut self) -> f64 {
+        if self.int(2) == 0 {
+            -1.0
+        } else {
+            1.0
+        }
+    }
+}
+
+// ---- independent arithmetic: the forms in double length (TwoProduct by FMA) ----
+
+fn two_sum(a: f64, b: f64) -> (f64, f64) {
+    let s = a + b;
+    let bb = s - a;
+    (s, (a - (s - bb)) + (b - bb))
+}
+
+/// `Σ sᵢ aᵢ²` in double length.
+fn form_dd(sig: [f64; 4], p: &Coords) -> f64 {
+    let (mut s, mut c) = (0.0, 0.0);
+    for i in 0..4 {
+        let x = sig[i] * p[i] * p[i];
+        let e = (sig[i] * p[i]).mul_add(p[i], -x);
+        let (t, f) = two_sum(s, x);
+        s = t;
+        c += f + e;
+    }
+    s + c
+}
+
+fn sig(space: Space) -> [f64; 4] {
+    match space {
+        Space::Quaternion | Space::Sphere => [1.0, 1.0, 1.0, 1.0],
+        Space::Split => [1.0, 1.0, -1.0, -1.0],
+        Space::Hyperbolic | Space::Lorentzian => [0.0, -1.0, 1.0, 1.0],
+    }
+}
+
+fn kappa(space: Space) -> f64 {
+    if space == Space::Hyperbolic {
+        -1.0
+    } else {
+        1.0
+    }
+}
+
+fn norm(p: &Coords) -> f64 {
+    p.iter().map(|v| v * v).sum::<f64>().sqrt()
+}
+
+fn big(p: &Coords) -> f64 {
+    p.iter().fold(0.0f64, |m, v| m.max(v.abs()))
+}
+
+/// Why a computed point is not a valid sample, or `None`.
+fn invalid(space: Space, p: &Coords) -> Option<String> {
+    if p.iter().any(|v| !v.is_finite()) {
+        return Some("non-finite".into());
+    }
+    let e: f64 = p.iter().map(|v| v * v).sum();
+    if e.is_nan() || e <= 0.25 {
+        return Some("zero or far too short".into());
+    }
+    if space.is_minkowski() && big(p) > LIMIT {
+        return Some(format!("beyond the supported range ({})", big(p)));
+    }
+    if !space.is_group() && p[0] != 0.0 {
+        return Some("not pure".into());
+    }
+    let h = |a: f64, b: f64| a.hypot(b);
+    let side = match space {
+        Space::Quaternion | Space::Sphere => true,
+        Space::Hyperbolic => p[1] > h(p[2], p[3]),
+        Space::Lorentzian => h(p[2], p[3]) > p[1].abs(),
+        Space::Split => h(p[0], p[1]) > h(p[2], p[3]),
+    };
+    if !side {
+        return Some("on the wrong side of the light cone (or the wrong sheet)".into());
+    }
+    let q = form_dd(sig(space), p);
+    if (q - kappa(space)).abs() > 1e-12 * e {
+        return Some(format!(
+            "off the quadric: Q − κ = {:e} > 1e-12·Σp² = {:e}",
+            q - kappa(space),
+            1e-12 * e
+        ));
+    }
+    None
+}
+
+// ---- generators ----
+
+#[derive(Clone, Copy, Debug, PartialEq, Eq, PartialOrd, Ord)]
+enum Category {
+    Origin,
+    Far,
+    Huge,
+    Tiny,
+    Lightlike,
+    NearAntipodal,
+    NearNull,
+}
+
+const CATEGORIES: [Category; 7] = [
+    Category::Origin,
+    Category::Far,
+    Category::Huge,
+    Category::Tiny,
+    Category::Lightlike,
+    Category::NearAntipodal,
+    Category::NearNull,
+];
+
+/// A point of `space` at "distance" `r` from the origin (rapidity for the group `split`),
+/// in a random direction.
+fn point_at(space: Space, r: f64, g: &mut Rng) -> Coords {
+    let a = g.uni(0.0, std::f64::consts::TAU);
+    match space {
+        Space::Quaternion => {
+            let v = unit3(g);
+            let (s, c) = g.uni(-3.2, 3.2).sin_cos();
+            [c, s * v[0], s * v[1], s * v[2]]
+        }
+        Space::Sphere => {
+            let v = unit3(g);
+            [0.0, v[0], v[1], v[2]]
+        }
+        Space::Hyperbolic => [0.0, r.cosh(), r.sinh() * a.cos(), r.sinh() * a.sin()],
+        Space::Lorentzian => {
+            let s = g.sign();
+            [0.0, s * r.sinh(), r.cosh() * a.cos(), r.cosh() * a.sin()]
+        }
+        Space::Split => {
+            // rotation about the timelike i axis times a boost of rapidity 2r about a
+            // spacelike axis in the j,k plane: (cos β + i sin β)(cosh r + (j cos a + k sin a) sinh r)
+            let (sb, cb) = g.uni(-3.2, 3.2).sin_cos();
+            let (ch, sh) = (r.cosh(), r.sinh());
+            let (j, k) = (a.cos() * sh, a.sin() * sh);
+            // i·j = k, i·k = −j
+            [cb * ch, sb * ch, cb * j - sb * k, cb * k + sb * j]
+        }
+    }
+}
+
+fn unit3(g: &mut Rng) -> [f64; 3] {
+    loop {
+        let v = [g.uni(-1.0, 1.0), g.uni(-1.0, 1.0), g.uni(-1.0, 1.0)];
+        let n = (v[0] * v[0] + v[1] * v[1] + v[2] * v[2]).sqrt();
+        if n > 0.1 && n <= 1.0 {
+            return v.map(|x| x / n);
+        }
+    }
+}
+
+/// A null vector of the space (in input coordinates, `w` included), scaled by `s`.
+fn null_vector(space: Space, s: f64, g: &mut Rng) -> Coords {
+    let a = g.uni(0.0, std::f64::consts::TAU);
+    match space {
+        Space::Split => {
+            let b = g.uni(0.0, std::f64::consts::TAU);
+            [s * b.cos(), s * b.sin(), s * a.cos(), s * a.sin()]
+        }
+        _ => [0.0, s, s * a.cos(), s * a.sin()],
+    }
+}
+
+struct Case {
+    space: Space,
+    keys: Vec<Vec<f64>>,
+    normalize: bool,
+    method: Method,
+    /// Refusals this case may legitimately end in (substrings of the message), with the
+    /// reason this test knows independently.
+    may_refuse: Vec<&'static str>,
+}
+
+fn components(space: Space, p: &Coords) -> Vec<f64> {
+    p[4 - space.dim()..].to_vec()
+}
+
+fn generate(space: Space, cat: Category, g: &mut Rng) -> Option<Case> {
+    let method = match g.int(4) {
+        0 | 1 => Method::Slerp,
+        2 => Method::Squad,
+        _ => Method::Bezier,
+    };
+    let method = if method == Method::Bezier && space.is_group() {
+        Method::Squad
+    } else {
+        method
+    };
+    let nkeys = if method == Method::Slerp {
+        2 + g.int(2) as usize
+    } else {
+        3 + g.int(2) as usize
+    };
+    let mut may: Vec<&'static str> = Vec::new();
+    if space == Space::Sphere && method == Method::Bezier {
+        // the chart needs every key in one open hemisphere; random keys often are not
+        may.push("do not lie in one open hemisphere");
+    }
+    let mut normalize = false;
+    let near = |g: &mut Rng, space: Space| point_at(space, g.uni(0.0, 2.0), g);
+    let keys: Vec<Coords> = match cat {
+        Category::Origin => {
+            if space == Space::Lorentzian {
+                may.extend(["no geodesic joins them", "chart", "logarithm"]);
+            }
+            if space == Space::Split {
+                may.extend(["logarithm", "no MSlerp joins them"]);
+            }
+            (0..nkeys).map(|_| near(g, space)).collect()
+        }
+        Category::Far => {
+            if !space.is_minkowski() {
+                return None;
+            }
+            // distance 8–40: keys beyond the supported range must be refused as such
+            may.extend([
+                "too far from the origin",
+                "is not timelike",
+                "is not spacelike",
+                "cannot be told from the light cone",
+            ]);
+            may.extend(["beyond the supported", "no geodesic joins them", "chart"]);
+            may.extend(["logarithm", "no MSlerp joins them"]);
+            let r0 = g.uni(8.0, 40.0);
+            (0..nkeys)
+                .map(|_| point_at(space, (r0 + g.uni(-2.0, 2.0)).max(8.0), g))
+                .collect()
+        }
+        Category::Huge | Category::Tiny => {
+            normalize = g.int(4) != 0;
+            if !normalize {
+                may.push("is not");
+            }
+            if space == Space::Lorentzian {
+                may.extend(["no geodesic joins them", "chart", "logarithm"]);
+            }
+            if space == Space::Split {
+                may.extend(["logarithm", "no MSlerp joins them"]);
+            }
+            let e = if cat == Category::Huge {
+                g.uni(100.0, 307.0)
+            } else {
+                -g.uni(100.0, 321.0)
+            };
+            let s = 10f64.powf(e);
+            (0..nkeys).map(|_| near(g, space).map(|v| v * s)).collect()
+        }
+        Category::Lightlike => {
+            if !space.is_minkowski() {
+                return None;
+            }
+            normalize = true;
+            // one key within a few units in the last place of the light cone, at any scale;
+            // it normalises to a point far out, or is refused
+            may.extend([
+                "is not timelike",
+                "is not spacelike",
+                "too far from the origin",
+                "cannot be told from the light cone",
+            ]);
+            may.extend(["beyond the supported", "no geodesic joins them", "chart"]);
+            may.extend(["logarithm", "no MSlerp joins them"]);
+            let mut keys: Vec<Coords> = (0..nkeys).map(|_| near(g, space)).collect();
+            let s = 10f64.powf(g.uni(-150.0, 150.0));
+            let mut n = null_vector(space, s, g);
+            let ulps = g.int(9) as f64 - 4.0;
+            // move the timelike part by `ulps` units in the last place
+            let i = if space == Space::Split { 0 } else { 1 };
+            n[i] += ulps * n[i].abs() * f64::EPSILON;
+            let j = g.int(nkeys as u64) as usize;
+            keys[j] = n;
+            keys
+        }
+        Category::NearAntipodal => {
+            let d = 10f64.powf(g.uni(-13.0, -3.0));
+            may.extend([
+                "antipodal",
+                "negatives of each other",
+                "no geodesic joins them",
+            ]);
+            may.extend(["chart", "logarithm", "no MSlerp joins them", "hemisphere"]);
+            let p = near(g, space);
+            let mut q = p.map(|v| -v);
+            let k = 1 + g.int(3) as usize;
+            q[k] += d;
+            if space == Space::Hyperbolic {
+                return None;
+            }
+            normalize = true;
+            let mut keys = vec![p, q];
+            while keys.len() < nkeys {
+                keys.push(near(g, space));
+            }
+            keys
+        }
+        Category::NearNull => {
+            // de Sitter: p and p + a n with n null and Lorentz-orthogonal to p (a null
+            // geodesic), nudged by up to 1e-9; split: p (1 + ν) with ν² = 0
+            if !matches!(space, Space::Lorentzian | Space::Split) {
+                return None;
+            }
+            normalize = true;
+            may.extend([
+                "no geodesic joins them",
+                "chart",
+                "logarithm",
+                "no MSlerp joins them",
+            ]);
+            let p = near(g, space);
+            let kick = [0.0, 1e-9, -1e-9, 1e-12][g.int(4) as usize];
+            let a = g.uni(0.1, 3.0);
+            let q = if space == Space::Lorentzian {
+                let (x, y, z) = (p[1], p[2], p[3]);
+                let t = [0.0, y * y + z * z, x * y, x * z];
+                let s = [0.0, 0.0, -z, y];
+                let lt = (t[1] * t[1] - t[2] * t[2] - t[3] * t[3]).abs().sqrt();
+                let ls = (s[2] * s[2] + s[3] * s[3]).sqrt();
+                std::array::from_fn(|i| p[i] + a * (t[i] / lt + s[i] / ls) + kick * (i as f64))
+            } else {
+                // ν = a(i + j cos b + k sin b) is null: −a² + a² = 0 (i² = −1, j² = k² = 1)
+                let b = g.uni(0.0, 6.3);
+                let nu = [1.0, a, a * b.cos(), a * b.sin()];
+                // p·ν (split product)
+                let m = |x: &Coords, y: &Coords| -> Coords {
+                    [
+                        x[0] * y[0] - x[1] * y[1] + x[2] * y[2] + x[3] * y[3],
+                        x[0] * y[1] + x[1] * y[0] - x[2] * y[3] + x[3] * y[2],
+                        x[0] * y[2] + x[2] * y[0] + x[3] * y[1] - x[1] * y[3],
+                        x[0] * y[3] + x[3] * y[0] + x[1] * y[2] - x[2] * y[1],
+                    ]
+                };
+                let mut q = m(&p, &nu);
+                q[2] += kick;
+                q
+            };
+            let mut keys = vec![p, q];
+            while keys.len() < nkeys {
+                keys.push(near(g, space));
+            }
+            keys
+        }
+    };
+    Some(Case {
+        space,
+        keys: keys.iter().map(|k| components(space, k)).collect(),
+        normalize,
+        method,
+        may_refuse: may,
+    })
+}
+
+#[derive(Default, Clone, Copy)]
+struct Tally {
+    accepted: usize,
+    refused: usize,
+    wrong: usize,
+}
+
+/// Runs one case; `Err` describes a wrong outcome.
+fn run(case: &Case, g: &mut Rng) -> Result<bool, String> {
+    let space = case.space;
+    let keys = match Point::parse_keys(space, &case.keys, case.normalize) {
+        Ok(k) => k,
+        Err(e) => return refused(case, &e.to_string()),
+    };
+    let variants: Vec<Variant> = if case.method == Method::Bezier {
+        vec![Variant::default()]
+    } else {
+        Variant::ALL.to_vec()
+    };
+    let n = [1usize, 2, 7, 33][g.int(4) as usize];
+    let mut reference: Option<Vec<Coords>> = None;
+    let mut all: Vec<(Variant, Vec<Coords>)> = Vec::new();
+    // The scale of the terms: the keys and, for squad, the inner quadrangle points, which are
+    // the end points of its inner slerps (and may lie farther out than the keys).
+    let mut big_key = keys.iter().map(|k| norm(&k.coords())).fold(1.0, f64::max);
+    if case.method == Method::Squad {
+        if let Ok(sq) = slerpscope::Squad::new(&keys, Variant::default()) {
+            big_key = sq.inner_points().iter().map(norm).fold(big_key, f64::max);
+        }
+    }
+    for v in variants {
+        let curve = match build_curve(case.method, &keys, v) {
+            Ok(c) => c,
+            Err(e) => return refused(case, &e.to_string()),
+        };
+        let plan = SamplePlan::uniform(keys.len() - 1, n).unwrap();
+        let (_, pts) = match sample(curve.as_ref(), &plan) {
+            Ok(s) => s,
+            Err(e) => return refused(case, &e.to_string()),
+        };
+        for (i, p) in pts.iter().enumerate() {
+            if let Some(why) = invalid(space, p) {
+                return Err(format!("{v}: sample {i} {p:?} is {why}"));
+            }
+        }
+        // end points: the (sign-fixed) keys
+        let ks = curve.keys();
+        let same = |a: &Coords, b: &Coords| {
+            let d = a
+                .iter()
+                .zip(b)
+                .map(|(x, y)| (x - y).abs())
+                .fold(0.0, f64::max);
+            d <= 1e-15 * norm(b)
+        };
+        if !same(&pts[0], &ks[0]) || !same(&pts[pts.len() - 1], &ks[ks.len() - 1]) {
+            return Err(format!(
+                "{v}: the curve does not start and end at the keys: {:?} … {:?} vs {:?} … {:?}",
+                pts[0],
+                pts[pts.len() - 1],
+                ks[0],
+                ks[ks.len() - 1]
+            ));
+        }
+        // the keys as given, scaled: parse_keys must keep their direction
+        for (k, raw) in keys.iter().zip(&case.keys) {
+            let c = k.coords();
+            let m = raw.iter().fold(0.0f64, |m, v| m.max(v.abs()));
+            let dir: Vec<f64> = raw.iter().map(|v| v / m).collect();
+            let cm = big(&c);
+            let cd: Vec<f64> = components(space, &c).iter().map(|v| v / cm).collect();
+            let off = dir
+                .iter()
+                .zip(&cd)
+                .map(|(a, b)| (a - b).abs())
+                .fold(0.0, f64::max);
+            let tol: f64 = if case.normalize { 1e-14 } else { 2e-9 };
+            // far keys are moved along the quadric (not scaled), by their distance from it
+            let tol = if space.is_minkowski() {
+                tol.max(4e-9)
+            } else {
+                tol
+            };
+            if off > tol {
+                return Err(format!(
+                    "key {raw:?} became {c:?} (direction moved by {off:e})"
+                ));
+            }
+        }
+        // the reference for the agreement is the sine variant, the best-conditioned one
+        if v == Variant::Sine {
+            reference = Some(pts.clone());
+        }
+        all.push((v, pts));
+    }
+    let reference = reference.unwrap_or_else(|| all[0].1.clone());
+    // slerp: one level of slerps; squad: an outer slerp between inner ones, which multiplies
+    // the inner errors by up to K once more
+    let depth = if case.method == Method::Squad { 1 } else { 0 };
+    for (v, pts) in &all {
+        let d = reference
+            .iter()
+            .zip(pts)
+            .map(|(a, b)| {
+                a.iter()
+                    .zip(b)
+                    .map(|(x, y)| (x - y).abs())
+                    .fold(0.0, f64::max)
+            })
+            .fold(0.0, f64::max);
+        let power = if *v == Variant::Definition {
+            2 + depth
+        } else {
+            1 + depth
+        };
+        let bound = AGREE * big_key.powi(power);
+        let ratio = d / (f64::EPSILON * big_key.powi(power));
+        WORST.with(|w| {
+            let mut w = w.borrow_mut();
+            let i = usize::from(*v == Variant::Definition);
+            if ratio > w[i] {
+                w[i] = ratio;
+                if std::env::var_os("CENSUS_WORST").is_some() {
+                    eprintln!(
+                        "worst so far ({v}): {ratio:.1} for {} {} {:?}",
+                        case.space, case.method, case.keys
+                    );
+                }
+            }
+        });
+        if d > bound {
+            return Err(format!(
+                "{v} differs from sine by {d:e} > {bound:e} (K = {big_key:e})"
+            ));
+        }
+    }
+    Ok(true)
+}
+
+fn refused(case: &Case, msg: &str) -> Result<bool, String> {
+    if case.may_refuse.iter().any(|m| msg.contains(m)) {
+        Ok(false)
+    } else {
+        Err(format!("refused: {msg}"))
+    }
+}
+
+#[test]
+fn every_input_is_right_or_refused_for_a_reason() {
+    let mut table: BTreeMap<(usize, Category), Tally> = BTreeMap::new();
+    let mut wrong = Vec::new();
+    let mut g = Rng(0x5eed_2013);
+    for (si, space) in Space::ALL.into_iter().enumerate() {
+        for cat in CATEGORIES {
+            for _ in 0..CASES {
+                let Some(case) = generate(space, cat, &mut g) else {
+                    continue;
+                };
+                let t = table.entry((si, cat)).or_default();
+                match run(&case, &mut g) {
+                    Ok(true) => t.accepted += 1,
+                    Ok(false) => t.refused += 1,
+                    Err(why) => {
+                        t.wrong += 1;
+                        if wrong.len() < 40 {
+                            wrong.push(format!(
+                                "{space} {cat:?} {} keys {:?} normalize={}: {why}",
+                                case.method, case.keys, case.normalize
+                            ));
+                        }
+                    }
+                }
+            }
+        }
+    }
+    println!(
+        "{:<11} {:<14} {:>8} {:>8} {:>6}",
+        "space", "category", "accepted", "refused", "WRONG"
+    );
+    let mut total = Tally::default();
+    for ((si, cat), t) in &table {
+        println!(
+            "{:<11} {:<14} {:>8} {:>8} {:>6}",
+            Space::ALL[*si].to_string(),
+            format!("{cat:?}"),
+            t.accepted,
+            t.refused,
+            t.wrong
+        );
+        total.accepted += t.accepted;
+        total.refused += t.refused;
+        total.wrong += t.wrong;
+    }
+    WORST.with(|w| {
+        let w = w.borrow();
+        println!(
+            "largest disagreement with sine: {:.1} ε·K^m (gram-schmidt, de-moivre, fast-de-moivre), {:.1} ε·K^m (definition)",
+            w[0], w[1]
+        );
+    });
+    println!(
+        "total: {} cases, {} accepted, {} refused, {} WRONG",
+        total.accepted + total.refused + total.wrong,
+        total.accepted,
+        total.refused,
+        total.wrong
+    );
+    assert!(
+        wrong.is_empty(),
+        "{} wrong outcomes, the first ones:\n{}",
+        total.wrong,
+        wrong.join("\n")
+    );
+}
