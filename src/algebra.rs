@@ -19,7 +19,7 @@ pub fn mul(space: Space, a: &Coords, b: &Coords) -> Coords {
     }
 }
 
-/// `a⁻¹`: on the point spaces `−p` (S², H₀²) or `p` (S₁²), SPEC §5.
+/// `a⁻¹`: on the point spaces `−p` (S², H₀²) or `p` (S₁²), as squad uses them.
 pub fn inverse(space: Space, a: &Coords) -> Result<Coords> {
     if space.is_minkowski() {
         SplitQuaternion::from_array(*a)

@@ -1,4 +1,4 @@
-//! The geodesic between two points of one space: the closed form of SPEC §3 that covers all
+//! The geodesic between two points of one space: one closed form that covers all
 //! five spaces, computed once per segment.
 //!
 //! With `κ = ⟨q₀,q₀⟩`, `c = ⟨q₀,q₁⟩/κ`, the tangent `u = q₁ − c q₀` and `‖u‖ = √|⟨u,u⟩|`

@@ -1,4 +1,4 @@
-//! The projection method of thesis ch. 4 (SPEC §6, Figs. 4.1–4.3): smooth a sequence of keys
+//! The projection method of thesis ch. 4 (Figs. 4.1–4.3): smooth a sequence of keys
 //! on a surface where squad is not available (the de Sitter sphere S₁², where many pairs of
 //! points have no geodesic), and on H₀² and S² for comparison.
 //!

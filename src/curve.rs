@@ -1,9 +1,9 @@
 //! Curves through K keys, their common interface, and how they are sampled.
 //!
 //! A curve through `K` keys has `K − 1` segments; the global parameter `t = i + h` names the
-//! point at local parameter `h ∈ [0, 1]` of segment `i` (SPEC §1). Sampled with `N` samples
+//! point at local parameter `h ∈ [0, 1]` of segment `i`. Sampled with `N` samples
 //! per segment it gives `t = i + k/N` (`k = 0..N−1`) and the last key at `t = K − 1`:
-//! `(K−1)·N + 1` samples. With reparametrisation (SPEC §4, Fig. 2.7) segment `i` gets `n_i`
+//! `(K−1)·N + 1` samples. With reparametrisation (Fig. 2.7) segment `i` gets `n_i`
 //! samples in proportion to its angle instead.
 
 use crate::arc::Arc;
@@ -20,7 +20,7 @@ use std::str::FromStr;
 pub trait Curve: std::any::Any {
     /// The space the curve lies in.
     fn space(&self) -> Space;
-    /// The keys as the curve uses them (group keys sign-fixed, SPEC §5).
+    /// The keys as the curve uses them (group keys sign-fixed).
     fn keys(&self) -> &[Coords];
     /// Number of segments, `K − 1`.
     fn segment_count(&self) -> usize {
@@ -57,9 +57,9 @@ pub trait Curve: std::any::Any {
 pub enum Method {
     /// Piecewise slerp / MSlerp: one geodesic per pair of consecutive keys (Fig. 2.6, 3.5).
     Slerp,
-    /// Squad / MSquad through all keys, C¹ at the keys (SPEC §5; Fig. 2.8, 3.6).
+    /// Squad / MSquad through all keys, C¹ at the keys (Fig. 2.8, 3.6).
     Squad,
-    /// The projection + cubic Bézier method of thesis ch. 4 (SPEC §6; Fig. 4.1–4.3).
+    /// The projection + cubic Bézier method of thesis ch. 4 (Fig. 4.1–4.3).
     Bezier,
 }
 
@@ -200,7 +200,7 @@ impl SamplePlan {
         })
     }
 
-    /// Reparametrisation (SPEC §4, Fig. 2.7): the `segments·n` samples are shared among the
+    /// Reparametrisation (Fig. 2.7): the `segments·n` samples are shared among the
     /// segments in proportion to their lengths (`lengths[i]`, the angle `θ` or rapidity `φ`
     /// between keys `i` and `i+1`), at least one each, by largest remainders. If every length
     /// is zero the samples are shared equally.
@@ -268,7 +268,7 @@ impl SamplePlan {
 
 /// Segment lengths used by reparametrisation: the arc length between consecutive
 /// (sign-fixed) keys, `θ` with `cos θ = q_i·q_{i+1}` or `φ` with `cosh φ = −⟨q_i,q_{i+1}⟩_L`
-/// (SPEC §4); 0 for null pairs and for pairs no geodesic joins.
+/// (thesis 2.1 and 3.2); 0 for null pairs and for pairs no geodesic joins.
 pub fn key_lengths(space: Space, keys: &[Coords]) -> Vec<f64> {
     let keys = fix_signs(space, keys);
     keys.windows(2)

@@ -1,7 +1,7 @@
 //! Dense evaluation at memory speed: the samples `q(k/N)` of a slerp / MSlerp (and of squad)
 //! written straight into an output slice of f32 or f64 quaternions.
 //!
-//! **Method.** `q(h) = a(h) q₀ + b(h) u` (SPEC §3) with `(a, b·sin θ) = Zᵏ`, the powers of the
+//! **Method.** `q(h) = a(h) q₀ + b(h) u` ((2.10)/(3.11) rearranged) with `(a, b·sin θ) = Zᵏ`, the powers of the
 //! unit complex, dual or split-complex number `Z = (cos δ, sin δ)` (`δ = θ/N`). The powers are
 //! produced by [`LANES`] independent De Moivre recurrences in f64 — lane `l` computes
 //! `Z^(l + LANES·j)` by multiplying with `Z^LANES` — so that the loop over the lanes is a

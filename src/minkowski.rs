@@ -1,6 +1,7 @@
 //! Minkowski 3-space E₁³: the pure split quaternions `x i + y j + z k` with the Lorentz form
 //! `⟨u,v⟩_L = −u_x v_x + u_y v_y + u_z v_z`. **The first coordinate (x, the i-axis) is
-//! timelike** (SPEC §1; thesis Tanım 1.1.1 writes the third one, see SPEC §9).
+//! timelike**, as the split-quaternion product (1.1.15) needs (thesis Tanım 1.1.1 writes the
+//! third one; the split-quaternion chapters use the first).
 
 use glam::DVec3;
 
@@ -73,7 +74,7 @@ mod tests {
 
     #[test]
     fn basis_products() {
-        // i ∧ j = k, j ∧ k = −i, k ∧ i = j (SPEC §2, with the erratum of Tanım 1.1.14).
+        // i ∧ j = k, j ∧ k = −i, k ∧ i = j (with the erratum of Tanım 1.1.14).
         let (i, j, k) = (DVec3::X, DVec3::Y, DVec3::Z);
         assert_eq!(lorentz_cross(i, j), k);
         assert_eq!(lorentz_cross(j, k), -i);

@@ -3,7 +3,7 @@
 //! The exponential of a pure (split) quaternion `V` depends only on the real number
 //! `s = V²`: for Hamilton quaternions `s = −|V|²`, for split quaternions `s = ⟨V,V⟩_L`
 //! of any sign. Writing the elliptic, parabolic and hyperbolic cases as functions of `s`
-//! makes them one continuous formula (SPEC §2):
+//! makes them one continuous formula:
 //!
 //! `exp(V) = C(s) + V·S(s)`, with `C(s) = Σ sⁿ/(2n)!` and `S(s) = Σ sⁿ/(2n+1)!`,
 //! i.e. `C = cos √−s, S = sin √−s / √−s` for `s < 0`, `C = cosh √s, S = sinh √s / √s`

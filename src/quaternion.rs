@@ -1,5 +1,5 @@
-//! Hamilton quaternions H (thesis ch. 1.1, SPEC §2): `i² = j² = k² = −1`, `ij = k = −ji`,
-//! `jk = i = −kj`, `ki = j = −ik` (Tanım 1.1.6 prints `kj = −jk = i`; SPEC §9).
+//! Hamilton quaternions H (thesis ch. 1.1): `i² = j² = k² = −1`, `ij = k = −ji`,
+//! `jk = i = −kj`, `ki = j = −ik` (Tanım 1.1.6 misprints `kj = −jk = i`).
 
 use crate::error::{Error, Result};
 use crate::num::{cos_sq, sinc_sq};

@@ -1,4 +1,4 @@
-//! Slerp and MSlerp (thesis ch. 2 and 3, SPEC §3) with the five evaluation methods the thesis
+//! Slerp and MSlerp (thesis ch. 2 and 3) with the five evaluation methods the thesis
 //! compares in Tables 2.1 and 3.1, for the elliptic, parabolic and hyperbolic regimes.
 
 use crate::algebra;
@@ -19,7 +19,7 @@ use std::str::FromStr;
 /// times `|q₀| + |q_r|` (de-moivre) or `(|q₀| + |q₁|)/|sin θ|` (fast-de-moivre).
 pub const RESEED_BLOCK: usize = 32;
 
-/// How the samples of one slerp are computed (SPEC §3). All five give the same curve to
+/// How the samples of one slerp are computed. All five give the same curve to
 /// about 1e-12 in f64.
 #[derive(Clone, Copy, Debug, PartialEq, Eq, Hash, Default)]
 pub enum Variant {
@@ -42,7 +42,7 @@ pub enum Variant {
 }
 
 impl Variant {
-    /// All five, in the order of SPEC §3.
+    /// All five, in the order of the thesis's comparison (Tables 2.1 and 3.1).
     pub const ALL: [Variant; 5] = [
         Variant::Definition,
         Variant::Sine,

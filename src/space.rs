@@ -1,4 +1,4 @@
-//! The five spaces of SPEC §1 and their validated points ("keys").
+//! The five spaces and their validated points ("keys").
 //!
 //! | space | a point | coordinates | quadric |
 //! |---|---|---|---|
@@ -67,7 +67,7 @@ fn fmt_scaled(m: f64, k: i32) -> String {
     format!("{sign}{mant}e{} (approximately)", e as i64)
 }
 
-/// One of the five spaces of SPEC §1.
+/// One of the five spaces.
 #[derive(Clone, Copy, Debug, PartialEq, Eq, Hash)]
 pub enum Space {
     /// Unit quaternions S³ ⊂ H (rotations of R³).
@@ -83,7 +83,7 @@ pub enum Space {
 }
 
 impl Space {
-    /// All five, in the order of SPEC §1.
+    /// All five, in the order of the README's table of conventions.
     pub const ALL: [Space; 5] = [
         Space::Quaternion,
         Space::Sphere,

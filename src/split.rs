@@ -1,6 +1,6 @@
-//! Split quaternions H′ (thesis ch. 1.1 and 3, SPEC §2): `i² = −1`, `j² = k² = +1`,
+//! Split quaternions H′ (thesis ch. 1.1 and 3): `i² = −1`, `j² = k² = +1`,
 //! `ij = k = −ji`, `jk = −i`, `kj = +i`, `ki = j = −ik` (Tanım 1.1.14 prints
-//! `kj = −jk = −i`; the product formula (1.1.15) gives the signs used here, SPEC §9).
+//! `kj = −jk = −i`; the product formula (1.1.15) gives the signs used here).
 //!
 //! A faithful real 2×2 matrix model: `1 ↦ I`, `i ↦ [[0,1],[−1,0]]`, `j ↦ [[1,0],[0,−1]]`,
 //! `k ↦ [[0,−1],[−1,0]]`; `N(q)` is the determinant. The unit timelike split quaternions
@@ -22,7 +22,7 @@ pub struct SplitQuaternion {
     pub z: f64,
 }
 
-/// The polar form of a unit timelike split quaternion (SPEC §2), `q = sign·(…)`.
+/// The polar form of a unit timelike split quaternion (Tanım 1.1.20), `q = sign·(…)`.
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub enum Polar {
     /// `q = ±1` (the vector part is zero).

@@ -1,9 +1,9 @@
-//! Squad and MSquad (thesis 2.6 and 3.7, SPEC §5): a spline through all keys that is C¹ at
+//! Squad and MSquad (thesis 2.6 and 3.7): a spline through all keys that is C¹ at
 //! the keys.
 //!
 //! `squad(q_i, q_{i+1}, s_i, s_{i+1}, h) = slerp(slerp(q_i, q_{i+1}, h), slerp(s_i, s_{i+1}, h), 2h(1−h))`
 //! with the inner quadrangle points (Shoemake 1985, Dam et al. 1998; the thesis prints the
-//! logs garbled, SPEC §9)
+//! logs garbled)
 //! `s_i = q_i exp(−(log(q_i⁻¹ q_{i−1}) + log(q_i⁻¹ q_{i+1}))/4)`.
 //!
 //! Conventions of this implementation:

@@ -1,4 +1,4 @@
-//! Approximate angular velocity of a sampled curve (thesis 2.1 and 3.2, SPEC §4):
+//! Approximate angular velocity of a sampled curve (thesis 2.1 and 3.2):
 //! `V(q_i) = (d(q_i, q_{i−1}) + d(q_i, q_{i+1}))/2`, one-sided at the ends (`V(q₀) = d(q₀,q₁)`).
 //! It is the step length per sample, not divided by the step in `t`: that is what makes the
 //! piecewise slerp of Fig. 2.6b jump at the keys and the reparametrised one of Fig. 2.7b flat.

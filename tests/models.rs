@@ -1,5 +1,5 @@
-//! The algebras and curves against independent models (SPEC §8): split quaternions as real
-//! 2×2 matrices (SPEC §2), Hamilton quaternions as real 4×4 left-multiplication matrices and
+//! The algebras and curves against independent models: split quaternions as real
+//! 2×2 matrices, Hamilton quaternions as real 4×4 left-multiplication matrices and
 //! glam's `DQuat`, matrix exponentials by scaling and squaring, and closed forms of the
 //! geodesics (great circles, hyperbolas in the plane of the keys).
 
@@ -28,7 +28,7 @@ fn m2_add(a: M2, b: M2, s: f64) -> M2 {
     ]
 }
 
-/// 1 ↦ I, i ↦ [[0,1],[−1,0]], j ↦ [[1,0],[0,−1]], k ↦ [[0,−1],[−1,0]] (SPEC §2).
+/// 1 ↦ I, i ↦ [[0,1],[−1,0]], j ↦ [[1,0],[0,−1]], k ↦ [[0,−1],[−1,0]].
 fn split_matrix(q: SplitQuaternion) -> M2 {
     [[q.w + q.y, q.x - q.z], [-q.x - q.z, q.w - q.y]]
 }
