@@ -27,6 +27,7 @@ pub mod dense;
 pub mod error;
 pub mod minkowski;
 mod num;
+pub mod outfile;
 pub mod quaternion;
 pub mod slerp;
 pub mod space;

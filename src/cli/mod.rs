@@ -5,6 +5,7 @@ mod output;
 #[cfg(feature = "render")]
 mod render;
 mod sample;
+mod signals;
 
 use clap::{Args, Parser, Subcommand};
 use slerpscope::{Method, Point, SamplePlan, Space, Variant};
@@ -174,8 +175,24 @@ fn one_line(e: &clap::Error) -> String {
     format!("{joined} (see --help)")
 }
 
+/// The message of a bare `slerpscope` (or a subcommand group without its subcommand).
+fn missing_subcommand() -> String {
+    use clap::CommandFactory;
+    let names: Vec<String> = Cli::command()
+        .get_subcommands()
+        .map(|c| c.get_name().to_string())
+        .filter(|n| n != "help")
+        .collect();
+    format!(
+        "no subcommand given; expected one of {} (see --help)",
+        names.join(", ")
+    )
+}
+
 /// Entry point of the binary.
 pub fn run() -> ExitCode {
+    output::check_stdout();
+    signals::install();
     #[cfg(feature = "render")]
     slerpscope::render::gpu::ensure_runtime_dir();
     let cli = match Cli::try_parse() {
@@ -183,15 +200,14 @@ pub fn run() -> ExitCode {
         Err(e) => {
             use clap::error::ErrorKind;
             return match e.kind() {
-                ErrorKind::DisplayHelp
-                | ErrorKind::DisplayVersion
-                | ErrorKind::DisplayHelpOnMissingArgumentOrSubcommand => {
+                ErrorKind::DisplayHelp | ErrorKind::DisplayVersion => {
                     let _ = e.print();
-                    if e.kind() == ErrorKind::DisplayHelpOnMissingArgumentOrSubcommand {
-                        ExitCode::from(EXIT_ERROR)
-                    } else {
-                        ExitCode::SUCCESS
-                    }
+                    ExitCode::SUCCESS
+                }
+                ErrorKind::DisplayHelpOnMissingArgumentOrSubcommand => {
+                    // a usage error like any other: one line (the help is behind --help)
+                    eprintln!("error: {}", missing_subcommand());
+                    ExitCode::from(EXIT_ERROR)
                 }
                 _ => {
                     eprintln!("error: {}", one_line(&e));

@@ -1,10 +1,40 @@
-//! Writing results without losing anything: a file is written to a temporary file in the same
-//! directory and renamed over the target only when complete; standard output is spooled and
-//! copied only when the whole result is ready. On error nothing is created or changed.
+//! Writing results without losing anything (see [`slerpscope::outfile`]): a file is written to
+//! a temporary file beside it and renamed over it only when complete (through symbolic links,
+//! which stay links); a device, FIFO or `/dev/stdout` is written directly, never replaced;
+//! standard output is spooled and copied only when the whole result is ready. On error
+//! nothing is created or changed.
+//!
+//! Standard output: when it is closed (`>&-`) a command that writes to it fails (exit 2);
+//! when its reader goes away (`| head -1`) the command stops silently with status 141
+//! (128 + SIGPIPE), as Unix filters killed by SIGPIPE do.
 
-use std::fs::File;
-use std::io::{self, BufWriter, Seek, Write};
+use std::io::{self, Write};
 use std::path::{Path, PathBuf};
+use std::sync::atomic::{AtomicBool, Ordering};
+
+/// Exit status when the reader of standard output has gone (128 + SIGPIPE).
+pub const EXIT_BROKEN_PIPE: i32 = 141;
+
+static STDOUT_CLOSED: AtomicBool = AtomicBool::new(false);
+
+/// Checks once, before anything opens a file, whether file descriptor 1 is open. A closed one
+/// is filled with `/dev/null` (so that no file opened later becomes "standard output") and
+/// remembered: writing to standard output is then an error.
+pub fn check_stdout() {
+    #[cfg(unix)]
+    // SAFETY: fcntl(F_GETFD) only queries the descriptor; open/dup2 are plain syscalls on
+    // a path we own and descriptor 1.
+    unsafe {
+        if libc::fcntl(1, libc::F_GETFD) == -1 {
+            STDOUT_CLOSED.store(true, Ordering::Relaxed);
+            let fd = libc::open(c"/dev/null".as_ptr(), libc::O_WRONLY);
+            if fd >= 0 && fd != 1 {
+                libc::dup2(fd, 1);
+                libc::close(fd);
+            }
+        }
+    }
+}
 
 /// Where a result goes.
 #[derive(Clone, Debug)]
@@ -30,73 +60,22 @@ pub fn write_atomically(
 ) -> Result<(), String> {
     match dest {
         Destination::Stdout => {
-            let spool =
-                tempfile::tempfile().map_err(|e| format!("cannot create a spool file: {e}"))?;
-            let mut w = BufWriter::with_capacity(1 << 20, spool);
-            write(&mut w)?;
-            let mut spool = w
-                .into_inner()
-                .map_err(|e| format!("cannot write the spool file: {}", e.error()))?;
-            spool
-                .rewind()
-                .map_err(|e| format!("cannot read the spool file: {e}"))?;
+            if STDOUT_CLOSED.load(Ordering::Relaxed) {
+                return Err(
+                    "standard output is closed; give --output FILE or redirect it".to_string(),
+                );
+            }
+            let spool = slerpscope::outfile::spooled(write)?;
             let stdout = io::stdout();
             let mut lock = stdout.lock();
-            match io::copy(&mut spool, &mut lock).and_then(|_| lock.flush()) {
+            match slerpscope::outfile::copy_out(spool, &mut lock) {
                 Ok(()) => Ok(()),
-                Err(e) if e.kind() == io::ErrorKind::BrokenPipe => Ok(()),
+                Err(e) if e.kind() == io::ErrorKind::BrokenPipe => {
+                    std::process::exit(EXIT_BROKEN_PIPE)
+                }
                 Err(e) => Err(format!("cannot write to standard output: {e}")),
             }
         }
-        Destination::File(path) => {
-            let tmp = temp_beside(path)?;
-            let mut w = BufWriter::with_capacity(1 << 20, tmp);
-            write(&mut w)?;
-            let tmp = w
-                .into_inner()
-                .map_err(|e| format!("cannot write '{}': {}", path.display(), e.error()))?;
-            persist(tmp, path)
-        }
+        Destination::File(path) => slerpscope::outfile::write_file(path, ".tmp", write),
     }
-}
-
-/// A temporary file in the directory of `path`.
-pub fn temp_beside(path: &Path) -> Result<tempfile::NamedTempFile, String> {
-    let dir = match path.parent() {
-        Some(d) if !d.as_os_str().is_empty() => d,
-        _ => Path::new("."),
-    };
-    if path.is_dir() {
-        return Err(format!(
-            "the output '{}' is a directory; give a file name",
-            path.display()
-        ));
-    }
-    tempfile::Builder::new()
-        .prefix(".slerpscope-")
-        .suffix(".tmp")
-        .tempfile_in(dir)
-        .map_err(|e| format!("cannot create the output file in '{}': {e}", dir.display()))
-}
-
-/// Moves a finished temporary file onto `path`.
-pub fn persist(tmp: tempfile::NamedTempFile, path: &Path) -> Result<(), String> {
-    tmp.as_file()
-        .sync_data()
-        .map_err(|e| format!("cannot write '{}': {e}", path.display()))?;
-    // A temporary file is private (0600); give the result the permissions of the file it
-    // replaces, or the usual 0644.
-    #[cfg(unix)]
-    {
-        use std::os::unix::fs::PermissionsExt;
-        let mode = std::fs::metadata(path)
-            .map(|m| m.permissions().mode())
-            .unwrap_or(0o644);
-        let _ = tmp
-            .as_file()
-            .set_permissions(std::fs::Permissions::from_mode(mode));
-    }
-    tmp.persist(path)
-        .map(|_: File| ())
-        .map_err(|e| format!("cannot write '{}': {}", path.display(), e.error))
 }

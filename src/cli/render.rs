@@ -6,7 +6,7 @@ use clap::Args;
 use slerpscope::render::figures;
 use slerpscope::render::plot::{Plot, Series};
 use slerpscope::render::scene::{self, CurveSpec, SceneFile, SurfaceSpec};
-use slerpscope::render::{picture, Api, Gpu, Painter};
+use slerpscope::render::{limits, picture, Api, Gpu, Painter};
 use slerpscope::velocity::{angular_velocity, Metric};
 use slerpscope::Space;
 use std::path::{Path, PathBuf};
@@ -185,6 +185,7 @@ pub struct ViewArgs {
 #[cfg(feature = "window")]
 pub fn run_view(a: &ViewArgs) -> Result<(), String> {
     let size = parse_size(&a.size)?;
+    check_size_flag(&a.size, size)?;
     if a.screenshot.is_some() != a.frames.is_some() {
         return Err(
             "--frames and --screenshot go together: render N frames, save the last one".into(),
@@ -196,15 +197,9 @@ pub fn run_view(a: &ViewArgs) -> Result<(), String> {
     if a.frames == Some(0) {
         return Err("--frames 0: give at least one frame".into());
     }
-    let (file, name) = scene_from(&a.scene, &a.curve)?;
+    let (file, given) = scene_from(&a.scene, &a.curve)?;
     // check the scene before opening a window
-    scene::build(&file).map_err(|e| {
-        if name.is_empty() {
-            e
-        } else {
-            format!("{name}: {e}")
-        }
-    })?;
+    given.build(&file)?;
     slerpscope::view::run(
         file,
         slerpscope::view::Options {
@@ -301,32 +296,87 @@ pub fn scene_for_curve(c: &CurveArgs) -> Result<SceneFile, String> {
     })
 }
 
-fn read_scene(path: &Path) -> Result<SceneFile, String> {
-    let text = std::fs::read_to_string(path)
-        .map_err(|e| format!("cannot read the scene '{}': {e}", path.display()))?;
-    scene::parse(&text).map_err(|e| format!("{}: {e}", path.display()))
+/// Reads and parses a scene file (a regular file or a pipe of at most
+/// [`limits::MAX_SCENE_BYTES`]); returns it with its text (for line numbers in errors).
+fn read_scene(path: &Path) -> Result<(SceneFile, String), String> {
+    let bytes = limits::read_input("scene", path, limits::MAX_SCENE_BYTES, true)?;
+    let text = String::from_utf8(bytes).map_err(|e| {
+        format!(
+            "the scene '{}' is not UTF-8 text (byte {} is not)",
+            path.display(),
+            e.utf8_error().valid_up_to()
+        )
+    })?;
+    let file = scene::parse(&text).map_err(|e| format!("{}: {e}", path.display()))?;
+    Ok((file, text))
+}
+
+/// A scene as given: the file and its text, or the curve flags.
+pub struct Given {
+    /// The scene's path and text; `None` for curve flags.
+    pub source: Option<(PathBuf, String)>,
+}
+
+impl Given {
+    /// Builds the scene; errors name the file and the line of the key, or the flags.
+    pub fn build(&self, file: &SceneFile) -> Result<scene::Built, String> {
+        scene::build(file).map_err(|e| self.explain(&e))
+    }
+
+    /// An error of the scene, placed: `scene.toml: curve[0].radius (line 7): …`; for curve
+    /// flags, the scene keys that the flags set are named as the flags.
+    pub fn explain(&self, e: &str) -> String {
+        match &self.source {
+            Some((p, text)) => format!("{}: {}", p.display(), scene::with_line(text, e)),
+            None => flag_names(e),
+        }
+    }
+}
+
+/// The keys of the scene made from curve flags, as the flags that set them.
+fn flag_names(e: &str) -> String {
+    for (key, flag) in [
+        ("curve[0].samples: ", "--samples: "),
+        ("curve[0].keys: ", "--key: "),
+        ("size: ", "--size: "),
+    ] {
+        if let Some(rest) = e.strip_prefix(key) {
+            return format!("{flag}{rest}");
+        }
+    }
+    e.to_string()
+}
+
+/// Checks `--size` (the picture's pixels) before anything is allocated.
+fn check_size_flag(s: &str, (w, h): (u32, u32)) -> Result<(), String> {
+    limits::check_picture(&format!("--size {s}"), w, h)
+}
+
+/// Checks that the curve of the flags can be sampled in memory ((K−1)·N + 1 samples).
+fn check_samples_flag(c: &CurveArgs) -> Result<(), String> {
+    let segments = c.keys.len().saturating_sub(1).max(1) as u64;
+    let total = c.samples.saturating_mul(segments).saturating_add(1);
+    limits::check_samples(
+        &format!("--samples {} with {} keys", c.samples, c.keys.len()),
+        total,
+    )
 }
 
 pub fn run_render(a: &RenderArgs) -> Result<(), String> {
     let size = a.size.as_deref().map(parse_size).transpose()?;
-    let (mut file, default_out) =
-        match (&a.scene, a.curve.given()) {
-            (Some(_), true) => return Err(
-                "give either a scene file or curve flags (--space, --method, --key …), not both"
-                    .into(),
-            ),
-            (Some(p), false) => (
-                read_scene(p)?,
-                PathBuf::from(format!(
-                    "{}.png",
-                    p.file_stem().and_then(|s| s.to_str()).unwrap_or("scene")
-                )),
-            ),
-            (None, _) => (
-                scene_for_curve(&a.curve.required()?)?,
-                PathBuf::from("curve.png"),
-            ),
-        };
+    if let (Some(s), Some(wh)) = (&a.size, size) {
+        check_size_flag(s, wh)?;
+    }
+    let out = a.output.clone().unwrap_or_else(|| match &a.scene {
+        Some(p) => PathBuf::from(format!(
+            "{}.png",
+            p.file_stem().and_then(|s| s.to_str()).unwrap_or("scene")
+        )),
+        None => PathBuf::from("curve.png"),
+    });
+    check_extension(&out, &["png"])?;
+    slerpscope::outfile::target(&out)?;
+    let (mut file, given) = scene_from(&a.scene, &a.curve)?;
     if let Some((w, h)) = size {
         file.size = Some([w, h]);
     }
@@ -336,12 +386,7 @@ pub fn run_render(a: &RenderArgs) -> Result<(), String> {
         .clone()
         .or(file.backend.take())
         .or(Some("gpu".into()));
-    let out = a.output.clone().unwrap_or(default_out);
-    check_extension(&out, &["png"])?;
-    let built = scene::build(&file).map_err(|e| match &a.scene {
-        Some(p) => format!("{}: {e}", p.display()),
-        None => e,
-    })?;
+    let built = given.build(&file)?;
     let painter = painter()?;
     let (w, h) = built.size;
     let max = painter.gpu.max_texture_side();
@@ -380,22 +425,37 @@ fn check_extension(p: &Path, allowed: &[&str]) -> Result<String, String> {
     }
 }
 
-/// The scene of `render`/`animate`/`view`: a file, or the curve flags.
+/// The scene of `render`/`animate`/`view`: a file, or the curve flags (their sample count
+/// checked).
 pub fn scene_from(
     scene: &Option<PathBuf>,
     curve: &OptCurveArgs,
-) -> Result<(SceneFile, String), String> {
+) -> Result<(SceneFile, Given), String> {
     match (scene, curve.given()) {
         (Some(_), true) => Err(
             "give either a scene file or curve flags (--space, --method, --key …), not both".into(),
         ),
-        (Some(p), false) => Ok((read_scene(p)?, format!("{}", p.display()))),
-        (None, _) => Ok((scene_for_curve(&curve.required()?)?, String::new())),
+        (Some(p), false) => {
+            let (file, text) = read_scene(p)?;
+            Ok((
+                file,
+                Given {
+                    source: Some((p.clone(), text)),
+                },
+            ))
+        }
+        (None, _) => {
+            let c = curve.required()?;
+            check_samples_flag(&c)?;
+            let file = scene_for_curve(&c)?;
+            Ok((file, Given { source: None }))
+        }
     }
 }
 
 pub fn run_animate(a: &AnimateArgs) -> Result<(), String> {
     let (w, h) = parse_size(&a.size)?;
+    check_size_flag(&a.size, (w, h))?;
     if a.frames == 0 || a.frames > 100_000 {
         return Err(format!(
             "--frames {} is not possible; give 1 to 100000 frames",
@@ -405,14 +465,17 @@ pub fn run_animate(a: &AnimateArgs) -> Result<(), String> {
     if !(a.fps > 0.0 && a.fps <= 1000.0) {
         return Err(format!(
             "--fps {} is not possible; give a rate above 0 and at most 1000",
-            a.fps
+            slerpscope::fmt_num(a.fps)
         ));
     }
-    if !a.orbit.is_finite() {
-        return Err(format!("--orbit {} is not a number of degrees", a.orbit));
+    if !(a.orbit.is_finite() && a.orbit.abs() <= 1e6) {
+        return Err(format!(
+            "--orbit {} is not possible; give a number of degrees within ±1000000",
+            slerpscope::fmt_num(a.orbit)
+        ));
     }
     let out = slerpscope::render::animation::Output::from_path(&a.output)?;
-    let (mut file, name) = scene_from(&a.scene, &a.curve)?;
+    let (mut file, given) = scene_from(&a.scene, &a.curve)?;
     file.size = Some([w, h]);
     file.backend = a
         .backend
@@ -420,13 +483,7 @@ pub fn run_animate(a: &AnimateArgs) -> Result<(), String> {
         .or(file.backend.take())
         .or(Some("gpu".into()));
     let file = slerpscope::render::animation::animated_scene(file);
-    let built = scene::build(&file).map_err(|e| {
-        if name.is_empty() {
-            e
-        } else {
-            format!("{name}: {e}")
-        }
-    })?;
+    let built = given.build(&file)?;
     let built = slerpscope::render::animation::one_model(built);
     let painter = painter()?;
     let max = painter.gpu.max_texture_side();
@@ -459,7 +516,10 @@ pub fn run_animate(a: &AnimateArgs) -> Result<(), String> {
 
 pub fn run_plot(a: &PlotArgs) -> Result<(), String> {
     let (w, h) = parse_size(&a.size)?;
+    check_size_flag(&a.size, (w, h))?;
     let ext = check_extension(&a.output, &["png", "svg"])?;
+    slerpscope::outfile::target(&a.output)?;
+    check_samples_flag(&a.curve)?;
     let metric: Metric = a
         .metric
         .parse()
@@ -514,6 +574,7 @@ pub fn run_figures(a: &FiguresArgs) -> Result<(), String> {
             ));
         }
     }
+    limits::check_picture(&format!("--size {}", a.size), a.size, a.size)?;
     let painter = painter()?;
     let max = painter.gpu.max_texture_side();
     if a.size > max {
@@ -524,7 +585,27 @@ pub fn run_figures(a: &FiguresArgs) -> Result<(), String> {
     }
     std::fs::create_dir_all(&a.out)
         .map_err(|e| format!("cannot create the directory '{}': {e}", a.out.display()))?;
-    eprintln!("rendering on {}", painter.gpu.describe());
+    // Progress is a bar on a terminal (cleared at the end); the lines are printed at the
+    // end, so that a failure is one `error:` line (the panels finished before it stay
+    // written).
+    use std::io::IsTerminal;
+    let todo = panels
+        .iter()
+        .filter(|p| a.only.is_empty() || a.only.iter().any(|o| o == p.id))
+        .count();
+    let bar = if std::io::stderr().is_terminal() {
+        let b = indicatif::ProgressBar::new(todo as u64);
+        b.set_style(
+            indicatif::ProgressStyle::with_template("{bar:40} {pos}/{len} panels {msg}")
+                .unwrap_or_else(|_| indicatif::ProgressStyle::default_bar()),
+        );
+        b
+    } else {
+        indicatif::ProgressBar::hidden()
+    };
+    let mut notes = Vec::new();
+    let mut note = |line: String| notes.push(line);
+    note(format!("rendering on {}", painter.gpu.describe()));
     let start = Instant::now();
     let mut count = 0;
     for p in panels
@@ -532,16 +613,35 @@ pub fn run_figures(a: &FiguresArgs) -> Result<(), String> {
         .filter(|p| a.only.is_empty() || a.only.iter().any(|o| o == p.id))
     {
         let t = Instant::now();
-        let (px, w, h) = figures::render_panel(&painter, p, a.size)?;
-        let png = picture::png_bytes(&px, w, h)?;
         let path = a.out.join(p.file_name());
-        write_atomically(&Destination::File(path.clone()), |wr| {
-            wr.write_all(&png)
-                .map_err(|e| format!("cannot write '{}': {e}", path.display()))
+        bar.set_message(p.id.to_string());
+        let done = figures::render_panel(&painter, p, a.size).and_then(|(px, w, h)| {
+            let png = picture::png_bytes(&px, w, h)?;
+            write_atomically(&Destination::File(path.clone()), |wr| {
+                wr.write_all(&png)
+                    .map_err(|e| format!("cannot write '{}': {e}", path.display()))
+            })
+        });
+        done.map_err(|e| {
+            bar.finish_and_clear();
+            format!(
+                "panel {} ({}) failed after {count} finished panel{}: {e}",
+                p.id,
+                path.display(),
+                if count == 1 { "" } else { "s" }
+            )
         })?;
-        eprintln!("{} ({:.2} s)", path.display(), t.elapsed().as_secs_f64());
+        note(format!("{} ({:.2} s)", path.display(), t.elapsed().as_secs_f64()));
         count += 1;
+        bar.set_position(count as u64);
     }
-    eprintln!("{count} panels in {:.1} s", start.elapsed().as_secs_f64());
+    bar.finish_and_clear();
+    note(format!(
+        "{count} panels in {:.1} s",
+        start.elapsed().as_secs_f64()
+    ));
+    for l in notes {
+        eprintln!("{l}");
+    }
     Ok(())
 }

@@ -4,7 +4,8 @@
 
 use super::camera::Camera;
 use super::orbit::OrbitCamera;
-use super::picture::{annotate_with, png_bytes, resolve_jobs, temp_beside, Painter};
+use super::picture::{annotate_with, png_bytes, resolve_jobs, Painter};
+use crate::outfile::{self, Target, TempDir, TempFile};
 use super::renderer::Offscreen;
 use super::scene::{Built, ModelSpec, SceneFile};
 use glam::Mat4;
@@ -97,13 +98,14 @@ pub fn render_frames(
     let mut gs = painter
         .renderer
         .upload(&painter.gpu, &list, built.background);
+    painter.gpu.check("uploading the scene")?;
     for i in 0..timeline.frames {
         let st = timeline.frame(built, i);
         if let Some(m) = st.model {
             gs.set_model(&painter.gpu.queue, 0, m);
         }
         gs.set_curve_fraction(&painter.gpu.queue, st.fraction);
-        let mut px = target.render(&painter.gpu, &painter.renderer, &gs, &st.camera);
+        let mut px = target.try_render(&painter.gpu, &painter.renderer, &gs, &st.camera)?;
         annotate_with(&mut px, built, &st.camera);
         sink(i, px)?;
     }
@@ -129,10 +131,13 @@ impl Output {
             .map(str::to_ascii_lowercase)
             .unwrap_or_default();
         match ext.as_str() {
-            "gif" => Ok(Output::Gif(p.to_path_buf())),
+            "gif" => {
+                outfile::target(p)?;
+                Ok(Output::Gif(p.to_path_buf()))
+            }
             "png" => {
                 let dir = p.with_extension("");
-                if dir.exists() {
+                if std::fs::symlink_metadata(&dir).is_ok() {
                     return Err(format!("the frame directory '{}' already exists; remove it or choose another --output", dir.display()));
                 }
                 Ok(Output::Frames(dir))
@@ -141,6 +146,7 @@ impl Output {
                 if !ffmpeg_available() {
                     return Err("writing .mp4 needs an ffmpeg binary on the PATH (apt-get install ffmpeg), or use --output anim.gif".into());
                 }
+                outfile::target(p)?;
                 Ok(Output::Mp4(p.to_path_buf()))
             }
             _ => Err(format!(
@@ -160,13 +166,6 @@ fn ffmpeg_available() -> bool {
         .is_ok_and(|s| s.success())
 }
 
-fn parent_of(p: &Path) -> &Path {
-    match p.parent() {
-        Some(d) if !d.as_os_str().is_empty() => d,
-        _ => Path::new("."),
-    }
-}
-
 /// Writes the animation; nothing is left behind on error.
 pub fn write(
     painter: &Painter,
@@ -178,50 +177,37 @@ pub fn write(
 ) -> Result<(), String> {
     let (w, h) = built.size;
     match out {
-        Output::Gif(path) => {
-            let tmp = temp_beside(path, ".gif")?;
-            {
-                let file = std::io::BufWriter::new(tmp.as_file());
-                let mut enc = image::codecs::gif::GifEncoder::new_with_speed(file, 10);
-                enc.set_repeat(image::codecs::gif::Repeat::Infinite)
-                    .map_err(|e| e.to_string())?;
-                let delay =
-                    image::Delay::from_numer_denom_ms((1000.0 / fps).round().max(1.0) as u32, 1);
-                render_frames(painter, built, timeline, |i, px| {
-                    let img = image::RgbaImage::from_raw(w, h, px).ok_or("bad frame size")?;
-                    enc.encode_frame(image::Frame::from_parts(img, 0, 0, delay))
-                        .map_err(|e| format!("cannot encode the GIF: {e}"))?;
-                    progress(i);
-                    Ok(())
-                })?;
-            }
-            persist(tmp, path)
-        }
-        Output::Frames(dir) => {
-            let tmp = tempfile::Builder::new()
-                .prefix(".slerpscope-")
-                .tempdir_in(parent_of(dir))
-                .map_err(|e| {
-                    format!(
-                        "cannot create the frame directory in '{}': {e}",
-                        parent_of(dir).display()
-                    )
-                })?;
+        Output::Gif(path) => outfile::write_file(path, ".gif", |file| {
+            let mut enc = image::codecs::gif::GifEncoder::new_with_speed(file, 10);
+            enc.set_repeat(image::codecs::gif::Repeat::Infinite)
+                .map_err(|e| e.to_string())?;
+            let delay =
+                image::Delay::from_numer_denom_ms((1000.0 / fps).round().max(1.0) as u32, 1);
             render_frames(painter, built, timeline, |i, px| {
-                let p = tmp.path().join(format!("frame-{i:04}.png"));
-                std::fs::write(&p, png_bytes(&px, w, h)?)
-                    .map_err(|e| format!("cannot write '{}': {e}", p.display()))?;
+                let img = image::RgbaImage::from_raw(w, h, px).ok_or("bad frame size")?;
+                enc.encode_frame(image::Frame::from_parts(img, 0, 0, delay))
+                    .map_err(|e| format!("cannot encode the GIF: {e}"))?;
+                progress(i);
+                Ok(())
+            })
+        }),
+        Output::Frames(dir) => {
+            let tmp = TempDir::beside(dir)?;
+            render_frames(painter, built, timeline, |i, px| {
+                tmp.write(&format!("frame-{i:04}.png"), &png_bytes(&px, w, h)?)?;
                 progress(i);
                 Ok(())
             })?;
-            let t = tmp.keep();
-            std::fs::rename(&t, dir).map_err(|e| {
-                let _ = std::fs::remove_dir_all(&t);
-                format!("cannot create '{}': {e}", dir.display())
-            })
+            tmp.commit()
         }
         Output::Mp4(path) => {
-            let tmp = temp_beside(path, ".mp4")?;
+            // ffmpeg writes a file by name: beside the target, or in the temporary directory
+            // when the target is a device or a FIFO (then copied into it)
+            let target = outfile::target(path)?;
+            let tmp = match &target {
+                Target::Replace(dest) => TempFile::beside(dest, ".mp4")?,
+                Target::Direct(_) => TempFile::beside(&std::env::temp_dir().join("x.mp4"), ".mp4")?,
+            };
             let mut child = std::process::Command::new("ffmpeg")
                 .args([
                     "-loglevel",
@@ -268,20 +254,22 @@ pub fn write(
                     msg.lines().next().unwrap_or("no message")
                 ));
             }
-            persist(tmp, path)
+            match target {
+                Target::Replace(_) => tmp.commit(),
+                Target::Direct(dest) => {
+                    let mut src = tmp.as_file();
+                    std::io::Seek::rewind(&mut src)
+                        .map_err(|e| format!("cannot read the video: {e}"))?;
+                    let mut out = std::fs::OpenOptions::new()
+                        .write(true)
+                        .open(&dest)
+                        .map_err(|e| format!("cannot open the output '{}': {e}", path.display()))?;
+                    std::io::copy(&mut src, &mut out)
+                        .and_then(|_| out.flush())
+                        .map(|_| ())
+                        .map_err(|e| format!("cannot write '{}': {e}", path.display()))
+                }
+            }
         }
     }
-}
-
-fn persist(tmp: tempfile::NamedTempFile, path: &Path) -> Result<(), String> {
-    #[cfg(unix)]
-    {
-        use std::os::unix::fs::PermissionsExt;
-        let _ = tmp
-            .as_file()
-            .set_permissions(std::fs::Permissions::from_mode(0o644));
-    }
-    tmp.persist(path)
-        .map(|_| ())
-        .map_err(|e| format!("cannot write '{}': {}", path.display(), e.error))
 }

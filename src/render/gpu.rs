@@ -42,6 +42,9 @@ pub struct Gpu {
     pub device: wgpu::Device,
     pub queue: wgpu::Queue,
     pub info: wgpu::AdapterInfo,
+    /// Errors the device reported outside any error scope (out of memory, validation), kept
+    /// for [`Gpu::check`] instead of wgpu's default of panicking.
+    errors: std::sync::Arc<std::sync::Mutex<Vec<String>>>,
 }
 
 impl fmt::Debug for Gpu {
@@ -147,13 +150,49 @@ impl Gpu {
             trace: wgpu::Trace::Off,
         }))
         .map_err(|e| format!("cannot open the GPU device on {}: {e}", info.name))?;
+        let errors = std::sync::Arc::new(std::sync::Mutex::new(Vec::new()));
+        let sink = errors.clone();
+        device.on_uncaptured_error(std::sync::Arc::new(move |e: wgpu::Error| {
+            let kind = match e {
+                wgpu::Error::OutOfMemory { .. } => "out of GPU memory",
+                wgpu::Error::Validation { .. } => "GPU validation error",
+                _ => "GPU error",
+            };
+            let text = e.to_string();
+            let first = text
+                .lines()
+                .map(str::trim)
+                .find(|l| !l.is_empty())
+                .unwrap_or("");
+            let short: String = first.chars().take(160).collect();
+            if let Ok(mut v) = sink.lock() {
+                v.push(format!("{kind}: {short}"));
+            }
+        }));
         Ok(Gpu {
             instance,
             adapter,
             device,
             queue,
             info,
+            errors,
         })
+    }
+
+    /// Fails with the first error the device reported since the last check (`what` says what
+    /// was being done), and forgets the errors.
+    ///
+    /// # Errors
+    /// The device reported an error: out of memory or a validation error.
+    pub fn check(&self, what: &str) -> Result<(), String> {
+        let mut v = self.errors.lock().unwrap_or_else(|e| e.into_inner());
+        match v.first().cloned() {
+            None => Ok(()),
+            Some(first) => {
+                v.clear();
+                Err(format!("{what} failed: {first}"))
+            }
+        }
     }
 
     /// `name (backend)`.

@@ -8,6 +8,7 @@ pub mod color;
 pub mod eval;
 pub mod figures;
 pub mod gpu;
+pub mod limits;
 pub mod mesh;
 pub mod models;
 pub mod orbit;

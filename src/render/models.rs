@@ -2,6 +2,7 @@
 //! at a glance), and Wavefront OBJ files.
 
 use super::color::Color;
+use super::limits;
 use super::mesh::{self, Mesh, Vertex};
 use glam::{DVec3, Vec3};
 use std::path::Path;
@@ -67,15 +68,23 @@ pub fn airplane() -> Mesh {
 }
 
 /// Loads a Wavefront OBJ file (all its objects), centres it at the origin and scales it to
-/// radius 1; missing normals are computed from the faces. Errors name the file.
+/// radius 1; missing normals are computed from the faces. Its materials are not read (models
+/// have one colour).
+///
+/// # Errors
+/// One line naming the file: it is not a regular file (a directory, `/dev/zero`), is larger
+/// than [`limits::MAX_MODEL_BYTES`], cannot be parsed, has no faces or no extent.
 pub fn load_obj(path: &Path) -> Result<Mesh, String> {
     let opts = tobj::LoadOptions {
         triangulate: true,
         single_index: true,
         ..Default::default()
     };
-    let (models, _) = tobj::load_obj(path, &opts)
-        .map_err(|e| format!("cannot read the OBJ file '{}': {e}", path.display()))?;
+    let bytes = limits::read_input("OBJ file", path, limits::MAX_MODEL_BYTES, false)?;
+    let (models, _) = tobj::load_obj_buf(&mut bytes.as_slice(), &opts, |_| {
+        Ok((Vec::new(), Default::default()))
+    })
+    .map_err(|e| format!("cannot read the OBJ file '{}': {e}", path.display()))?;
     let mut out = Mesh::default();
     let color = Color::from_u8(0xc8, 0xa0, 0x70).linear();
     for model in &models {

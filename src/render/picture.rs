@@ -81,7 +81,8 @@ impl Painter {
         let target = Offscreen::new(&self.gpu, &self.renderer, w, h)?;
         let list = resolve_jobs(&self.gpu, self.evaluator(), &scene.list)?;
         let gs = self.renderer.upload(&self.gpu, &list, scene.background);
-        let mut px = target.render(&self.gpu, &self.renderer, &gs, &scene.camera);
+        self.gpu.check("uploading the scene")?;
+        let mut px = target.try_render(&self.gpu, &self.renderer, &gs, &scene.camera)?;
         annotate(&mut px, scene);
         if let Some(p) = &scene.plot {
             // the plot under the picture, same width (RGBA rows append)

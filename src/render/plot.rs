@@ -140,10 +140,14 @@ where
 
 impl Plot {
     /// The plot as RGBA8 pixels.
+    ///
+    /// # Errors
+    /// A size beyond [`super::limits::MAX_PIXELS`], or plotters failed.
     pub fn rgba(&self) -> Result<Vec<u8>, String> {
         register_font();
         let (w, h) = self.size;
-        let mut rgb = vec![255u8; (w * h * 3) as usize];
+        super::limits::check_picture(&format!("the plot of {w}x{h}"), w, h)?;
+        let mut rgb = vec![255u8; w as usize * h as usize * 3];
         {
             let root = BitMapBackend::with_buffer(&mut rgb, (w, h)).into_drawing_area();
             draw(self, root)?;

@@ -828,6 +828,7 @@ impl Offscreen {
             usage: wgpu::BufferUsages::MAP_READ | wgpu::BufferUsages::COPY_DST,
             mapped_at_creation: false,
         });
+        gpu.check(&format!("creating a {width}x{height} picture"))?;
         Ok(Offscreen {
             size: (width, height),
             color,
@@ -838,7 +839,8 @@ impl Offscreen {
         })
     }
 
-    /// Renders `scene` and reads the picture back as tightly packed RGBA8 (sRGB) rows.
+    /// Renders `scene` and reads the picture back as tightly packed RGBA8 (sRGB) rows; an
+    /// empty vector when the device failed (see [`Offscreen::try_render`]).
     pub fn render(
         &self,
         gpu: &Gpu,
@@ -846,6 +848,22 @@ impl Offscreen {
         scene: &GpuScene,
         camera: &Camera,
     ) -> Vec<u8> {
+        self.try_render(gpu, renderer, scene, camera)
+            .unwrap_or_default()
+    }
+
+    /// Renders `scene` and reads the picture back as tightly packed RGBA8 (sRGB) rows.
+    ///
+    /// # Errors
+    /// The device reported an error (out of memory, validation) or the read-back failed.
+    pub fn try_render(
+        &self,
+        gpu: &Gpu,
+        renderer: &Renderer,
+        scene: &GpuScene,
+        camera: &Camera,
+    ) -> Result<Vec<u8>, String> {
+        gpu.check("rendering")?;
         let cv = self.color.create_view(&Default::default());
         let rv = self
             .resolve
@@ -892,15 +910,37 @@ impl Offscreen {
             submission_index: Some(idx),
             timeout: None,
         });
-        let mut pixels = Vec::with_capacity((w * h * 4) as usize);
-        if let Ok(Ok(())) = rx.recv() {
-            if let Ok(data) = self.readback.slice(..).get_mapped_range() {
-                for row in data.chunks(self.padded_row as usize).take(h as usize) {
-                    pixels.extend_from_slice(&row[..(w * 4) as usize]);
+        gpu.check("rendering")?;
+        let row = w as usize * 4;
+        let mut pixels = Vec::new();
+        pixels
+            .try_reserve_exact(row * h as usize)
+            .map_err(|_| format!("not enough memory for a {w}x{h} picture"))?;
+        let mapped = match rx.recv() {
+            Ok(Ok(())) => Ok(()),
+            Ok(Err(e)) => Err(format!("cannot read the picture back from the GPU: {e}")),
+            Err(_) => Err("cannot read the picture back from the GPU: no answer".to_string()),
+        };
+        mapped?;
+        match self.readback.slice(..).get_mapped_range() {
+            Ok(data) => {
+                for r in data.chunks(self.padded_row as usize).take(h as usize) {
+                    pixels.extend_from_slice(&r[..row]);
                 }
+            }
+            Err(e) => {
+                self.readback.unmap();
+                return Err(format!("cannot read the picture back from the GPU: {e}"));
             }
         }
         self.readback.unmap();
-        pixels
+        gpu.check("rendering")?;
+        if pixels.len() != row * h as usize {
+            return Err(format!(
+                "the GPU gave back {} bytes for a {w}x{h} picture",
+                pixels.len()
+            ));
+        }
+        Ok(pixels)
     }
 }

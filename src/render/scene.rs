@@ -364,6 +364,65 @@ pub fn parse(text: &str) -> Result<SceneFile, String> {
     })
 }
 
+/// The line of the scene text that holds the key path `key` (`curve[2].radius`,
+/// `camera.eye`, `polyline[0].points[7]`); the deepest part of the path that exists.
+pub fn line_of(text: &str, key: &str) -> Option<usize> {
+    use toml::de::{DeTable, DeValue};
+    let root = DeTable::parse(text).ok()?;
+    let mut span: Option<std::ops::Range<usize>> = None;
+    let mut cur: Option<&DeValue> = None;
+    let mut table: Option<&DeTable> = Some(root.get_ref());
+    for part in key.split('.') {
+        let (name, idx) = match part.find('[') {
+            Some(b) => (&part[..b], &part[b..]),
+            None => (part, ""),
+        };
+        if !name.is_empty() {
+            let t = table?;
+            let (_, v) = t.iter().find(|(k, _)| k.get_ref().as_ref() == name)?;
+            span = Some(v.span());
+            cur = Some(v.get_ref());
+        }
+        for i in idx
+            .split(']')
+            .filter_map(|s| s.strip_prefix('['))
+            .filter_map(|s| s.parse::<usize>().ok())
+        {
+            match cur {
+                Some(DeValue::Array(a)) => match a.get(i) {
+                    Some(v) => {
+                        span = Some(v.span());
+                        cur = Some(v.get_ref());
+                    }
+                    None => break,
+                },
+                _ => break,
+            }
+        }
+        table = match cur {
+            Some(DeValue::Table(t)) => Some(t),
+            _ => None,
+        };
+    }
+    let start = span?.start.min(text.len());
+    Some(text[..start].matches('\n').count() + 1)
+}
+
+/// `msg` (an error of [`build`] that starts with a key path, `curve[2].radius: …`) with the
+/// line of that key in the scene text: `curve[2].radius (line 14): …`.
+pub fn with_line(text: &str, msg: &str) -> String {
+    let Some((key, rest)) = msg.split_once(": ") else {
+        return msg.to_string();
+    };
+    if key.is_empty() || key.contains(' ') {
+        return msg.to_string();
+    }
+    match line_of(text, key) {
+        Some(line) => format!("{key} (line {line}): {rest}"),
+        None => msg.to_string(),
+    }
+}
+
 /// The palette used for curves without a colour.
 pub const PALETTE: [Color; 6] = [
     Color::from_u8(0xd6, 0x27, 0x28),
@@ -482,8 +541,265 @@ fn default_radius(space: Space) -> f32 {
     }
 }
 
+/// Largest magnitude of a coordinate in a scene (positions, camera, directions): beyond it
+/// the renderer's f32 arithmetic cannot place anything.
+pub const MAX_COORD: f64 = 1e6;
+
+fn fmt3(v: &[f64; 3]) -> String {
+    format!(
+        "[{}, {}, {}]",
+        crate::fmt_num(v[0]),
+        crate::fmt_num(v[1]),
+        crate::fmt_num(v[2])
+    )
+}
+
+/// A position or direction of the scene: finite, within ±[`MAX_COORD`] (a direction must
+/// also be non-zero).
+fn check_vec(key: &str, v: &[f64; 3], direction: bool) -> Result<(), String> {
+    if v.iter().any(|x| !x.is_finite() || x.abs() > MAX_COORD) {
+        return Err(bad(
+            key,
+            format!(
+                "{} is not possible; expected finite coordinates within ±{}",
+                fmt3(v),
+                crate::fmt_num(MAX_COORD)
+            ),
+        ));
+    }
+    if direction && DVec3::from(*v).length() < 1e-12 {
+        return Err(bad(
+            key,
+            format!("{} is not a direction; expected a non-zero vector", fmt3(v)),
+        ));
+    }
+    Ok(())
+}
+
+/// A positive finite length at most `max`.
+fn check_len(key: &str, v: Option<f64>, max: f64) -> Result<(), String> {
+    match v {
+        Some(x) if !(x > 0.0 && x <= max) => Err(bad(
+            key,
+            format!(
+                "{} is not possible; expected a number above 0 and at most {}",
+                crate::fmt_num(x),
+                crate::fmt_num(max)
+            ),
+        )),
+        _ => Ok(()),
+    }
+}
+
+/// Checks every number and every count of a scene before anything is built: non-finite or
+/// out-of-range values, and scenes too large to build (see [`super::limits`]).
+///
+/// # Errors
+/// One line naming the key (`curve[2].radius: …`), the value and what was expected.
+pub fn validate(file: &SceneFile) -> Result<(), String> {
+    use super::limits::{self, MAX_CURVES, MAX_KEYS, MAX_OBJECTS, MAX_POLYLINES};
+    if let Some([w, h]) = file.size {
+        limits::check_picture(&format!("size = [{w}, {h}]"), w, h).map_err(|e| bad("size", e))?;
+    }
+    if let Some(c) = &file.camera {
+        for (k, v, dir) in [
+            ("eye", &c.eye, false),
+            ("target", &c.target, false),
+            ("up", &c.up, true),
+            ("direction", &c.direction, true),
+        ] {
+            if let Some(v) = v {
+                check_vec(&format!("camera.{k}"), v, dir)?;
+            }
+        }
+        if let Some(f) = c.fov {
+            if !(1.0..=170.0).contains(&f) {
+                return Err(bad(
+                    "camera.fov",
+                    format!(
+                        "{} degrees is not possible; expected 1 to 170",
+                        crate::fmt_num(f as f64)
+                    ),
+                ));
+            }
+        }
+        check_len("camera.height", c.height.map(f64::from), MAX_COORD)?;
+    }
+    for (i, s) in file.surface.iter().enumerate() {
+        let key = |k: &str| format!("surface[{i}].{k}");
+        if let Some(o) = s.opacity {
+            if !(0.0..=1.0).contains(&o) {
+                return Err(bad(
+                    &key("opacity"),
+                    format!("{} is not possible; expected 0 to 1", crate::fmt_num(o as f64)),
+                ));
+            }
+        }
+        check_len(&key("height"), s.height, MAX_COORD)?;
+        for (k, v, dir) in [("center", &s.center, false), ("u", &s.u, true), ("v", &s.v, true)] {
+            if let Some(v) = v {
+                check_vec(&key(k), v, dir)?;
+            }
+        }
+        check_len(&key("half"), s.half, MAX_COORD)?;
+        check_len(&key("step"), s.step, MAX_COORD)?;
+        let (half, step) = (s.half.unwrap_or(1.5), s.step.unwrap_or(0.5));
+        if half / step > 10_000.0 {
+            return Err(bad(
+                &key("step"),
+                format!(
+                    "{} makes {} grid lines across a plane of half-width {}; at most 20000",
+                    crate::fmt_num(step),
+                    crate::fmt_num((2.0 * half / step).ceil()),
+                    crate::fmt_num(half)
+                ),
+            ));
+        }
+    }
+    if file.curve.len() > MAX_CURVES {
+        return Err(bad(
+            "curve",
+            format!(
+                "{} curves are too many; at most {MAX_CURVES}",
+                file.curve.len()
+            ),
+        ));
+    }
+    if file.polyline.len() > MAX_POLYLINES {
+        return Err(bad(
+            "polyline",
+            format!(
+                "{} polylines are too many; at most {MAX_POLYLINES}",
+                file.polyline.len()
+            ),
+        ));
+    }
+    let mut samples: u64 = 0;
+    let mut objects: u64 = (file.point.len() + file.arrow.len()) as u64;
+    for (ci, c) in file.curve.iter().enumerate() {
+        let key = |k: &str| format!("curve[{ci}].{k}");
+        if c.keys.len() > MAX_KEYS {
+            return Err(bad(
+                &key("keys"),
+                format!("{} keys are too many; at most {MAX_KEYS}", c.keys.len()),
+            ));
+        }
+        for (k, v) in [
+            ("radius", c.radius.map(f64::from)),
+            ("key_radius", c.key_radius.map(f64::from)),
+        ] {
+            check_len(&key(k), v, MAX_COORD)?;
+        }
+        if let Some(r) = &c.reference {
+            check_vec(&key("reference"), r, true)?;
+        }
+        if let Some(u) = c.upto {
+            if u.is_nan() {
+                return Err(bad(
+                    &key("upto"),
+                    "NaN is not a parameter; expected a number t (the curve is drawn up to t)",
+                ));
+            }
+        }
+        let n = c.samples.unwrap_or(128) as u64;
+        let segments = c.keys.len().saturating_sub(1).max(1) as u64;
+        let total = n.saturating_mul(segments).saturating_add(1);
+        limits::check_samples(&format!("samples = {n} with {} keys", c.keys.len()), total)
+            .map_err(|e| bad(&key("samples"), e))?;
+        samples = samples.saturating_add(total);
+        if c.show_keys.unwrap_or(true) {
+            objects += c.keys.len() as u64;
+        }
+        if c.show_samples.unwrap_or(false) {
+            objects = objects.saturating_add(total);
+        }
+    }
+    for (i, p) in file.polyline.iter().enumerate() {
+        let key = |k: &str| format!("polyline[{i}].{k}");
+        for (j, x) in p.points.iter().enumerate() {
+            check_vec(&format!("polyline[{i}].points[{j}]"), x, false)?;
+        }
+        check_len(&key("radius"), p.radius.map(f64::from), MAX_COORD)?;
+        samples = samples.saturating_add(p.points.len() as u64);
+    }
+    limits::check_samples("the curves and polylines of the scene", samples)
+        .map_err(|e| bad("curve", e))?;
+    if objects > MAX_OBJECTS {
+        return Err(bad(
+            "curve",
+            format!("the scene draws {objects} balls, points and arrows (keys, samples shown); at most {MAX_OBJECTS}"),
+        ));
+    }
+    for (i, p) in file.point.iter().enumerate() {
+        check_vec(&format!("point[{i}].at"), &p.at, false)?;
+        check_len(&format!("point[{i}].radius"), p.radius.map(f64::from), MAX_COORD)?;
+    }
+    for (i, a) in file.arrow.iter().enumerate() {
+        check_vec(&format!("arrow[{i}].from"), &a.from, false)?;
+        check_vec(&format!("arrow[{i}].to"), &a.to, false)?;
+        check_len(&format!("arrow[{i}].radius"), a.radius.map(f64::from), MAX_COORD)?;
+    }
+    if let Some(m) = &file.model {
+        if let Some(at) = &m.at {
+            if at.len() > 1000 {
+                return Err(bad(
+                    "model.at",
+                    format!("{} copies are too many; at most 1000", at.len()),
+                ));
+            }
+            if let Some((j, t)) = at.iter().enumerate().find(|(_, t)| !t.is_finite()) {
+                return Err(bad(
+                    &format!("model.at[{j}]"),
+                    format!("{} is not a parameter; expected a finite t", crate::fmt_num(*t)),
+                ));
+            }
+        }
+        check_len("model.scale", m.scale, MAX_COORD)?;
+        if let Some(p) = &m.position {
+            check_vec("model.position", p, false)?;
+        }
+    }
+    for (i, l) in file.light.iter().enumerate() {
+        check_vec(&format!("light[{i}].direction"), &l.direction, true)?;
+        if let Some(x) = l.intensity {
+            if !(0.0..=100.0).contains(&x) {
+                return Err(bad(
+                    &format!("light[{i}].intensity"),
+                    format!(
+                        "{} is not possible; expected 0 to 100",
+                        crate::fmt_num(x as f64)
+                    ),
+                ));
+            }
+        }
+    }
+    if let Some(p) = &file.plot {
+        if let Some(frac) = p.height {
+            if !(0.1..=2.0).contains(&frac) {
+                return Err(bad(
+                    "plot.height",
+                    format!(
+                        "{} is not possible; expected 0.1 to 2 (a fraction of the picture's height)",
+                        crate::fmt_num(frac as f64)
+                    ),
+                ));
+            }
+        }
+        if let Some([w, h]) = file.size {
+            let ph = ((h as f32 * p.height.unwrap_or(0.45)) as u32).max(64);
+            limits::check_picture(&format!("size = [{w}, {h}] with its plot"), w, h.saturating_add(ph))
+                .map_err(|e| bad("plot.height", e))?;
+        }
+    }
+    if let Some(ax) = &file.axes {
+        check_len("axes.length", ax.length, MAX_COORD)?;
+    }
+    Ok(())
+}
+
 /// Builds a scene. Errors name the key of the scene (`curve[0].keys: …`).
 pub fn build(file: &SceneFile) -> Result<Built, String> {
+    validate(file)?;
     let mut list = DrawList::default();
     let mut labels = Vec::new();
     let mut legend = Vec::new();
@@ -1117,7 +1433,14 @@ fn camera_for(
                             n = -n;
                         }
                         let n = n - n.dot(m.normalize()) * m.normalize();
-                        (m.normalize() * 0.8 + n * 0.55 + up.normalize() * 0.15).normalize()
+                        let auto = (m.normalize() * 0.8 + n * 0.55 + up.normalize() * 0.15)
+                            .normalize();
+                        // never look along the up direction (a degenerate view)
+                        if auto.cross(up.normalize()).length() > 1e-3 {
+                            auto
+                        } else {
+                            d
+                        }
                     } else {
                         d
                     }
@@ -1131,6 +1454,27 @@ fn camera_for(
     };
     if (eye - target).length() < 1e-9 {
         return Err(bad("camera.eye", "the eye is at the target"));
+    }
+    let view = (target - eye).normalize();
+    if !view.is_finite() {
+        return Err(bad(
+            "camera.eye",
+            "the view direction is not finite; expected eye and target within the scene",
+        ));
+    }
+    if view.cross(up.normalize()).length() < 1e-6 {
+        let (k, what) = if spec.eye.is_some() || spec.direction.is_none() {
+            ("camera.up", "the line from the eye to the target")
+        } else {
+            ("camera.direction", "the view direction")
+        };
+        return Err(bad(
+            k,
+            format!(
+                "{what} is parallel to the up direction {}; expected an up direction across the view",
+                fmt3(&up.to_array())
+            ),
+        ));
     }
     let mut cam = Camera::perspective(eye, target, up, fov);
     match spec.projection.as_deref() {

@@ -1,0 +1,401 @@
+//! Output files that are all or nothing, and that never destroy what they write to.
+//!
+//! * A regular file (or a path that does not exist yet) is written to a temporary file
+//!   `.slerpscope-…` in the directory of the file and renamed over it only when complete.
+//! * A symbolic link is followed to the file it names: that file is replaced (atomically, in
+//!   its own directory) and the link stays a link.
+//! * Anything that is not a regular file — a character or block device (`/dev/null`), a
+//!   FIFO, a socket, or a path through `/proc` such as `/dev/stdout` → `/proc/self/fd/1` — is
+//!   opened and written directly once the whole result is ready (spooled in an unnamed
+//!   temporary file first); it is never replaced or removed.
+//! * Every temporary file and directory is recorded in a process-wide registry while it
+//!   exists, so that a signal handler can remove them ([`remove_all_temporaries`]) before the
+//!   process exits: an interrupted run leaves no debris and the old output intact.
+
+use std::fs::{File, OpenOptions};
+use std::io::{self, BufWriter, Seek, Write};
+use std::path::{Path, PathBuf};
+use std::sync::atomic::{AtomicU64, Ordering};
+use std::sync::{Mutex, MutexGuard};
+
+/// The prefix of every temporary file and directory.
+pub const TEMP_PREFIX: &str = ".slerpscope-";
+
+static TEMPS: Mutex<Vec<PathBuf>> = Mutex::new(Vec::new());
+static COUNTER: AtomicU64 = AtomicU64::new(0);
+
+fn registry() -> MutexGuard<'static, Vec<PathBuf>> {
+    TEMPS.lock().unwrap_or_else(|e| e.into_inner())
+}
+
+fn unregister(reg: &mut Vec<PathBuf>, p: &Path) {
+    if let Some(i) = reg.iter().position(|q| q == p) {
+        reg.swap_remove(i);
+    }
+}
+
+/// Removes every registered temporary file and directory, and returns holding the registry's
+/// lock, so that no other thread can create, rename or register one until the process exits.
+/// For signal handlers: call it, then exit at once.
+pub fn remove_all_temporaries() -> MutexGuard<'static, Vec<PathBuf>> {
+    let mut reg = registry();
+    for p in reg.drain(..) {
+        match std::fs::symlink_metadata(&p) {
+            Ok(m) if m.is_dir() => {
+                for _ in 0..3 {
+                    if std::fs::remove_dir_all(&p).is_ok() {
+                        break;
+                    }
+                }
+            }
+            Ok(_) => {
+                let _ = std::fs::remove_file(&p);
+            }
+            Err(_) => {}
+        }
+    }
+    reg
+}
+
+/// A fresh temporary name in `dir`.
+fn temp_name(dir: &Path, suffix: &str) -> PathBuf {
+    use std::hash::{BuildHasher, Hasher};
+    let n = COUNTER.fetch_add(1, Ordering::Relaxed);
+    let mut h = std::collections::hash_map::RandomState::new().build_hasher();
+    h.write_u64(n);
+    h.write_u128(
+        std::time::SystemTime::now()
+            .duration_since(std::time::UNIX_EPOCH)
+            .map_or(0, |d| d.as_nanos()),
+    );
+    dir.join(format!(
+        "{TEMP_PREFIX}{}-{n}-{:08x}{suffix}",
+        std::process::id(),
+        h.finish() as u32
+    ))
+}
+
+/// Where an output path really goes.
+#[derive(Clone, Debug, PartialEq, Eq)]
+pub enum Target {
+    /// A regular file, or a new one: replaced through a temporary file beside it. The path is
+    /// the end of any chain of symbolic links.
+    Replace(PathBuf),
+    /// Not a regular file (a device, a FIFO, a socket, a `/proc` link): written directly.
+    Direct(PathBuf),
+}
+
+/// Resolves `path`: follows symbolic links to the file they name (a dangling link names the
+/// file to create), and tells whether that is a file to replace or something to write
+/// directly.
+///
+/// # Errors
+/// A directory, a chain of more than 40 links, or a path whose metadata cannot be read.
+pub fn target(path: &Path) -> Result<Target, String> {
+    let mut p = path.to_path_buf();
+    for _ in 0..40 {
+        match std::fs::symlink_metadata(&p) {
+            Ok(m) if m.file_type().is_symlink() => {
+                let to = std::fs::read_link(&p)
+                    .map_err(|e| format!("cannot read the link '{}': {e}", p.display()))?;
+                let next = if to.is_absolute() {
+                    to
+                } else {
+                    parent_of(&p).join(to)
+                };
+                // magic links (/proc/self/fd/1 → pipe:[…]) cannot be resolved by name:
+                // write through the original path
+                if next.starts_with("/proc") || next.starts_with("/dev/fd") {
+                    return direct_or_dir(path);
+                }
+                p = next;
+            }
+            Ok(m) if m.is_dir() => {
+                return Err(format!(
+                    "the output '{}' is a directory; give a file name",
+                    path.display()
+                ))
+            }
+            Ok(m) if m.is_file() && !p.starts_with("/proc") => return Ok(Target::Replace(p)),
+            Ok(_) => return Ok(Target::Direct(p)),
+            Err(e) if e.kind() == io::ErrorKind::NotFound => return Ok(Target::Replace(p)),
+            Err(e) => return Err(format!("cannot use the output '{}': {e}", path.display())),
+        }
+    }
+    Err(format!(
+        "the output '{}' is a chain of too many symbolic links",
+        path.display()
+    ))
+}
+
+fn direct_or_dir(path: &Path) -> Result<Target, String> {
+    match std::fs::metadata(path) {
+        Ok(m) if m.is_dir() => Err(format!(
+            "the output '{}' is a directory; give a file name",
+            path.display()
+        )),
+        Ok(_) => Ok(Target::Direct(path.to_path_buf())),
+        Err(e) => Err(format!("cannot use the output '{}': {e}", path.display())),
+    }
+}
+
+/// The directory a path is in (`.` for a bare name).
+pub fn parent_of(p: &Path) -> &Path {
+    match p.parent() {
+        Some(d) if !d.as_os_str().is_empty() => d,
+        _ => Path::new("."),
+    }
+}
+
+/// A registered temporary file beside the file it will replace. Dropping it without
+/// [`TempFile::commit`] removes it.
+#[derive(Debug)]
+pub struct TempFile {
+    file: Option<File>,
+    path: PathBuf,
+    dest: PathBuf,
+}
+
+impl TempFile {
+    /// A temporary file (name ending `suffix`) in the directory of `dest`, which must be the
+    /// end of its link chain ([`Target::Replace`]).
+    ///
+    /// # Errors
+    /// The directory cannot be written.
+    pub fn beside(dest: &Path, suffix: &str) -> Result<TempFile, String> {
+        let dir = parent_of(dest);
+        let mut reg = registry();
+        let mut last = None;
+        for _ in 0..8 {
+            let path = temp_name(dir, suffix);
+            let mut o = OpenOptions::new();
+            o.write(true).read(true).create_new(true);
+            #[cfg(unix)]
+            {
+                use std::os::unix::fs::OpenOptionsExt;
+                o.mode(0o600);
+            }
+            match o.open(&path) {
+                Ok(file) => {
+                    reg.push(path.clone());
+                    return Ok(TempFile {
+                        file: Some(file),
+                        path,
+                        dest: dest.to_path_buf(),
+                    });
+                }
+                Err(e) if e.kind() == io::ErrorKind::AlreadyExists => last = Some(e),
+                Err(e) => {
+                    last = Some(e);
+                    break;
+                }
+            }
+        }
+        Err(format!(
+            "cannot create the output file in '{}': {}",
+            dir.display(),
+            last.map_or_else(|| "no name is free".to_string(), |e| e.to_string())
+        ))
+    }
+
+    /// The open temporary file.
+    pub fn as_file(&self) -> &File {
+        self.file.as_ref().expect("open until committed")
+    }
+
+    /// Where it is.
+    pub fn path(&self) -> &Path {
+        &self.path
+    }
+
+    /// Syncs the file, gives it the permissions of the file it replaces (else 0644) and
+    /// renames it over its destination.
+    ///
+    /// # Errors
+    /// The sync or the rename fails; the temporary file is removed.
+    pub fn commit(mut self) -> Result<(), String> {
+        let dest = self.dest.clone();
+        let file = self.file.take().expect("open until committed");
+        file.sync_data()
+            .map_err(|e| format!("cannot write '{}': {e}", dest.display()))?;
+        #[cfg(unix)]
+        {
+            use std::os::unix::fs::PermissionsExt;
+            let mode = std::fs::metadata(&dest)
+                .map(|m| m.permissions().mode())
+                .unwrap_or(0o644);
+            let _ = file.set_permissions(std::fs::Permissions::from_mode(mode));
+        }
+        drop(file);
+        let mut reg = registry();
+        let res = std::fs::rename(&self.path, &dest);
+        unregister(&mut reg, &self.path);
+        match res {
+            Ok(()) => Ok(()),
+            Err(e) => {
+                let _ = std::fs::remove_file(&self.path);
+                Err(format!("cannot write '{}': {e}", dest.display()))
+            }
+        }
+    }
+}
+
+impl Drop for TempFile {
+    fn drop(&mut self) {
+        if self.file.take().is_some() {
+            let mut reg = registry();
+            let _ = std::fs::remove_file(&self.path);
+            unregister(&mut reg, &self.path);
+        }
+    }
+}
+
+/// A registered temporary directory that becomes `dest` when committed (frame directories).
+/// Dropping it without [`TempDir::commit`] removes it with its contents.
+#[derive(Debug)]
+pub struct TempDir {
+    path: PathBuf,
+    dest: PathBuf,
+    done: bool,
+}
+
+impl TempDir {
+    /// A temporary directory beside `dest` (which must not exist).
+    ///
+    /// # Errors
+    /// The parent directory cannot be written.
+    pub fn beside(dest: &Path) -> Result<TempDir, String> {
+        let dir = parent_of(dest);
+        let mut reg = registry();
+        let mut last = None;
+        for _ in 0..8 {
+            let path = temp_name(dir, "");
+            match std::fs::create_dir(&path) {
+                Ok(()) => {
+                    reg.push(path.clone());
+                    return Ok(TempDir {
+                        path,
+                        dest: dest.to_path_buf(),
+                        done: false,
+                    });
+                }
+                Err(e) if e.kind() == io::ErrorKind::AlreadyExists => last = Some(e),
+                Err(e) => {
+                    last = Some(e);
+                    break;
+                }
+            }
+        }
+        Err(format!(
+            "cannot create the frame directory in '{}': {}",
+            dir.display(),
+            last.map_or_else(|| "no name is free".to_string(), |e| e.to_string())
+        ))
+    }
+
+    /// Writes the file `name` inside the directory (under the registry's lock, so that a
+    /// signal handler removes it too).
+    ///
+    /// # Errors
+    /// The file cannot be written.
+    pub fn write(&self, name: &str, bytes: &[u8]) -> Result<(), String> {
+        let p = self.path.join(name);
+        let _reg = registry();
+        std::fs::write(&p, bytes).map_err(|e| format!("cannot write '{}': {e}", p.display()))
+    }
+
+    /// Renames the directory onto its destination, which must not exist.
+    ///
+    /// # Errors
+    /// The rename fails (the destination appeared meanwhile); the directory is removed.
+    pub fn commit(mut self) -> Result<(), String> {
+        let mut reg = registry();
+        if std::fs::symlink_metadata(&self.dest).is_ok() {
+            return Err(format!(
+                "the frame directory '{}' already exists; remove it or choose another --output",
+                self.dest.display()
+            ));
+        }
+        let res = std::fs::rename(&self.path, &self.dest);
+        match res {
+            Ok(()) => {
+                unregister(&mut reg, &self.path);
+                self.done = true;
+                Ok(())
+            }
+            Err(e) => Err(format!("cannot create '{}': {e}", self.dest.display())),
+        }
+    }
+}
+
+impl Drop for TempDir {
+    fn drop(&mut self) {
+        if !self.done {
+            let mut reg = registry();
+            let _ = std::fs::remove_dir_all(&self.path);
+            unregister(&mut reg, &self.path);
+        }
+    }
+}
+
+/// Writes a whole output to `path` through `write`, all or nothing (see the module
+/// documentation): nothing is created or changed unless `write` returns `Ok`.
+///
+/// # Errors
+/// The error of `write`, or one line naming the output and what failed.
+pub fn write_file(
+    path: &Path,
+    suffix: &str,
+    write: impl FnOnce(&mut dyn Write) -> Result<(), String>,
+) -> Result<(), String> {
+    match target(path)? {
+        Target::Replace(dest) => {
+            let tmp = TempFile::beside(&dest, suffix)?;
+            let mut w = BufWriter::with_capacity(1 << 20, tmp.as_file());
+            write(&mut w)?;
+            w.flush()
+                .map_err(|e| format!("cannot write '{}': {e}", path.display()))?;
+            drop(w);
+            tmp.commit()
+        }
+        Target::Direct(dest) => {
+            let spool = spooled(write)?;
+            // a regular file reached through /proc (`/dev/stdout` redirected to a file) is
+            // appended to, as the shell's redirection (`>` or `>>`) asked
+            let regular = std::fs::metadata(&dest).is_ok_and(|m| m.is_file());
+            let mut out = OpenOptions::new()
+                .write(true)
+                .append(regular)
+                .open(&dest)
+                .map_err(|e| format!("cannot open the output '{}': {e}", path.display()))?;
+            copy_out(spool, &mut out)
+                .map_err(|e| format!("cannot write '{}': {e}", path.display()))
+        }
+    }
+}
+
+/// Runs `write` into an unnamed temporary file and returns it rewound.
+///
+/// # Errors
+/// The error of `write`, or the spool cannot be written.
+pub fn spooled(write: impl FnOnce(&mut dyn Write) -> Result<(), String>) -> Result<File, String> {
+    let spool = tempfile::tempfile().map_err(|e| format!("cannot create a spool file: {e}"))?;
+    let mut w = BufWriter::with_capacity(1 << 20, spool);
+    write(&mut w)?;
+    let mut spool = w
+        .into_inner()
+        .map_err(|e| format!("cannot write the spool file: {}", e.error()))?;
+    spool
+        .rewind()
+        .map_err(|e| format!("cannot read the spool file: {e}"))?;
+    Ok(spool)
+}
+
+/// Copies a spool to `out` and flushes it.
+///
+/// # Errors
+/// Any write error (a broken pipe included).
+pub fn copy_out(mut spool: File, out: &mut dyn Write) -> io::Result<()> {
+    io::copy(&mut spool, out)?;
+    out.flush()
+}
