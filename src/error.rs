@@ -68,7 +68,13 @@ mod tests {
         ] {
             assert_eq!(fmt_num(v), s);
         }
-        for v in [1e-300, 3.0e200, -7.123456789012345e-7, f64::MAX, f64::MIN_POSITIVE] {
+        for v in [
+            1e-300,
+            3.0e200,
+            -7.123456789012345e-7,
+            f64::MAX,
+            f64::MIN_POSITIVE,
+        ] {
             assert_eq!(fmt_num(v).parse::<f64>().unwrap(), v);
             assert!(fmt_num(v).len() < 26);
         }

@@ -368,8 +368,7 @@ pub fn write_file(
                 .append(regular)
                 .open(&dest)
                 .map_err(|e| format!("cannot open the output '{}': {e}", path.display()))?;
-            copy_out(spool, &mut out)
-                .map_err(|e| format!("cannot write '{}': {e}", path.display()))
+            copy_out(spool, &mut out).map_err(|e| format!("cannot write '{}': {e}", path.display()))
         }
     }
 }

@@ -192,9 +192,9 @@ fn missing_subcommand() -> String {
 /// Entry point of the binary.
 pub fn run() -> ExitCode {
     output::check_stdout();
-    signals::install();
     #[cfg(feature = "render")]
     slerpscope::render::gpu::ensure_runtime_dir();
+    signals::install();
     let cli = match Cli::try_parse() {
         Ok(c) => c,
         Err(e) => {

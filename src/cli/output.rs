@@ -17,21 +17,28 @@ pub const EXIT_BROKEN_PIPE: i32 = 141;
 
 static STDOUT_CLOSED: AtomicBool = AtomicBool::new(false);
 
-/// Checks once, before anything opens a file, whether file descriptor 1 is open. A closed one
-/// is filled with `/dev/null` (so that no file opened later becomes "standard output") and
-/// remembered: writing to standard output is then an error.
+/// Checks once, before anything opens a file, whether standard output was closed when the
+/// process started (`>&-`), and remembers it: writing to standard output is then an error.
+///
+/// Rust's runtime fills a closed descriptor 0, 1 or 2 with `/dev/null` opened read-write
+/// before `main`; a shell's `>/dev/null` opens it write-only. So descriptor 1 on `/dev/null`
+/// (character device 1:3) in read-write mode is taken as "closed".
 pub fn check_stdout() {
-    #[cfg(unix)]
-    // SAFETY: fcntl(F_GETFD) only queries the descriptor; open/dup2 are plain syscalls on
-    // a path we own and descriptor 1.
+    #[cfg(target_os = "linux")]
+    // SAFETY: fcntl(F_GETFL) and fstat only query descriptor 1 into a zeroed stat buffer.
     unsafe {
-        if libc::fcntl(1, libc::F_GETFD) == -1 {
+        let mut st: libc::stat = std::mem::zeroed();
+        let flags = libc::fcntl(1, libc::F_GETFL);
+        let closed = if flags == -1 {
+            true
+        } else {
+            libc::fstat(1, &mut st) == 0
+                && (st.st_mode & libc::S_IFMT) == libc::S_IFCHR
+                && st.st_rdev == libc::makedev(1, 3)
+                && (flags & libc::O_ACCMODE) == libc::O_RDWR
+        };
+        if closed {
             STDOUT_CLOSED.store(true, Ordering::Relaxed);
-            let fd = libc::open(c"/dev/null".as_ptr(), libc::O_WRONLY);
-            if fd >= 0 && fd != 1 {
-                libc::dup2(fd, 1);
-                libc::close(fd);
-            }
         }
     }
 }

@@ -631,7 +631,11 @@ pub fn run_figures(a: &FiguresArgs) -> Result<(), String> {
                 if count == 1 { "" } else { "s" }
             )
         })?;
-        note(format!("{} ({:.2} s)", path.display(), t.elapsed().as_secs_f64()));
+        note(format!(
+            "{} ({:.2} s)",
+            path.display(),
+            t.elapsed().as_secs_f64()
+        ));
         count += 1;
         bar.set_position(count as u64);
     }

@@ -5,9 +5,9 @@
 use super::camera::Camera;
 use super::orbit::OrbitCamera;
 use super::picture::{annotate_with, png_bytes, resolve_jobs, Painter};
-use crate::outfile::{self, Target, TempDir, TempFile};
 use super::renderer::Offscreen;
 use super::scene::{Built, ModelSpec, SceneFile};
+use crate::outfile::{self, Target, TempDir, TempFile};
 use glam::Mat4;
 use std::io::Write;
 use std::path::{Path, PathBuf};

@@ -631,12 +631,19 @@ pub fn validate(file: &SceneFile) -> Result<(), String> {
             if !(0.0..=1.0).contains(&o) {
                 return Err(bad(
                     &key("opacity"),
-                    format!("{} is not possible; expected 0 to 1", crate::fmt_num(o as f64)),
+                    format!(
+                        "{} is not possible; expected 0 to 1",
+                        crate::fmt_num(o as f64)
+                    ),
                 ));
             }
         }
         check_len(&key("height"), s.height, MAX_COORD)?;
-        for (k, v, dir) in [("center", &s.center, false), ("u", &s.u, true), ("v", &s.v, true)] {
+        for (k, v, dir) in [
+            ("center", &s.center, false),
+            ("u", &s.u, true),
+            ("v", &s.v, true),
+        ] {
             if let Some(v) = v {
                 check_vec(&key(k), v, dir)?;
             }
@@ -732,12 +739,20 @@ pub fn validate(file: &SceneFile) -> Result<(), String> {
     }
     for (i, p) in file.point.iter().enumerate() {
         check_vec(&format!("point[{i}].at"), &p.at, false)?;
-        check_len(&format!("point[{i}].radius"), p.radius.map(f64::from), MAX_COORD)?;
+        check_len(
+            &format!("point[{i}].radius"),
+            p.radius.map(f64::from),
+            MAX_COORD,
+        )?;
     }
     for (i, a) in file.arrow.iter().enumerate() {
         check_vec(&format!("arrow[{i}].from"), &a.from, false)?;
         check_vec(&format!("arrow[{i}].to"), &a.to, false)?;
-        check_len(&format!("arrow[{i}].radius"), a.radius.map(f64::from), MAX_COORD)?;
+        check_len(
+            &format!("arrow[{i}].radius"),
+            a.radius.map(f64::from),
+            MAX_COORD,
+        )?;
     }
     if let Some(m) = &file.model {
         if let Some(at) = &m.at {
@@ -750,7 +765,10 @@ pub fn validate(file: &SceneFile) -> Result<(), String> {
             if let Some((j, t)) = at.iter().enumerate().find(|(_, t)| !t.is_finite()) {
                 return Err(bad(
                     &format!("model.at[{j}]"),
-                    format!("{} is not a parameter; expected a finite t", crate::fmt_num(*t)),
+                    format!(
+                        "{} is not a parameter; expected a finite t",
+                        crate::fmt_num(*t)
+                    ),
                 ));
             }
         }
@@ -787,8 +805,12 @@ pub fn validate(file: &SceneFile) -> Result<(), String> {
         }
         if let Some([w, h]) = file.size {
             let ph = ((h as f32 * p.height.unwrap_or(0.45)) as u32).max(64);
-            limits::check_picture(&format!("size = [{w}, {h}] with its plot"), w, h.saturating_add(ph))
-                .map_err(|e| bad("plot.height", e))?;
+            limits::check_picture(
+                &format!("size = [{w}, {h}] with its plot"),
+                w,
+                h.saturating_add(ph),
+            )
+            .map_err(|e| bad("plot.height", e))?;
         }
     }
     if let Some(ax) = &file.axes {
@@ -1433,8 +1455,8 @@ fn camera_for(
                             n = -n;
                         }
                         let n = n - n.dot(m.normalize()) * m.normalize();
-                        let auto = (m.normalize() * 0.8 + n * 0.55 + up.normalize() * 0.15)
-                            .normalize();
+                        let auto =
+                            (m.normalize() * 0.8 + n * 0.55 + up.normalize() * 0.15).normalize();
                         // never look along the up direction (a degenerate view)
                         if auto.cross(up.normalize()).length() > 1e-3 {
                             auto
