@@ -66,7 +66,7 @@ pub fn check_picture(what: &str, w: u32, h: u32) -> Result<(), String> {
 pub fn check_samples(what: &str, n: u64) -> Result<(), String> {
     if n > MAX_SAMPLES {
         return Err(format!(
-            "{what} makes {n} samples, which would need about {} of memory; at most {MAX_SAMPLES} samples are possible",
+            "{what}: {n} samples would need about {} of memory; at most {MAX_SAMPLES} samples are possible",
             bytes(n.saturating_mul(BYTES_PER_SAMPLE))
         ));
     }

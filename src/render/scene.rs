@@ -729,12 +729,10 @@ pub fn validate(file: &SceneFile) -> Result<(), String> {
         check_len(&key("radius"), p.radius.map(f64::from), MAX_COORD)?;
         samples = samples.saturating_add(p.points.len() as u64);
     }
-    limits::check_samples("the curves and polylines of the scene", samples)
-        .map_err(|e| bad("curve", e))?;
+    limits::check_samples("the curves and polylines of the scene together", samples)?;
     if objects > MAX_OBJECTS {
-        return Err(bad(
-            "curve",
-            format!("the scene draws {objects} balls, points and arrows (keys, samples shown); at most {MAX_OBJECTS}"),
+        return Err(format!(
+            "the scene draws {objects} balls and arrows (points, arrows, keys and samples shown); at most {MAX_OBJECTS}"
         ));
     }
     for (i, p) in file.point.iter().enumerate() {

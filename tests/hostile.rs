@@ -1,0 +1,422 @@
+//! Hostile inputs on the command line: huge sizes and sample counts, files that are not files,
+//! scenes with non-finite or out-of-range values, scenes too large to build, a bare
+//! invocation, a closed standard output. Every case must end with exit status 2, exactly one
+//! stderr line starting `error: ` (short, naming what was wrong), nothing on stdout, and the
+//! directory it ran in exactly as it was.
+
+use std::collections::BTreeMap;
+use std::path::{Path, PathBuf};
+use std::process::{Command, Output, Stdio};
+use std::time::{Duration, Instant};
+
+fn runtime_dir() -> PathBuf {
+    let d = std::env::temp_dir().join(format!("slerpscope-xdg-h-{}", std::process::id()));
+    std::fs::create_dir_all(&d).unwrap();
+    use std::os::unix::fs::PermissionsExt;
+    std::fs::set_permissions(&d, std::fs::Permissions::from_mode(0o700)).unwrap();
+    d
+}
+
+fn bin() -> Command {
+    let mut c = Command::new(env!("CARGO_BIN_EXE_slerpscope"));
+    c.env("XDG_RUNTIME_DIR", runtime_dir());
+    c
+}
+
+/// Name → (length, modification time, first bytes) of everything in `dir`, recursively.
+fn snapshot(dir: &Path) -> BTreeMap<PathBuf, (u64, std::time::SystemTime, Vec<u8>)> {
+    let mut out = BTreeMap::new();
+    let mut todo = vec![dir.to_path_buf()];
+    while let Some(d) = todo.pop() {
+        for e in std::fs::read_dir(&d).unwrap() {
+            let e = e.unwrap();
+            let p = e.path();
+            let m = std::fs::symlink_metadata(&p).unwrap();
+            if m.is_dir() {
+                todo.push(p.clone());
+            }
+            let head = if m.is_file() && m.len() < (1 << 20) {
+                std::fs::read(&p).unwrap()
+            } else {
+                Vec::new()
+            };
+            out.insert(p, (m.len(), m.modified().unwrap(), head));
+        }
+    }
+    out
+}
+
+/// Runs with a watchdog: a hang fails the test instead of stalling it.
+fn run_in(dir: &Path, mut cmd: Command) -> Output {
+    let child = cmd
+        .current_dir(dir)
+        .stdin(Stdio::null())
+        .stdout(Stdio::piped())
+        .stderr(Stdio::piped())
+        .spawn()
+        .expect("run slerpscope");
+    let (tx, rx) = std::sync::mpsc::channel();
+    let pid = child.id();
+    std::thread::spawn(move || {
+        let _ = tx.send(child.wait_with_output());
+    });
+    match rx.recv_timeout(Duration::from_secs(120)) {
+        Ok(o) => o.unwrap(),
+        Err(_) => {
+            // SAFETY: kill(2) of the child we started
+            unsafe { libc::kill(pid as i32, libc::SIGKILL) };
+            panic!("the command hung for 120 s: {cmd:?}");
+        }
+    }
+}
+
+/// Checks the contract on one hostile case; `expect` must occur in the error line.
+fn refuse(name: &str, dir: &Path, cmd: Command, expect: &[&str]) {
+    let before = snapshot(dir);
+    let t = Instant::now();
+    let o = run_in(dir, cmd);
+    let err = String::from_utf8_lossy(&o.stderr);
+    assert_eq!(
+        o.status.code(),
+        Some(2),
+        "{name}: exit status {:?} (stderr: {err})",
+        o.status
+    );
+    assert!(o.stdout.is_empty(), "{name}: stdout not empty");
+    let lines: Vec<&str> = err.lines().collect();
+    assert_eq!(lines.len(), 1, "{name}: not one stderr line: {err}");
+    assert!(lines[0].starts_with("error: "), "{name}: {err}");
+    assert!(
+        lines[0].len() < 400,
+        "{name}: the error line is {} characters long: {err}",
+        lines[0].len()
+    );
+    for e in expect {
+        assert!(lines[0].contains(e), "{name}: '{e}' missing from: {err}");
+    }
+    assert_eq!(
+        snapshot(dir),
+        before,
+        "{name}: the directory changed (created or touched a file)"
+    );
+    assert!(
+        t.elapsed() < Duration::from_secs(60),
+        "{name}: refusing took {:?}",
+        t.elapsed()
+    );
+}
+
+fn tempdir() -> tempfile::TempDir {
+    tempfile::tempdir().unwrap()
+}
+
+const CURVE: [&str; 8] = [
+    "--space", "sphere", "--method", "slerp", "--key", "1,0,0", "--key", "0,1,0",
+];
+
+fn with_curve(args: &[&str]) -> Command {
+    let mut c = bin();
+    c.arg(args[0]).args(CURVE).args(&args[1..]);
+    c
+}
+
+#[test]
+fn huge_sizes_and_sample_counts_are_refused_before_any_memory_is_committed() {
+    let d = tempdir();
+    let cases: [(&str, &[&str], &[&str]); 7] = [
+        (
+            "render 12000x12000",
+            &["render", "--size", "12000x12000", "-o", "a.png"],
+            &["--size 12000x12000", "8192x8192"],
+        ),
+        (
+            "plot 40000x40000",
+            &["plot", "--size", "40000x40000", "--output", "x.png"],
+            &["--size 40000x40000"],
+        ),
+        (
+            "animate 20000x20000",
+            &["animate", "--size", "20000x20000", "-o", "a.gif"],
+            &["--size 20000x20000"],
+        ),
+        (
+            "plot samples",
+            &["plot", "--samples", "999999999", "-o", "x.png"],
+            &["--samples 999999999", "4194304"],
+        ),
+        (
+            "render cpu samples",
+            &[
+                "render",
+                "--backend",
+                "cpu",
+                "--samples",
+                "999999999",
+                "-o",
+                "a.png",
+            ],
+            &["--samples 999999999"],
+        ),
+        (
+            "render gpu samples",
+            &["render", "--samples", "999999999", "-o", "a.png"],
+            &["--samples 999999999"],
+        ),
+        (
+            "animate samples",
+            &["animate", "--samples", "999999999", "-o", "a.gif"],
+            &["--samples 999999999"],
+        ),
+    ];
+    for (name, args, expect) in cases {
+        refuse(name, d.path(), with_curve(args), expect);
+    }
+}
+
+fn scene_case(name: &str, toml: &str, expect: &[&str]) {
+    let d = tempdir();
+    std::fs::write(d.path().join("s.toml"), toml).unwrap();
+    let mut c = bin();
+    c.args(["render", "s.toml", "--size", "64x64", "-o", "out.png"]);
+    refuse(name, d.path(), c, expect);
+}
+
+const ARC: &str =
+    "[[curve]]\nspace = \"sphere\"\nmethod = \"slerp\"\nkeys = [[1, 0, 0], [0, 1, 0]]\n";
+
+#[test]
+fn non_finite_and_out_of_range_scene_values_name_the_key_and_line() {
+    let poly = "[[polyline]]\npoints = [[0, 0, 0], [1, 1, 1]]\n";
+    let cases: Vec<(&str, String, Vec<&str>)> = vec![
+        (
+            "arrow to inf",
+            "[[arrow]]\nfrom = [0, 0, 0]\nto = [inf, 0, 0]\n".into(),
+            vec!["arrow[0].to", "line 3", "inf"],
+        ),
+        (
+            "polyline NaN point",
+            "[[polyline]]\npoints = [[0, 0, 0],\n  [nan, 1, 1], [1, 0, 0]]\n".into(),
+            vec!["polyline[0].points[1]", "line 3", "NaN"],
+        ),
+        (
+            "camera eye NaN",
+            format!("[camera]\neye = [nan, 1, 1]\n{poly}"),
+            vec!["camera.eye", "line 2"],
+        ),
+        (
+            "camera up NaN",
+            format!("[camera]\neye = [3, 1, 1]\nup = [0, nan, 1]\n{poly}"),
+            vec!["camera.up", "line 3"],
+        ),
+        (
+            "camera target 1e308",
+            format!("[camera]\ntarget = [1e308, 0, 0]\n{poly}"),
+            vec!["camera.target", "1e308"],
+        ),
+        (
+            "orthographic height NaN",
+            format!("[camera]\nprojection = \"orthographic\"\nheight = nan\n{poly}"),
+            vec!["camera.height", "line 3"],
+        ),
+        (
+            "eye at the target",
+            format!("[camera]\neye = [1, 1, 1]\ntarget = [1, 1, 1]\n{poly}"),
+            vec!["camera.eye"],
+        ),
+        (
+            "up along the view",
+            format!("[camera]\neye = [0, 0, 5]\ntarget = [0, 0, 0]\nup = [0, 0, 2]\n{poly}"),
+            vec!["camera.up", "parallel"],
+        ),
+        (
+            "negative curve radius",
+            format!("{ARC}radius = -1.0\n"),
+            vec!["curve[0].radius", "line 5", "-1"],
+        ),
+        (
+            "NaN curve radius",
+            format!("{ARC}{ARC}radius = nan\n"),
+            vec!["curve[1].radius", "line 9"],
+        ),
+        (
+            "NaN upto",
+            format!("{ARC}upto = nan\n"),
+            vec!["curve[0].upto"],
+        ),
+        (
+            "negative light intensity",
+            format!("{poly}[[light]]\ndirection = [1, 1, 1]\nintensity = -1.0\n"),
+            vec!["light[0].intensity", "line 5"],
+        ),
+        (
+            "zero light direction",
+            format!("{poly}[[light]]\ndirection = [0, 0, 0]\n"),
+            vec!["light[0].direction"],
+        ),
+        (
+            "plane step 0",
+            "[[surface]]\nkind = \"plane\"\nstep = 0.0\n".into(),
+            vec!["surface[0].step", "line 3"],
+        ),
+        (
+            "plane half -1",
+            "[[surface]]\nkind = \"plane\"\nhalf = -1.0\n".into(),
+            vec!["surface[0].half"],
+        ),
+        (
+            "plane with billions of grid lines",
+            "[[surface]]\nkind = \"plane\"\nstep = 1e-9\n".into(),
+            vec!["surface[0].step", "grid lines"],
+        ),
+        (
+            "point radius inf",
+            "[[point]]\nat = [0, 0, 0]\nradius = inf\n".into(),
+            vec!["point[0].radius"],
+        ),
+        (
+            "NaN plot height",
+            format!("{ARC}[plot]\nheight = nan\n"),
+            vec!["plot.height"],
+        ),
+        (
+            "model scale -1",
+            format!("{ARC}[model]\nscale = -1.0\n"),
+            vec!["model.scale"],
+        ),
+        (
+            "scene size 100000x100000",
+            format!("size = [100000, 100000]\n{ARC}"),
+            vec!["size", "8192x8192"],
+        ),
+        (
+            "scene samples 999999999",
+            format!("{ARC}samples = 999999999\n"),
+            vec!["curve[0].samples", "line 5"],
+        ),
+    ];
+    for (name, toml, expect) in cases {
+        let d = tempdir();
+        std::fs::write(d.path().join("s.toml"), &toml).unwrap();
+        let mut c = bin();
+        // no --size: the scene's own size (or the default) is checked
+        c.args(["render", "s.toml", "-o", "out.png"]);
+        refuse(name, d.path(), c, &expect);
+    }
+}
+
+#[test]
+fn scenes_too_large_to_build_are_refused() {
+    let keys: Vec<String> = (0..200_000)
+        .map(|i| {
+            let a = i as f64 * 1e-4;
+            format!("[{}, {}, 0]", a.cos(), a.sin())
+        })
+        .collect();
+    scene_case(
+        "200000 keys",
+        &format!(
+            "[[curve]]\nspace = \"sphere\"\nmethod = \"slerp\"\nsamples = 2\nkeys = [{}]\n",
+            keys.join(", ")
+        ),
+        &["curve[0].keys", "200000", "10000"],
+    );
+    scene_case(
+        "20000 curves",
+        &ARC.repeat(20_000),
+        &["curve", "20000 curves", "1000"],
+    );
+    let balls: String = (0..30_000)
+        .map(|i| format!("[[point]]\nat = [{}, 0, 0]\n", i as f64 * 1e-4))
+        .collect();
+    scene_case("30000 points", &balls, &["30000", "20000"]);
+}
+
+#[test]
+fn inputs_that_are_not_regular_files_or_too_large_are_refused() {
+    let d = tempdir();
+    // a sparse OBJ beyond the limit: no disk space used
+    let big = d.path().join("big.obj");
+    std::fs::File::create(&big)
+        .unwrap()
+        .set_len((64 << 20) + 1)
+        .unwrap();
+    std::fs::create_dir(d.path().join("adir.obj")).unwrap();
+    for (name, path, expect) in [
+        ("/dev/zero model", "/dev/zero", "not a regular file"),
+        ("directory model", "adir.obj", "is a directory"),
+        ("huge model", "big.obj", "67108865 bytes"),
+    ] {
+        std::fs::write(
+            d.path().join("m.toml"),
+            format!("[[curve]]\nspace = \"quaternion\"\nmethod = \"slerp\"\nkeys = [[1, 0, 0, 0], [0, 1, 0, 0]]\n[model]\nkind = \"obj\"\npath = \"{path}\"\n"),
+        )
+        .unwrap();
+        let mut c = bin();
+        c.args(["render", "m.toml", "--size", "64x64", "-o", "out.png"]);
+        refuse(name, d.path(), c, &["model.path", "line 7", expect]);
+    }
+    let mut c = bin();
+    c.args(["render", "/dev/zero", "-o", "out.png"]);
+    refuse(
+        "/dev/zero scene",
+        d.path(),
+        c,
+        &["/dev/zero", "not a regular file"],
+    );
+    let mut c = bin();
+    c.args(["render", ".", "-o", "out.png"]);
+    refuse("directory scene", d.path(), c, &["is a directory"]);
+}
+
+#[test]
+fn a_bare_invocation_is_a_usage_error_and_help_still_works() {
+    let d = tempdir();
+    refuse("bare", d.path(), bin(), &["subcommand", "--help"]);
+    let o = run_in(d.path(), {
+        let mut c = bin();
+        c.arg("--help");
+        c
+    });
+    assert_eq!(o.status.code(), Some(0));
+    assert!(String::from_utf8_lossy(&o.stdout).contains("Usage"));
+}
+
+#[test]
+fn closed_standard_output_is_an_error() {
+    let d = tempdir();
+    for sub in ["sample", "velocity"] {
+        let mut c = Command::new("sh");
+        c.arg("-c")
+            .arg("exec \"$0\" \"$@\" >&-")
+            .arg(env!("CARGO_BIN_EXE_slerpscope"))
+            .arg(sub)
+            .args(CURVE)
+            .env("XDG_RUNTIME_DIR", runtime_dir());
+        refuse(sub, d.path(), c, &["standard output is closed"]);
+    }
+    // with a closed stdout a file output still works
+    let mut c = Command::new("sh");
+    c.arg("-c")
+        .arg("exec \"$0\" \"$@\" >&-")
+        .arg(env!("CARGO_BIN_EXE_slerpscope"))
+        .arg("sample")
+        .args(CURVE)
+        .args(["-o", "x.csv"])
+        .env("XDG_RUNTIME_DIR", runtime_dir());
+    let o = run_in(d.path(), c);
+    assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
+    assert!(std::fs::read_to_string(d.path().join("x.csv"))
+        .unwrap()
+        .starts_with("t,x,y,z"));
+}
+
+#[test]
+fn outputs_that_cannot_be_written_are_refused() {
+    let d = tempdir();
+    std::fs::create_dir(d.path().join("dir.csv")).unwrap();
+    let mut c = with_curve(&["sample", "-o", "dir.csv"]);
+    c.current_dir(d.path());
+    refuse("directory output", d.path(), c, &["dir.csv", "directory"]);
+    let c = with_curve(&["sample", "-o", "missing/x.csv"]);
+    refuse("missing directory", d.path(), c, &["missing"]);
+}
