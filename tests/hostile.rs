@@ -191,22 +191,22 @@ fn non_finite_and_out_of_range_scene_values_name_the_key_and_line() {
         (
             "arrow to inf",
             "[[arrow]]\nfrom = [0, 0, 0]\nto = [inf, 0, 0]\n".into(),
-            vec!["arrow[0].to", "line 3", "inf"],
+            vec!["arrow[0].to: ", "(line 3)", "inf"],
         ),
         (
             "polyline NaN point",
             "[[polyline]]\npoints = [[0, 0, 0],\n  [nan, 1, 1], [1, 0, 0]]\n".into(),
-            vec!["polyline[0].points[1]", "line 3", "NaN"],
+            vec!["polyline[0].points[1]: ", "(line 3)", "NaN"],
         ),
         (
             "camera eye NaN",
             format!("[camera]\neye = [nan, 1, 1]\n{poly}"),
-            vec!["camera.eye", "line 2"],
+            vec!["camera.eye: ", "(line 2)"],
         ),
         (
             "camera up NaN",
             format!("[camera]\neye = [3, 1, 1]\nup = [0, nan, 1]\n{poly}"),
-            vec!["camera.up", "line 3"],
+            vec!["camera.up: ", "(line 3)"],
         ),
         (
             "camera target 1e308",
@@ -216,7 +216,7 @@ fn non_finite_and_out_of_range_scene_values_name_the_key_and_line() {
         (
             "orthographic height NaN",
             format!("[camera]\nprojection = \"orthographic\"\nheight = nan\n{poly}"),
-            vec!["camera.height", "line 3"],
+            vec!["camera.height: ", "(line 3)"],
         ),
         (
             "eye at the target",
@@ -231,12 +231,12 @@ fn non_finite_and_out_of_range_scene_values_name_the_key_and_line() {
         (
             "negative curve radius",
             format!("{ARC}radius = -1.0\n"),
-            vec!["curve[0].radius", "line 5", "-1"],
+            vec!["curve[0].radius: ", "(line 5)", "-1"],
         ),
         (
             "NaN curve radius",
             format!("{ARC}{ARC}radius = nan\n"),
-            vec!["curve[1].radius", "line 9"],
+            vec!["curve[1].radius: ", "(line 9)"],
         ),
         (
             "NaN upto",
@@ -246,7 +246,7 @@ fn non_finite_and_out_of_range_scene_values_name_the_key_and_line() {
         (
             "negative light intensity",
             format!("{poly}[[light]]\ndirection = [1, 1, 1]\nintensity = -1.0\n"),
-            vec!["light[0].intensity", "line 5"],
+            vec!["light[0].intensity: ", "(line 5)"],
         ),
         (
             "zero light direction",
@@ -256,7 +256,7 @@ fn non_finite_and_out_of_range_scene_values_name_the_key_and_line() {
         (
             "plane step 0",
             "[[surface]]\nkind = \"plane\"\nstep = 0.0\n".into(),
-            vec!["surface[0].step", "line 3"],
+            vec!["surface[0].step: ", "(line 3)"],
         ),
         (
             "plane half -1",
@@ -291,7 +291,7 @@ fn non_finite_and_out_of_range_scene_values_name_the_key_and_line() {
         (
             "scene samples 999999999",
             format!("{ARC}samples = 999999999\n"),
-            vec!["curve[0].samples", "line 5"],
+            vec!["curve[0].samples: ", "(line 5)"],
         ),
     ];
     for (name, toml, expect) in cases {
@@ -353,7 +353,7 @@ fn inputs_that_are_not_regular_files_or_too_large_are_refused() {
         .unwrap();
         let mut c = bin();
         c.args(["render", "m.toml", "--size", "64x64", "-o", "out.png"]);
-        refuse(name, d.path(), c, &["model.path", "line 7", expect]);
+        refuse(name, d.path(), c, &["model.path: ", "(line 7)", expect]);
     }
     let mut c = bin();
     c.args(["render", "/dev/zero", "-o", "out.png"]);

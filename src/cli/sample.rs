@@ -111,7 +111,8 @@ fn gpu_chunks(req: &super::CurveRequest, sink: &mut Sink) -> Result<(), String> 
         }
         if let Some(t) = bad {
             return Err(format!(
-                "the GPU produced a non-finite sample at t = {t}; use --backend cpu for these keys"
+                "the GPU produced a non-finite sample at t = {}; use --backend cpu for these keys",
+                slerpscope::fmt_num(t)
             ));
         }
         sink(&t, &pts).map_err(|e| e.to_string())

@@ -846,6 +846,7 @@ impl Evaluator {
             rx.recv()
                 .map_err(|e| e.to_string())?
                 .map_err(|e| format!("reading back the GPU samples failed: {e}"))?;
+            gpu.check("evaluating the curves on the GPU")?;
             let res = {
                 let view = slice
                     .get_mapped_range()
@@ -908,6 +909,7 @@ impl Evaluator {
             g0 = g1 - 1;
         }
         gpu.queue.submit(cmds);
+        gpu.check("evaluating the curves on the GPU")?;
         Ok(out)
     }
 }

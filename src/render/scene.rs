@@ -409,16 +409,16 @@ pub fn line_of(text: &str, key: &str) -> Option<usize> {
 }
 
 /// `msg` (an error of [`build`] that starts with a key path, `curve[2].radius: …`) with the
-/// line of that key in the scene text: `curve[2].radius (line 14): …`.
+/// line of that key in the scene text at the end: `curve[2].radius: … (line 14)`.
 pub fn with_line(text: &str, msg: &str) -> String {
-    let Some((key, rest)) = msg.split_once(": ") else {
+    let Some((key, _)) = msg.split_once(": ") else {
         return msg.to_string();
     };
     if key.is_empty() || key.contains(' ') {
         return msg.to_string();
     }
     match line_of(text, key) {
-        Some(line) => format!("{key} (line {line}): {rest}"),
+        Some(line) => format!("{msg} (line {line})"),
         None => msg.to_string(),
     }
 }
@@ -545,6 +545,17 @@ fn default_radius(space: Space) -> f32 {
 /// the renderer's f32 arithmetic cannot place anything.
 pub const MAX_COORD: f64 = 1e6;
 
+/// An `f32` of the scene as messages print it: its shortest form (`0.3`, not the `f64`
+/// digits of its binary value).
+fn fmt32(x: f32) -> String {
+    crate::fmt_num(wide(x))
+}
+
+/// An `f32` as the `f64` of its shortest decimal form (for checks and messages).
+fn wide(x: f32) -> f64 {
+    x.to_string().parse::<f64>().unwrap_or(x as f64)
+}
+
 fn fmt3(v: &[f64; 3]) -> String {
     format!(
         "[{}, {}, {}]",
@@ -570,7 +581,7 @@ fn check_vec(key: &str, v: &[f64; 3], direction: bool) -> Result<(), String> {
     if direction && DVec3::from(*v).length() < 1e-12 {
         return Err(bad(
             key,
-            format!("{} is not a direction; expected a non-zero vector", fmt3(v)),
+            format!("must be a non-zero direction; {} has length 0", fmt3(v)),
         ));
     }
     Ok(())
@@ -616,14 +627,11 @@ pub fn validate(file: &SceneFile) -> Result<(), String> {
             if !(1.0..=170.0).contains(&f) {
                 return Err(bad(
                     "camera.fov",
-                    format!(
-                        "{} degrees is not possible; expected 1 to 170",
-                        crate::fmt_num(f as f64)
-                    ),
+                    format!("{} degrees is not possible; expected 1 to 170", fmt32(f)),
                 ));
             }
         }
-        check_len("camera.height", c.height.map(f64::from), MAX_COORD)?;
+        check_len("camera.height", c.height.map(wide), MAX_COORD)?;
     }
     for (i, s) in file.surface.iter().enumerate() {
         let key = |k: &str| format!("surface[{i}].{k}");
@@ -631,10 +639,7 @@ pub fn validate(file: &SceneFile) -> Result<(), String> {
             if !(0.0..=1.0).contains(&o) {
                 return Err(bad(
                     &key("opacity"),
-                    format!(
-                        "{} is not possible; expected 0 to 1",
-                        crate::fmt_num(o as f64)
-                    ),
+                    format!("{} is not possible; expected 0 to 1", fmt32(o)),
                 ));
             }
         }
@@ -692,8 +697,8 @@ pub fn validate(file: &SceneFile) -> Result<(), String> {
             ));
         }
         for (k, v) in [
-            ("radius", c.radius.map(f64::from)),
-            ("key_radius", c.key_radius.map(f64::from)),
+            ("radius", c.radius.map(wide)),
+            ("key_radius", c.key_radius.map(wide)),
         ] {
             check_len(&key(k), v, MAX_COORD)?;
         }
@@ -726,7 +731,7 @@ pub fn validate(file: &SceneFile) -> Result<(), String> {
         for (j, x) in p.points.iter().enumerate() {
             check_vec(&format!("polyline[{i}].points[{j}]"), x, false)?;
         }
-        check_len(&key("radius"), p.radius.map(f64::from), MAX_COORD)?;
+        check_len(&key("radius"), p.radius.map(wide), MAX_COORD)?;
         samples = samples.saturating_add(p.points.len() as u64);
     }
     limits::check_samples("the curves and polylines of the scene together", samples)?;
@@ -737,20 +742,12 @@ pub fn validate(file: &SceneFile) -> Result<(), String> {
     }
     for (i, p) in file.point.iter().enumerate() {
         check_vec(&format!("point[{i}].at"), &p.at, false)?;
-        check_len(
-            &format!("point[{i}].radius"),
-            p.radius.map(f64::from),
-            MAX_COORD,
-        )?;
+        check_len(&format!("point[{i}].radius"), p.radius.map(wide), MAX_COORD)?;
     }
     for (i, a) in file.arrow.iter().enumerate() {
         check_vec(&format!("arrow[{i}].from"), &a.from, false)?;
         check_vec(&format!("arrow[{i}].to"), &a.to, false)?;
-        check_len(
-            &format!("arrow[{i}].radius"),
-            a.radius.map(f64::from),
-            MAX_COORD,
-        )?;
+        check_len(&format!("arrow[{i}].radius"), a.radius.map(wide), MAX_COORD)?;
     }
     if let Some(m) = &file.model {
         if let Some(at) = &m.at {
@@ -781,10 +778,7 @@ pub fn validate(file: &SceneFile) -> Result<(), String> {
             if !(0.0..=100.0).contains(&x) {
                 return Err(bad(
                     &format!("light[{i}].intensity"),
-                    format!(
-                        "{} is not possible; expected 0 to 100",
-                        crate::fmt_num(x as f64)
-                    ),
+                    format!("{} is not possible; expected 0 to 100", fmt32(x)),
                 ));
             }
         }
@@ -796,7 +790,7 @@ pub fn validate(file: &SceneFile) -> Result<(), String> {
                     "plot.height",
                     format!(
                         "{} is not possible; expected 0.1 to 2 (a fraction of the picture's height)",
-                        crate::fmt_num(frac as f64)
+                        fmt32(frac)
                     ),
                 ));
             }
@@ -862,21 +856,27 @@ pub fn build(file: &SceneFile) -> Result<Built, String> {
             .opacity
             .unwrap_or(if s.kind == "light-cone" { 0.18 } else { 0.32 });
         if !(0.0..=1.0).contains(&opacity) {
-            return Err(bad(&key("opacity"), format!("{opacity} is outside 0..1")));
+            return Err(bad(
+                &key("opacity"),
+                format!("{} is outside 0..1", fmt32(opacity)),
+            ));
         }
         let height = s.height.unwrap_or(match s.kind.as_str() {
             "hyperbolic" => 3.0,
             _ => 2.0,
         });
         if !(height > 0.0 && height.is_finite()) {
-            return Err(bad(&key("height"), format!("{height} must be positive")));
+            return Err(bad(
+                &key("height"),
+                format!("{} must be positive", crate::fmt_num(height)),
+            ));
         }
         let mesh = match s.kind.as_str() {
             "sphere" => mesh::sphere_surface(color),
             "hyperbolic" => {
                 minkowski = true;
                 if height <= 1.0 {
-                    return Err(bad(&key("height"), format!("{height} must exceed 1 (the apex of H₀² is at x = 1)")));
+                    return Err(bad(&key("height"), format!("{} must exceed 1 (the apex of H₀² is at x = 1)", crate::fmt_num(height))));
                 }
                 let mut m = mesh::hyperbolic_surface(height, false, color);
                 if s.lower_sheet.unwrap_or(false) {
@@ -993,7 +993,10 @@ pub fn build(file: &SceneFile) -> Result<Built, String> {
         let color = color_or(&key("color"), &c.color, PALETTE[ci % PALETTE.len()])?;
         let radius = c.radius.unwrap_or(default_radius(space));
         if !(radius > 0.0 && radius.is_finite()) {
-            return Err(bad(&key("radius"), format!("{radius} must be positive")));
+            return Err(bad(
+                &key("radius"),
+                format!("{} must be positive", fmt32(radius)),
+            ));
         }
         let upto = c.upto.unwrap_or(f64::INFINITY);
         let shown = t.iter().take_while(|&&x| x <= upto + 1e-12).count().max(1);
@@ -1302,7 +1305,10 @@ pub fn build(file: &SceneFile) -> Result<Built, String> {
             };
             let frac = p.height.unwrap_or(0.45);
             if !(0.1..=2.0).contains(&frac) {
-                return Err(bad("plot.height", format!("{frac} is outside 0.1..2")));
+                return Err(bad(
+                    "plot.height",
+                    format!("{} is outside 0.1..2", fmt32(frac)),
+                ));
             }
             let v = angular_velocity(c.space, &c.points, metric);
             Some(super::plot::Plot {
@@ -1424,7 +1430,7 @@ fn camera_for(
     if !(1.0..=170.0).contains(&fov) {
         return Err(bad(
             "camera.fov",
-            format!("{fov} degrees is outside 1..170"),
+            format!("{} degrees is outside 1..170", fmt32(fov)),
         ));
     }
     let target = spec.target.map(DVec3::from).unwrap_or(centre);
