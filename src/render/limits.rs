@@ -44,25 +44,48 @@ pub fn bytes(n: u64) -> String {
     format!("{v:.1} {unit}")
 }
 
+/// The memory the system says is available (Linux: `MemAvailable` of `/proc/meminfo`).
+pub fn available_memory() -> Option<u64> {
+    let text = std::fs::read_to_string("/proc/meminfo").ok()?;
+    let line = text.lines().find(|l| l.starts_with("MemAvailable:"))?;
+    let kb: u64 = line.split_whitespace().nth(1)?.parse().ok()?;
+    Some(kb.saturating_mul(1024))
+}
+
+/// Refuses an estimate beyond the memory available now (where the system tells).
+fn check_available(what: &str, need: u64) -> Result<(), String> {
+    match available_memory() {
+        Some(avail) if need > avail => Err(format!(
+            "{what} would need about {} of memory; {} are available",
+            bytes(need),
+            bytes(avail)
+        )),
+        _ => Ok(()),
+    }
+}
+
 /// Checks a picture of `w × h` pixels (`what` names it in the message, e.g. `size 12000x12000`).
 ///
 /// # Errors
-/// Over [`MAX_PIXELS`]: the message gives the pixels, the memory they would need and the limit.
+/// Over [`MAX_PIXELS`], or more memory than is available: the message gives the pixels, the
+/// memory they would need and the limit.
 pub fn check_picture(what: &str, w: u32, h: u32) -> Result<(), String> {
     let px = w as u64 * h as u64;
+    let need = px.saturating_mul(RENDER_BYTES_PER_PIXEL);
     if px > MAX_PIXELS {
         return Err(format!(
             "{what} has {px} pixels and would need about {} of memory; at most {MAX_PIXELS} pixels (8192x8192) are possible",
-            bytes(px * RENDER_BYTES_PER_PIXEL)
+            bytes(need)
         ));
     }
-    Ok(())
+    check_available(what, need)
 }
 
 /// Checks a number of samples (`what` names it in the message, e.g. `--samples 999999999`).
 ///
 /// # Errors
-/// Over [`MAX_SAMPLES`]: the message gives the count, the memory it would need and the limit.
+/// Over [`MAX_SAMPLES`], or more memory than is available: the message gives the count, the
+/// memory it would need and the limit.
 pub fn check_samples(what: &str, n: u64) -> Result<(), String> {
     if n > MAX_SAMPLES {
         return Err(format!(
@@ -70,7 +93,7 @@ pub fn check_samples(what: &str, n: u64) -> Result<(), String> {
             bytes(n.saturating_mul(BYTES_PER_SAMPLE))
         ));
     }
-    Ok(())
+    check_available(&format!("{what}: {n} samples"), n * BYTES_PER_SAMPLE)
 }
 
 /// Reads a whole input file (a scene or a model) of at most `limit` bytes; only regular files
@@ -124,4 +147,25 @@ pub fn read_input(what: &str, path: &Path, limit: u64, pipes: bool) -> Result<Ve
         return Err(too_big(out.len() as u64));
     }
     Ok(out)
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn limits_refuse_with_the_numbers() {
+        assert_eq!(bytes(6_912_000_000), "6.9 GB");
+        assert_eq!(bytes(512), "512 bytes");
+        assert!(check_picture("--size 64x64", 64, 64).is_ok());
+        let e = check_picture("--size 12000x12000", 12000, 12000).unwrap_err();
+        assert!(
+            e.contains("144000000 pixels") && e.contains("6.9 GB"),
+            "{e}"
+        );
+        assert!(check_picture("big", u32::MAX, u32::MAX).is_err());
+        assert!(check_samples("n", MAX_SAMPLES + 1).is_err());
+        assert!(check_samples("n", u64::MAX).is_err());
+        assert!(check_samples("n", 1000).is_ok());
+    }
 }

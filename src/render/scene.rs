@@ -1532,3 +1532,22 @@ pub fn sampled(curve: &dyn Curve, n: usize) -> Result<(Vec<f64>, Vec<Coords>), S
     let plan = SamplePlan::uniform(curve.segment_count(), n).map_err(|e| e.to_string())?;
     sample(curve, &plan).map_err(|e| e.to_string())
 }
+
+#[cfg(test)]
+mod line_tests {
+    use super::{line_of, with_line};
+
+    #[test]
+    fn keys_are_found_on_their_lines() {
+        let text = "title = \"t\"\n[camera]\neye = [1, 2, 3]\n\n[[curve]]\nspace = \"sphere\"\n[[curve]]\nradius = -1.0\nkeys = [[1, 0, 0],\n  [0, 1, 0]]\n";
+        assert_eq!(line_of(text, "camera.eye"), Some(3));
+        assert_eq!(line_of(text, "curve[1].radius"), Some(8));
+        assert_eq!(line_of(text, "curve[1].keys[1]"), Some(10));
+        assert_eq!(line_of(text, "light[0].direction"), None);
+        assert_eq!(
+            with_line(text, "curve[1].radius: -1 must be positive"),
+            "curve[1].radius: -1 must be positive (line 8)"
+        );
+        assert_eq!(with_line(text, "no key here"), "no key here");
+    }
+}
