@@ -95,6 +95,7 @@ pub fn render_frames(
     let (w, h) = built.size;
     let target = Offscreen::new(&painter.gpu, &painter.renderer, w, h)?;
     let list = resolve_jobs(&painter.gpu, painter.evaluator(), &built.list)?;
+    list.check_fits(&painter.gpu)?;
     let mut gs = painter
         .renderer
         .upload(&painter.gpu, &list, built.background);

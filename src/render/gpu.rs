@@ -94,6 +94,17 @@ pub fn ensure_runtime_dir() {
     }
 }
 
+/// An error and its sources, joined with `: `.
+fn chain(e: &(dyn std::error::Error + 'static)) -> String {
+    let mut parts = vec![e.to_string()];
+    let mut cur = e.source();
+    while let Some(s) = cur {
+        parts.push(s.to_string());
+        cur = s.source();
+    }
+    parts.join(": ")
+}
+
 fn instance(backends: wgpu::Backends) -> wgpu::Instance {
     let mut desc = wgpu::InstanceDescriptor::new_without_display_handle();
     desc.backends = backends;
@@ -153,18 +164,31 @@ impl Gpu {
         let errors = std::sync::Arc::new(std::sync::Mutex::new(Vec::new()));
         let sink = errors.clone();
         device.on_uncaptured_error(std::sync::Arc::new(move |e: wgpu::Error| {
-            let kind = match e {
-                wgpu::Error::OutOfMemory { .. } => "out of GPU memory",
-                wgpu::Error::Validation { .. } => "GPU validation error",
-                _ => "GPU error",
+            // the description (or the chain of sources), one line, short
+            let (kind, text) = match &e {
+                wgpu::Error::OutOfMemory { source } => {
+                    ("out of GPU memory", chain(source.as_ref()))
+                }
+                wgpu::Error::Validation {
+                    source,
+                    description,
+                } => (
+                    "GPU validation error",
+                    if description.trim().is_empty() || description.trim() == "Validation Error" {
+                        chain(source.as_ref())
+                    } else {
+                        description.clone()
+                    },
+                ),
+                other => ("GPU error", other.to_string()),
             };
-            let text = e.to_string();
-            let first = text
-                .lines()
-                .map(str::trim)
-                .find(|l| !l.is_empty())
-                .unwrap_or("");
-            let short: String = first.chars().take(160).collect();
+            let words: Vec<&str> = text.split_whitespace().collect();
+            let one = words.join(" ");
+            let short: String = if one.chars().count() > 200 {
+                one.chars().take(200).collect::<String>() + "…"
+            } else {
+                one
+            };
             if let Ok(mut v) = sink.lock() {
                 v.push(format!("{kind}: {short}"));
             }

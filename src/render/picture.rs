@@ -80,6 +80,7 @@ impl Painter {
         let (w, h) = scene.size;
         let target = Offscreen::new(&self.gpu, &self.renderer, w, h)?;
         let list = resolve_jobs(&self.gpu, self.evaluator(), &scene.list)?;
+        list.check_fits(&self.gpu)?;
         let gs = self.renderer.upload(&self.gpu, &list, scene.background);
         self.gpu.check("uploading the scene")?;
         let mut px = target.try_render(&self.gpu, &self.renderer, &gs, &scene.camera)?;

@@ -108,6 +108,33 @@ impl DrawList {
         }
     }
 
+    /// Checks that every curve drawn from the CPU fits one storage binding of the device
+    /// (the renderer binds a curve's points whole).
+    ///
+    /// # Errors
+    /// A curve with more points than the device can bind, naming both numbers.
+    pub fn check_fits(&self, gpu: &Gpu) -> Result<(), String> {
+        let lim = gpu.device.limits();
+        let bind = lim.max_storage_buffer_binding_size.min(lim.max_buffer_size);
+        let max = bind / std::mem::size_of::<CurvePoint>() as u64;
+        for src in self
+            .tubes
+            .iter()
+            .map(|t| &t.0)
+            .chain(self.lines.iter().map(|l| &l.0))
+        {
+            if let CurveSource::Cpu(p) = src {
+                if p.len() as u64 > max {
+                    return Err(format!(
+                        "a curve drawn from the CPU has {} points; this GPU binds at most {max} points per curve (use fewer samples, or the gpu backend)",
+                        p.len()
+                    ));
+                }
+            }
+        }
+        Ok(())
+    }
+
     /// Bounds of everything drawn from the CPU.
     pub fn bounds(&self) -> Option<(Vec3, Vec3)> {
         let mut lo = Vec3::splat(f32::INFINITY);
