@@ -323,7 +323,7 @@ impl Given {
         scene::build(file).map_err(|e| self.explain(&e))
     }
 
-    /// An error of the scene, placed: `scene.toml: curve[0].radius (line 7): …`; for curve
+    /// An error of the scene, placed: `scene.toml: curve[0].radius: … (line 7)`; for curve
     /// flags, the scene keys that the flags set are named as the flags.
     pub fn explain(&self, e: &str) -> String {
         match &self.source {
