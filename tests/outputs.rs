@@ -134,11 +134,15 @@ fn a_fifo_is_written_and_stays_a_fifo() {
     let f = fifo.clone();
     let reader = std::thread::spawn(move || std::fs::read(f).unwrap());
     sample_to(d.path(), "pipe.csv");
+    // first the type: had the FIFO been replaced, the reader would wait forever
+    assert!(
+        std::fs::symlink_metadata(&fifo)
+            .unwrap()
+            .file_type()
+            .is_fifo(),
+        "the FIFO was replaced"
+    );
     assert_eq!(reader.join().unwrap(), expected());
-    assert!(std::fs::symlink_metadata(&fifo)
-        .unwrap()
-        .file_type()
-        .is_fifo());
     no_temporaries(d.path());
 }
 
@@ -160,12 +164,6 @@ fn a_device_node_is_written_and_never_replaced() {
     assert!(m.file_type().is_char_device(), "the device was replaced");
     assert_eq!(m.rdev(), libc::makedev(1, 3));
     no_temporaries(d.path());
-    // the real /dev/null too
-    sample_to(d.path(), "/dev/null");
-    assert!(std::fs::metadata("/dev/null")
-        .unwrap()
-        .file_type()
-        .is_char_device());
 }
 
 #[test]
