@@ -387,3 +387,47 @@ fn a_200000_point_polyline_renders_in_bounded_time() {
         "20k points: {small:?}, 200k points: {big:?}"
     );
 }
+
+#[test]
+fn a_reader_that_goes_away_ends_the_run_quietly_with_141() {
+    let mut child = bin()
+        .arg("sample")
+        .args(&CURVE[..8])
+        .args(["--samples", "200000"])
+        .stdout(Stdio::piped())
+        .stderr(Stdio::piped())
+        .spawn()
+        .unwrap();
+    // read one line, then hang up
+    let mut out = child.stdout.take().unwrap();
+    let mut first = [0u8; 8];
+    std::io::Read::read_exact(&mut out, &mut first).unwrap();
+    assert_eq!(&first, b"t,x,y,z\n");
+    drop(out);
+    let mut err = child.stderr.take().unwrap();
+    let status = wait_with_watchdog(child);
+    let mut text = String::new();
+    std::io::Read::read_to_string(&mut err, &mut text).unwrap();
+    assert_eq!(status.code(), Some(141), "{status:?}: {text}");
+    assert!(text.is_empty(), "a vanished reader printed: {text}");
+}
+
+#[test]
+fn an_animation_through_a_symlink_replaces_the_target() {
+    let d = tempfile::tempdir().unwrap();
+    let other = tempfile::tempdir().unwrap();
+    let real = other.path().join("anim.gif");
+    std::fs::write(&real, "old").unwrap();
+    std::os::unix::fs::symlink(&real, d.path().join("anim.gif")).unwrap();
+    let mut args = ANIMATE.to_vec();
+    args.extend(["3", "-o", "anim.gif"]);
+    let o = bin().current_dir(d.path()).args(&args).output().unwrap();
+    assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
+    assert!(std::fs::symlink_metadata(d.path().join("anim.gif"))
+        .unwrap()
+        .file_type()
+        .is_symlink());
+    assert!(std::fs::read(&real).unwrap().starts_with(b"GIF8"));
+    no_temporaries(d.path());
+    no_temporaries(other.path());
+}
