@@ -42,6 +42,9 @@ pub struct Gpu {
     pub device: wgpu::Device,
     pub queue: wgpu::Queue,
     pub info: wgpu::AdapterInfo,
+    /// Errors the device reported outside any error scope (out of memory, validation), kept
+    /// for [`Gpu::check`] instead of wgpu's default of panicking.
+    errors: std::sync::Arc<std::sync::Mutex<Vec<String>>>,
 }
 
 impl fmt::Debug for Gpu {
@@ -89,6 +92,17 @@ pub fn ensure_runtime_dir() {
             std::env::set_var("XDG_RUNTIME_DIR", &dir);
         }
     }
+}
+
+/// An error and its sources, joined with `: `.
+fn chain(e: &(dyn std::error::Error + 'static)) -> String {
+    let mut parts = vec![e.to_string()];
+    let mut cur = e.source();
+    while let Some(s) = cur {
+        parts.push(s.to_string());
+        cur = s.source();
+    }
+    parts.join(": ")
 }
 
 fn instance(backends: wgpu::Backends) -> wgpu::Instance {
@@ -147,13 +161,62 @@ impl Gpu {
             trace: wgpu::Trace::Off,
         }))
         .map_err(|e| format!("cannot open the GPU device on {}: {e}", info.name))?;
+        let errors = std::sync::Arc::new(std::sync::Mutex::new(Vec::new()));
+        let sink = errors.clone();
+        device.on_uncaptured_error(std::sync::Arc::new(move |e: wgpu::Error| {
+            // the description (or the chain of sources), one line, short
+            let (kind, text) = match &e {
+                wgpu::Error::OutOfMemory { source } => {
+                    ("out of GPU memory", chain(source.as_ref()))
+                }
+                wgpu::Error::Validation {
+                    source,
+                    description,
+                } => (
+                    "GPU validation error",
+                    if description.trim().is_empty() || description.trim() == "Validation Error" {
+                        chain(source.as_ref())
+                    } else {
+                        description.clone()
+                    },
+                ),
+                other => ("GPU error", other.to_string()),
+            };
+            let words: Vec<&str> = text.split_whitespace().collect();
+            let one = words.join(" ");
+            let short: String = if one.chars().count() > 200 {
+                one.chars().take(200).collect::<String>() + "…"
+            } else {
+                one
+            };
+            if let Ok(mut v) = sink.lock() {
+                v.push(format!("{kind}: {short}"));
+            }
+        }));
         Ok(Gpu {
             instance,
             adapter,
             device,
             queue,
             info,
+            errors,
         })
+    }
+
+    /// Fails with the first error the device reported since the last check (`what` says what
+    /// was being done), and forgets the errors.
+    ///
+    /// # Errors
+    /// The device reported an error: out of memory or a validation error.
+    pub fn check(&self, what: &str) -> Result<(), String> {
+        let mut v = self.errors.lock().unwrap_or_else(|e| e.into_inner());
+        match v.first().cloned() {
+            None => Ok(()),
+            Some(first) => {
+                v.clear();
+                Err(format!("{what} failed: {first}"))
+            }
+        }
     }
 
     /// `name (backend)`.
