@@ -581,7 +581,7 @@ mod tests {
         assert!(p.coords()[1] > p.coords()[2]);
         let e = Point::new(Space::Hyperbolic, &[40f64.cosh(), 40f64.sinh(), 0.0]).unwrap_err();
         assert!(
-            e.contains("is not timelike") && e.contains("lightlike"),
+            e.contains("lightlike") && e.contains("16777216"),
             "{e}"
         );
         let r = 17.5f64;
