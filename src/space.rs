@@ -426,7 +426,7 @@ impl Point {
             } else {
                 q_text()
             };
-            if qh.abs() <= 2.0 * KEY_TOLERANCE * eh && big > 0.5 * MINKOWSKI_LIMIT {
+            if !normalize && qh.abs() <= 2.0 * KEY_TOLERANCE * eh && big > 0.5 * MINKOWSKI_LIMIT {
                 return Err(format!(
                     "cannot be told from the light cone in f64: {lhs} = {value}, which for coordinates as large as {} is within rounding of 0; {space} points are supported up to {} in every coordinate ({})",
                     fmt_num(big),
