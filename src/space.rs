@@ -580,10 +580,7 @@ mod tests {
         let p = Point::new(Space::Hyperbolic, &[r.cosh(), r.sinh(), 0.0]).unwrap();
         assert!(p.coords()[1] > p.coords()[2]);
         let e = Point::new(Space::Hyperbolic, &[40f64.cosh(), 40f64.sinh(), 0.0]).unwrap_err();
-        assert!(
-            e.contains("lightlike") && e.contains("16777216"),
-            "{e}"
-        );
+        assert!(e.contains("lightlike") && e.contains("16777216"), "{e}");
         let r = 17.5f64;
         let e = Point::new(Space::Hyperbolic, &[r.cosh(), r.sinh(), 0.0]).unwrap_err();
         assert!(e.contains("too far") && e.contains("16777216"), "{e}");

@@ -420,3 +420,232 @@ fn outputs_that_cannot_be_written_are_refused() {
     let c = with_curve(&["sample", "-o", "missing/x.csv"]);
     refuse("missing directory", d.path(), c, &["missing"]);
 }
+
+/// The keys of issue reports that once gave wrong numbers with exit 0: each is now refused
+/// with a line that names the key and the limit, or (last part) answered correctly.
+#[test]
+fn keys_the_arithmetic_cannot_take_are_refused_and_the_rest_is_right() {
+    let d = tempdir();
+    let sample = |args: &[&str]| {
+        let mut c = bin();
+        c.arg("sample").args(args);
+        c
+    };
+    let far = |r: f64| format!("{},{},0", r.cosh(), r.sinh());
+    let cases: Vec<(&str, Vec<String>, Vec<&str>)> = vec![
+        (
+            "a key of 1e308 (its square overflows)",
+            vec![
+                "--space",
+                "sphere",
+                "--method",
+                "slerp",
+                "--key",
+                "1e308,0,0",
+                "--key",
+                "0,1,0",
+            ]
+            .into_iter()
+            .map(String::from)
+            .collect(),
+            vec!["key 0", "is not a point of the unit sphere", "--normalize"],
+        ),
+        (
+            "a lightlike key, huge, normalised",
+            vec![
+                "--space",
+                "hyperbolic",
+                "--method",
+                "slerp",
+                "--normalize",
+                "--key",
+                "1e300,1e300,0",
+                "--key",
+                "1,0,0",
+            ]
+            .into_iter()
+            .map(String::from)
+            .collect(),
+            vec!["key 0", "lightlike"],
+        ),
+        (
+            "a lightlike key that the relative tolerance once admitted",
+            vec![
+                "--space",
+                "hyperbolic",
+                "--method",
+                "slerp",
+                "--key",
+                "1,0,0",
+                "--key",
+                "1e6,1e6,0",
+            ]
+            .into_iter()
+            .map(String::from)
+            .collect(),
+            vec!["key 1", "lightlike"],
+        ),
+        (
+            "a key at distance 20, beyond the supported range",
+            vec![
+                "--space".into(),
+                "hyperbolic".into(),
+                "--method".into(),
+                "slerp".into(),
+                "--key".into(),
+                "1,0,0".into(),
+                "--key".into(),
+                far(20.0),
+            ],
+            vec!["key 1", "16777216"],
+        ),
+        (
+            "squad whose inner quadrangle point lies beyond the range",
+            vec![
+                "--space",
+                "hyperbolic",
+                "--method",
+                "squad",
+                "--variant",
+                "gram-schmidt",
+                "--normalize",
+                "--key",
+                "275262.3357357403,234816.10904933227,-143634.07814522125",
+                "--key",
+                "214602.45449581774,195973.6473355195,87455.9490523256",
+                "--key",
+                "1,0,0",
+            ]
+            .into_iter()
+            .map(String::from)
+            .collect(),
+            vec!["inner quadrangle point s_1", "16777216"],
+        ),
+        (
+            "MSquad on the GPU beyond where f32 keeps its bound",
+            vec![
+                "--space".into(),
+                "hyperbolic".into(),
+                "--method".into(),
+                "squad".into(),
+                "--backend".into(),
+                "gpu".into(),
+                "--key".into(),
+                "1,0,0".into(),
+                "--key".into(),
+                far(3.0),
+                "--key".into(),
+                format!("{},0,{}", 3f64.cosh(), 3f64.sinh()),
+            ],
+            vec!["GPU", "CPU backend"],
+        ),
+    ];
+    for (name, args, expect) in &cases {
+        let a: Vec<&str> = args.iter().map(String::as_str).collect();
+        refuse(name, d.path(), sample(&a), expect);
+        let mut v = bin();
+        v.arg("velocity").args(&a);
+        refuse(name, d.path(), v, expect);
+    }
+
+    // answered, and right
+    let rows = |args: &[&str]| -> Vec<Vec<f64>> {
+        let o = run_in(d.path(), sample(args));
+        assert!(
+            o.status.success(),
+            "{args:?}: {}",
+            String::from_utf8_lossy(&o.stderr)
+        );
+        String::from_utf8(o.stdout)
+            .unwrap()
+            .lines()
+            .skip(1)
+            .map(|l| l.split(',').map(|v| v.parse().unwrap()).collect())
+            .collect()
+    };
+    // huge and tiny keys normalise exactly
+    for k in ["1e308,0,0", "1e-160,0,0", "4e-320,0,0"] {
+        let r = rows(&[
+            "--space",
+            "sphere",
+            "--method",
+            "slerp",
+            "--normalize",
+            "--key",
+            k,
+            "--key",
+            "0,1,0",
+            "--samples",
+            "2",
+        ]);
+        assert_eq!(r[0], vec![0.0, 1.0, 0.0, 0.0], "{k}");
+        assert!(
+            (r[1][1] - std::f64::consts::FRAC_1_SQRT_2).abs() < 2e-16,
+            "{k}: {:?}",
+            r[1]
+        );
+    }
+    // every variant stays on the sphere next to antipodal keys, and they agree
+    let mut mids = Vec::new();
+    for v in [
+        "definition",
+        "sine",
+        "gram-schmidt",
+        "de-moivre",
+        "fast-de-moivre",
+    ] {
+        let r = rows(&[
+            "--space",
+            "sphere",
+            "--method",
+            "slerp",
+            "--variant",
+            v,
+            "--normalize",
+            "--key",
+            "1,0,0",
+            "--key",
+            "-1,2e-10,0",
+            "--samples",
+            "4",
+        ]);
+        for p in &r {
+            let n: f64 = p[1..].iter().map(|x| x * x).sum();
+            assert!((n - 1.0).abs() < 1e-15, "{v}: {p:?}");
+        }
+        mids.push(r[2].clone());
+    }
+    for m in &mids {
+        assert!(
+            m.iter().zip(&mids[0]).all(|(a, b)| (a - b).abs() < 1e-15),
+            "{mids:?}"
+        );
+    }
+    // keys at distance 10 in opposite directions: the samples stay on H₀², on the upper sheet
+    let r = rows(&[
+        "--space",
+        "hyperbolic",
+        "--method",
+        "slerp",
+        "--key",
+        &far(10.0),
+        "--key",
+        &format!("{},{},0", 10f64.cosh(), -10f64.sinh()),
+        "--samples",
+        "8",
+    ]);
+    for p in &r {
+        let (x, y, z) = (p[1], p[2], p[3]);
+        let q = -x * x + y * y + z * z;
+        assert!(
+            x > 0.0 && (q + 1.0).abs() <= 1e-12 * (x * x + y * y + z * z),
+            "{p:?}"
+        );
+    }
+    // the midpoint of that geodesic is the apex (1,0,0), to the keys' own rounding (ε·e^10)
+    assert!(
+        (r[4][1] - 1.0).abs() < 1e-10 && r[4][2].abs() < 1e-10,
+        "{:?}",
+        r[4]
+    );
+}

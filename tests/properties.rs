@@ -610,7 +610,10 @@ proptest! {
             }
             Err(e) => {
                 prop_assert!(size > 0.99 * slerpscope::space::MINKOWSKI_LIMIT, "{space} t={t} refused: {e}");
-                prop_assert!(e.contains("16777216") || e.contains("lightlike"), "{e}");
+                // beyond 2²⁶ the f64 values of cosh t and sinh t may round to either side of
+                // each other: the key as given is then on the wrong side of the light cone
+                let wrong_side = size > 67_108_864.0 && e.contains("is not");
+                prop_assert!(e.contains("16777216") || e.contains("lightlike") || wrong_side, "{e}");
             }
         }
     }

@@ -472,6 +472,47 @@ fn parts(curve: &dyn Curve) -> Result<Parts<'_>, String> {
     }
 }
 
+/// The largest coordinate, in absolute value, of the keys of a Minkowski slerp or chapter-4
+/// curve that the GPU evaluates: cosh 3 ≈ 10.07 is distance 3 from the origin of H₀², as far as
+/// `tests/gpu.rs` checks the f32 bound `2e-6·max(1, |q|)`.
+pub const GPU_MINKOWSKI_LIMIT: f64 = 10.5;
+
+/// The same for squad, whose outer slerp amplifies the error of its inner ones, over its keys
+/// and inner quadrangle points: cosh 1.5 ≈ 2.35. (Measured for MSquad on H₀² with keys up to
+/// distance d: 5e-7 at d = 1, 3e-5 at 2, 0.1 at 4 — the error grows like e^{4d}.)
+pub const GPU_MINKOWSKI_SQUAD_LIMIT: f64 = 2.4;
+
+/// Why the GPU cannot evaluate `curve` within its stated bound, or `None` when it can: a curve
+/// on `split`, `hyperbolic` or `lorentzian` whose keys (for squad also its inner quadrangle
+/// points) lie beyond [`GPU_MINKOWSKI_LIMIT`] ([`GPU_MINKOWSKI_SQUAD_LIMIT`]). The renderer
+/// draws such curves from the CPU; `sample --backend gpu` refuses them.
+pub fn gpu_range_error(curve: &dyn Curve) -> Option<String> {
+    let space = curve.space();
+    if !space.is_minkowski() {
+        return None;
+    }
+    let mut big = curve
+        .keys()
+        .iter()
+        .flat_map(|k| k.iter())
+        .fold(0.0f64, |m, v| m.max(v.abs()));
+    let limit = if let Ok(Parts::Squad(_, inner)) = parts(curve) {
+        for a in inner {
+            big = a.q0.iter().chain(&a.q1).fold(big, |m, v| m.max(v.abs()));
+        }
+        GPU_MINKOWSKI_SQUAD_LIMIT
+    } else {
+        GPU_MINKOWSKI_LIMIT
+    };
+    (big > limit).then(|| {
+        format!(
+            "the GPU evaluates in f32 and keeps its error bound only for {space} curves of this kind whose points have coordinates up to {}; this curve reaches {}: evaluate it on the CPU backend",
+            crate::fmt_num(limit),
+            crate::fmt_num(big)
+        )
+    })
+}
+
 /// A curve to evaluate on the GPU.
 pub struct EvalCurve<'a> {
     pub curve: &'a dyn Curve,
@@ -544,6 +585,9 @@ impl Tables {
         let mut t = Tables::default();
         for (ci, ec) in curves.iter().enumerate() {
             let space = ec.curve.space();
+            if let Some(why) = gpu_range_error(ec.curve) {
+                return Err(why);
+            }
             let p = parts(ec.curve)?;
             let method = match p {
                 Parts::Slerp(_) => 0,
