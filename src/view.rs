@@ -337,12 +337,11 @@ impl App {
         let mut px = target.render(&g.gpu, &r, &gs, &cam);
         annotate_with(&mut px, b, &cam);
         let png = png_bytes(&px, w, h)?;
-        let tmp = crate::render::picture::temp_png(path)?;
-        std::fs::write(tmp.path(), png)
-            .map_err(|e| format!("cannot write '{}': {e}", path.display()))?;
-        tmp.persist(path)
-            .map(|_| ())
-            .map_err(|e| format!("cannot write '{}': {}", path.display(), e.error))
+        // all or nothing, through links and devices, and removed on a signal (crate::outfile)
+        crate::outfile::write_file(path, ".png", |w| {
+            w.write_all(&png)
+                .map_err(|e| format!("cannot write '{}': {e}", path.display()))
+        })
     }
 
     fn draw(&mut self) {

@@ -183,28 +183,6 @@ pub fn wrap(text: &str, size: f32, max: f32) -> Vec<String> {
     lines
 }
 
-/// A temporary PNG beside `path`, to be persisted onto it when complete.
-pub fn temp_png(path: &std::path::Path) -> Result<tempfile::NamedTempFile, String> {
-    temp_beside(path, ".png")
-}
-
-/// A temporary file (name ending `suffix`) in the directory of `path`, to be persisted onto
-/// it when complete.
-pub fn temp_beside(
-    path: &std::path::Path,
-    suffix: &str,
-) -> Result<tempfile::NamedTempFile, String> {
-    let dir = match path.parent() {
-        Some(d) if !d.as_os_str().is_empty() => d,
-        _ => std::path::Path::new("."),
-    };
-    tempfile::Builder::new()
-        .prefix(".slerpscope-")
-        .suffix(suffix)
-        .tempfile_in(dir)
-        .map_err(|e| format!("cannot create the output file in '{}': {e}", dir.display()))
-}
-
 /// Encodes RGBA8 pixels as PNG.
 pub fn png_bytes(px: &[u8], w: u32, h: u32) -> Result<Vec<u8>, String> {
     let mut out = Vec::new();
