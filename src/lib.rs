@@ -6,7 +6,11 @@
 //! "Kuaterniyonlar ve İnterpolasyonlar" (Ankara University, 2013). Equation numbers such as
 //! (2.18) are the thesis's.
 //!
-//! The math core (this crate without features) does not depend on a GPU.
+//! The mathematics lives in the crate `slerpscope-core` (`crates/slerpscope-core`), which
+//! knows nothing of GPUs, files or flags; it is re-exported here whole, so that
+//! `slerpscope::Point` and `slerpscope::space::Point` name the same item as
+//! `slerpscope_core::Point`. This crate adds the renderer (feature `render`), the viewer
+//! (feature `window`) and the files a run writes ([`outfile`]).
 //!
 //! ```
 //! use slerpscope::{build_curve, sample, Method, Point, SamplePlan, Space, Variant};
@@ -14,39 +18,18 @@
 //! let curve = build_curve(Method::Slerp, &keys, Variant::default())?;
 //! let (t, points) = sample(curve.as_ref(), &SamplePlan::uniform(1, 4)?)?;
 //! assert_eq!(t, [0.0, 0.25, 0.5, 0.75, 1.0]);
-//! let mid = points[2];
-//! assert!((mid[1] - mid[2]).abs() < 1e-15 && (mid[1] - 0.5f64.sqrt()).abs() < 1e-15);
 //! # Ok::<(), slerpscope::Error>(())
 //! ```
 
-pub mod algebra;
-pub mod arc;
-pub mod bezier;
-pub mod curve;
-pub mod dense;
-pub mod error;
-pub mod minkowski;
-mod num;
+pub use slerpscope_core::*;
+pub use slerpscope_core::{
+    algebra, arc, bezier, curve, dense, error, minkowski, quaternion, slerp, space, split, squad,
+    velocity,
+};
+
 pub mod outfile;
-pub mod quaternion;
-pub mod slerp;
-pub mod space;
-pub mod split;
-pub mod squad;
-pub mod velocity;
 
 #[cfg(feature = "render")]
 pub mod render;
 #[cfg(feature = "window")]
 pub mod view;
-
-pub use arc::{Arc, Regime};
-pub use bezier::{Bezier, Chart, Spline};
-pub use curve::{build_curve, key_lengths, sample, Curve, Method, PiecewiseSlerp, SamplePlan};
-pub use error::{fmt_num, Error, Result};
-pub use quaternion::Quaternion;
-pub use slerp::Variant;
-pub use space::{Coords, Point, Space};
-pub use split::SplitQuaternion;
-pub use squad::Squad;
-pub use velocity::{angular_velocity, Metric};

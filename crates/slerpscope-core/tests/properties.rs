@@ -3,9 +3,9 @@
 //! distances up to 50.
 
 use proptest::prelude::*;
-use slerpscope::slerp::sample_arc;
-use slerpscope::squad::Squad;
-use slerpscope::{
+use slerpscope_core::slerp::sample_arc;
+use slerpscope_core::squad::Squad;
+use slerpscope_core::{
     build_curve, Arc, Bezier, Coords, Curve, Method, Point, SamplePlan, Space, SplitQuaternion,
     Variant,
 };
@@ -298,7 +298,7 @@ proptest! {
         };
         let c = space.form(&arc.q0, &arc.q1) / space.kappa();
         let (sigma, a2) = if c < 1.0 { (-1.0, c.acos().powi(2)) } else { (1.0, c.acosh().powi(2)) };
-        let q = |h: f64| slerpscope::slerp::eval_arc(&arc, Variant::Definition, h);
+        let q = |h: f64| slerpscope_core::slerp::eval_arc(&arc, Variant::Definition, h);
         let dh = 1e-3;
         let (qm, q0, qp) = (q(h - dh), q(h), q(h + dh));
         let tol = (1e-6 + a2 * a2 * dh * dh) * norm_e(&q0) + 1e-9 * norm_e(&q0) * a2.max(1.0);
@@ -407,7 +407,7 @@ proptest! {
                 return Ok(());
             }
         };
-        let (_, pts) = slerpscope::sample(&curve, &SamplePlan::uniform(k - 1, 16).unwrap()).unwrap();
+        let (_, pts) = slerpscope_core::sample(&curve, &SamplePlan::uniform(k - 1, 16).unwrap()).unwrap();
         for p in &pts { prop_assert!(on_quadric(space, p), "{p:?}"); }
         let s = norm_e(&keys[k - 1].coords());
         prop_assert!(max_diff(&pts[0], &keys[0].coords()) <= 1e-12 * norm_e(&keys[0].coords()));
@@ -485,7 +485,7 @@ fn every_method_samples_every_space() {
             }
             let c = c.unwrap_or_else(|e| panic!("{space} {m}: {e}"));
             let (t, p) =
-                slerpscope::sample(c.as_ref(), &SamplePlan::uniform(3, 10).unwrap()).unwrap();
+                slerpscope_core::sample(c.as_ref(), &SamplePlan::uniform(3, 10).unwrap()).unwrap();
             assert_eq!(t.len(), 31);
             assert!(p.iter().all(|q| on_quadric(space, q)), "{space} {m}");
         }
@@ -575,7 +575,7 @@ proptest! {
         let t1 = if space == Space::Quaternion && t1.cos() < 0.0 { t1 - std::f64::consts::PI } else { t1 };
         for v in Variant::ALL {
             let curve = build_curve(Method::Slerp, &keys, v).unwrap();
-            let (ts, pts) = slerpscope::sample(curve.as_ref(), &SamplePlan::uniform(1, n).unwrap()).unwrap();
+            let (ts, pts) = slerpscope_core::sample(curve.as_ref(), &SamplePlan::uniform(1, n).unwrap()).unwrap();
             for (t, p) in ts.iter().zip(&pts) {
                 let exact = geodesic(space, t0 + t * (t1 - t0), axis);
                 let tol = if v == Variant::Definition {
@@ -604,12 +604,12 @@ proptest! {
         let size = k.iter().fold(0.0f64, |m, v| m.max(v.abs()));
         match Point::new_or_normalized(space, &k[4 - space.dim()..], normalize) {
             Ok(p) => {
-                prop_assert!(size <= 1.01 * slerpscope::space::MINKOWSKI_LIMIT, "{space} t={t} accepted");
+                prop_assert!(size <= 1.01 * slerpscope_core::space::MINKOWSKI_LIMIT, "{space} t={t} accepted");
                 let c = p.coords();
                 prop_assert!(max_diff(&c, &k) <= 1e-9 * size, "{space} t={t}: {c:?} vs {k:?}");
             }
             Err(e) => {
-                prop_assert!(size > 0.99 * slerpscope::space::MINKOWSKI_LIMIT, "{space} t={t} refused: {e}");
+                prop_assert!(size > 0.99 * slerpscope_core::space::MINKOWSKI_LIMIT, "{space} t={t} refused: {e}");
                 // beyond 2²⁶ the f64 values of cosh t and sinh t may round to either side of
                 // each other: the key as given is then on the wrong side of the light cone
                 let wrong_side = size > 67_108_864.0 && e.contains("is not");

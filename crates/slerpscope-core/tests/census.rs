@@ -15,7 +15,7 @@
 //! Anything else is counted as WRONG, printed with its input, and fails the test. The table of
 //! counts per space and category is printed (`cargo test --test census -- --nocapture`).
 
-use slerpscope::{build_curve, sample, Coords, Method, Point, SamplePlan, Space, Variant};
+use slerpscope_core::{build_curve, sample, Coords, Method, Point, SamplePlan, Space, Variant};
 use std::collections::BTreeMap;
 
 /// The supported range of the Minkowski spaces (README, "Supported ranges"): 2²⁴.
@@ -435,7 +435,7 @@ fn run(case: &Case, g: &mut Rng) -> Result<bool, String> {
     // the end points of its inner slerps (and may lie farther out than the keys).
     let mut big_key = keys.iter().map(|k| norm(&k.coords())).fold(1.0, f64::max);
     if case.method == Method::Squad {
-        if let Ok(sq) = slerpscope::Squad::new(&keys, Variant::default()) {
+        if let Ok(sq) = slerpscope_core::Squad::new(&keys, Variant::default()) {
             big_key = sq.inner_points().iter().map(norm).fold(big_key, f64::max);
         }
     }

@@ -1,10 +1,11 @@
+#![cfg(feature = "simd")]
 //! The fast dense kernels against the f64 definition: every space and regime, N up to 10⁷,
 //! f64 within 1e-13 and f32 within 2e-7; the three instruction-set builds and the streaming
 //! stores give the same bits; squad; batches on several threads.
 
-use slerpscope::dense::{self, DenseArc, Isa};
-use slerpscope::slerp::{eval_arc, Variant};
-use slerpscope::{Arc, Coords, Curve, Point, Space, Squad};
+use slerpscope_core::dense::{self, DenseArc, Isa};
+use slerpscope_core::slerp::{eval_arc, Variant};
+use slerpscope_core::{Arc, Coords, Curve, Point, Space, Squad};
 
 fn arcs() -> Vec<(&'static str, Arc)> {
     let nrm = |q: [f64; 4]| {

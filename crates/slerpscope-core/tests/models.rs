@@ -4,8 +4,8 @@
 //! geodesics (great circles, hyperbolas in the plane of the keys).
 
 use glam::{DQuat, DVec3};
-use slerpscope::curve::sample;
-use slerpscope::{
+use slerpscope_core::curve::sample;
+use slerpscope_core::{
     build_curve, Method, Point, Quaternion, SamplePlan, Space, SplitQuaternion, Variant,
 };
 
