@@ -32,42 +32,35 @@ fn display() -> Display {
             };
         }
     }
-    for n in 90..120 {
-        let sock = format!("/tmp/.X11-unix/X{n}");
-        if std::path::Path::new(&sock).exists()
-            || std::path::Path::new(&format!("/tmp/.X{n}-lock")).exists()
-        {
-            continue;
-        }
-        let child = Command::new("Xvfb")
-            .args([
-                format!(":{n}").as_str(),
-                "-screen",
-                "0",
-                "1024x768x24",
-                "-nolisten",
-                "tcp",
-            ])
-            .stdout(std::process::Stdio::null())
-            .stderr(std::process::Stdio::null())
-            .spawn()
-            .unwrap_or_else(|e| panic!("cannot start Xvfb ({e}); install it with .ci/install"));
-        for _ in 0..100 {
-            if std::path::Path::new(&sock).exists() {
-                return Display {
-                    name: format!(":{n}"),
-                    child: Some(child),
-                };
-            }
-            std::thread::sleep(std::time::Duration::from_millis(50));
-        }
-        let _ = Display {
-            name: String::new(),
-            child: Some(child),
-        }; // killed and waited for
-        panic!("Xvfb :{n} did not start");
+    // Xvfb picks a free display number itself and writes it to `-displayfd` once it listens:
+    // choosing one here from the sockets in /tmp/.X11-unix raced with the other tests of this
+    // file, which could end up on one server that the first to finish then killed.
+    let mut child = Command::new("Xvfb")
+        .args([
+            "-displayfd",
+            "1",
+            "-screen",
+            "0",
+            "1024x768x24",
+            "-nolisten",
+            "tcp",
+        ])
+        .stdout(std::process::Stdio::piped())
+        .stderr(std::process::Stdio::null())
+        .spawn()
+        .unwrap_or_else(|e| panic!("cannot start Xvfb ({e}); install it with .ci/install"));
+    let mut out = std::io::BufReader::new(child.stdout.take().unwrap());
+    let mut line = String::new();
+    let read = std::io::BufRead::read_line(&mut out, &mut line);
+    child.stdout = Some(out.into_inner()); // kept open: Xvfb is not to get SIGPIPE
+    let d = Display {
+        name: format!(":{}", line.trim()),
+        child: Some(child),
+    }; // killed and waited for if it did not start
+    match (read, line.trim().parse::<u32>()) {
+        (Ok(_), Ok(_)) => d,
+        (r, _) => panic!("Xvfb did not start (it wrote {line:?}, {r:?})"),
     }
-    panic!("no free X display number");
 }
 
 fn view(disp: &str, args: &[&str], dir: &std::path::Path) -> std::process::Output {
