@@ -54,6 +54,10 @@ struct VOut {
     @location(3) uv: vec2<f32>,
 };
 
+// The vertex shaders choose by `has_flag` with `select`, not `if`: Mesa's lavapipe (22.x)
+// specialises a shader on the uniforms an `if` reads and compiles it again at every bind of
+// a pipeline or bind group, keeping every copy until the pipeline is destroyed; the viewer
+// grew by 2 MB a frame (issue 9; tests/window.rs checks it).
 fn has_flag(bit: u32) -> bool {
     return (u32(draw.params.w) & bit) != 0u;
 }
@@ -75,11 +79,7 @@ fn vs_mesh(v: VIn) -> VOut {
     o.world = w.xyz;
     o.clip = globals.view_proj * w;
     o.normal = (draw.normal_matrix * vec4<f32>(v.normal, 0.0)).xyz;
-    if has_flag(1u) {
-        o.color = v.color;
-    } else {
-        o.color = draw.color;
-    }
+    o.color = select(draw.color, v.color, has_flag(1u));
     o.uv = v.uv;
     return o;
 }
@@ -139,11 +139,7 @@ fn vs_tube(@builtin(vertex_index) vi: u32) -> VOut {
     o.world = w.xyz;
     o.clip = globals.view_proj * w;
     o.normal = (draw.normal_matrix * vec4<f32>(dir, 0.0)).xyz;
-    if has_flag(1u) {
-        o.color = points[ring].color;
-    } else {
-        o.color = draw.color;
-    }
+    o.color = select(draw.color, points[ring].color, has_flag(1u));
     o.uv = vec2<f32>(0.0, 0.0);
     return o;
 }
@@ -158,11 +154,7 @@ fn vs_line(@builtin(vertex_index) vi: u32) -> VOut {
     o.world = w.xyz;
     o.clip = globals.view_proj * w;
     o.normal = vec3<f32>(0.0, 0.0, 0.0);
-    if has_flag(1u) {
-        o.color = points[i].color;
-    } else {
-        o.color = draw.color;
-    }
+    o.color = select(draw.color, points[i].color, has_flag(1u));
     o.uv = vec2<f32>(0.0, 0.0);
     return o;
 }

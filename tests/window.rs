@@ -158,3 +158,149 @@ fn without_a_display_the_viewer_says_what_to_use() {
         "{err}"
     );
 }
+
+/// `wait4(2)`, for the peak resident memory of one child (`std` keeps `rusage` to itself).
+#[cfg(target_os = "linux")]
+mod rusage {
+    use std::os::raw::{c_int, c_long};
+
+    /// Linux's `struct rusage`: two `timeval`s, then `ru_maxrss` (KiB) and 13 more longs.
+    #[repr(C)]
+    #[derive(Default)]
+    pub struct Rusage {
+        pub times: [c_long; 4],
+        pub maxrss: c_long,
+        pub rest: [c_long; 13],
+    }
+
+    pub const WNOHANG: c_int = 1;
+
+    extern "C" {
+        pub fn wait4(pid: c_int, status: *mut c_int, options: c_int, usage: *mut Rusage) -> c_int;
+    }
+}
+
+/// Kills the viewer if the test fails before it was waited for.
+#[cfg(target_os = "linux")]
+struct Running(Option<Child>);
+
+#[cfg(target_os = "linux")]
+impl Drop for Running {
+    fn drop(&mut self) {
+        if let Some(c) = self.0.as_mut() {
+            let _ = c.kill();
+            let _ = c.wait();
+        }
+    }
+}
+
+/// The resident memory of a running process, in KiB.
+#[cfg(target_os = "linux")]
+fn rss_kb(pid: u32) -> Option<u64> {
+    let s = std::fs::read_to_string(format!("/proc/{pid}/status")).ok()?;
+    let line = s.lines().find(|l| l.starts_with("VmRSS:"))?;
+    line.split_whitespace().nth(1)?.parse().ok()
+}
+
+/// The scene of issue 9: a translucent sphere, two curves as tubes, keys and inner points.
+#[cfg(target_os = "linux")]
+const ISSUE_9_SCENE: &str = concat!(env!("CARGO_MANIFEST_DIR"), "/examples/squad-sphere.toml");
+
+/// The viewer's peak resident memory (KiB) over `frames` frames of [`ISSUE_9_SCENE`] on `gpu`
+/// (`SLERPSCOPE_GPU`, which allows that backend only), run in `dir`. With `limit`, it is
+/// stopped, and the test failed, as soon as it holds more than `limit` KiB.
+#[cfg(target_os = "linux")]
+fn peak_rss_kb(
+    disp: &str,
+    dir: &std::path::Path,
+    gpu: &str,
+    frames: u64,
+    limit: Option<u64>,
+) -> u64 {
+    let err = dir.join(format!("{gpu}-{frames}.stderr"));
+    let shot = format!("{gpu}-{frames}.png");
+    let child = Command::new(env!("CARGO_BIN_EXE_slerpscope"))
+        .arg("view")
+        .args([
+            ISSUE_9_SCENE,
+            "--frames",
+            &frames.to_string(),
+            "--play",
+            "--orbit",
+            "0.5",
+        ])
+        .args(["--screenshot", &shot, "--size", "300x180"])
+        .env("DISPLAY", disp)
+        .env("SLERPSCOPE_GPU", gpu)
+        .env_remove("WAYLAND_DISPLAY")
+        .current_dir(dir)
+        .stdout(std::process::Stdio::null())
+        .stderr(std::fs::File::create(&err).unwrap())
+        .spawn()
+        .unwrap();
+    let pid = child.id();
+    let mut running = Running(Some(child));
+    let stderr = || std::fs::read_to_string(&err).unwrap_or_default();
+    loop {
+        let mut status = 0;
+        let mut usage = rusage::Rusage::default();
+        // SAFETY: a child of this process that nothing else waits for; both pointers are to
+        // live locals of the right layout.
+        let r = unsafe { rusage::wait4(pid as i32, &mut status, rusage::WNOHANG, &mut usage) };
+        if r == pid as i32 {
+            std::mem::forget(running.0.take()); // reaped here, not by `Child`
+            let exited = status & 0x7f == 0;
+            assert!(
+                exited && (status >> 8) & 0xff == 0,
+                "the viewer on {gpu} failed (wait status {status:#x}): {}",
+                stderr()
+            );
+            return usage.maxrss as u64;
+        }
+        let e = std::io::Error::last_os_error();
+        assert!(
+            r == 0 || e.kind() == std::io::ErrorKind::Interrupted,
+            "wait4: {e}"
+        );
+        if let (Some(limit), Some(now)) = (limit, rss_kb(pid)) {
+            assert!(
+                now <= limit,
+                "the viewer on {gpu} holds {now} KiB, more than {limit} KiB, before its {frames} frames were drawn"
+            );
+        }
+        std::thread::sleep(std::time::Duration::from_millis(100));
+    }
+}
+
+/// Issue 9: on lavapipe the viewer grew by about 2 MB a frame (Vulkan only; the cause is in
+/// shaders/scene.wgsl, at `has_flag`). Its peak resident memory after 3,000 frames stays
+/// within 50 MB of that after 100, on Vulkan and on GL (side by side, about a minute on two
+/// cores), with the playback running and the camera turning. The window is small to keep
+/// that short: the 3-D view beside the panel is a strip, but every frame still draws the
+/// whole scene, and the leak was per draw, not per pixel.
+#[cfg(target_os = "linux")]
+#[test]
+fn the_viewer_holds_its_memory_over_3000_frames_on_vulkan_and_gl() {
+    const SLACK_KB: u64 = 50 * 1024;
+    let disp = display();
+    let d = tempfile::tempdir().unwrap();
+    std::thread::scope(|s| {
+        let runs = ["vulkan", "gl"].map(|gpu| {
+            let (disp, dir) = (&disp.name, d.path());
+            s.spawn(move || {
+                let base = peak_rss_kb(disp, dir, gpu, 100, None);
+                let long = peak_rss_kb(disp, dir, gpu, 3000, Some(base + SLACK_KB));
+                eprintln!("{gpu}: peak RSS {base} KiB after 100 frames, {long} KiB after 3000");
+                assert!(
+                    long <= base + SLACK_KB,
+                    "on {gpu} the viewer's peak RSS grew from {base} KiB after 100 frames to {long} KiB after 3000"
+                );
+            })
+        });
+        for r in runs {
+            if let Err(e) = r.join() {
+                std::panic::resume_unwind(e); // the message of the run that failed
+            }
+        }
+    });
+}
