@@ -23,8 +23,8 @@
 
 pub use slerpscope_core::*;
 pub use slerpscope_core::{
-    algebra, arc, bezier, curve, dense, error, minkowski, quaternion, slerp, space, split, squad,
-    velocity,
+    algebra, arc, bezier, curve, dense, error, minkowski, quaternion, rotation, slerp, space,
+    split, squad, velocity,
 };
 
 pub mod outfile;

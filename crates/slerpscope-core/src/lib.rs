@@ -31,6 +31,7 @@ pub mod error;
 pub mod minkowski;
 mod num;
 pub mod quaternion;
+pub mod rotation;
 pub mod slerp;
 pub mod space;
 pub mod split;
