@@ -13,6 +13,11 @@
 //! assert!(m.abs_diff_eq(DQuat::from_rotation_z(std::f64::consts::FRAC_PI_4), 1e-15));
 //! // the shortest path: −b is the same rotation as b
 //! assert!(rotation::slerp(a, -b, 0.5).abs_diff_eq(m, 1e-15));
+//! // squad through three keys (the README's example)
+//! let curve = rotation::SquadCurve::new(&[a, b, DQuat::from_rotation_x(1.0)])?;
+//! let q = curve.eval(1.5)?; // C¹ at every key
+//! assert!((q.length() - 1.0).abs() < 1e-15);
+//! # Ok::<(), slerpscope_core::Error>(())
 //! ```
 
 use crate::curve::Curve;
