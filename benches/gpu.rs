@@ -8,12 +8,12 @@
 use criterion::{criterion_group, criterion_main, BenchmarkId, Criterion, Throughput};
 use slerpscope::curve::sample_chunked;
 use slerpscope::render::eval::{EvalCurve, Evaluator};
-use slerpscope::render::{Api, Gpu};
+
 use slerpscope::{build_curve, Method, Point, SamplePlan, Space, Variant};
 use std::time::Duration;
 
 fn bench(c: &mut Criterion) {
-    let gpu = Gpu::new(Api::from_env().unwrap()).unwrap();
+    let gpu = slerpscope::env::gpu().unwrap();
     eprintln!("adapter: {}", gpu.describe());
     let ev = Evaluator::new(&gpu);
     let keys = Point::parse_keys(

@@ -6,7 +6,7 @@
 //! `cargo bench --bench render`
 
 use criterion::{criterion_group, criterion_main, Criterion};
-use slerpscope::render::{figures, picture, Api, Gpu, Painter};
+use slerpscope::render::{figures, picture, Painter};
 use std::process::Command;
 use std::time::Duration;
 
@@ -16,9 +16,9 @@ fn bench(c: &mut Criterion) {
         .measurement_time(Duration::from_secs(8))
         .warm_up_time(Duration::from_secs(1));
     g.bench_function("adapter-start-up", |b| {
-        b.iter(|| Painter::new(Gpu::new(Api::from_env().unwrap()).unwrap()))
+        b.iter(|| Painter::new(slerpscope::env::gpu().unwrap()))
     });
-    let painter = Painter::new(Gpu::new(Api::from_env().unwrap()).unwrap());
+    let painter = Painter::new(slerpscope::env::gpu().unwrap());
     eprintln!("adapter: {}", painter.gpu.describe());
     let panels = figures::all().unwrap();
     for id in ["2.1a", "2.8c", "4.1b"] {

@@ -30,6 +30,11 @@ pub use slerpscope_core::{
 pub mod outfile;
 
 #[cfg(feature = "render")]
+pub mod env;
+#[cfg(feature = "render")]
+pub mod export;
+
+#[cfg(feature = "render")]
 pub mod render;
 #[cfg(feature = "window")]
 pub mod view;

@@ -3,8 +3,9 @@
 //! panel to edit the curve live.
 
 use crate::curve::Method;
+use crate::env::ensure_runtime_dir;
 use crate::render::camera::Camera;
-use crate::render::gpu::{ensure_runtime_dir, Api, Gpu};
+use crate::render::gpu::{Api, Gpu};
 use crate::render::orbit::{Action, Button, Input, Key, OrbitCamera, Playback};
 use crate::render::picture::{annotate_with, png_bytes, resolve_jobs};
 use crate::render::renderer::{GpuScene, Offscreen, Renderer, OFFSCREEN_FORMAT};
@@ -732,7 +733,7 @@ impl App {
             el.create_window(attrs)
                 .map_err(|e| format!("cannot open a window: {e}"))?,
         );
-        let api = Api::from_env()?;
+        let api = crate::env::gpu_api()?;
         let order: &[wgpu::Backends] = match api {
             Api::Auto => &[wgpu::Backends::VULKAN, wgpu::Backends::GL],
             Api::Vulkan => &[wgpu::Backends::VULKAN],
@@ -760,7 +761,8 @@ impl App {
                     }
                 };
             let caps = surface.get_capabilities(&adapter);
-            let gpu = Gpu::open(instance, adapter)?;
+            let mut gpu = Gpu::open(instance, adapter)?;
+            gpu.msaa = std::env::var("SLERPSCOPE_MSAA").as_deref() != Ok("1");
             let format = caps
                 .formats
                 .iter()

@@ -193,7 +193,7 @@ fn missing_subcommand() -> String {
 pub fn run() -> ExitCode {
     output::check_stdout();
     #[cfg(feature = "render")]
-    slerpscope::render::gpu::ensure_runtime_dir();
+    slerpscope::env::ensure_runtime_dir();
     signals::install();
     let cli = match Cli::try_parse() {
         Ok(c) => c,

@@ -6,7 +6,7 @@ use clap::Args;
 use slerpscope::render::figures;
 use slerpscope::render::plot::{Plot, Series};
 use slerpscope::render::scene::{self, CurveSpec, SceneFile, SurfaceSpec};
-use slerpscope::render::{limits, picture, Api, Gpu, Painter};
+use slerpscope::render::{limits, picture, Painter};
 use slerpscope::velocity::{angular_velocity, Metric};
 use slerpscope::Space;
 use std::path::{Path, PathBuf};
@@ -260,7 +260,7 @@ pub fn parse_size(s: &str) -> Result<(u32, u32), String> {
 }
 
 fn painter() -> Result<Painter, String> {
-    Ok(Painter::new(Gpu::new(Api::from_env()?)?))
+    Ok(Painter::new(slerpscope::env::gpu()?))
 }
 
 /// A scene for plain curve flags: the surface of the space and the curve with its keys.
@@ -474,7 +474,7 @@ pub fn run_animate(a: &AnimateArgs) -> Result<(), String> {
             slerpscope::fmt_num(a.orbit)
         ));
     }
-    let out = slerpscope::render::animation::Output::from_path(&a.output)?;
+    let out = slerpscope::export::Output::from_path(&a.output)?;
     let (mut file, given) = scene_from(&a.scene, &a.curve)?;
     file.size = Some([w, h]);
     file.backend = a
@@ -507,7 +507,7 @@ pub fn run_animate(a: &AnimateArgs) -> Result<(), String> {
     } else {
         indicatif::ProgressBar::hidden()
     };
-    let res = slerpscope::render::animation::write(&painter, &built, &timeline, a.fps, &out, |i| {
+    let res = slerpscope::export::write(&painter, &built, &timeline, a.fps, &out, |i| {
         bar.set_position(i as u64 + 1)
     });
     bar.finish_and_clear();

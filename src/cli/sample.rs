@@ -89,8 +89,7 @@ fn for_each_chunk(
 #[cfg(feature = "render")]
 fn gpu_chunks(req: &super::CurveRequest, sink: &mut Sink) -> Result<(), String> {
     use slerpscope::render::eval::{EvalCurve, Evaluator};
-    use slerpscope::render::{Api, Gpu};
-    let gpu = Gpu::new(Api::from_env()?)?;
+    let gpu = slerpscope::env::gpu()?;
     let ev = Evaluator::new(&gpu);
     let curve = EvalCurve {
         curve: req.curve.as_ref(),

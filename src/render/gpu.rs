@@ -6,7 +6,7 @@ use std::fmt;
 /// Which graphics API to use.
 #[derive(Clone, Copy, Debug, PartialEq, Eq, Default)]
 pub enum Api {
-    /// Vulkan if an adapter exists, else GL (`SLERPSCOPE_GPU=vulkan|gl` overrides).
+    /// Vulkan if an adapter exists, else GL.
     #[default]
     Auto,
     Vulkan,
@@ -22,14 +22,17 @@ impl Api {
         }
     }
 
-    /// From the environment variable `SLERPSCOPE_GPU` (`vulkan`, `gl`), else `Auto`.
-    pub fn from_env() -> Result<Api, String> {
-        match std::env::var("SLERPSCOPE_GPU").as_deref() {
-            Err(_) | Ok("") | Ok("auto") => Ok(Api::Auto),
-            Ok("vulkan") => Ok(Api::Vulkan),
-            Ok("gl") => Ok(Api::Gl),
-            Ok(other) => Err(format!(
-                "SLERPSCOPE_GPU is '{other}'; expected vulkan, gl or auto"
+    /// From its name: `vulkan`, `gl`, or `auto` (or empty) for [`Api::Auto`].
+    ///
+    /// # Errors
+    /// Any other name, in a message that lists the three.
+    pub fn parse(name: &str) -> Result<Api, String> {
+        match name {
+            "" | "auto" => Ok(Api::Auto),
+            "vulkan" => Ok(Api::Vulkan),
+            "gl" => Ok(Api::Gl),
+            other => Err(format!(
+                "'{other}' is not a graphics API; expected vulkan, gl or auto"
             )),
         }
     }
@@ -45,6 +48,9 @@ pub struct Gpu {
     /// Errors the device reported outside any error scope (out of memory, validation), kept
     /// for [`Gpu::check`] instead of wgpu's default of panicking.
     errors: std::sync::Arc<std::sync::Mutex<Vec<String>>>,
+    /// Whether pictures use 4× MSAA where the format supports it (the default); the
+    /// application may turn it off (`SLERPSCOPE_MSAA=1`).
+    pub msaa: bool,
 }
 
 impl fmt::Debug for Gpu {
@@ -68,32 +74,6 @@ fn limits(adapter: &wgpu::Adapter) -> wgpu::Limits {
 /// What to install when no adapter exists.
 pub const NO_ADAPTER: &str = "no GPU adapter: neither Vulkan nor OpenGL (EGL) is available; install Mesa's software drivers (apt-get install mesa-vulkan-drivers libvulkan1, or libegl1 libgl1-mesa-dri for OpenGL)";
 
-/// Mesa prints "error: XDG_RUNTIME_DIR is invalid or not set" when that variable does not
-/// name a private directory; give it one (under the temporary directory) so that the only
-/// lines starting `error:` are ours. Call before any threads are started.
-pub fn ensure_runtime_dir() {
-    #[cfg(unix)]
-    {
-        use std::os::unix::fs::{MetadataExt, PermissionsExt};
-        let ok = std::env::var_os("XDG_RUNTIME_DIR")
-            .map(std::path::PathBuf::from)
-            .and_then(|p| std::fs::metadata(p).ok())
-            .is_some_and(|m| m.is_dir() && m.permissions().mode() & 0o077 == 0);
-        if ok {
-            return;
-        }
-        let uid = std::fs::metadata("/proc/self")
-            .map(|m| m.uid())
-            .unwrap_or(0);
-        let dir = std::env::temp_dir().join(format!("slerpscope-runtime-{uid}"));
-        if std::fs::create_dir_all(&dir).is_ok()
-            && std::fs::set_permissions(&dir, std::fs::Permissions::from_mode(0o700)).is_ok()
-        {
-            std::env::set_var("XDG_RUNTIME_DIR", &dir);
-        }
-    }
-}
-
 /// An error and its sources, joined with `: `.
 fn chain(e: &(dyn std::error::Error + 'static)) -> String {
     let mut parts = vec![e.to_string()];
@@ -115,7 +95,6 @@ fn instance(backends: wgpu::Backends) -> wgpu::Instance {
 impl Gpu {
     /// Opens the device for `api`. `Auto` prefers Vulkan and falls back to GL.
     pub fn new(api: Api) -> Result<Gpu, String> {
-        ensure_runtime_dir();
         let order: &[Api] = match api {
             Api::Auto => &[Api::Vulkan, Api::Gl],
             Api::Vulkan => &[Api::Vulkan],
@@ -200,6 +179,7 @@ impl Gpu {
             queue,
             info,
             errors,
+            msaa: true,
         })
     }
 
@@ -229,10 +209,10 @@ impl Gpu {
         self.device.limits().max_texture_dimension_2d
     }
 
-    /// The MSAA sample count to use for `format`: 4 where supported, else 1
-    /// (`SLERPSCOPE_MSAA=1` turns it off).
+    /// The MSAA sample count to use for `format`: 4 where supported and [`Gpu::msaa`] is on,
+    /// else 1.
     pub fn msaa_for(&self, format: wgpu::TextureFormat) -> u32 {
-        if std::env::var("SLERPSCOPE_MSAA").as_deref() == Ok("1") {
+        if !self.msaa {
             return 1;
         }
         let f = self.adapter.get_texture_format_features(format).flags;

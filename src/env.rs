@@ -1,0 +1,55 @@
+//! What the application reads from its environment, in one place: the renderer itself takes
+//! these as values.
+//!
+//! - `SLERPSCOPE_GPU=vulkan|gl|auto` picks the graphics API ([`gpu_api`]);
+//! - `SLERPSCOPE_MSAA=1` turns multisampling off ([`gpu`]);
+//! - `XDG_RUNTIME_DIR` is given a private directory when it has none ([`ensure_runtime_dir`]).
+
+use crate::render::gpu::{Api, Gpu};
+
+/// The graphics API named by `SLERPSCOPE_GPU`, else [`Api::Auto`].
+///
+/// # Errors
+/// A value that names no API, in one line that names the variable.
+pub fn gpu_api() -> Result<Api, String> {
+    match std::env::var("SLERPSCOPE_GPU") {
+        Err(_) => Ok(Api::Auto),
+        Ok(v) => Api::parse(&v).map_err(|e| format!("SLERPSCOPE_GPU: {e}")),
+    }
+}
+
+/// A [`Gpu`] as the environment asks for it (API and multisampling).
+///
+/// # Errors
+/// As [`gpu_api`] and [`Gpu::new`].
+pub fn gpu() -> Result<Gpu, String> {
+    let mut g = Gpu::new(gpu_api()?)?;
+    g.msaa = std::env::var("SLERPSCOPE_MSAA").as_deref() != Ok("1");
+    Ok(g)
+}
+
+/// Mesa prints "error: XDG_RUNTIME_DIR is invalid or not set" when that variable does not
+/// name a private directory; give it one (under the temporary directory) so that the only
+/// lines starting `error:` are ours. Call before any threads are started.
+pub fn ensure_runtime_dir() {
+    #[cfg(unix)]
+    {
+        use std::os::unix::fs::{MetadataExt, PermissionsExt};
+        let ok = std::env::var_os("XDG_RUNTIME_DIR")
+            .map(std::path::PathBuf::from)
+            .and_then(|p| std::fs::metadata(p).ok())
+            .is_some_and(|m| m.is_dir() && m.permissions().mode() & 0o077 == 0);
+        if ok {
+            return;
+        }
+        let uid = std::fs::metadata("/proc/self")
+            .map(|m| m.uid())
+            .unwrap_or(0);
+        let dir = std::env::temp_dir().join(format!("slerpscope-runtime-{uid}"));
+        if std::fs::create_dir_all(&dir).is_ok()
+            && std::fs::set_permissions(&dir, std::fs::Permissions::from_mode(0o700)).is_ok()
+        {
+            std::env::set_var("XDG_RUNTIME_DIR", &dir);
+        }
+    }
+}
