@@ -9,8 +9,10 @@
 //! The mathematics lives in the crate `slerpscope-core` (`crates/slerpscope-core`), which
 //! knows nothing of GPUs, files or flags; it is re-exported here whole, so that
 //! `slerpscope::Point` and `slerpscope::space::Point` name the same item as
-//! `slerpscope_core::Point`. This crate adds the renderer (feature `render`), the viewer
-//! (feature `window`) and the files a run writes ([`outfile`]).
+//! `slerpscope_core::Point`. The renderer is the crate `slerpscope-render`
+//! (`crates/slerpscope-render`, feature `render`), re-exported as [`render`]. This crate is the
+//! application on top: the viewer (feature `window`), the files a run writes ([`outfile`],
+//! `export`), what it reads from the environment (`env`) and the command line.
 //!
 //! ```
 //! use slerpscope::{build_curve, sample, Method, Point, SamplePlan, Space, Variant};
@@ -35,6 +37,6 @@ pub mod env;
 pub mod export;
 
 #[cfg(feature = "render")]
-pub mod render;
+pub use slerpscope_render as render;
 #[cfg(feature = "window")]
 pub mod view;

@@ -9,11 +9,11 @@ use super::scene::{
     self, ArrowSpec, Built, CameraSpec, CurveSpec, PointSpec, PolylineSpec, SceneFile, SurfaceSpec,
     PALETTE,
 };
-use crate::arc::Arc;
-use crate::slerp::{sample_arc, Variant};
-use crate::velocity::{angular_velocity, Metric};
-use crate::{Coords, Point, Space};
 use glam::DVec3;
+use slerpscope_core::arc::Arc;
+use slerpscope_core::slerp::{sample_arc, Variant};
+use slerpscope_core::velocity::{angular_velocity, Metric};
+use slerpscope_core::{Coords, Point, Space};
 
 /// What a panel is.
 pub enum PanelKind {

@@ -29,11 +29,11 @@ use super::mesh::{self, Mesh};
 use super::models;
 use super::renderer::{CurveSource, DrawList};
 use super::scene_shader::CurvePoint;
-use crate::curve::{build_curve, key_lengths, sample, Curve, Method, SamplePlan};
-use crate::velocity::{angular_velocity, Metric};
-use crate::{Bezier, Coords, Point, Quaternion, Space, SplitQuaternion, Squad, Variant};
 use glam::{DMat3, DVec3, Mat4, Vec3};
 use serde::Deserialize;
+use slerpscope_core::curve::{build_curve, key_lengths, sample, Curve, Method, SamplePlan};
+use slerpscope_core::velocity::{angular_velocity, Metric};
+use slerpscope_core::{Bezier, Coords, Point, Quaternion, Space, SplitQuaternion, Squad, Variant};
 
 /// A scene as written in TOML.
 #[derive(Clone, Debug, Default, Deserialize)]
@@ -548,7 +548,7 @@ pub const MAX_COORD: f64 = 1e6;
 /// An `f32` of the scene as messages print it: its shortest form (`0.3`, not the `f64`
 /// digits of its binary value).
 fn fmt32(x: f32) -> String {
-    crate::fmt_num(wide(x))
+    slerpscope_core::fmt_num(wide(x))
 }
 
 /// An `f32` as the `f64` of its shortest decimal form (for checks and messages).
@@ -559,9 +559,9 @@ fn wide(x: f32) -> f64 {
 fn fmt3(v: &[f64; 3]) -> String {
     format!(
         "[{}, {}, {}]",
-        crate::fmt_num(v[0]),
-        crate::fmt_num(v[1]),
-        crate::fmt_num(v[2])
+        slerpscope_core::fmt_num(v[0]),
+        slerpscope_core::fmt_num(v[1]),
+        slerpscope_core::fmt_num(v[2])
     )
 }
 
@@ -574,7 +574,7 @@ fn check_vec(key: &str, v: &[f64; 3], direction: bool) -> Result<(), String> {
             format!(
                 "{} is not possible; expected finite coordinates within ±{}",
                 fmt3(v),
-                crate::fmt_num(MAX_COORD)
+                slerpscope_core::fmt_num(MAX_COORD)
             ),
         ));
     }
@@ -594,8 +594,8 @@ fn check_len(key: &str, v: Option<f64>, max: f64) -> Result<(), String> {
             key,
             format!(
                 "{} is not possible; expected a number above 0 and at most {}",
-                crate::fmt_num(x),
-                crate::fmt_num(max)
+                slerpscope_core::fmt_num(x),
+                slerpscope_core::fmt_num(max)
             ),
         )),
         _ => Ok(()),
@@ -661,9 +661,9 @@ pub fn validate(file: &SceneFile) -> Result<(), String> {
                 &key("step"),
                 format!(
                     "{} makes {} grid lines across a plane of half-width {}; at most 20000",
-                    crate::fmt_num(step),
-                    crate::fmt_num((2.0 * half / step).ceil()),
-                    crate::fmt_num(half)
+                    slerpscope_core::fmt_num(step),
+                    slerpscope_core::fmt_num((2.0 * half / step).ceil()),
+                    slerpscope_core::fmt_num(half)
                 ),
             ));
         }
@@ -762,7 +762,7 @@ pub fn validate(file: &SceneFile) -> Result<(), String> {
                     &format!("model.at[{j}]"),
                     format!(
                         "{} is not a parameter; expected a finite t",
-                        crate::fmt_num(*t)
+                        slerpscope_core::fmt_num(*t)
                     ),
                 ));
             }
@@ -868,7 +868,7 @@ pub fn build(file: &SceneFile) -> Result<Built, String> {
         if !(height > 0.0 && height.is_finite()) {
             return Err(bad(
                 &key("height"),
-                format!("{} must be positive", crate::fmt_num(height)),
+                format!("{} must be positive", slerpscope_core::fmt_num(height)),
             ));
         }
         let mesh = match s.kind.as_str() {
@@ -876,7 +876,7 @@ pub fn build(file: &SceneFile) -> Result<Built, String> {
             "hyperbolic" => {
                 minkowski = true;
                 if height <= 1.0 {
-                    return Err(bad(&key("height"), format!("{} must exceed 1 (the apex of H₀² is at x = 1)", crate::fmt_num(height))));
+                    return Err(bad(&key("height"), format!("{} must exceed 1 (the apex of H₀² is at x = 1)", slerpscope_core::fmt_num(height))));
                 }
                 let mut m = mesh::hyperbolic_surface(height, false, color);
                 if s.lower_sheet.unwrap_or(false) {
@@ -925,16 +925,16 @@ pub fn build(file: &SceneFile) -> Result<Built, String> {
         let space: Space = c
             .space
             .parse()
-            .map_err(|e: crate::Error| bad(&key("space"), e))?;
+            .map_err(|e: slerpscope_core::Error| bad(&key("space"), e))?;
         minkowski |= space.is_minkowski();
         let method: Method = c
             .method
             .parse()
-            .map_err(|e: crate::Error| bad(&key("method"), e))?;
+            .map_err(|e: slerpscope_core::Error| bad(&key("method"), e))?;
         let variant: Variant = match &c.variant {
             Some(v) => v
                 .parse()
-                .map_err(|e: crate::Error| bad(&key("variant"), e))?,
+                .map_err(|e: slerpscope_core::Error| bad(&key("variant"), e))?,
             None => Variant::default(),
         };
         let keys = Point::parse_keys(space, &c.keys, c.normalize.unwrap_or(false))

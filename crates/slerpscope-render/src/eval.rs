@@ -18,18 +18,18 @@
 
 use super::gpu::Gpu;
 use super::scene_shader::CurvePoint;
-use crate::arc::{Arc, Regime};
-use crate::bezier::{Bezier, Chart};
-use crate::curve::{Curve, PiecewiseSlerp, SamplePlan};
-use crate::space::{Coords, Space};
-use crate::squad::Squad;
 use bytemuck::{Pod, Zeroable};
 use glam::{DVec3, Vec3, Vec4};
+use slerpscope_core::arc::{Arc, Regime};
+use slerpscope_core::bezier::{Bezier, Chart};
+use slerpscope_core::curve::{Curve, PiecewiseSlerp, SamplePlan};
+use slerpscope_core::space::{Coords, Space};
+use slerpscope_core::squad::Squad;
 use std::sync::Arc as Shared;
 use wgpu::util::DeviceExt;
 
 /// The WGSL source.
-pub const SOURCE: &str = include_str!("../../shaders/eval.wgsl");
+pub const SOURCE: &str = include_str!("../../../shaders/eval.wgsl");
 
 /// Samples per block (the workgroup size).
 pub const BLOCK: u32 = 64;
@@ -507,8 +507,8 @@ pub fn gpu_range_error(curve: &dyn Curve) -> Option<String> {
     (big > limit).then(|| {
         format!(
             "the GPU evaluates in f32 and keeps its error bound only for {space} curves of this kind whose points have coordinates up to {}; this curve reaches {}: evaluate it on the CPU backend",
-            crate::fmt_num(limit),
-            crate::fmt_num(big)
+            slerpscope_core::fmt_num(limit),
+            slerpscope_core::fmt_num(big)
         )
     })
 }

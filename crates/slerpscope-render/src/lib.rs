@@ -1,0 +1,34 @@
+//! # slerpscope-render
+//!
+//! The GPU renderer of slerpscope: meshes of the three spheres and the light cone, curves as
+//! lit tubes evaluated on the CPU or in a WGSL compute shader, models turned by q(t), TOML
+//! scenes, plots and the thesis's figures — a scene in, an RGBA image out, headlessly (Vulkan,
+//! or Mesa's lavapipe and GL on machines without a GPU).
+//!
+//! It sits on the math core (`slerpscope-core`) and knows nothing of command-line flags,
+//! environment variables, output files or windows: the `slerpscope` application passes those
+//! in as values ([`gpu::Api`], [`gpu::Gpu::msaa`]) and writes what comes out.
+
+pub mod animation;
+pub mod camera;
+pub mod color;
+pub mod eval;
+pub mod figures;
+pub mod gpu;
+pub mod limits;
+pub mod mesh;
+pub mod models;
+pub mod orbit;
+pub mod picture;
+pub mod plot;
+pub mod renderer;
+pub mod scene;
+pub mod scene_shader;
+pub mod text;
+
+pub use camera::{Camera, Projection};
+pub use color::Color;
+pub use gpu::{Api, Gpu};
+pub use picture::Painter;
+pub use renderer::{CurveSource, DrawList, GpuScene, Offscreen, Renderer};
+pub use scene::{Built, SceneFile};
