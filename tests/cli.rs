@@ -91,14 +91,31 @@ fn golden_csv_for_each_space() {
         let o = run(&a);
         assert!(o.status.success(), "{file}: {}", stderr(&o));
         assert_eq!(stdout(&o), golden(file), "{file}");
-        // every variant prints the same rows to within 1e-12
+        // every variant succeeds and prints the same rows to within 1e-12: a header and
+        // (K−1)·N+1 rows for K keys and N samples per segment
+        let keys = a.iter().filter(|s| **s == "--key").count();
+        let n: usize = a[a.iter().position(|s| *s == "--samples").unwrap() + 1]
+            .parse()
+            .unwrap();
+        let rows = (keys - 1) * n + 1;
+        let want = golden(file);
+        let want: Vec<&str> = want.lines().collect();
+        assert_eq!(want.len(), 1 + rows, "{file}: the golden's row count");
         for v in ["definition", "sine", "gram-schmidt", "fast-de-moivre"] {
             let mut b = a.clone();
             b.extend_from_slice(&["--variant", v]);
             let o = run(&b);
+            assert_eq!(o.status.code(), Some(0), "{file} {v}: {}", stderr(&o));
+            assert_eq!(stderr(&o), "", "{file} {v}: stderr");
             let got = stdout(&o);
-            for (x, y) in got.lines().zip(golden(file).lines()).skip(1) {
-                for (p, q) in x.split(',').zip(y.split(',')) {
+            let got: Vec<&str> = got.lines().collect();
+            assert_eq!(got.len(), 1 + rows, "{file} {v}: header and {rows} rows");
+            assert_eq!(got[0], want[0], "{file} {v}: header");
+            for (x, y) in got.iter().zip(&want).skip(1) {
+                let (px, py): (Vec<&str>, Vec<&str>) =
+                    (x.split(',').collect(), y.split(',').collect());
+                assert_eq!(px.len(), py.len(), "{file} {v}: columns of {x} vs {y}");
+                for (p, q) in px.iter().zip(&py) {
                     let (p, q): (f64, f64) = (p.parse().unwrap(), q.parse().unwrap());
                     assert!((p - q).abs() < 1e-12, "{file} {v}: {x} vs {y}");
                 }
