@@ -56,6 +56,18 @@ pub trait Component: Copy + Default + Send + Sync + 'static {
 /// f32 on x86-64).
 pub const STREAM_FROM: usize = 1 << 21;
 
+thread_local! {
+    /// Samples written by this thread with streaming stores (see [`streamed_samples`]).
+    static STREAMED: std::cell::Cell<usize> = const { std::cell::Cell::new(0) };
+}
+
+/// How many samples this thread has written with streaming stores so far, for tests that
+/// must know the streaming path ran. Added to once per call that streamed, never per sample.
+#[doc(hidden)]
+pub fn streamed_samples() -> usize {
+    STREAMED.with(std::cell::Cell::get)
+}
+
 impl Component for f32 {
     #[inline(always)]
     fn from_f64(v: f64) -> Self {
@@ -229,6 +241,7 @@ fn slerp_generic<T: Component>(arc: &DenseArc, k_start: usize, out: &mut [[T; 4]
     let mut b = [0.0f64; BLOCK];
     let (cl, sl) = exact(arc.regime, arc.delta * LANES as f64);
     let stream = out.len() >= STREAM_FROM;
+    let mut streamed = 0;
     let mut k = k_start;
     let mut done = 0;
     while done < out.len() {
@@ -243,12 +256,17 @@ fn slerp_generic<T: Component>(arc: &DenseArc, k_start: usize, out: &mut [[T; 4]
             let len = (stop - k).min(BLOCK);
             coefficients(&mut c, &mut s, cl, sl, arc.sigma, &mut a, &mut b, len);
             let o = &mut out[done..done + len];
-            if !(stream && T::combine_streaming(&arc.q0, &arc.us, &a[..len], &b[..len], o)) {
+            if stream && T::combine_streaming(&arc.q0, &arc.us, &a[..len], &b[..len], o) {
+                streamed += len;
+            } else {
                 combine(&arc.q0, &arc.us, &a[..len], &b[..len], o);
             }
             done += len;
             k += len;
         }
+    }
+    if streamed > 0 {
+        STREAMED.with(|c| c.set(c.get() + streamed));
     }
     // the end point is the key itself
     if k_start + out.len() == arc.n + 1 {

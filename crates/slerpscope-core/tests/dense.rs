@@ -169,16 +169,70 @@ fn every_instruction_set_gives_the_same_bits() {
     }
 }
 
+/// A quaternion of f32 on a 16-byte boundary: the streaming stores need an aligned output, and
+/// a `Vec<[f32; 4]>` is only promised 4 bytes.
+#[derive(Clone, Copy)]
+#[repr(C, align(16))]
+struct Aligned([f32; 4]);
+
+fn aligned_f32(v: &mut [Aligned]) -> &mut [[f32; 4]] {
+    // SAFETY: `Aligned` is `repr(C)` around one `[f32; 4]` with the same size (16 bytes) and
+    // a stricter alignment, so the memory is a valid `[[f32; 4]]` of the same length.
+    unsafe { std::slice::from_raw_parts_mut(v.as_mut_ptr().cast(), v.len()) }
+}
+
 #[test]
 fn streaming_stores_give_the_same_bits_as_f64_rounded() {
+    #[cfg(target_arch = "x86_64")]
+    let can_stream = std::arch::is_x86_feature_detected!("avx");
+    #[cfg(not(target_arch = "x86_64"))]
+    let can_stream = false;
     let (_, arc) = &arcs()[0];
     let n = dense::STREAM_FROM + 100;
     let da = DenseArc::new(arc, n);
-    let mut o32 = vec![[0.0f32; 4]; n + 1];
+    let mut buf = vec![Aligned([0.0; 4]); n + 1];
+    let o32 = aligned_f32(&mut buf);
     let mut o64 = vec![[0.0f64; 4]; n + 1];
-    dense::slerp_with(Isa::detect(), &da, 0, &mut o32);
+    let before = dense::streamed_samples();
+    dense::slerp_with(Isa::detect(), &da, 0, o32);
+    let streamed = dense::streamed_samples() - before;
+    if can_stream {
+        assert_eq!(
+            streamed,
+            n + 1,
+            "an f32 output of {} samples must be written by the streaming stores",
+            n + 1
+        );
+    } else {
+        assert_eq!(
+            streamed, 0,
+            "no AVX here, yet streaming stores were counted"
+        );
+        eprintln!("no AVX on this CPU: the streaming stores do not exist here; checked the ordinary path only");
+    }
+    let before = dense::streamed_samples();
     dense::slerp_with(Isa::detect(), &da, 0, &mut o64);
-    assert!(o32.iter().zip(&o64).all(|(a, b)| *a == b.map(|v| v as f32)));
+    assert_eq!(
+        dense::streamed_samples(),
+        before,
+        "f64 outputs never stream"
+    );
+    let bad = o32
+        .iter()
+        .zip(&o64)
+        .position(|(a, b)| *a != b.map(|v| v as f32));
+    assert_eq!(
+        bad, None,
+        "first sample whose streamed f32 differs from the f64 rounded"
+    );
+    // one sample short of the threshold: the ordinary stores
+    let before = dense::streamed_samples();
+    dense::slerp_with(Isa::detect(), &da, 1, &mut o32[..dense::STREAM_FROM - 1]);
+    assert_eq!(
+        dense::streamed_samples(),
+        before,
+        "below STREAM_FROM nothing streams"
+    );
 }
 
 #[test]
