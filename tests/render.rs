@@ -196,14 +196,26 @@ fn a_curve_behind_a_translucent_surface_is_tinted_by_it() {
 
 #[test]
 fn vulkan_and_gl_give_the_same_picture() {
-    let (Some(vk), Some(gl)) = (painter(Api::Vulkan), painter(Api::Gl)) else {
-        eprintln!("only one backend here: nothing to compare");
-        return;
-    };
-    for (name, toml) in golden_scenes()
+    // Both backends are required (CI has lavapipe and llvmpipe's GL): a missing one fails,
+    // saying which and what to install, rather than leaving nothing to compare.
+    let (vk, gl) = (painter_or_why(Api::Vulkan), painter_or_why(Api::Gl));
+    let missing: Vec<String> = [("Vulkan", &vk), ("OpenGL (EGL)", &gl)]
         .into_iter()
-        .filter(|(n, _)| ["curve-sphere", "curve-hyperbolic", "surface-lorentzian"].contains(n))
-    {
+        .filter_map(|(api, p)| p.as_ref().err().map(|why| format!("{api} missing: {why}")))
+        .collect();
+    assert!(
+        missing.is_empty(),
+        "this test compares Vulkan with GL and needs both backends:\n{}",
+        missing.join("\n")
+    );
+    let (vk, gl) = (vk.unwrap(), gl.unwrap());
+    let names = ["curve-sphere", "curve-hyperbolic", "surface-lorentzian"];
+    let scenes: Vec<_> = golden_scenes()
+        .into_iter()
+        .filter(|(n, _)| names.contains(n))
+        .collect();
+    assert_eq!(scenes.len(), names.len(), "a compared scene is missing");
+    for (name, toml) in scenes {
         let (a, _) = render_with(vk, &toml, SIZE);
         let (b, _) = render_with(gl, &toml, SIZE);
         let m = flip_mean(&a, &b, SIZE, SIZE);

@@ -6,16 +6,23 @@ use slerpscope::render::{scene, Api, Gpu, Painter};
 use std::path::{Path, PathBuf};
 use std::sync::{Mutex, OnceLock};
 
-/// One painter per backend for the whole test binary (lavapipe is happiest with few devices).
-pub fn painter(api: Api) -> Option<&'static Mutex<Painter>> {
-    static VK: OnceLock<Option<Mutex<Painter>>> = OnceLock::new();
-    static GL: OnceLock<Option<Mutex<Painter>>> = OnceLock::new();
+/// One painter per backend for the whole test binary (lavapipe is happiest with few devices),
+/// or why there is none (the message of [`Gpu::new`], which says what to install).
+pub fn painter_or_why(api: Api) -> Result<&'static Mutex<Painter>, &'static str> {
+    static VK: OnceLock<Result<Mutex<Painter>, String>> = OnceLock::new();
+    static GL: OnceLock<Result<Mutex<Painter>, String>> = OnceLock::new();
     let cell = match api {
         Api::Gl => &GL,
         _ => &VK,
     };
-    cell.get_or_init(|| Gpu::new(api).ok().map(|g| Mutex::new(Painter::new(g))))
+    cell.get_or_init(|| Gpu::new(api).map(|g| Mutex::new(Painter::new(g))))
         .as_ref()
+        .map_err(String::as_str)
+}
+
+/// One painter per backend for the whole test binary, `None` where the backend is missing.
+pub fn painter(api: Api) -> Option<&'static Mutex<Painter>> {
+    painter_or_why(api).ok()
 }
 
 /// The default painter (Vulkan, else GL); panics with the install hint when there is none.
@@ -75,22 +82,35 @@ pub fn golden_dir() -> PathBuf {
 /// 0.002 is 30× above the backend noise and 5× below the smallest real change measured.
 pub const FLIP_THRESHOLD: f32 = 0.002;
 
+/// Where the tests write what a failing comparison produced: `<name>.actual.png` and
+/// `<name>.diff.png`, in cargo's temporary directory for integration tests
+/// (`target/tmp/slerpscope-test-artefacts`), never beside the goldens.
+pub fn artefact_dir() -> PathBuf {
+    let d = Path::new(env!("CARGO_TARGET_TMPDIR")).join("slerpscope-test-artefacts");
+    std::fs::create_dir_all(&d)
+        .unwrap_or_else(|e| panic!("cannot create the artefact directory {}: {e}", d.display()));
+    d
+}
+
 /// Compares `px` with `tests/golden/<name>.png`. On a mismatch, or when the golden is
-/// missing, writes `<name>.actual.png` (and `<name>.diff.png`) next to it and fails; goldens
-/// are never written by the tests.
+/// missing, writes `<name>.actual.png` (and `<name>.diff.png`) to [`artefact_dir`] and fails
+/// with their paths; goldens are never written by the tests.
 pub fn check_golden(name: &str, px: &[u8], w: u32, h: u32) {
-    let dir = golden_dir();
-    let golden = dir.join(format!("{name}.png"));
-    let actual = dir.join(format!("{name}.actual.png"));
+    let golden = golden_dir().join(format!("{name}.png"));
+    let out = artefact_dir();
+    let actual = out.join(format!("{name}.actual.png"));
+    let diff = out.join(format!("{name}.diff.png"));
     let save = |p: &Path, data: &[u8], color: image::ExtendedColorType| {
-        image::save_buffer(p, data, w, h, color).unwrap();
+        image::save_buffer(p, data, w, h, color)
+            .unwrap_or_else(|e| panic!("cannot write {}: {e}", p.display()));
     };
     let Ok(img) = image::open(&golden) else {
         save(&actual, px, image::ExtendedColorType::Rgba8);
         panic!(
-            "missing golden {}: the render was written to {} — look at it, and if it is right, rename it to {name}.png and commit it",
+            "missing golden {}: the render was written to {} — look at it, and if it is right, copy it to {} and commit it",
             golden.display(),
-            actual.display()
+            actual.display(),
+            golden.display()
         );
     };
     let g = img.to_rgba8();
@@ -103,15 +123,16 @@ pub fn check_golden(name: &str, px: &[u8], w: u32, h: u32) {
     if m > FLIP_THRESHOLD {
         save(&actual, px, image::ExtendedColorType::Rgba8);
         save(
-            &dir.join(format!("{name}.diff.png")),
+            &diff,
             &flip_map(g.as_raw(), px, w, h),
             image::ExtendedColorType::Rgb8,
         );
         panic!(
-            "{name}: mean FLIP {m} > {FLIP_THRESHOLD}; wrote {} and the difference map",
-            actual.display()
+            "{name}: mean FLIP {m} > {FLIP_THRESHOLD}; wrote the render to {} and the difference map to {}",
+            actual.display(),
+            diff.display()
         );
     }
     let _ = std::fs::remove_file(&actual);
-    let _ = std::fs::remove_file(dir.join(format!("{name}.diff.png")));
+    let _ = std::fs::remove_file(&diff);
 }
