@@ -54,7 +54,7 @@ enum Command {
     #[cfg(feature = "window")]
     #[command(after_help = render::VIEW_EXAMPLES)]
     View(render::ViewArgs),
-    /// Render every figure of the thesis (SPEC §7) into a directory
+    /// Render every figure of the thesis (Figs. 2.1–4.3) into a directory
     #[cfg(feature = "render")]
     #[command(after_help = render::FIGURES_EXAMPLES)]
     Figures(render::FiguresArgs),

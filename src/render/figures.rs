@@ -1,6 +1,6 @@
-//! Every figure of the thesis (SPEC §7), panel by panel, as built-in scenes and plots.
-//! `slerpscope figures` renders them all; file names carry the figure and panel
-//! (`fig-2.8c-squad-with-inner-points.png`).
+//! Every figure of the thesis (Figs. 2.1–4.3, the README's "Gallery"), panel by panel, as
+//! built-in scenes and plots. `slerpscope figures` renders them all; file names carry the
+//! figure and panel (`fig-2.8c-squad-with-inner-points.png`).
 
 use super::camera::Camera;
 use super::color::Color;
@@ -612,7 +612,7 @@ fn squad_panels(
     Ok(out)
 }
 
-/// All panels of SPEC §7, in order.
+/// All panels of the thesis's Figs. 2.1–4.3, in order.
 pub fn all() -> Result<Vec<Panel>, String> {
     let mut v = Vec::new();
     let scene_panel = |id: &'static str, slug: &'static str, s: SceneFile| Panel {

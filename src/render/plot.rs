@@ -1,5 +1,6 @@
-//! The 2-D plots of the thesis: angular velocity V(q_i) against t (SPEC §4), with labelled
-//! axes and the keys marked, as PNG (plotters' bitmap backend, DejaVu Sans) or SVG.
+//! The 2-D plots of the thesis: angular velocity V(q_i) against t (Figs. 2.1b, 2.6b, 2.7b,
+//! 2.8f, 3.1c, 3.6f), with labelled axes and the keys marked, as PNG (plotters' bitmap
+//! backend, DejaVu Sans) or SVG.
 
 use super::color::Color;
 use plotters::prelude::*;

@@ -62,7 +62,7 @@ pub fn unit_inverse(space: Space, a: &Coords) -> Coords {
 }
 
 /// `a b` in the algebra of `space` with every component summed in twice the working
-/// precision ([`dot2`]) and rounded once: for nearly antipodal keys and for points far from the
+/// precision (`dot2`) and rounded once: for nearly antipodal keys and for points far from the
 /// origin the plain product loses the small quotient `a⁻¹b − c` to cancellation.
 pub fn mul_accurate(space: Space, a: &Coords, b: &Coords) -> Coords {
     let r = |t: [(f64, f64); 4]| {

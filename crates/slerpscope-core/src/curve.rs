@@ -98,8 +98,8 @@ impl FromStr for Method {
 }
 
 /// Piecewise slerp / MSlerp through K ≥ 2 keys (Fig. 2.6, 3.5). Group keys are sign-fixed
-/// first (each key on the side of the previous one), which is the shortest-path rule of SPEC
-/// §3 applied along the chain; the samples are then continuous in sign.
+/// first (each key on the side of the previous one), which is the shortest-path rule (README,
+/// "Conventions") applied along the chain; the samples are then continuous in sign.
 #[derive(Clone, Debug)]
 pub struct PiecewiseSlerp {
     space: Space,

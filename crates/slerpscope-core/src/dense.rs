@@ -38,8 +38,8 @@ const BLOCK: usize = 256;
 pub trait Component: Copy + Default + Send + Sync + 'static {
     fn from_f64(v: f64) -> Self;
 
-    /// [`combine`] with non-temporal (streaming) stores where the CPU and the output allow
-    /// it; `false` when not done. Same operations, same answers.
+    /// `combine` (the module's plain kernel) with non-temporal (streaming) stores where the
+    /// CPU and the output allow it; `false` when not done. Same operations, same answers.
     #[inline(always)]
     fn combine_streaming(
         _q0: &[f64; 4],
