@@ -957,3 +957,59 @@ impl Evaluator {
         Ok(out)
     }
 }
+
+#[cfg(test)]
+mod layout_tests {
+    use super::*;
+    use std::mem::{offset_of, size_of};
+
+    /// The WGSL struct `name` as naga lays it out: its members' names and offsets, and its size.
+    fn wgsl_layout(module: &naga::Module, name: &str) -> (Vec<(String, u32)>, u32) {
+        let (_, ty) = module
+            .types
+            .iter()
+            .find(|(_, t)| t.name.as_deref() == Some(name))
+            .unwrap_or_else(|| panic!("eval.wgsl has no struct {name}"));
+        match &ty.inner {
+            naga::TypeInner::Struct { members, span } => (
+                members
+                    .iter()
+                    .map(|m| (m.name.clone().unwrap_or_default(), m.offset))
+                    .collect(),
+                *span,
+            ),
+            other => panic!("{name} is not a struct: {other:?}"),
+        }
+    }
+
+    /// Every buffer layout of `shaders/eval.wgsl` against its Rust mirror, member by member:
+    /// same names in the same order, same offsets, same size.
+    #[test]
+    fn buffer_layouts_match_the_wgsl_structs() {
+        let module = naga::front::wgsl::parse_str(SOURCE).expect("eval.wgsl parses");
+        macro_rules! check {
+            ($wgsl:literal, $rust:ty, [$($field:ident),*]) => {{
+                let (members, span) = wgsl_layout(&module, $wgsl);
+                let rust: Vec<(String, u32)> =
+                    vec![$((stringify!($field).to_string(), offset_of!($rust, $field) as u32)),*];
+                assert_eq!(members, rust, "{} vs {}", $wgsl, stringify!($rust));
+                assert_eq!(span as usize, size_of::<$rust>(), "size of {}", $wgsl);
+            }};
+        }
+        check!("ArcGpu", ArcGpu, [q0, u, p]);
+        check!("SegmentGpu", SegmentGpu, [key, inner, info]);
+        check!(
+            "CurveGpu",
+            CurveGpu,
+            [kind, spans, reference, color, axis, b0, b1, sigma]
+        );
+        check!(
+            "Block",
+            BlockGpu,
+            [seg, k0, count, out, seed_key, seed_inner]
+        );
+        check!("Span", SpanGpu, [p01, p23]);
+        check!("Params", ParamsGpu, [nblocks, out_base, out_count, pad]);
+        check!("CurvePoint", CurvePoint, [pos, nref, color]);
+    }
+}
