@@ -105,7 +105,7 @@ pub struct CurveRequest {
 impl CurveArgs {
     /// Parses and validates everything, builds the curve and its sampling plan.
     pub fn build(&self) -> Result<CurveRequest, String> {
-        let e = |e: slerpscope::Error| e.to_string();
+        let e = |e: slerpscope::Error| cli_words(&e);
         let space: Space = self.space.parse().map_err(e)?;
         let method: Method = self.method.parse().map_err(e)?;
         let variant: Variant = self.variant.parse().map_err(e)?;
@@ -129,6 +129,38 @@ impl CurveArgs {
             curve,
             plan,
         })
+    }
+}
+
+/// A core error in the command line's words: its advice and its sample counts as flags.
+pub fn cli_words(e: &slerpscope::Error) -> String {
+    use slerpscope::error::Advice;
+    use slerpscope::Error;
+    match e {
+        Error::Samples { per_segment: 0, .. } => {
+            "--samples is 0; each segment needs at least one sample".into()
+        }
+        Error::Samples {
+            per_segment,
+            segments,
+        } => format!(
+            "--samples {per_segment} with {segments} segment{} asks for {} samples; at most {} are allowed",
+            if *segments == 1 { "" } else { "s" },
+            (*segments as u128) * (*per_segment as u128) + 1,
+            slerpscope::curve::MAX_SAMPLES
+        ),
+        Error::NotASurface { space } => format!(
+            "--method bezier works on the surfaces sphere, hyperbolic and lorentzian, not on {space}"
+        ),
+        _ => match e.advice() {
+            Some(Advice::Normalize) => {
+                format!("{e} (pass --normalize to project keys onto the quadric)")
+            }
+            Some(Advice::ProjectionMethod) => {
+                format!("{e} (use --method bezier, the projection method of thesis ch. 4)")
+            }
+            None => e.to_string(),
+        },
     }
 }
 

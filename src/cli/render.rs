@@ -333,8 +333,15 @@ impl Given {
     }
 }
 
-/// The keys of the scene made from curve flags, as the flags that set them.
+/// The keys of the scene made from curve flags, as the flags that set them (and the
+/// renderer's advice in scene words, `normalize = true`, as the flags that do it).
 fn flag_names(e: &str) -> String {
+    let e = e
+        .replace(
+            "(set normalize = true to project",
+            "(pass --normalize to project",
+        )
+        .replace("(use method = \"bezier\",", "(use --method bezier,");
     for (key, flag) in [
         ("curve[0].samples: ", "--samples: "),
         ("curve[0].keys: ", "--key: "),
@@ -344,7 +351,7 @@ fn flag_names(e: &str) -> String {
             return format!("{flag}{rest}");
         }
     }
-    e.to_string()
+    e
 }
 
 /// Checks `--size` (the picture's pixels) before anything is allocated.

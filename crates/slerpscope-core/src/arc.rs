@@ -79,6 +79,16 @@ pub enum ArcError {
 }
 
 impl ArcError {
+    /// What a front end may suggest: the projection method of chapter 4 where no geodesic of
+    /// the de Sitter sphere joins the keys.
+    pub fn advice(&self, space: Space) -> Option<crate::error::Advice> {
+        matches!(
+            (self, space),
+            (ArcError::NoGeodesic { .. }, Space::Lorentzian)
+        )
+        .then_some(crate::error::Advice::ProjectionMethod)
+    }
+
     /// The one-line reason for a message about `space`.
     pub fn describe(&self, space: Space) -> String {
         match (self, space) {
@@ -89,10 +99,12 @@ impl ArcError {
                 "are negatives of each other: no unique arc joins them".into()
             }
             (ArcError::NoGeodesic { c }, Space::Lorentzian) => format!(
-                "have ⟨p,q⟩_L = {c} ≤ −1 on the de Sitter sphere: no geodesic joins them (use --method bezier, the projection method of thesis ch. 4)"
+                "have ⟨p,q⟩_L = {} ≤ −1 on the de Sitter sphere: no geodesic joins them",
+                crate::error::fmt_num(*c)
             ),
             (ArcError::NoGeodesic { c }, _) => format!(
-                "have ⟨p,q⟩ = {c} ≤ −1: p⁻¹q has no logarithm, so no MSlerp joins them without a sign flip"
+                "have ⟨p,q⟩ = {} ≤ −1: p⁻¹q has no logarithm, so no MSlerp joins them without a sign flip",
+                crate::error::fmt_num(*c)
             ),
         }
     }

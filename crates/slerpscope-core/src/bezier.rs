@@ -138,9 +138,7 @@ impl Chart {
             Space::Hyperbolic => Ok(Chart::Hyperbolic),
             Space::Sphere => choose_sphere(keys),
             Space::Lorentzian => choose_lorentzian(keys),
-            s => Err(Error::Request(format!(
-                "--method bezier works on the surfaces sphere, hyperbolic and lorentzian, not on {s}"
-            ))),
+            s => Err(Error::NotASurface { space: s }),
         }
     }
 }

@@ -233,21 +233,15 @@ impl SamplePlan {
     }
 
     fn check(segments: usize, n: usize) -> Result<()> {
-        if n == 0 {
-            return Err(Error::Request(
-                "--samples is 0; each segment needs at least one sample".into(),
-            ));
-        }
         let total = (segments as u64)
             .checked_mul(n as u64)
             .and_then(|t| t.checked_add(1));
         match total {
-            Some(t) if t <= MAX_SAMPLES => Ok(()),
-            _ => Err(Error::Request(format!(
-                "--samples {n} with {segments} segment{} asks for {} samples; at most {MAX_SAMPLES} are allowed",
-                if segments == 1 { "" } else { "s" },
-                (segments as u128) * (n as u128) + 1
-            ))),
+            Some(t) if n > 0 && t <= MAX_SAMPLES => Ok(()),
+            _ => Err(Error::Samples {
+                per_segment: n as u64,
+                segments,
+            }),
         }
     }
 

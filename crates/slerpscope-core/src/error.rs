@@ -3,7 +3,19 @@
 
 use thiserror::Error;
 
-/// What went wrong. `Display` gives a one-line message fit for `error: …` on a terminal.
+/// What a front end may suggest after an error, in its own words: the core names no
+/// command-line flag or scene key. The CLI turns [`Advice::Normalize`] into "pass
+/// --normalize", a scene into "set normalize = true".
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum Advice {
+    /// The key is off its quadric: normalisation would project it there.
+    Normalize,
+    /// No geodesic joins the keys: the chapter-4 projection method (`bezier`) smooths them.
+    ProjectionMethod,
+}
+
+/// What went wrong. `Display` gives a one-line message fit for `error: …` on a terminal; it
+/// names no flag ([`Error::advice`] says what the front end may suggest).
 #[derive(Debug, Clone, PartialEq, Error)]
 pub enum Error {
     /// A key could not be used: `index` is 0-based, `coords` is the key as given, `reason`
@@ -13,6 +25,7 @@ pub enum Error {
         index: usize,
         coords: String,
         reason: String,
+        advice: Option<Advice>,
     },
     /// Two keys that no curve of the requested kind can join.
     #[error("keys {first} and {second} {reason}")]
@@ -20,6 +33,7 @@ pub enum Error {
         first: usize,
         second: usize,
         reason: String,
+        advice: Option<Advice>,
     },
     /// An operation of an algebra that is undefined for its argument (inverse of a lightlike
     /// split quaternion, log of −1, …).
@@ -28,9 +42,38 @@ pub enum Error {
     /// The chapter-4 projection method found no chart, or its curve left the chart.
     #[error("{0}")]
     Chart(String),
-    /// A request that is malformed as a whole (too few keys, zero samples, too large …).
+    /// The chapter-4 projection method asked for on a space that is not a surface.
+    #[error("the projection method (bezier) works on the surfaces sphere, hyperbolic and lorentzian, not on {space}")]
+    NotASurface { space: crate::Space },
+    /// A number of samples per segment that is zero, or a total over [`crate::curve::MAX_SAMPLES`].
+    #[error("{}", samples_message(*.per_segment, *.segments))]
+    Samples { per_segment: u64, segments: usize },
+    /// A request that is malformed as a whole (too few keys, …).
     #[error("{0}")]
     Request(String),
+}
+
+fn samples_message(n: u64, segments: usize) -> String {
+    if n == 0 {
+        "0 samples per segment; each segment needs at least one sample".into()
+    } else {
+        format!(
+            "{n} samples per segment with {segments} segment{} asks for {} samples; at most {} are allowed",
+            if segments == 1 { "" } else { "s" },
+            (segments as u128) * (n as u128) + 1,
+            crate::curve::MAX_SAMPLES
+        )
+    }
+}
+
+impl Error {
+    /// What the front end may suggest after this error.
+    pub fn advice(&self) -> Option<Advice> {
+        match self {
+            Error::Key { advice, .. } | Error::KeyPair { advice, .. } => *advice,
+            _ => None,
+        }
+    }
 }
 
 /// Result alias of the library.

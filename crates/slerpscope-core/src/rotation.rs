@@ -45,6 +45,7 @@ fn unit(q: DQuat, which: usize) -> Result<Coords> {
             index: which,
             coords: crate::space::format_coords(&c),
             reason,
+            advice: None,
         })
 }
 
@@ -56,6 +57,7 @@ fn arc(q0: DQuat, q1: DQuat) -> Result<Arc> {
         first: 0,
         second: 1,
         reason: e.describe(Space::Quaternion),
+        advice: None,
     })
 }
 

@@ -356,6 +356,7 @@ pub(crate) fn arcs_between(space: Space, keys: &[Coords], flip: bool) -> Result<
                 first: i,
                 second: i + 1,
                 reason: e.describe(space),
+                advice: e.advice(space),
             })
         })
         .collect()

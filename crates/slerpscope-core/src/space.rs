@@ -10,7 +10,7 @@
 //!
 //! Every point is stored as `[w, x, y, z]`; the point spaces keep `w = 0` (pure quaternions).
 
-use crate::error::{fmt_num, Error, Result};
+use crate::error::{fmt_num, Advice, Error, Result};
 use crate::num::dot2;
 use std::fmt;
 use std::str::FromStr;
@@ -30,6 +30,32 @@ pub const KEY_TOLERANCE: f64 = 1e-9;
 /// samples of a curve on the right side of the cone; such keys are refused, and a curve that
 /// would leave the range ends in an error.
 pub const MINKOWSKI_LIMIT: f64 = 16_777_216.0;
+
+/// Why a key was refused: the reason (continuing "key i (…) …") and what a front end may
+/// suggest.
+struct KeyRefusal {
+    reason: String,
+    advice: Option<Advice>,
+}
+
+impl KeyRefusal {
+    /// A key off its quadric, which normalisation would project onto it.
+    fn off_quadric(reason: String) -> KeyRefusal {
+        KeyRefusal {
+            reason,
+            advice: Some(Advice::Normalize),
+        }
+    }
+}
+
+impl From<String> for KeyRefusal {
+    fn from(reason: String) -> KeyRefusal {
+        KeyRefusal {
+            reason,
+            advice: None,
+        }
+    }
+}
 
 /// `k` with `2ᵏ ≤ a < 2ᵏ⁺¹` for finite `a > 0` (subnormals included).
 fn binary_exponent(a: f64) -> i32 {
@@ -355,7 +381,7 @@ impl Point {
     /// The error says which rule failed, with the value found and the one expected; it has
     /// no key index (see [`Point::parse_keys`]).
     pub fn new(space: Space, c: &[f64]) -> std::result::Result<Point, String> {
-        Self::build(space, c, false)
+        Self::build(space, c, false).map_err(|r| r.reason)
     }
 
     /// Like [`Point::new`] but a key off the quadric is first projected onto it by scaling
@@ -364,7 +390,7 @@ impl Point {
     /// quaternion that is not timelike, a Lorentzian-sphere point with `−x²+y²+z² ≤ 0`, a
     /// hyperbolic point with `−x²+y²+z² ≥ 0` or `x ≤ 0`, and the zero vector stay errors.
     pub fn normalized(space: Space, c: &[f64]) -> std::result::Result<Point, String> {
-        Self::build(space, c, true)
+        Self::build(space, c, true).map_err(|r| r.reason)
     }
 
     /// [`Point::normalized`] if `normalize`, else [`Point::new`].
@@ -373,40 +399,43 @@ impl Point {
         c: &[f64],
         normalize: bool,
     ) -> std::result::Result<Point, String> {
-        Self::build(space, c, normalize)
+        Self::build(space, c, normalize).map_err(|r| r.reason)
     }
 
-    fn build(space: Space, c: &[f64], normalize: bool) -> std::result::Result<Point, String> {
+    fn build(space: Space, c: &[f64], normalize: bool) -> std::result::Result<Point, KeyRefusal> {
         let d = space.dim();
         if c.len() != d {
-            return Err(format!(
+            return Err(KeyRefusal::from(format!(
                 "has {} coordinate{}; {} keys have {} ({})",
                 c.len(),
                 if c.len() == 1 { "" } else { "s" },
                 space,
                 d,
                 space.coordinate_names().join(",")
-            ));
+            )));
         }
         for (v, n) in c.iter().zip(space.coordinate_names()) {
             if !v.is_finite() {
-                return Err(format!(
+                return Err(KeyRefusal::from(format!(
                     "has {n} = {}; coordinates must be finite",
                     fmt_num(*v)
-                ));
+                )));
             }
         }
         let mut p: Coords = [0.0; 4];
         p[4 - d..].copy_from_slice(c);
         let big = p.iter().fold(0.0f64, |m, v| m.max(v.abs()));
         if big == 0.0 {
-            return Err(format!("is zero; expected {}", space.describe()));
+            return Err(KeyRefusal::from(format!(
+                "is zero; expected {}",
+                space.describe()
+            )));
         }
         if space == Space::Hyperbolic && p[1] <= 0.0 {
-            return Err(format!(
+            return Err(KeyRefusal::from(format!(
                 "has x = {} ≤ 0: it is not on the upper sheet H₀²⁺ (x > 0) of the hyperbolic sphere",
                 fmt_num(p[1])
-            ));
+            )));
         }
         // Work with p̂ = p·2⁻ᵏ, whose largest coordinate is in [1, 2): an exact scaling, so
         // that neither huge nor tiny keys overflow or underflow, and the form of p̂ in twice
@@ -427,14 +456,14 @@ impl Point {
                 q_text()
             };
             if !normalize && qh.abs() <= 2.0 * KEY_TOLERANCE * eh && big > 0.5 * MINKOWSKI_LIMIT {
-                return Err(format!(
+                return Err(KeyRefusal::from(format!(
                     "cannot be told from the light cone in f64: {lhs} = {value}, which for coordinates as large as {} is within rounding of 0; {space} points are supported up to {} in every coordinate ({})",
                     fmt_num(big),
                     fmt_num(MINKOWSKI_LIMIT),
                     space.limit_meaning()
-                ));
+                )));
             }
-            return Err(match space {
+            return Err(KeyRefusal::from(match space {
                 Space::Split => format!(
                     "is not timelike: {lhs} = {value} (split keys must have {lhs} > 0; no scaling fixes this)"
                 ),
@@ -444,7 +473,7 @@ impl Point {
                 _ => format!(
                     "is not spacelike: {lhs} = {value} (Lorentzian-sphere points have {lhs} = 1; no scaling fixes this)"
                 ),
-            });
+            }));
         }
         let too_far = |far: f64| {
             format!(
@@ -460,14 +489,14 @@ impl Point {
             // quadric there has |Q|/Σcᵢ² ≈ 0 — say it is too far rather than report the
             // rounding of its form. Otherwise it is simply not on the quadric.
             if qh.abs() <= 2.0 * KEY_TOLERANCE * eh {
-                return Err(too_far(big));
+                return Err(KeyRefusal::from(too_far(big)));
             }
-            return Err(format!(
-                "is not {}: {lhs} = {}, expected {} (pass --normalize to project keys onto the quadric)",
+            return Err(KeyRefusal::off_quadric(format!(
+                "is not {}: {lhs} = {}, expected {}",
                 space.describe(),
                 q_text(),
                 fmt_num(kappa)
-            ));
+            )));
         }
         // The nearest point of the quadric (see `Space::project`), or with `normalize` the
         // point on the ray through p: p̂/√(qh/κ), exact to rounding at any scale.
@@ -494,16 +523,16 @@ impl Point {
             let r = (qh / kappa).sqrt();
             space.project(&ph.map(|v| v / r))
         } else {
-            return Err(format!(
-                "is not {}: {lhs} = {}, expected {} (pass --normalize to project keys onto the quadric)",
+            return Err(KeyRefusal::off_quadric(format!(
+                "is not {}: {lhs} = {}, expected {}",
                 space.describe(),
                 q_text(),
                 fmt_num(kappa)
-            ));
+            )));
         };
         let far = on.iter().fold(0.0f64, |m, v| m.max(v.abs()));
         if space.is_minkowski() && (far > MINKOWSKI_LIMIT || far.is_nan()) {
-            return Err(too_far(far));
+            return Err(KeyRefusal::from(too_far(far)));
         }
         Ok(Point { space, coords: on })
     }
@@ -519,10 +548,11 @@ impl Point {
         keys.iter()
             .enumerate()
             .map(|(i, k)| {
-                Self::build(space, k, normalize).map_err(|reason| Error::Key {
+                Self::build(space, k, normalize).map_err(|r| Error::Key {
                     index: i,
                     coords: format_coords(k),
-                    reason,
+                    reason: r.reason,
+                    advice: r.advice,
                 })
             })
             .collect()
@@ -553,7 +583,7 @@ mod tests {
         assert!(Point::new(Space::Quaternion, &[1.0, 0.0, 0.0, 0.0]).is_ok());
         let e = Point::new(Space::Quaternion, &[1.0, 1.0, 0.0, 0.0]).unwrap_err();
         assert!(
-            e.contains("w²+x²+y²+z² = 2") && e.contains("--normalize"),
+            e.contains("w²+x²+y²+z² = 2") && !e.contains("--normalize"),
             "{e}"
         );
         let n = Point::normalized(Space::Quaternion, &[1.0, 1.0, 0.0, 0.0]).unwrap();

@@ -46,6 +46,7 @@ pub fn inner_quadrangle_points(space: Space, keys: &[Coords]) -> Result<Vec<Coor
                 first: i,
                 second: j,
                 reason: format!("give no log(q_{i}⁻¹ q_{j}), which squad needs: {e}"),
+                advice: None,
             })
         };
         let a = lq(i - 1)?;
@@ -81,6 +82,7 @@ impl Squad {
                 first,
                 second,
                 reason,
+                ..
             } => Error::Request(format!(
                 "the inner quadrangle points s_{first} and s_{second} {reason}"
             )),

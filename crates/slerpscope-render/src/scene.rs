@@ -335,6 +335,21 @@ fn bad(key: &str, msg: impl std::fmt::Display) -> String {
     format!("{key}: {msg}")
 }
 
+/// A core error with its advice in the words of a scene file (`normalize = true`,
+/// `method = "bezier"`); the command line renames them for curves given as flags.
+pub fn in_scene_words(e: &slerpscope_core::Error) -> String {
+    use slerpscope_core::error::Advice;
+    match e.advice() {
+        Some(Advice::Normalize) => {
+            format!("{e} (set normalize = true to project keys onto the quadric)")
+        }
+        Some(Advice::ProjectionMethod) => {
+            format!("{e} (use method = \"bezier\", the projection method of thesis ch. 4)")
+        }
+        None => e.to_string(),
+    }
+}
+
 fn color_or(key: &str, v: &Option<String>, default: Color) -> Result<Color, String> {
     match v {
         Some(s) => Color::parse(s).map_err(|e| bad(key, e)),
@@ -938,9 +953,9 @@ pub fn build(file: &SceneFile) -> Result<Built, String> {
             None => Variant::default(),
         };
         let keys = Point::parse_keys(space, &c.keys, c.normalize.unwrap_or(false))
-            .map_err(|e| bad(&key("keys"), e))?;
-        let curve =
-            build_curve(method, &keys, variant).map_err(|e| bad(&format!("curve[{ci}]"), e))?;
+            .map_err(|e| bad(&key("keys"), in_scene_words(&e)))?;
+        let curve = build_curve(method, &keys, variant)
+            .map_err(|e| bad(&format!("curve[{ci}]"), in_scene_words(&e)))?;
         let n = c.samples.unwrap_or(128);
         let plan = if c.reparam.unwrap_or(false) {
             let coords: Vec<Coords> = keys.iter().map(Point::coords).collect();
