@@ -156,7 +156,7 @@ impl Curve for PiecewiseSlerp {
 pub(crate) fn check_keys(keys: &[Point]) -> Result<Space> {
     if keys.len() < 2 {
         return Err(Error::Request(format!(
-            "{} key{} given; a curve needs at least two (--key … --key …)",
+            "{} key{} given; a curve needs at least two",
             keys.len(),
             if keys.len() == 1 { "" } else { "s" }
         )));

@@ -927,7 +927,7 @@ impl Evaluator {
         let need = t.total * Output::Points.size();
         if need > MAX_POINT_BYTES {
             return Err(format!(
-                "drawing {} GPU samples needs {} MiB of GPU memory; at most {} MiB are allowed (use fewer --samples)",
+                "drawing {} GPU samples needs {} MiB of GPU memory; at most {} MiB are allowed (use fewer samples)",
                 t.total,
                 need >> 20,
                 MAX_POINT_BYTES >> 20
