@@ -550,7 +550,7 @@ pub fn run_plot(a: &PlotArgs) -> Result<(), String> {
             color: scene::PALETTE[0],
             points: t.into_iter().zip(v).collect(),
         }],
-        keys: (0..=req.plan.counts.len()).map(|k| k as f64).collect(),
+        keys: (0..=req.plan.counts().len()).map(|k| k as f64).collect(),
         size: (w, h),
     };
     let bytes = if ext == "svg" {

@@ -186,8 +186,8 @@ pub const MAX_SAMPLES: u64 = 1_000_000_000;
 /// How many samples each segment gets.
 #[derive(Clone, Debug, PartialEq, Eq)]
 pub struct SamplePlan {
-    /// `n_i` for each segment, all ≥ 1.
-    pub counts: Vec<usize>,
+    /// `n_i` for each segment, all ≥ 1 (the invariant the constructors keep).
+    counts: Vec<usize>,
 }
 
 impl SamplePlan {
@@ -243,6 +243,11 @@ impl SamplePlan {
                 segments,
             }),
         }
+    }
+
+    /// `n_i`, the samples of each segment (all ≥ 1).
+    pub fn counts(&self) -> &[usize] {
+        &self.counts
     }
 
     /// Total number of samples, `Σ n_i + 1`.

@@ -619,14 +619,14 @@ impl Tables {
             }
             t.curves.push(cg);
             let start = t.total;
-            let m = ec.plan.counts.len();
+            let m = ec.plan.counts().len();
             if m != ec.curve.segment_count() {
                 return Err(format!(
                     "the plan has {m} segments but the curve {}",
                     ec.curve.segment_count()
                 ));
             }
-            for (i, &n) in ec.plan.counts.iter().enumerate() {
+            for (i, &n) in ec.plan.counts().iter().enumerate() {
                 let written = if i + 1 == m { n + 1 } else { n };
                 let (key, inner) = match p {
                     Parts::Slerp(a) => (Some(a[i]), None),

@@ -968,7 +968,7 @@ pub fn build(file: &SceneFile) -> Result<Built, String> {
         // Curves the f32 kernel cannot evaluate within its bound are drawn from the CPU.
         let on_gpu = gpu && uniform && super::eval::gpu_range_error(curve.as_ref()).is_none();
         // On the GPU the CPU keeps a coarse sampling only (camera, models, labels).
-        let cpu_plan = if on_gpu && plan.counts.iter().any(|&n| n > 64) {
+        let cpu_plan = if on_gpu && plan.counts().iter().any(|&n| n > 64) {
             SamplePlan::uniform(keys.len() - 1, 64).map_err(|e| bad(&key("samples"), e))?
         } else {
             plan.clone()
