@@ -549,11 +549,37 @@ fn run(case: &Case, g: &mut Rng) -> Result<bool, String> {
 }
 
 fn refused(case: &Case, msg: &str) -> Result<bool, String> {
-    if case.may_refuse.iter().any(|m| msg.contains(m)) {
-        Ok(false)
-    } else {
-        Err(format!("refused: {msg}"))
+    if !case.may_refuse.iter().any(|m| msg.contains(m)) {
+        return Err(format!("refused: {msg}"));
     }
+    // "keys i and j … no geodesic joins them" on the de Sitter sphere: confirm, from the keys as
+    // given and in plain arithmetic, that ⟨p,q⟩_L ≤ −1 (within the rounding of far keys)
+    if case.space == Space::Lorentzian && msg.contains("no geodesic joins them") {
+        if let Some((i, j)) = key_pair(msg) {
+            let pad = |k: &[f64]| [0.0, k[0], k[1], k[2]];
+            let (p, q) = (pad(&case.keys[i]), pad(&case.keys[j]));
+            let sig = sig(Space::Lorentzian);
+            let dot: f64 = (0..4).map(|c| sig[c] * p[c] * q[c]).sum();
+            let np = form_dd(sig, &p).abs().sqrt();
+            let nq = form_dd(sig, &q).abs().sqrt();
+            let c = dot / (np * nq);
+            let tol = 1e-9 * (norm(&p) * norm(&q)) / (np * nq);
+            if c > -1.0 + tol {
+                return Err(format!("refused with ⟨p,q⟩_L = {c} > −1: {msg}"));
+            }
+        }
+    }
+    Ok(false)
+}
+
+/// `(i, j)` of a message that starts "keys i and j ".
+fn key_pair(msg: &str) -> Option<(usize, usize)> {
+    let rest = msg.strip_prefix("keys ")?;
+    let mut w = rest.split(' ');
+    let i = w.next()?.parse().ok()?;
+    (w.next()? == "and").then_some(())?;
+    let j = w.next()?.parse().ok()?;
+    Some((i, j))
 }
 
 #[test]
