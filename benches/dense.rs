@@ -6,7 +6,7 @@
 
 use criterion::{black_box, criterion_group, criterion_main, BenchmarkId, Criterion, Throughput};
 use slerpscope::dense::{self, DenseArc, Isa};
-use slerpscope::slerp::{sample_arc, Variant};
+use slerpscope::{sample_arc, Variant};
 use slerpscope::{Arc, Point, Space, Squad};
 use std::time::Duration;
 

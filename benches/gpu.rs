@@ -6,8 +6,8 @@
 //! `cargo bench --bench gpu`
 
 use criterion::{criterion_group, criterion_main, BenchmarkId, Criterion, Throughput};
-use slerpscope::curve::sample_chunked;
 use slerpscope::render::eval::{EvalCurve, Evaluator};
+use slerpscope::sample_chunked;
 
 use slerpscope::{build_curve, Method, Point, SamplePlan, Space, Variant};
 use std::time::Duration;
@@ -42,7 +42,7 @@ fn bench(c: &mut Criterion) {
             })
         });
         let ec = EvalCurve {
-            curve: curve.as_ref(),
+            curve: &curve,
             plan: &plan,
             reference: glam::DVec3::Z,
             stereographic: false,
@@ -113,7 +113,7 @@ fn bench(c: &mut Criterion) {
     let ecs: Vec<EvalCurve> = squads
         .iter()
         .map(|(c, p)| EvalCurve {
-            curve: c.as_ref(),
+            curve: c,
             plan: p,
             reference: glam::DVec3::Z,
             stereographic: false,

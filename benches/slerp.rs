@@ -6,7 +6,7 @@
 
 use criterion::{black_box, criterion_group, criterion_main, BenchmarkId, Criterion, Throughput};
 use glam::{DQuat, DVec3, Quat, Vec3};
-use slerpscope::slerp::sample_arc;
+use slerpscope::sample_arc;
 use slerpscope::{Arc, Coords, Space, Variant};
 use std::time::Duration;
 

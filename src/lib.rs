@@ -8,7 +8,7 @@
 //!
 //! The mathematics lives in the crate `slerpscope-core` (`crates/slerpscope-core`), which
 //! knows nothing of GPUs, files or flags; it is re-exported here whole, so that
-//! `slerpscope::Point` and `slerpscope::space::Point` name the same item as
+//! `slerpscope::Point` names the same item as
 //! `slerpscope_core::Point`. The renderer is the crate `slerpscope-render`
 //! (`crates/slerpscope-render`, feature `render`), re-exported as [`render`]. This crate is the
 //! application on top: the viewer (feature `window`), the files a run writes ([`outfile`],
@@ -24,10 +24,6 @@
 //! ```
 
 pub use slerpscope_core::*;
-pub use slerpscope_core::{
-    algebra, arc, bezier, curve, dense, error, minkowski, quaternion, rotation, slerp, space,
-    split, squad, velocity,
-};
 
 pub mod outfile;
 

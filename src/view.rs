@@ -2,7 +2,6 @@
 //! renderer as `render`, an orbit camera, playback of the model along the curve, and an egui
 //! panel to edit the curve live.
 
-use crate::curve::Method;
 use crate::env::ensure_runtime_dir;
 use crate::render::camera::Camera;
 use crate::render::gpu::{Api, Gpu};
@@ -11,9 +10,10 @@ use crate::render::picture::{annotate_with, png_bytes, resolve_jobs};
 use crate::render::renderer::{GpuScene, Offscreen, Renderer, OFFSCREEN_FORMAT};
 use crate::render::scene::{self, Built, CurveSpec, ModelSpec, SceneFile, SurfaceSpec};
 use crate::render::{eval::Evaluator, text};
-use crate::slerp::Variant;
-use crate::space::Space;
-use crate::velocity::{angular_velocity, Metric};
+use crate::Method;
+use crate::Space;
+use crate::Variant;
+use crate::{angular_velocity, Metric};
 use std::path::PathBuf;
 use std::sync::Arc;
 use std::time::Instant;

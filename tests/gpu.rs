@@ -254,7 +254,7 @@ fn gpu_agrees_with_the_cpu_in_every_space_method_and_regime() {
         let plan = SamplePlan::uniform(pts.len() - 1, n).unwrap();
         let (_, cpu) = sample(curve.as_ref(), &plan).unwrap();
         let ec = EvalCurve {
-            curve: curve.as_ref(),
+            curve: &curve,
             plan: &plan,
             reference: glam::DVec3::Z,
             stereographic: false,
@@ -300,7 +300,7 @@ fn many_curves_in_one_dispatch() {
     let ecs: Vec<EvalCurve> = built
         .iter()
         .map(|(c, p)| EvalCurve {
-            curve: c.as_ref(),
+            curve: c,
             plan: p,
             reference: glam::DVec3::Z,
             stereographic: false,

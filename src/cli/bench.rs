@@ -2,8 +2,8 @@
 
 use clap::Args;
 use slerpscope::dense::{self, Isa};
-use slerpscope::slerp::{eval_arc, sample_arc, Variant};
 use slerpscope::{build_curve, Arc, Coords, Method, Point, Space, Squad};
+use slerpscope::{eval_arc, sample_arc, Variant};
 use std::hint::black_box;
 use std::time::{Duration, Instant};
 
@@ -140,7 +140,7 @@ fn table(space: Space, n: usize) -> Vec<Row> {
             .step_by((per / 2000).max(1))
             .map(|k| {
                 use slerpscope::Curve;
-                let r = squad.eval(1, k as f64 / per as f64).unwrap();
+                let r = squad.eval_segment(1, k as f64 / per as f64).unwrap();
                 (0..4)
                     .map(|i| (o[k][i] as f64 - r[i]).abs())
                     .fold(0.0, f64::max)

@@ -98,7 +98,7 @@ pub struct CurveRequest {
     pub method: Method,
     pub variant: Variant,
     pub reparam: bool,
-    pub curve: Box<dyn slerpscope::Curve>,
+    pub curve: slerpscope::AnyCurve,
     pub plan: SamplePlan,
 }
 
@@ -134,7 +134,7 @@ impl CurveArgs {
 
 /// A core error in the command line's words: its advice and its sample counts as flags.
 pub fn cli_words(e: &slerpscope::Error) -> String {
-    use slerpscope::error::Advice;
+    use slerpscope::Advice;
     use slerpscope::Error;
     match e {
         Error::Samples { per_segment: 0, .. } => {
@@ -147,7 +147,7 @@ pub fn cli_words(e: &slerpscope::Error) -> String {
             "--samples {per_segment} with {segments} segment{} asks for {} samples; at most {} are allowed",
             if *segments == 1 { "" } else { "s" },
             (*segments as u128) * (*per_segment as u128) + 1,
-            slerpscope::curve::MAX_SAMPLES
+            slerpscope::MAX_SAMPLES
         ),
         Error::NotASurface { space } => format!(
             "--method bezier works on the surfaces sphere, hyperbolic and lorentzian, not on {space}"

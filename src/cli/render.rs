@@ -7,8 +7,8 @@ use slerpscope::render::figures;
 use slerpscope::render::plot::{Plot, Series};
 use slerpscope::render::scene::{self, CurveSpec, SceneFile, SurfaceSpec};
 use slerpscope::render::{limits, picture, Painter};
-use slerpscope::velocity::{angular_velocity, Metric};
 use slerpscope::Space;
+use slerpscope::{angular_velocity, Metric};
 use std::path::{Path, PathBuf};
 use std::time::Instant;
 

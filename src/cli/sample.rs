@@ -3,7 +3,7 @@
 use super::output::{write_atomically, Destination};
 use super::CurveArgs;
 use clap::Args;
-use slerpscope::curve::sample_chunked;
+use slerpscope::sample_chunked;
 use slerpscope::{Coords, Metric};
 use std::io::Write;
 use std::path::PathBuf;
@@ -92,7 +92,7 @@ fn gpu_chunks(req: &super::CurveRequest, sink: &mut Sink) -> Result<(), String> 
     let gpu = slerpscope::env::gpu()?;
     let ev = Evaluator::new(&gpu);
     let curve = EvalCurve {
-        curve: req.curve.as_ref(),
+        curve: &req.curve,
         plan: &req.plan,
         reference: glam::DVec3::Z,
         stereographic: false,

@@ -19,26 +19,6 @@ pub fn mul(space: Space, a: &Coords, b: &Coords) -> Coords {
     }
 }
 
-/// `a⁻¹`: on the point spaces `−p` (S², H₀²) or `p` (S₁²), as squad uses them.
-pub fn inverse(space: Space, a: &Coords) -> Result<Coords> {
-    if space.is_minkowski() {
-        SplitQuaternion::from_array(*a)
-            .inverse()
-            .map(|q| q.to_array())
-    } else {
-        Quaternion::from_array(*a).inverse().map(|q| q.to_array())
-    }
-}
-
-/// `log a` (principal; errors where none exists).
-pub fn log(space: Space, a: &Coords) -> Result<Coords> {
-    if space.is_minkowski() {
-        SplitQuaternion::from_array(*a).log().map(|q| q.to_array())
-    } else {
-        Quaternion::from_array(*a).log().map(|q| q.to_array())
-    }
-}
-
 /// `exp a`.
 #[inline]
 pub fn exp(space: Space, a: &Coords) -> Coords {

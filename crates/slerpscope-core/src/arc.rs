@@ -40,6 +40,29 @@ impl Regime {
         }
     }
 
+    /// `ι²` of the generalised complex numbers `a + ι b` of the regime: `−1` (complex),
+    /// `0` (dual) or `+1` (split-complex, 3.19–3.25). The one encoding of the regime as a
+    /// number: the De Moivre step [`Regime::mul`] and the dense kernels read it from here.
+    #[inline]
+    pub const fn iota_squared(self) -> f64 {
+        match self {
+            Regime::Elliptic => -1.0,
+            Regime::Parabolic => 0.0,
+            Regime::Hyperbolic => 1.0,
+        }
+    }
+
+    /// The regime's code in the GPU tables: `0` elliptic, `1` parabolic, `2` hyperbolic
+    /// (`ι² + 1`).
+    #[inline]
+    pub const fn code(self) -> u32 {
+        match self {
+            Regime::Elliptic => 0,
+            Regime::Parabolic => 1,
+            Regime::Hyperbolic => 2,
+        }
+    }
+
     /// The generalised `(cos x, sin x)`: `(cos, sin)`, `(1, x)` (dual numbers) or
     /// `(cosh, sinh)`.
     #[inline]
@@ -59,11 +82,7 @@ impl Regime {
     /// step `Zᵏ⁺¹ = Zᵏ Z`.
     #[inline]
     pub fn mul(self, a: (f64, f64), b: (f64, f64)) -> (f64, f64) {
-        let sq = match self {
-            Regime::Elliptic => -1.0,
-            Regime::Parabolic => 0.0,
-            Regime::Hyperbolic => 1.0,
-        };
+        let sq = self.iota_squared();
         (a.0 * b.0 + sq * a.1 * b.1, a.0 * b.1 + a.1 * b.0)
     }
 }
@@ -114,24 +133,24 @@ impl ArcError {
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct Arc {
     /// The space of both points.
-    pub space: Space,
+    space: Space,
     /// Start point.
-    pub q0: Coords,
+    q0: Coords,
     /// End point, after the shortest-path sign flip where one was made.
-    pub q1: Coords,
+    q1: Coords,
     /// `c = ⟨q₀,q₁⟩/κ` (after the flip), rounded from the double-length value used inside.
-    pub c: f64,
+    c: f64,
     /// The tangent `u = q₁ − c q₀`.
-    pub u: Coords,
+    u: Coords,
     /// `‖u‖ = √|⟨u,u⟩|`.
-    pub norm_u: f64,
+    norm_u: f64,
     /// The regime, by the sign of `κ⟨u,u⟩` as computed.
-    pub regime: Regime,
+    regime: Regime,
     /// `θ` (elliptic), `φ` (hyperbolic) or `1` (parabolic: the dual-number "angle" for which
     /// [`Regime::trig`] gives `(1, h)`).
-    pub angle: f64,
+    angle: f64,
     /// Whether `q1` was negated (groups only, when `c < 0`).
-    pub flipped: bool,
+    flipped: bool,
     /// The unit tangent `u/‖u‖` (elliptic), `u` (parabolic), unused (hyperbolic).
     e1: Coords,
     /// `(cos θ, sin θ)`, `(cosh φ, sinh φ)` or `(1, 1)`: [`Regime::trig`] of the angle.
@@ -297,6 +316,89 @@ impl Arc {
             s1,
             cone,
         })
+    }
+
+    /// The space of both points.
+    #[inline]
+    pub fn space(&self) -> Space {
+        self.space
+    }
+
+    /// The start point `q₀`.
+    #[inline]
+    pub fn q0(&self) -> Coords {
+        self.q0
+    }
+
+    /// The end point `q₁`, after the shortest-path sign flip where one was made.
+    #[inline]
+    pub fn q1(&self) -> Coords {
+        self.q1
+    }
+
+    /// `c = ⟨q₀,q₁⟩/κ` (after the flip), rounded from the double-length value used inside.
+    #[inline]
+    pub fn c(&self) -> f64 {
+        self.c
+    }
+
+    /// The tangent `u = q₁ − c q₀`.
+    #[inline]
+    pub fn u(&self) -> Coords {
+        self.u
+    }
+
+    /// `‖u‖ = √|⟨u,u⟩|`.
+    #[inline]
+    pub fn norm_u(&self) -> f64 {
+        self.norm_u
+    }
+
+    /// The regime, by the sign of `κ⟨u,u⟩` as computed.
+    #[inline]
+    pub fn regime(&self) -> Regime {
+        self.regime
+    }
+
+    /// `θ` (elliptic), `φ` (hyperbolic) or `1` (parabolic: the dual-number "angle" for which
+    /// [`Regime::trig`] gives `(1, h)`).
+    #[inline]
+    pub fn angle(&self) -> f64 {
+        self.angle
+    }
+
+    /// `S(θ)`: `sin θ`, `sinh φ` or `1` (parabolic), the divisor of the tangent in the closed
+    /// form `q(h) = C(hθ) q₀ + S(hθ)/S(θ) u`.
+    #[inline]
+    pub fn sin_angle(&self) -> f64 {
+        self.s1
+    }
+
+    /// Whether `q1` was negated (groups only, when `c < 0`).
+    #[inline]
+    pub fn flipped(&self) -> bool {
+        self.flipped
+    }
+
+    /// `dq/dh` in closed form: with `(C, S)` the generalised cosine and sine of the regime
+    /// (`C′ = ι² S`, `S′ = C`), `q′(h) = θ (ι² S(hθ) q₀ + C(hθ) u/S(θ))` — the derivative of
+    /// (2.10)/(3.11); `u` itself for a parabolic arc.
+    ///
+    /// ```
+    /// use slerpscope_core::{Arc, Space};
+    /// let a = Arc::new(Space::Sphere, [0.0, 1.0, 0.0, 0.0], [0.0, 0.0, 1.0, 0.0]).unwrap();
+    /// let d = a.derivative(0.0);
+    /// assert!((d[2] - std::f64::consts::FRAC_PI_2).abs() < 1e-15 && d[1] == 0.0);
+    /// ```
+    pub fn derivative(&self, h: f64) -> Coords {
+        let (ch, sh) = self.regime.trig(h * self.angle);
+        let k = self.angle;
+        axpy(
+            k * self.regime.iota_squared() * sh,
+            &self.q0,
+            k * ch / self.s1,
+            &self.u,
+        )
     }
 
     /// The length of the arc in the metric of the space: `θ`, `φ`, or 0 for a null arc.

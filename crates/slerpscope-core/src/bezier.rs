@@ -355,7 +355,7 @@ impl Curve for Bezier {
     fn keys(&self) -> &[Coords] {
         &self.keys
     }
-    fn eval(&self, segment: usize, h: f64) -> Result<Coords> {
+    fn eval_segment(&self, segment: usize, h: f64) -> Result<Coords> {
         let t = segment as f64 + h;
         // The spline starts and ends at the first and last keys: return them exactly.
         if t <= 0.0 {

@@ -16,8 +16,26 @@ use std::fmt;
 use std::ops::Range;
 use std::str::FromStr;
 
-/// A curve through keys of one space (the `ParamCurve` of this crate).
-pub trait Curve: std::any::Any {
+/// A curve through keys of one space, in the manner of kurbo's `ParamCurve`: a point for
+/// every global parameter `t ∈ [0, K−1]`, with segment `i` the part `t ∈ [i, i+1]`.
+///
+/// ```
+/// use slerpscope_core::{build_curve, Curve, Method, Point, Space, Variant};
+/// let keys = Point::parse_keys(Space::Sphere, &[vec![1.0, 0.0, 0.0], vec![0.0, 1.0, 0.0]], false)?;
+/// let curve = build_curve(Method::Slerp, &keys, Variant::default())?;
+/// assert_eq!(curve.segment_count(), 1);
+/// assert_eq!(curve.start(), keys[0].coords());
+/// assert_eq!(curve.eval(1.0)?, curve.end());
+/// // the quarter circle at its middle, with the speed θ = π/2 along z−y
+/// let h = std::f64::consts::FRAC_1_SQRT_2;
+/// let mid = curve.eval(0.5)?;
+/// assert!((mid[1] - h).abs() < 1e-15 && (mid[2] - h).abs() < 1e-15);
+/// let d = curve.deriv(0.5).unwrap();
+/// let speed = std::f64::consts::FRAC_PI_2;
+/// assert!((d[1] + speed * h).abs() < 1e-15 && (d[2] - speed * h).abs() < 1e-15);
+/// # Ok::<(), slerpscope_core::Error>(())
+/// ```
+pub trait Curve {
     /// The space the curve lies in.
     fn space(&self) -> Space;
     /// The keys as the curve uses them (group keys sign-fixed).
@@ -27,10 +45,20 @@ pub trait Curve: std::any::Any {
         self.keys().len() - 1
     }
     /// The point at local parameter `h ∈ [0, 1]` of `segment`.
-    fn eval(&self, segment: usize, h: f64) -> Result<Coords>;
+    ///
+    /// # Errors
+    /// Where the curve has no point in f64 (squad's outer slerp between points no geodesic
+    /// joins, the chapter-4 curve leaving its chart).
+    ///
+    /// # Panics
+    /// If `segment ≥ segment_count()`.
+    fn eval_segment(&self, segment: usize, h: f64) -> Result<Coords>;
     /// Samples `k ∈ range` of `segment` at `h = k/n`, appended to `out` in order
     /// (`range.end ≤ n + 1`). The default evaluates each point; curves override it with their
     /// dense methods.
+    ///
+    /// # Errors
+    /// As [`Curve::eval_segment`].
     fn sample_range(
         &self,
         segment: usize,
@@ -39,16 +67,178 @@ pub trait Curve: std::any::Any {
         out: &mut Vec<Coords>,
     ) -> Result<()> {
         for k in range {
-            out.push(self.eval(segment, k as f64 / n as f64)?);
+            out.push(self.eval_segment(segment, k as f64 / n as f64)?);
         }
         Ok(())
     }
-    /// The point at global parameter `t ∈ [0, K−1]` (clamped).
-    fn eval_global(&self, t: f64) -> Result<Coords> {
-        let m = self.segment_count();
-        let t = t.clamp(0.0, m as f64);
-        let i = (t.floor() as usize).min(m - 1);
-        self.eval(i, t - i as f64)
+    /// The point at global parameter `t ∈ [0, K−1]` (clamped): local parameter `t − i` of
+    /// segment `i = ⌊t⌋` (the last segment at `t = K − 1`).
+    ///
+    /// # Errors
+    /// As [`Curve::eval_segment`].
+    fn eval(&self, t: f64) -> Result<Coords> {
+        let (i, h) = split_parameter(self.segment_count(), t);
+        self.eval_segment(i, h)
+    }
+    /// The first key: the curve's point at `t = 0`.
+    fn start(&self) -> Coords {
+        self.keys()[0]
+    }
+    /// The last key: the curve's point at `t = K − 1`.
+    fn end(&self) -> Coords {
+        self.keys()[self.keys().len() - 1]
+    }
+    /// The derivative `dq/dt` at global parameter `t` (clamped; at a key, that of the segment
+    /// that starts there), where the curve has it in closed form; `None` otherwise. The
+    /// default has none.
+    fn deriv(&self, t: f64) -> Option<Coords> {
+        let _ = t;
+        None
+    }
+}
+
+/// `(i, h)` with `t = i + h` for a curve of `m` segments: `t` clamped to `[0, m]`, the last
+/// segment at `t = m`.
+pub(crate) fn split_parameter(m: usize, t: f64) -> (usize, f64) {
+    let t = t.clamp(0.0, m as f64);
+    let i = (t.floor() as usize).min(m - 1);
+    (i, t - i as f64)
+}
+
+/// One of the curves [`build_curve`] makes, as a value: what a caller (the GPU path among
+/// them) matches on to reach a curve's parts.
+#[derive(Clone, Debug)]
+pub enum AnyCurve {
+    /// [`Method::Slerp`].
+    Slerp(PiecewiseSlerp),
+    /// [`Method::Squad`].
+    Squad(Squad),
+    /// [`Method::Bezier`].
+    Bezier(Bezier),
+}
+
+impl AnyCurve {
+    /// The method that made the curve.
+    pub fn method(&self) -> Method {
+        match self {
+            AnyCurve::Slerp(_) => Method::Slerp,
+            AnyCurve::Squad(_) => Method::Squad,
+            AnyCurve::Bezier(_) => Method::Bezier,
+        }
+    }
+
+    // The trait's methods, callable without importing [`Curve`] (as on a `Box<dyn Curve>`).
+
+    /// [`Curve::space`].
+    pub fn space(&self) -> Space {
+        self.inner().space()
+    }
+    /// [`Curve::keys`].
+    pub fn keys(&self) -> &[Coords] {
+        self.inner().keys()
+    }
+    /// [`Curve::segment_count`].
+    pub fn segment_count(&self) -> usize {
+        self.inner().segment_count()
+    }
+    /// [`Curve::eval_segment`].
+    ///
+    /// # Errors
+    /// As [`Curve::eval_segment`].
+    ///
+    /// # Panics
+    /// If `segment ≥ segment_count()`.
+    pub fn eval_segment(&self, segment: usize, h: f64) -> Result<Coords> {
+        self.inner().eval_segment(segment, h)
+    }
+    /// [`Curve::eval`].
+    ///
+    /// # Errors
+    /// As [`Curve::eval_segment`].
+    pub fn eval(&self, t: f64) -> Result<Coords> {
+        self.inner().eval(t)
+    }
+    /// [`Curve::start`].
+    pub fn start(&self) -> Coords {
+        self.inner().start()
+    }
+    /// [`Curve::end`].
+    pub fn end(&self) -> Coords {
+        self.inner().end()
+    }
+    /// [`Curve::deriv`].
+    pub fn deriv(&self, t: f64) -> Option<Coords> {
+        self.inner().deriv(t)
+    }
+
+    fn inner(&self) -> &dyn Curve {
+        match self {
+            AnyCurve::Slerp(c) => c,
+            AnyCurve::Squad(c) => c,
+            AnyCurve::Bezier(c) => c,
+        }
+    }
+}
+
+impl From<PiecewiseSlerp> for AnyCurve {
+    fn from(c: PiecewiseSlerp) -> Self {
+        AnyCurve::Slerp(c)
+    }
+}
+
+impl From<Squad> for AnyCurve {
+    fn from(c: Squad) -> Self {
+        AnyCurve::Squad(c)
+    }
+}
+
+impl From<Bezier> for AnyCurve {
+    fn from(c: Bezier) -> Self {
+        AnyCurve::Bezier(c)
+    }
+}
+
+/// `curve.as_ref()` gives the curve as a trait object, as it did when [`build_curve`]
+/// returned a box.
+impl AsRef<dyn Curve> for AnyCurve {
+    fn as_ref(&self) -> &(dyn Curve + 'static) {
+        self
+    }
+}
+
+impl Curve for AnyCurve {
+    fn space(&self) -> Space {
+        self.inner().space()
+    }
+    fn keys(&self) -> &[Coords] {
+        self.inner().keys()
+    }
+    fn segment_count(&self) -> usize {
+        self.inner().segment_count()
+    }
+    fn eval_segment(&self, segment: usize, h: f64) -> Result<Coords> {
+        self.inner().eval_segment(segment, h)
+    }
+    fn sample_range(
+        &self,
+        segment: usize,
+        n: usize,
+        range: Range<usize>,
+        out: &mut Vec<Coords>,
+    ) -> Result<()> {
+        self.inner().sample_range(segment, n, range, out)
+    }
+    fn eval(&self, t: f64) -> Result<Coords> {
+        self.inner().eval(t)
+    }
+    fn start(&self) -> Coords {
+        self.inner().start()
+    }
+    fn end(&self) -> Coords {
+        self.inner().end()
+    }
+    fn deriv(&self, t: f64) -> Option<Coords> {
+        self.inner().deriv(t)
     }
 }
 
@@ -137,8 +327,13 @@ impl Curve for PiecewiseSlerp {
     fn keys(&self) -> &[Coords] {
         &self.keys
     }
-    fn eval(&self, segment: usize, h: f64) -> Result<Coords> {
+    fn eval_segment(&self, segment: usize, h: f64) -> Result<Coords> {
         Ok(crate::slerp::eval_arc(&self.arcs[segment], self.variant, h))
+    }
+    /// `dq/dt` of the segment's geodesic in closed form ([`Arc::derivative`]).
+    fn deriv(&self, t: f64) -> Option<Coords> {
+        let (i, h) = split_parameter(self.arcs.len(), t);
+        Some(self.arcs[i].derivative(h))
     }
     fn sample_range(
         &self,
@@ -172,11 +367,14 @@ pub(crate) fn check_keys(keys: &[Point]) -> Result<Space> {
 }
 
 /// Builds the curve of `method` through `keys`.
-pub fn build_curve(method: Method, keys: &[Point], variant: Variant) -> Result<Box<dyn Curve>> {
+///
+/// # Errors
+/// Those of [`PiecewiseSlerp::new`], [`Squad::new`] and [`Bezier::new`].
+pub fn build_curve(method: Method, keys: &[Point], variant: Variant) -> Result<AnyCurve> {
     Ok(match method {
-        Method::Slerp => Box::new(PiecewiseSlerp::new(keys, variant)?),
-        Method::Squad => Box::new(Squad::new(keys, variant)?),
-        Method::Bezier => Box::new(Bezier::new(keys, variant)?),
+        Method::Slerp => AnyCurve::Slerp(PiecewiseSlerp::new(keys, variant)?),
+        Method::Squad => AnyCurve::Squad(Squad::new(keys, variant)?),
+        Method::Bezier => AnyCurve::Bezier(Bezier::new(keys, variant)?),
     })
 }
 

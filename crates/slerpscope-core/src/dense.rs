@@ -168,18 +168,18 @@ pub struct DenseArc {
 
 impl DenseArc {
     pub fn new(arc: &Arc, n: usize) -> DenseArc {
-        let s1 = arc.regime.trig(arc.angle).1;
+        let s1 = arc.regime().trig(arc.angle()).1;
         DenseArc {
-            q0: arc.q0,
-            us: arc.u.map(|v| v / s1),
-            sigma: match arc.regime {
+            q0: arc.q0(),
+            us: arc.u().map(|v| v / s1),
+            sigma: match arc.regime() {
                 Regime::Elliptic => -1.0,
                 Regime::Parabolic => 0.0,
                 Regime::Hyperbolic => 1.0,
             },
-            regime: arc.regime,
-            delta: arc.angle / n as f64,
-            end: arc.q1,
+            regime: arc.regime(),
+            delta: arc.angle() / n as f64,
+            end: arc.q1(),
             n,
         }
     }

@@ -21,30 +21,38 @@
 //! # Ok::<(), slerpscope_core::Error>(())
 //! ```
 
-pub mod algebra;
-pub mod arc;
-pub mod bezier;
-pub mod curve;
+mod algebra;
+mod arc;
+mod bezier;
+mod curve;
+/// The dense eight-lane kernels: long runs of slerp and squad samples written straight into
+/// a slice of f32 or f64 quaternions. A module of its own because its names (`LANES`,
+/// `reference`, `slerp_into`, …) only make sense next to each other.
 #[cfg(feature = "simd")]
 pub mod dense;
-pub mod error;
-pub mod minkowski;
+mod error;
+mod minkowski;
 mod num;
-pub mod quaternion;
-pub mod rotation;
-pub mod slerp;
-pub mod space;
-pub mod split;
-pub mod squad;
-pub mod velocity;
+mod quaternion;
+mod rotation;
+mod slerp;
+mod space;
+mod split;
+mod squad;
+mod velocity;
 
-pub use arc::{Arc, Regime};
+pub use arc::{Arc, ArcError, Power, Regime, ANTIPODAL_TOLERANCE};
 pub use bezier::{Bezier, Chart, Spline};
-pub use curve::{build_curve, key_lengths, sample, Curve, Method, PiecewiseSlerp, SamplePlan};
-pub use error::{fmt_num, Error, Result};
+pub use curve::{
+    build_curve, check_samples, key_lengths, sample, sample_chunked, AnyCurve, Curve, Method,
+    PiecewiseSlerp, SamplePlan, MAX_SAMPLES,
+};
+pub use error::{fmt_num, Advice, Error, Result};
+pub use minkowski::{lorentz_cross, lorentz_dot, Character};
 pub use quaternion::Quaternion;
-pub use slerp::Variant;
-pub use space::{Coords, Point, Space};
-pub use split::SplitQuaternion;
-pub use squad::Squad;
+pub use rotation::{slerp, slerp_f32, slerp_samples, slerp_variant, try_slerp, SquadCurve};
+pub use slerp::{eval_arc, fix_signs, sample_arc, Variant, RESEED_BLOCK};
+pub use space::{format_coords, Coords, Point, Space, KEY_TOLERANCE, MINKOWSKI_LIMIT};
+pub use split::{Polar, SplitQuaternion};
+pub use squad::{inner_quadrangle_points, Squad};
 pub use velocity::{angular_velocity, Metric};

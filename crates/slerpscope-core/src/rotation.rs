@@ -6,15 +6,15 @@
 //!
 //! ```
 //! use glam::DQuat;
-//! use slerpscope_core::rotation;
+//! use slerpscope_core::{slerp, SquadCurve};
 //! let a = DQuat::IDENTITY;
 //! let b = DQuat::from_rotation_z(std::f64::consts::FRAC_PI_2);
-//! let m = rotation::slerp(a, b, 0.5);
+//! let m = slerp(a, b, 0.5);
 //! assert!(m.abs_diff_eq(DQuat::from_rotation_z(std::f64::consts::FRAC_PI_4), 1e-15));
 //! // the shortest path: −b is the same rotation as b
-//! assert!(rotation::slerp(a, -b, 0.5).abs_diff_eq(m, 1e-15));
+//! assert!(slerp(a, -b, 0.5).abs_diff_eq(m, 1e-15));
 //! // squad through three keys (the README's example)
-//! let curve = rotation::SquadCurve::new(&[a, b, DQuat::from_rotation_x(1.0)])?;
+//! let curve = SquadCurve::new(&[a, b, DQuat::from_rotation_x(1.0)])?;
 //! let q = curve.eval(1.5)?; // C¹ at every key
 //! assert!((q.length() - 1.0).abs() < 1e-15);
 //! # Ok::<(), slerpscope_core::Error>(())
@@ -69,7 +69,7 @@ fn arc(q0: DQuat, q1: DQuat) -> Result<Arc> {
 /// # Panics
 /// If `q0` or `q1` is zero or not finite. See [`try_slerp`] for a `Result`.
 pub fn slerp(q0: DQuat, q1: DQuat, t: f64) -> DQuat {
-    try_slerp(q0, q1, t).unwrap_or_else(|e| panic!("rotation::slerp: {e}"))
+    try_slerp(q0, q1, t).unwrap_or_else(|e| panic!("slerp: {e}"))
 }
 
 /// [`slerp`] that returns the error instead of panicking.
@@ -114,7 +114,7 @@ pub fn slerp_samples(q0: DQuat, q1: DQuat, out: &mut [DQuat]) -> Result<()> {
     let a = arc(q0, q1)?;
     match out.len() {
         0 => {}
-        1 => out[0] = quat(&a.q0),
+        1 => out[0] = quat(&a.q0()),
         len => {
             let n = len - 1;
             let mut pts = Vec::with_capacity(len);
@@ -133,7 +133,7 @@ pub fn slerp_samples(q0: DQuat, q1: DQuat, out: &mut [DQuat]) -> Result<()> {
 ///
 /// ```
 /// use glam::DQuat;
-/// use slerpscope_core::rotation::SquadCurve;
+/// use slerpscope_core::SquadCurve;
 /// let keys = [
 ///     DQuat::IDENTITY,
 ///     DQuat::from_rotation_x(1.0),
@@ -186,7 +186,7 @@ impl SquadCurve {
                 crate::error::fmt_num(t)
             )));
         }
-        self.squad.eval_global(t).map(|c| quat(&c))
+        self.squad.eval(t).map(|c| quat(&c))
     }
 }
 

@@ -108,18 +108,18 @@ struct DefinitionArc {
 impl DefinitionArc {
     fn new(arc: &Arc) -> DefinitionArc {
         DefinitionArc {
-            space: arc.space,
-            q0: arc.q0,
-            q1: arc.q1,
-            log01: algebra::log_quotient_accurate(arc.space, &arc.q0, &arc.q1),
-            log10: algebra::log_quotient_accurate(arc.space, &arc.q1, &arc.q0),
-            phi: if arc.regime == Regime::Hyperbolic {
-                arc.angle
+            space: arc.space(),
+            q0: arc.q0(),
+            q1: arc.q1(),
+            log01: algebra::log_quotient_accurate(arc.space(), &arc.q0(), &arc.q1()),
+            log10: algebra::log_quotient_accurate(arc.space(), &arc.q1(), &arc.q0()),
+            phi: if arc.regime() == Regime::Hyperbolic {
+                arc.angle()
             } else {
                 0.0
             },
-            ln_n0: arc.q0.iter().map(|v| v * v).sum::<f64>().ln() * 0.5,
-            ln_n1: arc.q1.iter().map(|v| v * v).sum::<f64>().ln() * 0.5,
+            ln_n0: arc.q0().iter().map(|v| v * v).sum::<f64>().ln() * 0.5,
+            ln_n1: arc.q1().iter().map(|v| v * v).sum::<f64>().ln() * 0.5,
         }
     }
 
@@ -162,13 +162,13 @@ struct SineArc {
 
 impl SineArc {
     fn new(arc: &Arc) -> SineArc {
-        let split = arc.regime == Regime::Elliptic && arc.c < 0.0;
+        let split = arc.regime() == Regime::Elliptic && arc.c() < 0.0;
         SineArc {
-            r: arc.regime,
-            q0: arc.q0,
-            q1: arc.q1,
-            angle: arc.angle,
-            mid: split.then(|| arc.point(arc.power(0.5 * arc.angle))),
+            r: arc.regime(),
+            q0: arc.q0(),
+            q1: arc.q1(),
+            angle: arc.angle(),
+            mid: split.then(|| arc.point(arc.power(0.5 * arc.angle()))),
         }
     }
 
@@ -223,11 +223,11 @@ pub fn sample_arc(
             out.extend(range.map(|k| s.eval(k as f64 * inv_n)));
         }
         Variant::GramSchmidt => {
-            let step = arc.angle * inv_n;
+            let step = arc.angle() * inv_n;
             out.extend(range.map(|k| arc.point(arc.power(k as f64 * step))));
         }
         Variant::DeMoivre => {
-            let step = arc.angle * inv_n;
+            let step = arc.angle() * inv_n;
             let z = arc.power(step);
             let mut zk = arc.power(0.0);
             for k in range {
@@ -248,7 +248,7 @@ pub fn sample_arc(
 /// samples projected onto their quadric, and the end points replaced by the keys themselves.
 #[inline]
 fn finish(arc: &Arc, pts: &mut [Coords], starts: bool, ends: bool) {
-    let space = arc.space;
+    let space = arc.space();
     if !space.is_group() {
         for p in pts.iter_mut() {
             p[0] = 0.0;
@@ -266,12 +266,12 @@ fn finish(arc: &Arc, pts: &mut [Coords], starts: bool, ends: bool) {
     }
     if starts {
         if let Some(p) = pts.first_mut() {
-            *p = arc.q0;
+            *p = arc.q0();
         }
     }
     if ends {
         if let Some(p) = pts.last_mut() {
-            *p = arc.q1;
+            *p = arc.q1();
         }
     }
 }
@@ -280,7 +280,7 @@ fn finish(arc: &Arc, pts: &mut [Coords], starts: bool, ends: bool) {
 /// `q(n−j)` ([`Arc::mirrored_point`]). For a partial `range` only the powers it needs are
 /// formed.
 fn fast_de_moivre(arc: &Arc, n: usize, range: Range<usize>, out: &mut Vec<Coords>) {
-    let step = arc.angle / n as f64;
+    let step = arc.angle() / n as f64;
     let z = arc.power(step);
     let start = out.len();
     let len = range.len();
@@ -321,7 +321,7 @@ pub fn eval_arc(arc: &Arc, variant: Variant, h: f64) -> Coords {
     let mut p = [match variant {
         Variant::Definition => DefinitionArc::new(arc).eval(h),
         Variant::Sine => SineArc::new(arc).eval(h),
-        _ => arc.point(arc.power(h * arc.angle)),
+        _ => arc.point(arc.power(h * arc.angle())),
     }];
     finish(arc, &mut p, h == 0.0, h == 1.0);
     p[0]

@@ -137,7 +137,7 @@ impl Curve for Squad {
     fn keys(&self) -> &[Coords] {
         &self.keys
     }
-    fn eval(&self, segment: usize, h: f64) -> Result<Coords> {
+    fn eval_segment(&self, segment: usize, h: f64) -> Result<Coords> {
         let a = eval_arc(&self.key_arcs[segment], self.variant, h);
         let b = eval_arc(&self.inner_arcs[segment], self.variant, h);
         self.outer(segment, h, &a, &b)

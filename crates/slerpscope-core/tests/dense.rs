@@ -4,7 +4,7 @@
 //! stores give the same bits; squad; batches on several threads.
 
 use slerpscope_core::dense::{self, DenseArc, Isa};
-use slerpscope_core::slerp::{eval_arc, Variant};
+use slerpscope_core::{eval_arc, Variant};
 use slerpscope_core::{Arc, Coords, Curve, Point, Space, Squad};
 
 fn arcs() -> Vec<(&'static str, Arc)> {
@@ -266,7 +266,7 @@ fn dense_squad_matches_squad() {
                 let mut o32 = vec![[0.0f32; 4]; n + 1];
                 dense::squad_with(Isa::detect(), &sq, i, n, &mut o32).unwrap();
                 for k in 0..=n {
-                    let r = sq.eval(i, k as f64 / n as f64).unwrap();
+                    let r = sq.eval_segment(i, k as f64 / n as f64).unwrap();
                     let e = (0..4).map(|c| (o[k][c] - r[c]).abs()).fold(0.0, f64::max);
                     let e32 = (0..4)
                         .map(|c| (o32[k][c] as f64 - r[c]).abs())

@@ -4,7 +4,7 @@
 //! geodesics (great circles, hyperbolas in the plane of the keys).
 
 use glam::{DQuat, DVec3};
-use slerpscope_core::curve::sample;
+use slerpscope_core::sample;
 use slerpscope_core::{
     build_curve, Method, Point, Quaternion, SamplePlan, Space, SplitQuaternion, Variant,
 };

@@ -3,8 +3,8 @@
 //! distances up to 50.
 
 use proptest::prelude::*;
-use slerpscope_core::slerp::sample_arc;
-use slerpscope_core::squad::Squad;
+use slerpscope_core::sample_arc;
+use slerpscope_core::Squad;
 use slerpscope_core::{
     build_curve, Arc, Bezier, Coords, Curve, Method, Point, SamplePlan, Space, SplitQuaternion,
     Variant,
@@ -228,11 +228,11 @@ fn pair(space: Space, mode: Mode, r: [f64; 8]) -> Option<(Coords, Coords)> {
 /// formed in double length.)
 fn scale(arc: &Arc, h: f64) -> f64 {
     let (a, b) = arc.coefficients(h);
-    let s = norm_e(&arc.q0) * a.abs()
-        + norm_e(&arc.u) * b.abs()
-        + norm_e(&arc.q0)
-        + norm_e(&arc.q1) * b.abs();
-    s.max(norm_e(&arc.q0) * norm_e(&arc.q1))
+    let s = norm_e(&arc.q0()) * a.abs()
+        + norm_e(&arc.u()) * b.abs()
+        + norm_e(&arc.q0())
+        + norm_e(&arc.q1()) * b.abs();
+    s.max(norm_e(&arc.q0()) * norm_e(&arc.q1()))
 }
 
 proptest! {
@@ -266,8 +266,8 @@ proptest! {
         for (vi, s) in all.iter().enumerate() {
             let v = Variant::ALL[vi];
             prop_assert_eq!(s.len(), n + 1);
-            prop_assert!(max_diff(&s[0], &arc.q0) <= 1e-15 * norm_e(&arc.q0), "{} start", v);
-            prop_assert!(max_diff(&s[n], &arc.q1) <= 1e-12 * scale(&arc, 1.0), "{} end {:?} {:?}", v, s[n], arc.q1);
+            prop_assert!(max_diff(&s[0], &arc.q0()) <= 1e-15 * norm_e(&arc.q0()), "{} start", v);
+            prop_assert!(max_diff(&s[n], &arc.q1()) <= 1e-12 * scale(&arc, 1.0), "{} end {:?} {:?}", v, s[n], arc.q1());
             for (k, p) in s.iter().enumerate() {
                 prop_assert!(p.iter().all(|x| x.is_finite()));
                 let h = k as f64 / n as f64;
@@ -296,9 +296,9 @@ proptest! {
                 return Ok(());
             }
         };
-        let c = space.form(&arc.q0, &arc.q1) / space.kappa();
+        let c = space.form(&arc.q0(), &arc.q1()) / space.kappa();
         let (sigma, a2) = if c < 1.0 { (-1.0, c.acos().powi(2)) } else { (1.0, c.acosh().powi(2)) };
-        let q = |h: f64| slerpscope_core::slerp::eval_arc(&arc, Variant::Definition, h);
+        let q = |h: f64| slerpscope_core::eval_arc(&arc, Variant::Definition, h);
         let dh = 1e-3;
         let (qm, q0, qp) = (q(h - dh), q(h), q(h + dh));
         let tol = (1e-6 + a2 * a2 * dh * dh) * norm_e(&q0) + 1e-9 * norm_e(&q0) * a2.max(1.0);
@@ -333,15 +333,15 @@ proptest! {
         let big = fixed.iter().chain(squad.inner_points()).map(norm_e).fold(1.0, f64::max);
         let mut broken = vec![false; k - 1];
         for i in 0..k - 1 {
-            let a = squad.eval(i, 0.0);
-            let b = squad.eval(i, 1.0);
+            let a = squad.eval_segment(i, 0.0);
+            let b = squad.eval_segment(i, 1.0);
             prop_assert!(a.is_ok() && b.is_ok(), "{space}: squad fails at a key: {a:?} {b:?}");
             let (a, b) = (a.unwrap(), b.unwrap());
             let s = norm_e(&fixed[i]).max(norm_e(&fixed[i + 1]));
             prop_assert!(max_diff(&a, &fixed[i]) <= 1e-12 * s);
             prop_assert!(max_diff(&b, &fixed[i + 1]) <= 1e-11 * s * s, "{space} end of {i}: {b:?} {:?}", fixed[i + 1]);
             for j in 0..=8 {
-                match squad.eval(i, j as f64 / 8.0) {
+                match squad.eval_segment(i, j as f64 / 8.0) {
                     Ok(p) => prop_assert!(on_quadric_within(space, &p, 1e-12 * big * big), "{space} {p:?}"),
                     Err(e) => {
                         // the outer slerp between the inner curves may have no geodesic there
@@ -430,11 +430,14 @@ fn documented_squad_refusal(space: Space, e: &str) -> bool {
 /// by Richardson-extrapolated one-sided differences (error O(d²)).
 fn one_sided_derivatives(curve: &dyn Curve, i: usize) -> Option<(Coords, Coords)> {
     let d = 1e-4;
-    let q = curve.eval(i, 0.0).ok()?;
-    let (r1, r2) = (curve.eval(i, d).ok()?, curve.eval(i, 2.0 * d).ok()?);
+    let q = curve.eval_segment(i, 0.0).ok()?;
+    let (r1, r2) = (
+        curve.eval_segment(i, d).ok()?,
+        curve.eval_segment(i, 2.0 * d).ok()?,
+    );
     let (l1, l2) = (
-        curve.eval(i - 1, 1.0 - d).ok()?,
-        curve.eval(i - 1, 1.0 - 2.0 * d).ok()?,
+        curve.eval_segment(i - 1, 1.0 - d).ok()?,
+        curve.eval_segment(i - 1, 1.0 - 2.0 * d).ok()?,
     );
     let right = [0, 1, 2, 3].map(|c| 2.0 * (r1[c] - q[c]) / d - (r2[c] - q[c]) / (2.0 * d));
     let left = [0, 1, 2, 3].map(|c| 2.0 * (q[c] - l1[c]) / d - (q[c] - l2[c]) / (2.0 * d));
@@ -604,12 +607,12 @@ proptest! {
         let size = k.iter().fold(0.0f64, |m, v| m.max(v.abs()));
         match Point::new_or_normalized(space, &k[4 - space.dim()..], normalize) {
             Ok(p) => {
-                prop_assert!(size <= 1.01 * slerpscope_core::space::MINKOWSKI_LIMIT, "{space} t={t} accepted");
+                prop_assert!(size <= 1.01 * slerpscope_core::MINKOWSKI_LIMIT, "{space} t={t} accepted");
                 let c = p.coords();
                 prop_assert!(max_diff(&c, &k) <= 1e-9 * size, "{space} t={t}: {c:?} vs {k:?}");
             }
             Err(e) => {
-                prop_assert!(size > 0.99 * slerpscope_core::space::MINKOWSKI_LIMIT, "{space} t={t} refused: {e}");
+                prop_assert!(size > 0.99 * slerpscope_core::MINKOWSKI_LIMIT, "{space} t={t} refused: {e}");
                 // beyond 2²⁶ the f64 values of cosh t and sinh t may round to either side of
                 // each other: the key as given is then on the wrong side of the light cone
                 let wrong_side = size > 67_108_864.0 && e.contains("is not");

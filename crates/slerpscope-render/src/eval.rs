@@ -20,11 +20,7 @@ use super::gpu::Gpu;
 use super::scene_shader::CurvePoint;
 use bytemuck::{Pod, Zeroable};
 use glam::{DVec3, Vec3, Vec4};
-use slerpscope_core::arc::{Arc, Regime};
-use slerpscope_core::bezier::{Bezier, Chart};
-use slerpscope_core::curve::{Curve, PiecewiseSlerp, SamplePlan};
-use slerpscope_core::space::{Coords, Space};
-use slerpscope_core::squad::Squad;
+use slerpscope_core::{AnyCurve, Arc, Bezier, Chart, Coords, Regime, SamplePlan, Space};
 use std::sync::Arc as Shared;
 use wgpu::util::DeviceExt;
 
@@ -412,22 +408,14 @@ fn f4(c: &Coords) -> [f32; 4] {
     c.map(|v| v as f32)
 }
 
-fn regime_code(r: Regime) -> f32 {
-    match r {
-        Regime::Elliptic => 0.0,
-        Regime::Parabolic => 1.0,
-        Regime::Hyperbolic => 2.0,
-    }
-}
-
 fn pack_arc(arc: &Arc, n: usize) -> ArcGpu {
-    let s1 = arc.regime.trig(arc.angle).1;
+    let s1 = arc.sin_angle();
     ArcGpu {
-        q0: f4(&arc.q0),
-        u: f4(&arc.u),
+        q0: f4(&arc.q0()),
+        u: f4(&arc.u()),
         p: [
-            regime_code(arc.regime),
-            (arc.angle / n as f64) as f32,
+            arc.regime().code() as f32,
+            (arc.angle() / n as f64) as f32,
             (1.0 / s1) as f32,
             0.0,
         ],
@@ -435,16 +423,16 @@ fn pack_arc(arc: &Arc, n: usize) -> ArcGpu {
 }
 
 fn seed(arc: &Arc, n: usize, k0: u32) -> [f32; 2] {
-    let (c, s) = arc.regime.trig(k0 as f64 * arc.angle / n as f64);
+    let (c, s) = arc.regime().trig(k0 as f64 * arc.angle() / n as f64);
     [c as f32, s as f32]
 }
 
 /// How many samples a block of `arc` sampled `n` times may hold.
 fn block_limit(arc: &Arc, n: usize) -> u32 {
-    if arc.regime == Regime::Parabolic {
+    if arc.regime() == Regime::Parabolic {
         return BLOCK;
     }
-    let step = arc.angle / n as f64;
+    let step = arc.angle() / n as f64;
     if step <= 0.0 {
         BLOCK
     } else {
@@ -459,16 +447,11 @@ enum Parts<'a> {
     Bezier(&'a Bezier),
 }
 
-fn parts(curve: &dyn Curve) -> Result<Parts<'_>, String> {
-    let any: &dyn std::any::Any = curve;
-    if let Some(c) = any.downcast_ref::<PiecewiseSlerp>() {
-        Ok(Parts::Slerp(c.arcs()))
-    } else if let Some(c) = any.downcast_ref::<Squad>() {
-        Ok(Parts::Squad(c.key_arcs(), c.inner_arcs()))
-    } else if let Some(c) = any.downcast_ref::<Bezier>() {
-        Ok(Parts::Bezier(c))
-    } else {
-        Err("this kind of curve has no GPU kernel".into())
+fn parts(curve: &AnyCurve) -> Parts<'_> {
+    match curve {
+        AnyCurve::Slerp(c) => Parts::Slerp(c.arcs()),
+        AnyCurve::Squad(c) => Parts::Squad(c.key_arcs(), c.inner_arcs()),
+        AnyCurve::Bezier(c) => Parts::Bezier(c),
     }
 }
 
@@ -486,7 +469,7 @@ pub const GPU_MINKOWSKI_SQUAD_LIMIT: f64 = 2.4;
 /// on `split`, `hyperbolic` or `lorentzian` whose keys (for squad also its inner quadrangle
 /// points) lie beyond [`GPU_MINKOWSKI_LIMIT`] ([`GPU_MINKOWSKI_SQUAD_LIMIT`]). The renderer
 /// draws such curves from the CPU; `sample --backend gpu` refuses them.
-pub fn gpu_range_error(curve: &dyn Curve) -> Option<String> {
+pub fn gpu_range_error(curve: &AnyCurve) -> Option<String> {
     let space = curve.space();
     if !space.is_minkowski() {
         return None;
@@ -496,9 +479,13 @@ pub fn gpu_range_error(curve: &dyn Curve) -> Option<String> {
         .iter()
         .flat_map(|k| k.iter())
         .fold(0.0f64, |m, v| m.max(v.abs()));
-    let limit = if let Ok(Parts::Squad(_, inner)) = parts(curve) {
+    let limit = if let Parts::Squad(_, inner) = parts(curve) {
         for a in inner {
-            big = a.q0.iter().chain(&a.q1).fold(big, |m, v| m.max(v.abs()));
+            big = a
+                .q0()
+                .iter()
+                .chain(&a.q1())
+                .fold(big, |m, v| m.max(v.abs()));
         }
         GPU_MINKOWSKI_SQUAD_LIMIT
     } else {
@@ -515,7 +502,7 @@ pub fn gpu_range_error(curve: &dyn Curve) -> Option<String> {
 
 /// A curve to evaluate on the GPU.
 pub struct EvalCurve<'a> {
-    pub curve: &'a dyn Curve,
+    pub curve: &'a AnyCurve,
     pub plan: &'a SamplePlan,
     /// The reference point of a group space's trace (for [`Output::Points`]).
     pub reference: DVec3,
@@ -588,7 +575,7 @@ impl Tables {
             if let Some(why) = gpu_range_error(ec.curve) {
                 return Err(why);
             }
-            let p = parts(ec.curve)?;
+            let p = parts(ec.curve);
             let method = match p {
                 Parts::Slerp(_) => 0,
                 Parts::Squad(..) => 1,

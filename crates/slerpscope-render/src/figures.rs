@@ -10,9 +10,9 @@ use super::scene::{
     PALETTE,
 };
 use glam::DVec3;
-use slerpscope_core::arc::Arc;
-use slerpscope_core::slerp::{sample_arc, Variant};
-use slerpscope_core::velocity::{angular_velocity, Metric};
+use slerpscope_core::Arc;
+use slerpscope_core::{angular_velocity, Metric};
+use slerpscope_core::{sample_arc, Variant};
 use slerpscope_core::{Coords, Point, Space};
 
 /// What a panel is.

@@ -8,7 +8,7 @@ use super::renderer::{CurveSource, DrawList};
 use super::renderer::{Offscreen, Renderer, OFFSCREEN_FORMAT};
 use super::scene::{Built, GpuJob};
 use super::text::{text_width, Canvas};
-use slerpscope_core::curve::build_curve;
+use slerpscope_core::build_curve;
 
 /// A device with its offscreen renderer, reused for many pictures.
 pub struct Painter {
@@ -23,7 +23,7 @@ pub fn resolve_jobs(gpu: &Gpu, evaluator: &Evaluator, list: &DrawList) -> Result
     let run = |job: &GpuJob| -> Result<Vec<CurveSource>, String> {
         let curve = build_curve(job.method, &job.keys, job.variant).map_err(|e| e.to_string())?;
         let ec = EvalCurve {
-            curve: curve.as_ref(),
+            curve: &curve,
             plan: &job.plan,
             reference: job.reference,
             stereographic: job.stereographic,

@@ -31,8 +31,8 @@ use super::renderer::{CurveSource, DrawList};
 use super::scene_shader::CurvePoint;
 use glam::{DMat3, DVec3, Mat4, Vec3};
 use serde::Deserialize;
-use slerpscope_core::curve::{build_curve, key_lengths, sample, Curve, Method, SamplePlan};
-use slerpscope_core::velocity::{angular_velocity, Metric};
+use slerpscope_core::{angular_velocity, Metric};
+use slerpscope_core::{build_curve, key_lengths, sample, Curve, Method, SamplePlan};
 use slerpscope_core::{Bezier, Coords, Point, Quaternion, Space, SplitQuaternion, Squad, Variant};
 
 /// A scene as written in TOML.
@@ -338,7 +338,7 @@ fn bad(key: &str, msg: impl std::fmt::Display) -> String {
 /// A core error with its advice in the words of a scene file (`normalize = true`,
 /// `method = "bezier"`); the command line renames them for curves given as flags.
 pub fn in_scene_words(e: &slerpscope_core::Error) -> String {
-    use slerpscope_core::error::Advice;
+    use slerpscope_core::Advice;
     match e.advice() {
         Some(Advice::Normalize) => {
             format!("{e} (set normalize = true to project keys onto the quadric)")
@@ -966,7 +966,7 @@ pub fn build(file: &SceneFile) -> Result<Built, String> {
         .map_err(|e| bad(&key("samples"), e))?;
         let uniform = matches!(c.color_by.as_deref(), None | Some("none"));
         // Curves the f32 kernel cannot evaluate within its bound are drawn from the CPU.
-        let on_gpu = gpu && uniform && super::eval::gpu_range_error(curve.as_ref()).is_none();
+        let on_gpu = gpu && uniform && super::eval::gpu_range_error(&curve).is_none();
         // On the GPU the CPU keeps a coarse sampling only (camera, models, labels).
         let cpu_plan = if on_gpu && plan.counts().iter().any(|&n| n > 64) {
             SamplePlan::uniform(keys.len() - 1, 64).map_err(|e| bad(&key("samples"), e))?
