@@ -128,7 +128,7 @@ fn io_err(e: std::io::Error) -> String {
 }
 
 fn io_e(e: std::io::Error) -> slerpscope::Error {
-    slerpscope::Error::Request(io_err(e))
+    slerpscope::Error::Sink(io_err(e))
 }
 
 /// One sample: a CSV row `t,c,c,c` or a JSON object `{"t":…,"point":[…]}`.

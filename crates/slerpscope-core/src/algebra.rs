@@ -2,10 +2,9 @@
 //! `sphere` (points as pure quaternions), split quaternions for `split`, `hyperbolic` and
 //! `lorentzian`. Used by the `definition` method and by squad's inner quadrangle points.
 
-use crate::error::{Error, Result};
+use crate::error::{AlgebraError, Result};
 use crate::num::{asinhc, dot2};
 use crate::quaternion::Quaternion;
-use crate::space::format_coords;
 use crate::space::{Coords, Space};
 use crate::split::SplitQuaternion;
 
@@ -79,7 +78,7 @@ pub fn mul_accurate(space: Space, a: &Coords, b: &Coords) -> Coords {
 /// square of its vector part are formed in twice the working precision.
 ///
 /// # Errors
-/// [`Error::Algebra`] where the quotient has no logarithm: a negative real Hamilton
+/// [`crate::Error::Algebra`] ([`AlgebraError::QuotientNoLog`]) where the quotient has no logarithm: a negative real Hamilton
 /// quaternion, or a split quaternion with `w < 0` and a spacelike or lightlike vector part.
 pub fn log_quotient(space: Space, a: &Coords, b: &Coords) -> Result<Coords> {
     let q = mul_accurate(space, &unit_inverse(space, a), b);
@@ -96,15 +95,11 @@ pub fn log_quotient(space: Space, a: &Coords, b: &Coords) -> Result<Coords> {
     } else if w > 0.0 {
         asinhc(sq.sqrt())
     } else {
-        return Err(Error::Algebra(format!(
-            "the quotient ({}) has no logarithm (w ≤ 0 with a {} vector part)",
-            format_coords(&q),
-            if sq == 0.0 {
-                "zero or lightlike"
-            } else {
-                "spacelike"
-            }
-        )));
+        return Err(AlgebraError::QuotientNoLog {
+            quotient: q,
+            lightlike: sq == 0.0,
+        }
+        .into());
     };
     Ok(v.map(|c| c * ratio))
 }

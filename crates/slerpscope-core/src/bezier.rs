@@ -29,7 +29,7 @@
 //! inside with the largest margin, and an error names the failure when none does.
 
 use crate::curve::{check_keys, Curve, PiecewiseSlerp};
-use crate::error::{Error, Result};
+use crate::error::{ChartError, Error, Result};
 use crate::slerp::Variant;
 use crate::space::{Coords, Point, Space};
 use glam::DVec3;
@@ -190,9 +190,7 @@ fn choose_sphere(keys: &[Coords]) -> Result<Chart> {
         }
     }
     if score(best) <= 1e-9 {
-        return Err(Error::Chart(
-            "no chart of the sphere holds all keys: they do not lie in one open hemisphere".into(),
-        ));
+        return Err(ChartError::NoSphereChart.into());
     }
     Ok(sphere_chart(best))
 }
@@ -220,12 +218,8 @@ fn choose_lorentzian(keys: &[Coords]) -> Result<Chart> {
     }
     match best {
         Some((_, c)) => Ok(c),
-        None if !any_side => Err(Error::Chart(
-            "no chart of the Lorentzian sphere holds all keys: no spacelike axis (0, cos α, sin α) has every key on its positive side ⟨a,p⟩_L > 0".into(),
-        )),
-        None => Err(Error::Chart(
-            "the smoothed curve leaves every chart of the Lorentzian sphere that holds the keys (1 + x² − s² < 0 somewhere): no one-to-one projection works for these keys".into(),
-        )),
+        None if !any_side => Err(ChartError::NoLorentzianChart.into()),
+        None => Err(ChartError::CurveLeavesCharts.into()),
     }
 }
 
@@ -366,11 +360,12 @@ impl Curve for Bezier {
         }
         let v = self.plane_point(t);
         self.chart.lift(v).ok_or_else(|| {
-            Error::Chart(format!(
-                "the smoothed curve leaves the chart ({}) at t = {t}: the lift's radicand is {}",
-                self.chart.describe(),
-                self.chart.radicand(v)
-            ))
+            ChartError::LeavesChart {
+                chart: self.chart.describe(),
+                t,
+                radicand: self.chart.radicand(v),
+            }
+            .into()
         })
     }
 }

@@ -279,10 +279,10 @@ impl FromStr for Method {
         Method::ALL
             .into_iter()
             .find(|m| m.name() == s)
-            .ok_or_else(|| {
-                Error::Request(format!(
-                    "unknown method '{s}'; expected one of slerp, squad, bezier"
-                ))
+            .ok_or_else(|| Error::UnknownName {
+                what: "method",
+                value: s.into(),
+                expected: &["slerp", "squad", "bezier"],
             })
     }
 }
@@ -350,18 +350,15 @@ impl Curve for PiecewiseSlerp {
 /// Checks that there are at least two keys, all of one space.
 pub(crate) fn check_keys(keys: &[Point]) -> Result<Space> {
     if keys.len() < 2 {
-        return Err(Error::Request(format!(
-            "{} key{} given; a curve needs at least two",
-            keys.len(),
-            if keys.len() == 1 { "" } else { "s" }
-        )));
+        return Err(Error::TooFewKeys { got: keys.len() });
     }
     let space = keys[0].space();
     if let Some((i, k)) = keys.iter().enumerate().find(|(_, k)| k.space() != space) {
-        return Err(Error::Request(format!(
-            "key {i} is a {} point but key 0 is a {space} point",
-            k.space()
-        )));
+        return Err(Error::MixedSpaces {
+            index: i,
+            space: k.space(),
+            first: space,
+        });
     }
     Ok(space)
 }
@@ -518,12 +515,11 @@ pub fn sample_chunked(
 /// supported range. No curve is printed or drawn with such a point.
 pub fn check_samples(space: Space, ts: &[f64], pts: &[Coords]) -> Result<()> {
     for (t, p) in ts.iter().zip(pts) {
-        space.check_sample(p).map_err(|why| {
-            Error::Request(format!(
-                "the curve cannot be evaluated in f64 at t = {}: its point ({}) {why}",
-                crate::error::fmt_num(*t),
-                crate::space::format_coords(&p[4 - space.dim()..])
-            ))
+        space.check_sample(p).map_err(|reason| Error::Sample {
+            t: *t,
+            space,
+            point: *p,
+            reason,
         })?;
     }
     Ok(())

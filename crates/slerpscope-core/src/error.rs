@@ -38,19 +38,170 @@ pub enum Error {
     /// An operation of an algebra that is undefined for its argument (inverse of a lightlike
     /// split quaternion, log of −1, …).
     #[error("{0}")]
-    Algebra(String),
+    Algebra(#[from] AlgebraError),
     /// The chapter-4 projection method found no chart, or its curve left the chart.
     #[error("{0}")]
-    Chart(String),
+    Chart(#[from] ChartError),
     /// The chapter-4 projection method asked for on a space that is not a surface.
     #[error("the projection method (bezier) works on the surfaces sphere, hyperbolic and lorentzian, not on {space}")]
     NotASurface { space: crate::Space },
-    /// A number of samples per segment that is zero, or a total over [`crate::curve::MAX_SAMPLES`].
+    /// A number of samples per segment that is zero, or a total over [`crate::MAX_SAMPLES`].
     #[error("{}", samples_message(*.per_segment, *.segments))]
     Samples { per_segment: u64, segments: usize },
-    /// A request that is malformed as a whole (too few keys, …).
+    /// A name (of a space, method, variant or metric) that is not one of the known ones.
+    #[error("unknown {what} '{value}'; expected {}", one_of(expected))]
+    UnknownName {
+        /// What was named: `space`, `method`, `variant`, `metric`.
+        what: &'static str,
+        /// The name as given.
+        value: String,
+        /// The names that would have been accepted.
+        expected: &'static [&'static str],
+    },
+    /// Fewer than two keys for a curve.
+    #[error("{got} key{} given; a curve needs at least two", if *.got == 1 { "" } else { "s" })]
+    TooFewKeys { got: usize },
+    /// Key `index` lies in another space than key 0.
+    #[error("key {index} is a {space} point but key 0 is a {first} point")]
+    MixedSpaces {
+        index: usize,
+        space: crate::Space,
+        first: crate::Space,
+    },
+    /// A parameter that must be finite is not.
+    #[error("{name} = {} is not finite", fmt_num(*.value))]
+    NotFinite { name: &'static str, value: f64 },
+    /// A sample at global parameter `t` that is not a valid point of `space` (see
+    /// [`crate::Space::check_sample`]); `reason` continues the sentence.
+    #[error("the curve cannot be evaluated in f64 at t = {}: its point ({}) {reason}", fmt_num(*.t), point_text(*.space, .point))]
+    Sample {
+        t: f64,
+        space: crate::Space,
+        point: crate::Coords,
+        reason: String,
+    },
+    /// Squad's inner quadrangle point `s_index` is not a valid point; `reason` continues the
+    /// sentence.
+    #[error("the inner quadrangle point s_{index} {reason}")]
+    InnerPoint { index: usize, reason: String },
+    /// No geodesic joins the inner quadrangle points `s_first` and `s_second`.
+    #[error("the inner quadrangle points s_{first} and s_{second} {reason}")]
+    InnerPair {
+        first: usize,
+        second: usize,
+        reason: String,
+    },
+    /// Squad's outer slerp of `segment` at local parameter `h` between points no arc joins.
+    #[error("squad segment {segment} at h = {h}: the points of slerp(q_i,q_i+1,h) and slerp(s_i,s_i+1,h) {reason}")]
+    SquadOuter {
+        segment: usize,
+        h: f64,
+        reason: String,
+    },
+    /// An error of a caller's sink (see [`crate::sample_chunked`]), passed through as its text.
     #[error("{0}")]
-    Request(String),
+    Sink(String),
+}
+
+/// An operation of an algebra that is undefined for its argument; every variant carries the
+/// argument.
+#[derive(Debug, Clone, PartialEq, Error)]
+pub enum AlgebraError {
+    /// [`crate::Quaternion::normalize`] of a zero or non-finite quaternion.
+    #[error("cannot normalise the quaternion {q:?}: its norm is {norm}")]
+    NotNormalizable { q: crate::Quaternion, norm: f64 },
+    /// [`crate::Quaternion::inverse`] of zero (or of a non-finite quaternion).
+    #[error("the quaternion {q:?} has no inverse (N = {norm_squared})")]
+    NoInverse {
+        q: crate::Quaternion,
+        norm_squared: f64,
+    },
+    /// [`crate::Quaternion::log`] of zero (or of a non-finite quaternion).
+    #[error("log of the quaternion {q:?} is undefined (|q| = {norm})")]
+    NoLog { q: crate::Quaternion, norm: f64 },
+    /// The log of the negative real quaternion `w`: every axis is one.
+    #[error("log of the negative real quaternion {w} has no unique axis")]
+    NegativeRealLog { w: f64 },
+    /// [`crate::Quaternion::from_axis_angle`] with a zero or non-finite axis or angle.
+    #[error("rotation axis {axis:?} / angle {angle} is not usable: the axis must be finite and non-zero")]
+    RotationAxis { axis: glam::DVec3, angle: f64 },
+    /// [`crate::SplitQuaternion::inverse`] of a lightlike split quaternion.
+    #[error(
+        "the split quaternion {q:?} is lightlike (N = w²+x²−y²−z² = {norm}) and has no inverse"
+    )]
+    SplitNoInverse {
+        q: crate::SplitQuaternion,
+        norm: f64,
+    },
+    /// [`crate::SplitQuaternion::log`] of a split quaternion that is not timelike.
+    #[error("log of the split quaternion {q:?} is undefined: it is not timelike (N = {norm})")]
+    SplitNotTimelike {
+        q: crate::SplitQuaternion,
+        norm: f64,
+    },
+    /// A unit split quaternion with `w < 0` and a spacelike or lightlike (`lightlike`) vector
+    /// part: `−q` has a logarithm, `q` has none.
+    #[error("the split quaternion {q:?} has no logarithm (w < 0 with a {} vector part); −q has one", if *.lightlike { "lightlike or zero" } else { "spacelike" })]
+    SplitNoLog {
+        q: crate::SplitQuaternion,
+        lightlike: bool,
+    },
+    /// [`crate::SplitQuaternion::polar`] of a split quaternion that is not timelike.
+    #[error("only timelike split quaternions have a polar form; {q:?} has N = {norm}")]
+    NoPolarForm {
+        q: crate::SplitQuaternion,
+        norm: f64,
+    },
+    /// [`crate::SplitQuaternion::from_boost`] about an axis that is not spacelike (its
+    /// Lorentz square `form = −x²+y²+z²`).
+    #[error("boost axis {axis:?} must be spacelike (−x²+y²+z² > 0), got {form}")]
+    BoostAxis { axis: glam::DVec3, form: f64 },
+    /// [`crate::SplitQuaternion::from_timelike_rotation`] about an axis that is not timelike.
+    #[error("rotation axis {axis:?} must be timelike (−x²+y²+z² < 0), got {form}")]
+    TimelikeAxis { axis: glam::DVec3, form: f64 },
+    /// The quotient `q₀⁻¹q₁` (as `[w, x, y, z]`) has no logarithm: `w ≤ 0` with a zero or
+    /// lightlike (`lightlike`) or spacelike vector part.
+    #[error("the quotient ({}) has no logarithm (w ≤ 0 with a {} vector part)", crate::format_coords(.quotient), if *.lightlike { "zero or lightlike" } else { "spacelike" })]
+    QuotientNoLog {
+        quotient: crate::Coords,
+        lightlike: bool,
+    },
+}
+
+/// Why the chapter-4 projection method has no chart for its keys.
+#[derive(Debug, Clone, PartialEq, Error)]
+pub enum ChartError {
+    /// The keys of the sphere do not lie in one open hemisphere.
+    #[error("no chart of the sphere holds all keys: they do not lie in one open hemisphere")]
+    NoSphereChart,
+    /// No spacelike axis of the de Sitter sphere has every key on its positive side.
+    #[error("no chart of the Lorentzian sphere holds all keys: no spacelike axis (0, cos α, sin α) has every key on its positive side ⟨a,p⟩_L > 0")]
+    NoLorentzianChart,
+    /// Every chart of the de Sitter sphere that holds the keys loses part of the curve.
+    #[error("the smoothed curve leaves every chart of the Lorentzian sphere that holds the keys (1 + x² − s² < 0 somewhere): no one-to-one projection works for these keys")]
+    CurveLeavesCharts,
+    /// The smoothed curve leaves `chart` (as described) at global parameter `t`, where the
+    /// lift's radicand is `radicand < 0`.
+    #[error("the smoothed curve leaves the chart ({chart}) at t = {t}: the lift's radicand is {radicand}")]
+    LeavesChart {
+        chart: String,
+        t: f64,
+        radicand: f64,
+    },
+}
+
+/// The coordinates of a point of `space` as messages print them.
+fn point_text(space: crate::Space, p: &crate::Coords) -> String {
+    crate::format_coords(&p[4 - space.dim()..])
+}
+
+/// `a or b`, or `one of a, b, c`.
+fn one_of(names: &[&str]) -> String {
+    if names.len() == 2 {
+        format!("{} or {}", names[0], names[1])
+    } else {
+        format!("one of {}", names.join(", "))
+    }
 }
 
 fn samples_message(n: u64, segments: usize) -> String {
@@ -61,7 +212,7 @@ fn samples_message(n: u64, segments: usize) -> String {
             "{n} samples per segment with {segments} segment{} asks for {} samples; at most {} are allowed",
             if segments == 1 { "" } else { "s" },
             (segments as u128) * (n as u128) + 1,
-            crate::curve::MAX_SAMPLES
+            crate::MAX_SAMPLES
         )
     }
 }

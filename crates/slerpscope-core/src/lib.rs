@@ -47,7 +47,7 @@ pub use curve::{
     build_curve, check_samples, key_lengths, sample, sample_chunked, AnyCurve, Curve, Method,
     PiecewiseSlerp, SamplePlan, MAX_SAMPLES,
 };
-pub use error::{fmt_num, Advice, Error, Result};
+pub use error::{fmt_num, Advice, AlgebraError, ChartError, Error, Result};
 pub use minkowski::{lorentz_cross, lorentz_dot, Character};
 pub use quaternion::Quaternion;
 pub use rotation::{slerp, slerp_f32, slerp_samples, slerp_variant, try_slerp, SquadCurve};

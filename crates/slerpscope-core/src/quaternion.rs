@@ -1,7 +1,7 @@
 //! Hamilton quaternions H (thesis ch. 1.1): `i² = j² = k² = −1`, `ij = k = −ji`,
 //! `jk = i = −kj`, `ki = j = −ik` (Tanım 1.1.6 misprints `kj = −jk = i`).
 
-use crate::error::{Error, Result};
+use crate::error::{AlgebraError, Result};
 use crate::num::{cos_sq, sinc_sq};
 use glam::{DMat3, DQuat, DVec3, Quat};
 use std::ops::{Add, Mul, Neg, Sub};
@@ -83,9 +83,7 @@ impl Quaternion {
     pub fn normalize(self) -> Result<Self> {
         let n = self.norm();
         if !(n > 0.0 && n.is_finite()) {
-            return Err(Error::Algebra(format!(
-                "cannot normalise the quaternion {self:?}: its norm is {n}"
-            )));
+            return Err(AlgebraError::NotNormalizable { q: self, norm: n }.into());
         }
         Ok(self * (1.0 / n))
     }
@@ -94,9 +92,11 @@ impl Quaternion {
     pub fn inverse(self) -> Result<Self> {
         let n = self.norm_squared();
         if n == 0.0 || !n.is_finite() {
-            return Err(Error::Algebra(format!(
-                "the quaternion {self:?} has no inverse (N = {n})"
-            )));
+            return Err(AlgebraError::NoInverse {
+                q: self,
+                norm_squared: n,
+            }
+            .into());
         }
         Ok(self.conjugate() * (1.0 / n))
     }
@@ -115,9 +115,7 @@ impl Quaternion {
     pub fn log(self) -> Result<Self> {
         let n = self.norm();
         if n == 0.0 || !n.is_finite() {
-            return Err(Error::Algebra(format!(
-                "log of the quaternion {self:?} is undefined (|q| = {n})"
-            )));
+            return Err(AlgebraError::NoLog { q: self, norm: n }.into());
         }
         let mut l = (self * (1.0 / n)).log_unit()?;
         l.w = n.ln();
@@ -131,10 +129,7 @@ impl Quaternion {
         let vn = v.length();
         if vn == 0.0 {
             if self.w < 0.0 {
-                return Err(Error::Algebra(format!(
-                    "log of the negative real quaternion {} has no unique axis",
-                    self.w
-                )));
+                return Err(AlgebraError::NegativeRealLog { w: self.w }.into());
             }
             return Ok(Self::ZERO);
         }
@@ -152,9 +147,7 @@ impl Quaternion {
     pub fn from_axis_angle(axis: DVec3, angle: f64) -> Result<Self> {
         let l = axis.length();
         if !(l > 0.0 && l.is_finite() && angle.is_finite()) {
-            return Err(Error::Algebra(format!(
-                "rotation axis {axis:?} / angle {angle} is not usable: the axis must be finite and non-zero"
-            )));
+            return Err(AlgebraError::RotationAxis { axis, angle }.into());
         }
         let (s, c) = (0.5 * angle).sin_cos();
         Ok(Self::from_scalar_vector(c, axis * (s / l)))

@@ -87,10 +87,10 @@ pub fn try_slerp(q0: DQuat, q1: DQuat, t: f64) -> Result<DQuat> {
 /// As [`try_slerp`].
 pub fn slerp_variant(q0: DQuat, q1: DQuat, t: f64, variant: Variant) -> Result<DQuat> {
     if !t.is_finite() {
-        return Err(Error::Request(format!(
-            "t = {} is not finite",
-            crate::error::fmt_num(t)
-        )));
+        return Err(Error::NotFinite {
+            name: "t",
+            value: t,
+        });
     }
     Ok(quat(&eval_arc(&arc(q0, q1)?, variant, t)))
 }
@@ -181,10 +181,10 @@ impl SquadCurve {
     /// opposite points, which no arc joins.
     pub fn eval(&self, t: f64) -> Result<DQuat> {
         if !t.is_finite() {
-            return Err(Error::Request(format!(
-                "t = {} is not finite",
-                crate::error::fmt_num(t)
-            )));
+            return Err(Error::NotFinite {
+                name: "t",
+                value: t,
+            });
         }
         self.squad.eval(t).map(|c| quat(&c))
     }

@@ -75,10 +75,16 @@ impl FromStr for Variant {
         Variant::ALL
             .into_iter()
             .find(|v| v.name() == s)
-            .ok_or_else(|| {
-                Error::Request(format!(
-                    "unknown variant '{s}'; expected one of definition, sine, gram-schmidt, de-moivre, fast-de-moivre"
-                ))
+            .ok_or_else(|| Error::UnknownName {
+                what: "variant",
+                value: s.into(),
+                expected: &[
+                    "definition",
+                    "sine",
+                    "gram-schmidt",
+                    "de-moivre",
+                    "fast-de-moivre",
+                ],
             })
     }
 }

@@ -347,10 +347,10 @@ impl FromStr for Space {
         Space::ALL
             .into_iter()
             .find(|sp| sp.name() == s)
-            .ok_or_else(|| {
-                Error::Request(format!(
-                    "unknown space '{s}'; expected one of quaternion, sphere, split, hyperbolic, lorentzian"
-                ))
+            .ok_or_else(|| Error::UnknownName {
+                what: "space",
+                value: s.into(),
+                expected: &["quaternion", "sphere", "split", "hyperbolic", "lorentzian"],
             })
     }
 }

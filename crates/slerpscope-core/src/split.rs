@@ -6,7 +6,7 @@
 //! `k ↦ [[0,−1],[−1,0]]`; `N(q)` is the determinant. The unit timelike split quaternions
 //! (`N = 1`) form a group isomorphic to SL(2,R) that acts on E₁³ by Lorentz rotations.
 
-use crate::error::{Error, Result};
+use crate::error::{AlgebraError, Result};
 use crate::minkowski::{lorentz_cross, lorentz_dot, Character};
 use crate::num::{asinhc, cos_sq, sinc_sq};
 use glam::{DMat3, DVec3};
@@ -114,9 +114,7 @@ impl SplitQuaternion {
     pub fn inverse(self) -> Result<Self> {
         let n = self.norm();
         if n == 0.0 || !n.is_finite() {
-            return Err(Error::Algebra(format!(
-                "the split quaternion {self:?} is lightlike (N = w²+x²−y²−z² = {n}) and has no inverse"
-            )));
+            return Err(AlgebraError::SplitNoInverse { q: self, norm: n }.into());
         }
         Ok(self.conjugate() * (1.0 / n))
     }
@@ -139,9 +137,7 @@ impl SplitQuaternion {
     pub fn log(self) -> Result<Self> {
         let n = self.norm();
         if !(n > 0.0 && n.is_finite()) {
-            return Err(Error::Algebra(format!(
-                "log of the split quaternion {self:?} is undefined: it is not timelike (N = {n})"
-            )));
+            return Err(AlgebraError::SplitNotTimelike { q: self, norm: n }.into());
         }
         let mut l = (self * (1.0 / n.sqrt())).log_unit()?;
         l.w = 0.5 * n.ln();
@@ -160,10 +156,11 @@ impl SplitQuaternion {
             m.atan2(w) / m
         } else {
             if w < 0.0 || (s == 0.0 && w <= 0.0) {
-                return Err(Error::Algebra(format!(
-                    "the split quaternion {self:?} has no logarithm (w < 0 with a {} vector part); −q has one",
-                    if s == 0.0 { "lightlike or zero" } else { "spacelike" }
-                )));
+                return Err(AlgebraError::SplitNoLog {
+                    q: self,
+                    lightlike: s == 0.0,
+                }
+                .into());
             }
             // hyperbolic: |V|_L = sinh φ; parabolic: ratio 1
             asinhc(s.sqrt())
@@ -181,9 +178,7 @@ impl SplitQuaternion {
     pub fn polar(self, rel_tol: f64) -> Result<Polar> {
         let n = self.norm();
         if !(n > 0.0 && n.is_finite()) {
-            return Err(Error::Algebra(format!(
-                "only timelike split quaternions have a polar form; {self:?} has N = {n}"
-            )));
+            return Err(AlgebraError::NoPolarForm { q: self, norm: n }.into());
         }
         let r = n.sqrt();
         let (w, v) = (self.w / r, self.vector() / r);
@@ -219,9 +214,7 @@ impl SplitQuaternion {
     pub fn from_boost(axis: DVec3, rapidity: f64) -> Result<Self> {
         let l2 = lorentz_dot(axis, axis);
         if !(l2 > 0.0 && l2.is_finite() && rapidity.is_finite()) {
-            return Err(Error::Algebra(format!(
-                "boost axis {axis:?} must be spacelike (−x²+y²+z² > 0), got {l2}"
-            )));
+            return Err(AlgebraError::BoostAxis { axis, form: l2 }.into());
         }
         let e = axis / l2.sqrt();
         let h = 0.5 * rapidity;
@@ -233,10 +226,7 @@ impl SplitQuaternion {
     pub fn from_timelike_rotation(axis: DVec3, angle: f64) -> Result<Self> {
         let l2 = -lorentz_dot(axis, axis);
         if !(l2 > 0.0 && l2.is_finite() && angle.is_finite()) {
-            return Err(Error::Algebra(format!(
-                "rotation axis {axis:?} must be timelike (−x²+y²+z² < 0), got {}",
-                -l2
-            )));
+            return Err(AlgebraError::TimelikeAxis { axis, form: -l2 }.into());
         }
         let e = axis / l2.sqrt();
         let (s, c) = (0.5 * angle).sin_cos();

@@ -62,7 +62,7 @@ pub fn inner_quadrangle_points(space: Space, keys: &[Coords]) -> Result<Vec<Coor
         }
         space
             .check_sample(&p)
-            .map_err(|why| Error::Request(format!("the inner quadrangle point s_{i} {why}")))?;
+            .map_err(|reason| Error::InnerPoint { index: i, reason })?;
         s[i] = p;
     }
     Ok(s)
@@ -83,9 +83,11 @@ impl Squad {
                 second,
                 reason,
                 ..
-            } => Error::Request(format!(
-                "the inner quadrangle points s_{first} and s_{second} {reason}"
-            )),
+            } => Error::InnerPair {
+                first,
+                second,
+                reason,
+            },
             e => e,
         })?;
         Ok(Self {
@@ -120,11 +122,10 @@ impl Squad {
     }
 
     fn outer(&self, segment: usize, h: f64, a: &Coords, b: &Coords) -> Result<Coords> {
-        let arc = Arc::unflipped(self.space, *a, *b).map_err(|e| {
-            Error::Request(format!(
-                "squad segment {segment} at h = {h}: the points of slerp(q_i,q_i+1,h) and slerp(s_i,s_i+1,h) {}",
-                e.describe(self.space)
-            ))
+        let arc = Arc::unflipped(self.space, *a, *b).map_err(|e| Error::SquadOuter {
+            segment,
+            h,
+            reason: e.describe(self.space),
         })?;
         Ok(eval_arc(&arc, self.variant, 2.0 * h * (1.0 - h)))
     }

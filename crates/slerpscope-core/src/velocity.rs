@@ -56,9 +56,11 @@ impl FromStr for Metric {
         match s {
             "euclidean" => Ok(Metric::Euclidean),
             "intrinsic" => Ok(Metric::Intrinsic),
-            _ => Err(Error::Request(format!(
-                "unknown metric '{s}'; expected euclidean or intrinsic"
-            ))),
+            _ => Err(Error::UnknownName {
+                what: "metric",
+                value: s.into(),
+                expected: &["euclidean", "intrinsic"],
+            }),
         }
     }
 }
