@@ -27,6 +27,14 @@ pub enum Error {
         reason: String,
         advice: Option<Advice>,
     },
+    /// Coordinates that are not a point of their space (see [`crate::Point::new`]): `coords`
+    /// as given, `reason` continues the sentence. [`Error::at_key`] names the key.
+    #[error("point ({coords}) {reason}")]
+    Point {
+        coords: String,
+        reason: String,
+        advice: Option<Advice>,
+    },
     /// Two keys that no curve of the requested kind can join.
     #[error("keys {first} and {second} {reason}")]
     KeyPair {
@@ -67,6 +75,13 @@ pub enum Error {
         index: usize,
         space: crate::Space,
         first: crate::Space,
+    },
+    /// A point of one space where a point of another was expected (a typed point from a
+    /// [`crate::Point`]).
+    #[error("a {got} point is not a {expected} point")]
+    WrongSpace {
+        expected: crate::Space,
+        got: crate::Space,
     },
     /// A parameter that must be finite is not.
     #[error("{name} = {} is not finite", fmt_num(*.value))]
@@ -221,8 +236,30 @@ impl Error {
     /// What the front end may suggest after this error.
     pub fn advice(&self) -> Option<Advice> {
         match self {
-            Error::Key { advice, .. } | Error::KeyPair { advice, .. } => *advice,
+            Error::Key { advice, .. }
+            | Error::KeyPair { advice, .. }
+            | Error::Point { advice, .. } => *advice,
             _ => None,
+        }
+    }
+}
+
+impl Error {
+    /// The error as one about key `index`: an [`Error::Point`] becomes the [`Error::Key`] of
+    /// that index; every other error is returned as it is.
+    pub fn at_key(self, index: usize) -> Error {
+        match self {
+            Error::Point {
+                coords,
+                reason,
+                advice,
+            } => Error::Key {
+                index,
+                coords,
+                reason,
+                advice,
+            },
+            e => e,
         }
     }
 }

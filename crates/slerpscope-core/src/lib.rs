@@ -33,6 +33,7 @@ pub mod dense;
 mod error;
 mod minkowski;
 mod num;
+mod points;
 mod quaternion;
 mod rotation;
 mod slerp;
@@ -49,6 +50,7 @@ pub use curve::{
 };
 pub use error::{fmt_num, Advice, AlgebraError, ChartError, Error, Result};
 pub use minkowski::{lorentz_cross, lorentz_dot, Character};
+pub use points::{DeSitterPoint, HyperbolicPoint, SpacePoint, SpherePoint, UnitSplitQuaternion};
 pub use quaternion::Quaternion;
 pub use rotation::{slerp, slerp_f32, slerp_samples, slerp_variant, try_slerp, SquadCurve};
 pub use slerp::{eval_arc, fix_signs, sample_arc, Variant, RESEED_BLOCK};

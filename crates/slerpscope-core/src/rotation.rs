@@ -38,15 +38,9 @@ fn quat(c: &Coords) -> DQuat {
 
 /// `q` as a validated unit quaternion: scaled exactly onto S³ (any finite non-zero size).
 fn unit(q: DQuat, which: usize) -> Result<Coords> {
-    let c = coords(q);
-    Point::normalized(Space::Quaternion, &c)
+    Point::normalized(Space::Quaternion, &coords(q))
         .map(|p| p.coords())
-        .map_err(|reason| Error::Key {
-            index: which,
-            coords: crate::space::format_coords(&c),
-            reason,
-            advice: None,
-        })
+        .map_err(|e| e.at_key(which))
 }
 
 /// The shortest arc from `q0` to `q1` (with `q1 → −q1` when `q0·q1 < 0`).

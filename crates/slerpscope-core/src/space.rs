@@ -48,6 +48,16 @@ impl KeyRefusal {
     }
 }
 
+impl KeyRefusal {
+    fn into_error(self, c: &[f64]) -> Error {
+        Error::Point {
+            coords: format_coords(c),
+            reason: self.reason,
+            advice: self.advice,
+        }
+    }
+}
+
 impl From<String> for KeyRefusal {
     fn from(reason: String) -> KeyRefusal {
         KeyRefusal {
@@ -378,10 +388,11 @@ impl Point {
     /// `hyperbolic` on the upper sheet `x > 0`. The accepted point is then scaled exactly onto
     /// the quadric, so that rounding in the input does not propagate.
     ///
-    /// The error says which rule failed, with the value found and the one expected; it has
-    /// no key index (see [`Point::parse_keys`]).
-    pub fn new(space: Space, c: &[f64]) -> std::result::Result<Point, String> {
-        Self::build(space, c, false).map_err(|r| r.reason)
+    /// # Errors
+    /// [`Error::Point`]: which rule failed, with the value found and the one expected; it has
+    /// no key index (see [`Point::parse_keys`] and [`Error::at_key`]).
+    pub fn new(space: Space, c: &[f64]) -> Result<Point> {
+        Self::build(space, c, false).map_err(|r| r.into_error(c))
     }
 
     /// Like [`Point::new`] but a key off the quadric is first projected onto it by scaling
@@ -389,17 +400,19 @@ impl Point {
     /// the tolerance of [`Point::new`] is treated as there. This never crosses a sheet or a sign of the norm: a split
     /// quaternion that is not timelike, a Lorentzian-sphere point with `−x²+y²+z² ≤ 0`, a
     /// hyperbolic point with `−x²+y²+z² ≥ 0` or `x ≤ 0`, and the zero vector stay errors.
-    pub fn normalized(space: Space, c: &[f64]) -> std::result::Result<Point, String> {
-        Self::build(space, c, true).map_err(|r| r.reason)
+    ///
+    /// # Errors
+    /// As [`Point::new`].
+    pub fn normalized(space: Space, c: &[f64]) -> Result<Point> {
+        Self::build(space, c, true).map_err(|r| r.into_error(c))
     }
 
     /// [`Point::normalized`] if `normalize`, else [`Point::new`].
-    pub fn new_or_normalized(
-        space: Space,
-        c: &[f64],
-        normalize: bool,
-    ) -> std::result::Result<Point, String> {
-        Self::build(space, c, normalize).map_err(|r| r.reason)
+    ///
+    /// # Errors
+    /// As [`Point::new`].
+    pub fn new_or_normalized(space: Space, c: &[f64], normalize: bool) -> Result<Point> {
+        Self::build(space, c, normalize).map_err(|r| r.into_error(c))
     }
 
     fn build(space: Space, c: &[f64], normalize: bool) -> std::result::Result<Point, KeyRefusal> {
@@ -544,17 +557,13 @@ impl Point {
     }
 
     /// Validate a list of keys, naming the failing key (0-based) in the error.
+    ///
+    /// # Errors
+    /// [`Error::Key`] for the first key that [`Point::new_or_normalized`] refuses.
     pub fn parse_keys(space: Space, keys: &[Vec<f64>], normalize: bool) -> Result<Vec<Point>> {
         keys.iter()
             .enumerate()
-            .map(|(i, k)| {
-                Self::build(space, k, normalize).map_err(|r| Error::Key {
-                    index: i,
-                    coords: format_coords(k),
-                    reason: r.reason,
-                    advice: r.advice,
-                })
-            })
+            .map(|(i, k)| Self::new_or_normalized(space, k, normalize).map_err(|e| e.at_key(i)))
             .collect()
     }
 
@@ -581,42 +590,61 @@ mod tests {
     #[test]
     fn validation_rules() {
         assert!(Point::new(Space::Quaternion, &[1.0, 0.0, 0.0, 0.0]).is_ok());
-        let e = Point::new(Space::Quaternion, &[1.0, 1.0, 0.0, 0.0]).unwrap_err();
+        let e = Point::new(Space::Quaternion, &[1.0, 1.0, 0.0, 0.0])
+            .unwrap_err()
+            .to_string();
         assert!(
             e.contains("w²+x²+y²+z² = 2") && !e.contains("--normalize"),
             "{e}"
         );
         let n = Point::normalized(Space::Quaternion, &[1.0, 1.0, 0.0, 0.0]).unwrap();
         assert!((n.coords()[0] - std::f64::consts::FRAC_1_SQRT_2).abs() < 1e-15);
-        let e = Point::new(Space::Sphere, &[1.0, 0.0, 0.0, 0.0]).unwrap_err();
+        let e = Point::new(Space::Sphere, &[1.0, 0.0, 0.0, 0.0])
+            .unwrap_err()
+            .to_string();
         assert!(e.contains("has 4 coordinates; sphere keys have 3"), "{e}");
-        let e = Point::new(Space::Sphere, &[f64::NAN, 0.0, 1.0]).unwrap_err();
+        let e = Point::new(Space::Sphere, &[f64::NAN, 0.0, 1.0])
+            .unwrap_err()
+            .to_string();
         assert!(e.contains("has x = NaN"), "{e}");
-        let e = Point::new(Space::Hyperbolic, &[-1.0, 0.0, 0.0]).unwrap_err();
+        let e = Point::new(Space::Hyperbolic, &[-1.0, 0.0, 0.0])
+            .unwrap_err()
+            .to_string();
         assert!(e.contains("upper sheet"), "{e}");
-        let e = Point::normalized(Space::Split, &[0.0, 0.0, 1.0, 0.0]).unwrap_err();
+        let e = Point::normalized(Space::Split, &[0.0, 0.0, 1.0, 0.0])
+            .unwrap_err()
+            .to_string();
         assert!(e.contains("not timelike"), "{e}");
-        let e = Point::normalized(Space::Lorentzian, &[1.0, 0.5, 0.0]).unwrap_err();
+        let e = Point::normalized(Space::Lorentzian, &[1.0, 0.5, 0.0])
+            .unwrap_err()
+            .to_string();
         assert!(e.contains("not spacelike"), "{e}");
         let h = Point::normalized(Space::Hyperbolic, &[2.0, 1.0, 0.0]).unwrap();
         let c = h.coords();
         assert!((Space::Hyperbolic.form(&c, &c) + 1.0).abs() < 1e-15);
         assert!(Point::new(Space::Sphere, &[0.0, 0.0, 0.0])
             .unwrap_err()
+            .to_string()
             .contains("zero"));
         // far out on H₀²: accepted within the supported range, refused beyond it (at distance
         // 40, cosh and sinh are the same f64: the key is on the light cone)
         let r = 15.0f64;
         let p = Point::new(Space::Hyperbolic, &[r.cosh(), r.sinh(), 0.0]).unwrap();
         assert!(p.coords()[1] > p.coords()[2]);
-        let e = Point::new(Space::Hyperbolic, &[40f64.cosh(), 40f64.sinh(), 0.0]).unwrap_err();
+        let e = Point::new(Space::Hyperbolic, &[40f64.cosh(), 40f64.sinh(), 0.0])
+            .unwrap_err()
+            .to_string();
         assert!(e.contains("lightlike") && e.contains("16777216"), "{e}");
         let r = 17.5f64;
-        let e = Point::new(Space::Hyperbolic, &[r.cosh(), r.sinh(), 0.0]).unwrap_err();
+        let e = Point::new(Space::Hyperbolic, &[r.cosh(), r.sinh(), 0.0])
+            .unwrap_err()
+            .to_string();
         assert!(e.contains("too far") && e.contains("16777216"), "{e}");
         // huge and tiny keys: exact with normalisation, refused without; no overflow
         for s in [1e308, 1e-160, 1e-310, 3e-320] {
-            let e = Point::new(Space::Sphere, &[s, 0.0, 0.0]).unwrap_err();
+            let e = Point::new(Space::Sphere, &[s, 0.0, 0.0])
+                .unwrap_err()
+                .to_string();
             assert!(e.contains("is not a point of the unit sphere"), "{e}");
             let n = Point::normalized(Space::Sphere, &[s, s, 0.0])
                 .unwrap()
@@ -631,19 +659,29 @@ mod tests {
                 "{s} {h:?}"
             );
         }
-        let e = Point::new(Space::Sphere, &[1e300, 1e300, 0.0]).unwrap_err();
+        let e = Point::new(Space::Sphere, &[1e300, 1e300, 0.0])
+            .unwrap_err()
+            .to_string();
         assert!(e.contains("= 2e600 (approximately)"), "{e}");
         // the sign character is decided exactly, also near the light cone and at any scale
         for s in [1.0, 1e6, 1e200, 1e-200] {
-            let e = Point::normalized(Space::Hyperbolic, &[s, s, 0.0]).unwrap_err();
+            let e = Point::normalized(Space::Hyperbolic, &[s, s, 0.0])
+                .unwrap_err()
+                .to_string();
             assert!(e.contains("lightlike"), "{s}: {e}");
             let x = s * (1.0 + 4.0 * f64::EPSILON);
-            let e = Point::normalized(Space::Lorentzian, &[x, s, 0.0]).unwrap_err();
+            let e = Point::normalized(Space::Lorentzian, &[x, s, 0.0])
+                .unwrap_err()
+                .to_string();
             assert!(e.contains("not spacelike"), "{s}: {e}");
-            let e = Point::normalized(Space::Split, &[s, 0.0, x, 0.0]).unwrap_err();
+            let e = Point::normalized(Space::Split, &[s, 0.0, x, 0.0])
+                .unwrap_err()
+                .to_string();
             assert!(e.contains("not timelike"), "{s}: {e}");
         }
-        let e = Point::new(Space::Hyperbolic, &[1e6, 1e6, 0.0]).unwrap_err();
+        let e = Point::new(Space::Hyperbolic, &[1e6, 1e6, 0.0])
+            .unwrap_err()
+            .to_string();
         assert!(e.contains("lightlike"), "{e}");
     }
 

@@ -605,7 +605,7 @@ proptest! {
     ) {
         let k = geodesic(space, t, axis);
         let size = k.iter().fold(0.0f64, |m, v| m.max(v.abs()));
-        match Point::new_or_normalized(space, &k[4 - space.dim()..], normalize) {
+        match Point::new_or_normalized(space, &k[4 - space.dim()..], normalize).map_err(|e| e.to_string()) {
             Ok(p) => {
                 prop_assert!(size <= 1.01 * slerpscope_core::MINKOWSKI_LIMIT, "{space} t={t} accepted");
                 let c = p.coords();
