@@ -10,7 +10,7 @@ use crate::error::{AlgebraError, Result};
 use crate::minkowski::{lorentz_cross, lorentz_dot, Character};
 use crate::num::{asinhc, cos_sq, sinc_sq};
 use glam::{DMat3, DVec3};
-use std::ops::{Add, Mul, Neg, Sub};
+use std::ops::{Add, AddAssign, Div, Mul, MulAssign, Neg, Sub, SubAssign};
 
 /// A split quaternion `w + x i + y j + z k` in f64; the vector part lives in E₁³ with the
 /// timelike first coordinate.
@@ -44,6 +44,14 @@ pub enum Polar {
 impl SplitQuaternion {
     /// The identity `1`.
     pub const IDENTITY: Self = Self::new(1.0, 0.0, 0.0, 0.0);
+    /// `0`.
+    pub const ZERO: Self = Self::new(0.0, 0.0, 0.0, 0.0);
+    /// The unit `i` (`i² = −1`, the timelike direction of E₁³).
+    pub const I: Self = Self::new(0.0, 1.0, 0.0, 0.0);
+    /// The unit `j` (`j² = +1`).
+    pub const J: Self = Self::new(0.0, 0.0, 1.0, 0.0);
+    /// The unit `k = ij` (`k² = +1`).
+    pub const K: Self = Self::new(0.0, 0.0, 0.0, 1.0);
 
     /// `w + x i + y j + z k`.
     pub const fn new(w: f64, x: f64, y: f64, z: f64) -> Self {
@@ -91,9 +99,36 @@ impl SplitQuaternion {
         self.w * o.w + self.x * o.x - self.y * o.y - self.z * o.z
     }
 
-    /// `N(q) = q q̄ = w² + x² − y² − z²` (the determinant of the matrix model).
+    /// `N(q) = q q̄ = w² + x² − y² − z²` (the determinant of the matrix model). A square,
+    /// of either sign: the same as [`SplitQuaternion::norm_squared`].
     pub fn norm(self) -> f64 {
         self.dot(self)
+    }
+
+    /// The split norm `N(q) = q q̄ = w² + x² − y² − z²`, named as glam names `length_squared`:
+    /// positive for timelike, negative for spacelike, zero for lightlike `q`;
+    /// `N(pq) = N(p) N(q)`.
+    pub fn norm_squared(self) -> f64 {
+        self.dot(self)
+    }
+
+    /// Whether every component is finite.
+    pub fn is_finite(self) -> bool {
+        self.to_array().iter().all(|v| v.is_finite())
+    }
+
+    /// Whether every component of `self − o` is at most `max_abs_diff` in absolute value.
+    pub fn abs_diff_eq(self, o: Self, max_abs_diff: f64) -> bool {
+        let d = (self - o).to_array();
+        d.iter().all(|v| v.abs() <= max_abs_diff)
+    }
+
+    /// The real 2×2 matrix of the faithful model (rows): `1 ↦ I`, `i ↦ [[0,1],[−1,0]]`,
+    /// `j ↦ [[1,0],[0,−1]]`, `k ↦ [[0,−1],[−1,0]]`; products map to products and `N(q)` is
+    /// the determinant.
+    pub fn to_matrix2(self) -> [[f64; 2]; 2] {
+        let (w, x, y, z) = (self.w, self.x, self.y, self.z);
+        [[w + y, x - z], [-x - z, w - y]]
     }
 
     /// Causal character by the sign of `N` (1.1.20): timelike `N > 0`, spacelike `N < 0`,
@@ -270,6 +305,58 @@ impl Mul<f64> for SplitQuaternion {
     }
 }
 
+impl Mul<SplitQuaternion> for f64 {
+    type Output = SplitQuaternion;
+    fn mul(self, q: SplitQuaternion) -> SplitQuaternion {
+        q * self
+    }
+}
+
+impl Div<f64> for SplitQuaternion {
+    type Output = Self;
+    fn div(self, s: f64) -> Self {
+        Self::new(self.w / s, self.x / s, self.y / s, self.z / s)
+    }
+}
+
+impl MulAssign for SplitQuaternion {
+    fn mul_assign(&mut self, o: Self) {
+        *self = *self * o;
+    }
+}
+
+impl MulAssign<f64> for SplitQuaternion {
+    fn mul_assign(&mut self, s: f64) {
+        *self = *self * s;
+    }
+}
+
+impl AddAssign for SplitQuaternion {
+    fn add_assign(&mut self, o: Self) {
+        *self = *self + o;
+    }
+}
+
+impl SubAssign for SplitQuaternion {
+    fn sub_assign(&mut self, o: Self) {
+        *self = *self - o;
+    }
+}
+
+impl From<[f64; 4]> for SplitQuaternion {
+    /// From `[w, x, y, z]`.
+    fn from(a: [f64; 4]) -> Self {
+        Self::from_array(a)
+    }
+}
+
+impl From<SplitQuaternion> for [f64; 4] {
+    /// As `[w, x, y, z]`.
+    fn from(q: SplitQuaternion) -> [f64; 4] {
+        q.to_array()
+    }
+}
+
 impl Add for SplitQuaternion {
     type Output = Self;
     fn add(self, o: Self) -> Self {
@@ -298,6 +385,40 @@ mod tests {
     fn close(a: SplitQuaternion, b: SplitQuaternion, tol: f64) -> bool {
         let d = a - b;
         d.w.abs().max(d.x.abs()).max(d.y.abs()).max(d.z.abs()) <= tol
+    }
+
+    #[test]
+    fn operations_follow_the_2x2_matrix_model() {
+        let m = |q: SplitQuaternion| q.to_matrix2();
+        let mm = |a: [[f64; 2]; 2], b: [[f64; 2]; 2]| {
+            [0, 1].map(|i| [0, 1].map(|j| a[i][0] * b[0][j] + a[i][1] * b[1][j]))
+        };
+        let a = SplitQuaternion::new(0.5, -1.25, 2.0, 0.75);
+        let b = SplitQuaternion::new(-1.5, 0.25, 0.5, -2.0);
+        assert_eq!(m(a * b), mm(m(a), m(b)));
+        let sum = m(a + b);
+        let (ma, mb) = (m(a), m(b));
+        assert_eq!(sum, [0, 1].map(|i| [0, 1].map(|j| ma[i][j] + mb[i][j])));
+        assert_eq!(m(-a), ma.map(|r| r.map(|v| -v)));
+        assert_eq!(m(2.0 * a), ma.map(|r| r.map(|v| 2.0 * v)));
+        let det = ma[0][0] * ma[1][1] - ma[0][1] * ma[1][0];
+        assert_eq!(a.norm_squared(), det);
+        // the inverse is the inverse matrix; a lightlike q has none
+        let p = mm(m(a), m(a.inverse().unwrap()));
+        assert!(p
+            .iter()
+            .flatten()
+            .zip([1.0, 0.0, 0.0, 1.0])
+            .all(|(x, y)| (x - y).abs() < 1e-15));
+        assert!((SplitQuaternion::I + SplitQuaternion::J).inverse().is_err());
+        assert_eq!(SplitQuaternion::I * SplitQuaternion::J, SplitQuaternion::K);
+        let mut c = a;
+        c *= b;
+        c += a;
+        c -= b;
+        assert_eq!(c, a * b + a - b);
+        assert_eq!(SplitQuaternion::from(a.to_array()), a);
+        assert!(((a * 4.0) / 4.0).abs_diff_eq(a, 0.0));
     }
 
     #[test]
