@@ -541,6 +541,114 @@ pub fn sample(curve: &dyn Curve, plan: &SamplePlan) -> Result<(Vec<f64>, Vec<Coo
 mod tests {
     use super::*;
 
+    fn keys(space: Space, raw: &[Vec<f64>]) -> Vec<Point> {
+        Point::parse_keys(space, raw, true).unwrap()
+    }
+
+    fn cases() -> Vec<(Space, Vec<Point>)> {
+        let r = 0.8f64;
+        vec![
+            (
+                Space::Sphere,
+                keys(
+                    Space::Sphere,
+                    &[
+                        vec![1.0, 0.0, 0.0],
+                        vec![0.0, 1.0, 0.0],
+                        vec![0.0, 0.6, 0.8],
+                        vec![0.6, 0.0, 0.8],
+                    ],
+                ),
+            ),
+            (
+                Space::Quaternion,
+                keys(
+                    Space::Quaternion,
+                    &[
+                        vec![1.0, 0.0, 0.0, 0.0],
+                        vec![0.0, 1.0, 0.0, 0.0],
+                        vec![-0.5, 0.5, 0.5, 0.5],
+                    ],
+                ),
+            ),
+            (
+                Space::Hyperbolic,
+                keys(
+                    Space::Hyperbolic,
+                    &[
+                        vec![1.0, 0.0, 0.0],
+                        vec![r.cosh(), r.sinh(), 0.0],
+                        vec![(2.0 * r).cosh(), 0.0, (2.0 * r).sinh()],
+                    ],
+                ),
+            ),
+            (
+                Space::Lorentzian,
+                keys(
+                    Space::Lorentzian,
+                    &[
+                        vec![0.0, 0.0, 1.0],
+                        vec![r.sinh(), 0.0, r.cosh()],
+                        vec![0.0, 1.0, 0.0],
+                        vec![0.5, 0.5, 1.0],
+                    ],
+                ),
+            ),
+        ]
+    }
+
+    #[test]
+    fn eval_is_the_global_parameter_and_starts_and_ends_at_the_keys() {
+        for (space, ks) in cases() {
+            for m in Method::ALL {
+                let Ok(c) = build_curve(m, &ks, Variant::default()) else {
+                    continue;
+                };
+                assert_eq!(c.method(), m);
+                assert_eq!(c.start(), c.keys()[0]);
+                assert_eq!(c.end(), *c.keys().last().unwrap());
+                assert_eq!(c.eval(0.0).unwrap(), c.start(), "{space} {m}");
+                assert_eq!(
+                    c.eval(c.segment_count() as f64).unwrap(),
+                    c.end(),
+                    "{space} {m}"
+                );
+                assert_eq!(c.eval(-3.0).unwrap(), c.start());
+                for k in 0..=8 * c.segment_count() {
+                    let t = k as f64 / 8.0;
+                    let i = (t.floor() as usize).min(c.segment_count() - 1);
+                    let want = c.eval_segment(i, t - i as f64).unwrap();
+                    assert_eq!(c.eval(t).unwrap(), want, "{space} {m} t={t}");
+                    let dynamic: &dyn Curve = c.as_ref();
+                    assert_eq!(dynamic.eval(t).unwrap(), want);
+                }
+            }
+        }
+    }
+
+    #[test]
+    fn slerp_derivative_is_the_central_difference() {
+        for (space, ks) in cases() {
+            let c = build_curve(Method::Slerp, &ks, Variant::default()).unwrap();
+            let d = 1e-5;
+            for k in 1..8 * c.segment_count() {
+                let t = k as f64 / 8.0 + 0.03;
+                let (a, b) = (c.eval(t - d).unwrap(), c.eval(t + d).unwrap());
+                let fd: Vec<f64> = (0..4).map(|j| (b[j] - a[j]) / (2.0 * d)).collect();
+                let q = c.deriv(t).unwrap();
+                let scale = q.iter().fold(1.0f64, |m, v| m.max(v.abs()));
+                for j in 0..4 {
+                    assert!(
+                        (q[j] - fd[j]).abs() < 1e-8 * scale,
+                        "{space} t={t}: {q:?} vs {fd:?}"
+                    );
+                }
+            }
+            let sq = build_curve(Method::Squad, &ks, Variant::default());
+            assert!(sq.map_or(true, |s| s.deriv(0.5).is_none()));
+        }
+    }
+
     #[test]
     fn reparametrisation_shares_by_length() {
         let p = SamplePlan::reparametrised(&[1.0, 2.0, 1.0], 8).unwrap();

@@ -167,17 +167,18 @@ pub struct DenseArc {
 }
 
 impl DenseArc {
+    /// The kernel's set-up of `arc` sampled `n` times, read from the arc's own closed form
+    /// (`q(h) = C(hθ) q₀ + S(hθ)/S(θ) u`, [`Arc::coefficients`]): `u/S(θ)` from
+    /// [`Arc::sin_angle`], the step `θ/n` from [`Arc::angle`], and `σ = ι²` of the De Moivre
+    /// step from [`Regime::iota_squared`].
     pub fn new(arc: &Arc, n: usize) -> DenseArc {
-        let s1 = arc.regime().trig(arc.angle()).1;
+        let s1 = arc.sin_angle();
+        let regime = arc.regime();
         DenseArc {
             q0: arc.q0(),
             us: arc.u().map(|v| v / s1),
-            sigma: match arc.regime() {
-                Regime::Elliptic => -1.0,
-                Regime::Parabolic => 0.0,
-                Regime::Hyperbolic => 1.0,
-            },
-            regime: arc.regime(),
+            sigma: regime.iota_squared(),
+            regime,
             delta: arc.angle() / n as f64,
             end: arc.q1(),
             n,
@@ -185,7 +186,7 @@ impl DenseArc {
     }
 }
 
-/// `(cos, sin)` of the regime at `x`, exactly (libm).
+/// `(cos, sin)` of the regime at `x`, exactly (libm): [`Regime::trig`].
 #[inline]
 fn exact(regime: Regime, x: f64) -> (f64, f64) {
     regime.trig(x)
@@ -419,7 +420,9 @@ pub fn cos_sin(x: f64) -> (f64, f64) {
 }
 
 /// The outer slerp of squad, `slerp(a, b, τ)` on S³ or S² (definite form, no sign flip),
-/// branch-free in f64.
+/// branch-free in f64: the elliptic case of [`Arc`]'s closed form in its tangent basis,
+/// `cos(τθ) a + sin(τθ)/sin θ · u` with `c = a·b`, `u = b − c a`, `θ = atan2(‖u‖, c)`,
+/// specialised to polynomial `atan`/`cos`/`sin` so that a run of samples vectorises.
 #[inline(always)]
 fn outer(a: &[f64; 4], b: &[f64; 4], tau: f64) -> [f64; 4] {
     let c = a[0] * b[0] + a[1] * b[1] + a[2] * b[2] + a[3] * b[3];
