@@ -10,6 +10,15 @@
 //! `wide` for the dense kernels); it knows nothing of GPUs, files, flags or windows. The
 //! renderer and the command line are built on top of it in the `slerpscope` crate.
 //!
+//! Everything is at the crate root (the modules are private), but for [`dense`], the
+//! eight-lane kernels. Rotations are glam's `DQuat` ([`slerp`], [`slerp_samples`] into a
+//! slice, [`SquadCurve`]); the other spaces have point types of their own ([`SpherePoint`],
+//! [`HyperbolicPoint`], [`DeSitterPoint`], [`UnitSplitQuaternion`], all [`SpacePoint`]s);
+//! [`Point`] carries the space as a run-time value for front ends that read it from a flag.
+//! Curves implement [`Curve`] (`eval(t)`, `start`, `end`, `segment_count`, `deriv`);
+//! [`build_curve`] returns an [`AnyCurve`]. Errors are one [`Error`] whose variants carry the
+//! values at fault.
+//!
 //! ```
 //! use slerpscope_core::{build_curve, sample, Method, Point, SamplePlan, Space, Variant};
 //! let keys = Point::parse_keys(Space::Sphere, &[vec![1.0, 0.0, 0.0], vec![0.0, 1.0, 0.0]], false)?;
@@ -25,9 +34,8 @@ mod algebra;
 mod arc;
 mod bezier;
 mod curve;
-/// The dense eight-lane kernels: long runs of slerp and squad samples written straight into
-/// a slice of f32 or f64 quaternions. A module of its own because its names (`LANES`,
-/// `reference`, `slerp_into`, …) only make sense next to each other.
+// The dense eight-lane kernels stay a module of their own: their names (`LANES`,
+// `reference`, `slerp_into`, …) only make sense next to each other.
 #[cfg(feature = "simd")]
 pub mod dense;
 mod error;

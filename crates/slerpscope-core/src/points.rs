@@ -6,21 +6,6 @@
 //! Each type holds a point that [`Point::new`] accepted, so its value always lies on its
 //! quadric; [`SpacePoint`] is what they share: the typed slerp (2.10)/(3.11) and curves
 //! through typed keys. A [`Point`] (the space as a run-time value) is one `into()` away.
-//!
-//! ```
-//! use glam::DVec3;
-//! use slerpscope_core::{HyperbolicPoint, Method, Point, SpacePoint, Variant};
-//! let a = HyperbolicPoint::try_new(DVec3::new(1.0, 0.0, 0.0))?;
-//! let r = 0.5f64;
-//! let b = HyperbolicPoint::try_new(DVec3::new(r.cosh(), r.sinh(), 0.0))?;
-//! let m = a.slerp(b, 0.5)?; // the geodesic's midpoint, at distance r/2 from both
-//! assert!((m.coords().y - (0.5 * r).sinh()).abs() < 1e-15);
-//! let p: Point = m.into();
-//! assert_eq!(HyperbolicPoint::try_from(p)?, m);
-//! let curve = HyperbolicPoint::curve(&[a, b, m], Method::Squad, Variant::default())?;
-//! assert_eq!(curve.segment_count(), 2);
-//! # Ok::<(), slerpscope_core::Error>(())
-//! ```
 
 use crate::curve::{build_curve, AnyCurve, Method};
 use crate::error::{Error, Result};
@@ -33,7 +18,24 @@ mod sealed {
     pub trait Sealed {}
 }
 
-/// What the typed points share. Sealed: the types of this module are all there are.
+/// What the typed points share: validated on construction, the typed slerp (2.10)/(3.11)
+/// and curves through typed keys. Sealed: [`SpherePoint`], [`HyperbolicPoint`],
+/// [`DeSitterPoint`] and [`UnitSplitQuaternion`] are all there are.
+///
+/// ```
+/// use glam::DVec3;
+/// use slerpscope_core::{HyperbolicPoint, Method, Point, SpacePoint, Variant};
+/// let a = HyperbolicPoint::try_new(DVec3::new(1.0, 0.0, 0.0))?;
+/// let r = 0.5f64;
+/// let b = HyperbolicPoint::try_new(DVec3::new(r.cosh(), r.sinh(), 0.0))?;
+/// let m = a.slerp(b, 0.5)?; // the geodesic's midpoint, at distance r/2 from both
+/// assert!((m.coords().y - (0.5 * r).sinh()).abs() < 1e-15);
+/// let p: Point = m.into();
+/// assert_eq!(HyperbolicPoint::try_from(p)?, m);
+/// let curve = HyperbolicPoint::curve(&[a, b, m], Method::Squad, Variant::default())?;
+/// assert_eq!(curve.segment_count(), 2);
+/// # Ok::<(), slerpscope_core::Error>(())
+/// ```
 pub trait SpacePoint: sealed::Sealed + Copy + Into<Point> + TryFrom<Point, Error = Error> {
     /// The space of the type.
     const SPACE: Space;

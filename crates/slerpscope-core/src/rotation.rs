@@ -3,22 +3,6 @@
 //!
 //! glam stores a quaternion as `(x, y, z, w)`; the rest of this crate uses `[w, x, y, z]`
 //! (the thesis's `w + x i + y j + z k`). These functions take and return glam's types.
-//!
-//! ```
-//! use glam::DQuat;
-//! use slerpscope_core::{slerp, SquadCurve};
-//! let a = DQuat::IDENTITY;
-//! let b = DQuat::from_rotation_z(std::f64::consts::FRAC_PI_2);
-//! let m = slerp(a, b, 0.5);
-//! assert!(m.abs_diff_eq(DQuat::from_rotation_z(std::f64::consts::FRAC_PI_4), 1e-15));
-//! // the shortest path: −b is the same rotation as b
-//! assert!(slerp(a, -b, 0.5).abs_diff_eq(m, 1e-15));
-//! // squad through three keys (the README's example)
-//! let curve = SquadCurve::new(&[a, b, DQuat::from_rotation_x(1.0)])?;
-//! let q = curve.eval(1.5)?; // C¹ at every key
-//! assert!((q.length() - 1.0).abs() < 1e-15);
-//! # Ok::<(), slerpscope_core::Error>(())
-//! ```
 
 use crate::curve::Curve;
 use crate::error::{Error, Result};
@@ -59,6 +43,22 @@ fn arc(q0: DQuat, q1: DQuat) -> Result<Arc> {
 /// the `de-moivre` variant's basis (accurate to a few ulps for any pair, nearly opposite
 /// rotations included). `t = 0` gives `q0` and `t = 1` gives `q1` or `−q1` (normalised); `t`
 /// outside `[0, 1]` extrapolates along the same great circle.
+///
+/// ```
+/// use glam::DQuat;
+/// use slerpscope_core::{slerp, SquadCurve};
+/// let a = DQuat::IDENTITY;
+/// let b = DQuat::from_rotation_z(std::f64::consts::FRAC_PI_2);
+/// let m = slerp(a, b, 0.5);
+/// assert!(m.abs_diff_eq(DQuat::from_rotation_z(std::f64::consts::FRAC_PI_4), 1e-15));
+/// // the shortest path: −b is the same rotation as b
+/// assert!(slerp(a, -b, 0.5).abs_diff_eq(m, 1e-15));
+/// // squad through three keys (the README's example)
+/// let curve = SquadCurve::new(&[a, b, DQuat::from_rotation_x(1.0)])?;
+/// let q = curve.eval(1.5)?; // C¹ at every key
+/// assert!((q.length() - 1.0).abs() < 1e-15);
+/// # Ok::<(), slerpscope_core::Error>(())
+/// ```
 ///
 /// # Panics
 /// If `q0` or `q1` is zero or not finite. See [`try_slerp`] for a `Result`.
