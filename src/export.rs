@@ -73,6 +73,11 @@ pub fn write(
     mut progress: impl FnMut(usize),
 ) -> Result<(), String> {
     let (w, h) = built.size;
+    if matches!(out, Output::Mp4(_)) && (w % 2 == 1 || h % 2 == 1) {
+        return Err(format!(
+            "the size {w}x{h} cannot be written as MP4: H.264 in yuv420p needs an even width and height"
+        ));
+    }
     match out {
         Output::Gif(path) => outfile::write_file(path, ".gif", |file| {
             let mut enc = image::codecs::gif::GifEncoder::new_with_speed(file, 10);
@@ -95,7 +100,7 @@ pub fn write(
                 progress(i);
                 Ok(())
             })?;
-            tmp.commit()
+            Ok(tmp.commit()?)
         }
         Output::Mp4(path) => {
             // ffmpeg writes a file by name: beside the target, or in the temporary directory
@@ -143,7 +148,7 @@ pub fn write(
             let out = child
                 .wait_with_output()
                 .map_err(|e| format!("ffmpeg failed: {e}"))?;
-            res?;
+            // ffmpeg's own message explains a broken pipe better than the pipe does
             if !out.status.success() {
                 let msg = String::from_utf8_lossy(&out.stderr);
                 return Err(format!(
@@ -151,8 +156,9 @@ pub fn write(
                     msg.lines().next().unwrap_or("no message")
                 ));
             }
+            res?;
             match target {
-                Target::Replace(_) => tmp.commit(),
+                Target::Replace(_) => Ok(tmp.commit()?),
                 Target::Direct(dest) => {
                     let mut src = tmp.as_file();
                     std::io::Seek::rewind(&mut src)

@@ -18,6 +18,86 @@ use std::path::{Path, PathBuf};
 use std::sync::atomic::{AtomicU64, Ordering};
 use std::sync::{Mutex, MutexGuard};
 
+/// Why an output could not be written. Every variant names the path; the texts are the lines
+/// the command line prints after `error: `.
+#[derive(Debug, thiserror::Error)]
+pub enum OutputError {
+    /// The output names a directory where a file was expected.
+    #[error("the output '{}' is a directory; give a file name", .path.display())]
+    IsDirectory { path: PathBuf },
+    /// More than 40 symbolic links in a row.
+    #[error("the output '{}' is a chain of too many symbolic links", .path.display())]
+    TooManyLinks { path: PathBuf },
+    /// A frame directory that already exists is never replaced.
+    #[error("the frame directory '{}' already exists; remove it or choose another --output", .path.display())]
+    DirectoryExists { path: PathBuf },
+    /// An operation of the file system failed on `path`.
+    #[error("{} '{}': {source}", .action.words(), .path.display())]
+    Io {
+        action: Action,
+        path: PathBuf,
+        #[source]
+        source: io::Error,
+    },
+    /// No temporary name could be created in `dir` (`source` is `None` when all tried names
+    /// were taken).
+    #[error("cannot create the {} in '{}': {}", .what, .dir.display(), .source.as_ref().map_or_else(|| "no name is free".to_string(), |e| e.to_string()))]
+    Temporary {
+        what: &'static str,
+        dir: PathBuf,
+        source: Option<io::Error>,
+    },
+    /// The unnamed spool file failed.
+    #[error("cannot {action}: {source}")]
+    Spool {
+        action: &'static str,
+        #[source]
+        source: io::Error,
+    },
+}
+
+/// The file-system operation an [`OutputError::Io`] failed in.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum Action {
+    /// Reading a symbolic link.
+    ReadLink,
+    /// Reading the output's metadata.
+    Use,
+    /// Opening a device, FIFO or `/proc` path for writing.
+    Open,
+    /// Writing, syncing or renaming.
+    Write,
+    /// Renaming a frame directory into place.
+    Create,
+}
+
+impl Action {
+    fn words(self) -> &'static str {
+        match self {
+            Action::ReadLink => "cannot read the link",
+            Action::Use => "cannot use the output",
+            Action::Open => "cannot open the output",
+            Action::Write => "cannot write",
+            Action::Create => "cannot create",
+        }
+    }
+}
+
+fn io_err(action: Action, path: &Path) -> impl FnOnce(io::Error) -> OutputError + '_ {
+    move |source| OutputError::Io {
+        action,
+        path: path.to_path_buf(),
+        source,
+    }
+}
+
+/// The command line and the viewer report errors as one line.
+impl From<OutputError> for String {
+    fn from(e: OutputError) -> String {
+        e.to_string()
+    }
+}
+
 /// The prefix of every temporary file and directory.
 pub const TEMP_PREFIX: &str = ".slerpscope-";
 
@@ -91,13 +171,12 @@ pub enum Target {
 ///
 /// # Errors
 /// A directory, a chain of more than 40 links, or a path whose metadata cannot be read.
-pub fn target(path: &Path) -> Result<Target, String> {
+pub fn target(path: &Path) -> Result<Target, OutputError> {
     let mut p = path.to_path_buf();
     for _ in 0..40 {
         match std::fs::symlink_metadata(&p) {
             Ok(m) if m.file_type().is_symlink() => {
-                let to = std::fs::read_link(&p)
-                    .map_err(|e| format!("cannot read the link '{}': {e}", p.display()))?;
+                let to = std::fs::read_link(&p).map_err(io_err(Action::ReadLink, &p))?;
                 let next = if to.is_absolute() {
                     to
                 } else {
@@ -111,31 +190,28 @@ pub fn target(path: &Path) -> Result<Target, String> {
                 p = next;
             }
             Ok(m) if m.is_dir() => {
-                return Err(format!(
-                    "the output '{}' is a directory; give a file name",
-                    path.display()
-                ))
+                return Err(OutputError::IsDirectory {
+                    path: path.to_path_buf(),
+                })
             }
             Ok(m) if m.is_file() && !p.starts_with("/proc") => return Ok(Target::Replace(p)),
             Ok(_) => return Ok(Target::Direct(p)),
             Err(e) if e.kind() == io::ErrorKind::NotFound => return Ok(Target::Replace(p)),
-            Err(e) => return Err(format!("cannot use the output '{}': {e}", path.display())),
+            Err(e) => return Err(io_err(Action::Use, path)(e)),
         }
     }
-    Err(format!(
-        "the output '{}' is a chain of too many symbolic links",
-        path.display()
-    ))
+    Err(OutputError::TooManyLinks {
+        path: path.to_path_buf(),
+    })
 }
 
-fn direct_or_dir(path: &Path) -> Result<Target, String> {
+fn direct_or_dir(path: &Path) -> Result<Target, OutputError> {
     match std::fs::metadata(path) {
-        Ok(m) if m.is_dir() => Err(format!(
-            "the output '{}' is a directory; give a file name",
-            path.display()
-        )),
+        Ok(m) if m.is_dir() => Err(OutputError::IsDirectory {
+            path: path.to_path_buf(),
+        }),
         Ok(_) => Ok(Target::Direct(path.to_path_buf())),
-        Err(e) => Err(format!("cannot use the output '{}': {e}", path.display())),
+        Err(e) => Err(io_err(Action::Use, path)(e)),
     }
 }
 
@@ -162,7 +238,7 @@ impl TempFile {
     ///
     /// # Errors
     /// The directory cannot be written.
-    pub fn beside(dest: &Path, suffix: &str) -> Result<TempFile, String> {
+    pub fn beside(dest: &Path, suffix: &str) -> Result<TempFile, OutputError> {
         let dir = parent_of(dest);
         let mut reg = registry();
         let mut last = None;
@@ -191,11 +267,11 @@ impl TempFile {
                 }
             }
         }
-        Err(format!(
-            "cannot create the output file in '{}': {}",
-            dir.display(),
-            last.map_or_else(|| "no name is free".to_string(), |e| e.to_string())
-        ))
+        Err(OutputError::Temporary {
+            what: "output file",
+            dir: dir.to_path_buf(),
+            source: last,
+        })
     }
 
     /// The open temporary file.
@@ -213,11 +289,10 @@ impl TempFile {
     ///
     /// # Errors
     /// The sync or the rename fails; the temporary file is removed.
-    pub fn commit(mut self) -> Result<(), String> {
+    pub fn commit(mut self) -> Result<(), OutputError> {
         let dest = self.dest.clone();
         let file = self.file.take().expect("open until committed");
-        file.sync_data()
-            .map_err(|e| format!("cannot write '{}': {e}", dest.display()))?;
+        file.sync_data().map_err(io_err(Action::Write, &dest))?;
         #[cfg(unix)]
         {
             use std::os::unix::fs::PermissionsExt;
@@ -234,7 +309,7 @@ impl TempFile {
             Ok(()) => Ok(()),
             Err(e) => {
                 let _ = std::fs::remove_file(&self.path);
-                Err(format!("cannot write '{}': {e}", dest.display()))
+                Err(io_err(Action::Write, &dest)(e))
             }
         }
     }
@@ -264,7 +339,7 @@ impl TempDir {
     ///
     /// # Errors
     /// The parent directory cannot be written.
-    pub fn beside(dest: &Path) -> Result<TempDir, String> {
+    pub fn beside(dest: &Path) -> Result<TempDir, OutputError> {
         let dir = parent_of(dest);
         let mut reg = registry();
         let mut last = None;
@@ -286,11 +361,11 @@ impl TempDir {
                 }
             }
         }
-        Err(format!(
-            "cannot create the frame directory in '{}': {}",
-            dir.display(),
-            last.map_or_else(|| "no name is free".to_string(), |e| e.to_string())
-        ))
+        Err(OutputError::Temporary {
+            what: "frame directory",
+            dir: dir.to_path_buf(),
+            source: last,
+        })
     }
 
     /// Writes the file `name` inside the directory (under the registry's lock, so that a
@@ -298,23 +373,22 @@ impl TempDir {
     ///
     /// # Errors
     /// The file cannot be written.
-    pub fn write(&self, name: &str, bytes: &[u8]) -> Result<(), String> {
+    pub fn write(&self, name: &str, bytes: &[u8]) -> Result<(), OutputError> {
         let p = self.path.join(name);
         let _reg = registry();
-        std::fs::write(&p, bytes).map_err(|e| format!("cannot write '{}': {e}", p.display()))
+        std::fs::write(&p, bytes).map_err(io_err(Action::Write, &p))
     }
 
     /// Renames the directory onto its destination, which must not exist.
     ///
     /// # Errors
     /// The rename fails (the destination appeared meanwhile); the directory is removed.
-    pub fn commit(mut self) -> Result<(), String> {
+    pub fn commit(mut self) -> Result<(), OutputError> {
         let mut reg = registry();
         if std::fs::symlink_metadata(&self.dest).is_ok() {
-            return Err(format!(
-                "the frame directory '{}' already exists; remove it or choose another --output",
-                self.dest.display()
-            ));
+            return Err(OutputError::DirectoryExists {
+                path: self.dest.clone(),
+            });
         }
         let res = std::fs::rename(&self.path, &self.dest);
         match res {
@@ -323,7 +397,7 @@ impl TempDir {
                 self.done = true;
                 Ok(())
             }
-            Err(e) => Err(format!("cannot create '{}': {e}", self.dest.display())),
+            Err(e) => Err(io_err(Action::Create, &self.dest)(e)),
         }
     }
 }
@@ -342,21 +416,20 @@ impl Drop for TempDir {
 /// documentation): nothing is created or changed unless `write` returns `Ok`.
 ///
 /// # Errors
-/// The error of `write`, or one line naming the output and what failed.
-pub fn write_file(
+/// The error of `write`, or an [`OutputError`] naming the output and what failed.
+pub fn write_file<E: From<OutputError>>(
     path: &Path,
     suffix: &str,
-    write: impl FnOnce(&mut dyn Write) -> Result<(), String>,
-) -> Result<(), String> {
+    write: impl FnOnce(&mut dyn Write) -> Result<(), E>,
+) -> Result<(), E> {
     match target(path)? {
         Target::Replace(dest) => {
             let tmp = TempFile::beside(&dest, suffix)?;
             let mut w = BufWriter::with_capacity(1 << 20, tmp.as_file());
             write(&mut w)?;
-            w.flush()
-                .map_err(|e| format!("cannot write '{}': {e}", path.display()))?;
+            w.flush().map_err(io_err(Action::Write, path))?;
             drop(w);
-            tmp.commit()
+            Ok(tmp.commit()?)
         }
         Target::Direct(dest) => {
             let spool = spooled(write)?;
@@ -367,8 +440,8 @@ pub fn write_file(
                 .write(true)
                 .append(regular)
                 .open(&dest)
-                .map_err(|e| format!("cannot open the output '{}': {e}", path.display()))?;
-            copy_out(spool, &mut out).map_err(|e| format!("cannot write '{}': {e}", path.display()))
+                .map_err(io_err(Action::Open, path))?;
+            Ok(copy_out(spool, &mut out).map_err(io_err(Action::Write, path))?)
         }
     }
 }
@@ -377,16 +450,23 @@ pub fn write_file(
 ///
 /// # Errors
 /// The error of `write`, or the spool cannot be written.
-pub fn spooled(write: impl FnOnce(&mut dyn Write) -> Result<(), String>) -> Result<File, String> {
-    let spool = tempfile::tempfile().map_err(|e| format!("cannot create a spool file: {e}"))?;
+pub fn spooled<E: From<OutputError>>(
+    write: impl FnOnce(&mut dyn Write) -> Result<(), E>,
+) -> Result<File, E> {
+    let spool = tempfile::tempfile().map_err(|source| OutputError::Spool {
+        action: "create a spool file",
+        source,
+    })?;
     let mut w = BufWriter::with_capacity(1 << 20, spool);
     write(&mut w)?;
-    let mut spool = w
-        .into_inner()
-        .map_err(|e| format!("cannot write the spool file: {}", e.error()))?;
-    spool
-        .rewind()
-        .map_err(|e| format!("cannot read the spool file: {e}"))?;
+    let mut spool = w.into_inner().map_err(|e| OutputError::Spool {
+        action: "write the spool file",
+        source: e.into_error(),
+    })?;
+    spool.rewind().map_err(|source| OutputError::Spool {
+        action: "read the spool file",
+        source,
+    })?;
     Ok(spool)
 }
 

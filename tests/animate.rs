@@ -173,3 +173,128 @@ fn bad_animate_requests_are_refused() {
     }
     assert_eq!(std::fs::read_dir(d.path()).unwrap().count(), 1);
 }
+
+/// ffprobe's view of a video: (decoded frames, width, height, duration in seconds).
+fn probe(path: &std::path::Path) -> (u64, u32, u32, f64) {
+    let o = Command::new("ffprobe")
+        .args([
+            "-v",
+            "error",
+            "-count_frames",
+            "-select_streams",
+            "v:0",
+            "-show_entries",
+            "stream=nb_read_frames,width,height,codec_name,pix_fmt:format=duration",
+            "-of",
+            "default=nw=1",
+        ])
+        .arg(path)
+        .output()
+        .expect("ffprobe is installed with ffmpeg (.ci/install)");
+    assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
+    let text = String::from_utf8(o.stdout).unwrap();
+    let field = |k: &str| {
+        text.lines()
+            .find_map(|l| l.strip_prefix(&format!("{k}=")))
+            .unwrap_or_else(|| panic!("no {k} in {text}"))
+            .to_string()
+    };
+    assert_eq!(field("codec_name"), "h264");
+    assert_eq!(field("pix_fmt"), "yuv420p");
+    (
+        field("nb_read_frames").parse().unwrap(),
+        field("width").parse().unwrap(),
+        field("height").parse().unwrap(),
+        field("duration").parse().unwrap(),
+    )
+}
+
+#[test]
+fn mp4_has_the_frames_size_and_duration_asked_for() {
+    let d = tempfile::tempdir().unwrap();
+    let o = run(
+        &[
+            "animate",
+            &example("airplane-quaternion.toml"),
+            "--output",
+            "a.mp4",
+            "--frames",
+            "12",
+            "--fps",
+            "24",
+            "--size",
+            "96x80",
+        ],
+        d.path(),
+    );
+    assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
+    assert!(o.stdout.is_empty() && o.stderr.is_empty());
+    let (frames, w, h, secs) = probe(&d.path().join("a.mp4"));
+    assert_eq!((frames, w, h), (12, 96, 80));
+    assert!((secs - 0.5).abs() < 1e-3, "12 frames at 24 fps: {secs} s");
+    // nothing else was left in the directory (no temporary file)
+    assert_eq!(std::fs::read_dir(d.path()).unwrap().count(), 1);
+
+    // through a symbolic link: the file it names is replaced, the link stays
+    std::os::unix::fs::symlink("a.mp4", d.path().join("link.mp4")).unwrap();
+    let o = run(
+        &[
+            "animate",
+            &example("airplane-quaternion.toml"),
+            "--output",
+            "link.mp4",
+            "--frames",
+            "6",
+            "--size",
+            "64x48",
+        ],
+        d.path(),
+    );
+    assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
+    assert!(std::fs::symlink_metadata(d.path().join("link.mp4"))
+        .unwrap()
+        .file_type()
+        .is_symlink());
+    let (frames, w, h, _) = probe(&d.path().join("a.mp4"));
+    assert_eq!((frames, w, h), (6, 64, 48));
+}
+
+#[test]
+fn mp4_refusals_touch_nothing() {
+    let d = tempfile::tempdir().unwrap();
+    std::fs::write(d.path().join("old.mp4"), b"not ours to lose").unwrap();
+    let empty = d.path().join("no-programs");
+    std::fs::create_dir(&empty).unwrap();
+    let animate = |out: &str, size: &str, path: Option<&std::path::Path>| {
+        let mut c = Command::new(env!("CARGO_BIN_EXE_slerpscope"));
+        c.args(["animate", &example("airplane-quaternion.toml")])
+            .args(["--output", out, "--frames", "4", "--size", size])
+            .current_dir(d.path());
+        if let Some(p) = path {
+            c.env("PATH", p);
+        }
+        c.output().unwrap()
+    };
+    for (o, needle) in [
+        // without ffmpeg on the PATH
+        (
+            animate("old.mp4", "64x48", Some(&empty)),
+            "needs an ffmpeg binary on the PATH",
+        ),
+        // yuv420p needs even sides: refused before a frame is rendered
+        (animate("old.mp4", "95x81", None), "95x81"),
+    ] {
+        let err = String::from_utf8_lossy(&o.stderr);
+        assert_eq!(o.status.code(), Some(2), "{err}");
+        assert!(o.stdout.is_empty());
+        assert!(
+            err.starts_with("error: ") && err.contains(needle) && err.lines().count() == 1,
+            "{err}"
+        );
+    }
+    assert_eq!(
+        std::fs::read(d.path().join("old.mp4")).unwrap(),
+        b"not ours to lose"
+    );
+    assert_eq!(std::fs::read_dir(d.path()).unwrap().count(), 2);
+}
