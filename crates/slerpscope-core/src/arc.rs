@@ -87,44 +87,61 @@ impl Regime {
     }
 }
 
-/// Why two points cannot be joined.
-#[derive(Clone, Debug, PartialEq)]
+/// Why two points of `space` cannot be joined. `Display` continues the sentence "keys i and
+/// j …" ("are antipodal on the sphere: …").
+#[derive(Clone, Debug, PartialEq, thiserror::Error)]
 pub enum ArcError {
     /// `c < 0` and `u ≈ 0`: antipodal points (sphere) or `q₁ = −q₀` without a sign flip.
-    Antipodal { c: f64 },
+    #[error("{}", describe(self))]
+    Antipodal { space: Space, c: f64 },
     /// `c ≤ −1` on an indefinite form: no geodesic joins the points (de Sitter sphere, or
     /// split quaternions whose quotient has no logarithm).
-    NoGeodesic { c: f64 },
+    #[error("{}", describe(self))]
+    NoGeodesic { space: Space, c: f64 },
+}
+
+fn describe(e: &ArcError) -> String {
+    match *e {
+        ArcError::Antipodal {
+            space: Space::Sphere,
+            ..
+        } => "are antipodal on the sphere: no unique great arc joins them".into(),
+        ArcError::Antipodal { .. } => "are negatives of each other: no unique arc joins them".into(),
+        ArcError::NoGeodesic {
+            space: Space::Lorentzian,
+            c,
+        } => format!(
+            "have ⟨p,q⟩_L = {} ≤ −1 on the de Sitter sphere: no geodesic joins them",
+            crate::error::fmt_num(c)
+        ),
+        ArcError::NoGeodesic { c, .. } => format!(
+            "have ⟨p,q⟩ = {} ≤ −1: p⁻¹q has no logarithm, so no MSlerp joins them without a sign flip",
+            crate::error::fmt_num(c)
+        ),
+    }
 }
 
 impl ArcError {
     /// What a front end may suggest: the projection method of chapter 4 where no geodesic of
     /// the de Sitter sphere joins the keys.
-    pub fn advice(&self, space: Space) -> Option<crate::error::Advice> {
+    pub fn advice(&self) -> Option<crate::error::Advice> {
         matches!(
-            (self, space),
-            (ArcError::NoGeodesic { .. }, Space::Lorentzian)
+            self,
+            ArcError::NoGeodesic {
+                space: Space::Lorentzian,
+                ..
+            }
         )
         .then_some(crate::error::Advice::ProjectionMethod)
     }
 
-    /// The one-line reason for a message about `space`.
-    pub fn describe(&self, space: Space) -> String {
-        match (self, space) {
-            (ArcError::Antipodal { .. }, Space::Sphere) => {
-                "are antipodal on the sphere: no unique great arc joins them".into()
-            }
-            (ArcError::Antipodal { .. }, _) => {
-                "are negatives of each other: no unique arc joins them".into()
-            }
-            (ArcError::NoGeodesic { c }, Space::Lorentzian) => format!(
-                "have ⟨p,q⟩_L = {} ≤ −1 on the de Sitter sphere: no geodesic joins them",
-                crate::error::fmt_num(*c)
-            ),
-            (ArcError::NoGeodesic { c }, _) => format!(
-                "have ⟨p,q⟩ = {} ≤ −1: p⁻¹q has no logarithm, so no MSlerp joins them without a sign flip",
-                crate::error::fmt_num(*c)
-            ),
+    /// The error as one about the keys `first` and `second`.
+    pub fn at_keys(&self, first: usize, second: usize) -> crate::Error {
+        crate::Error::KeyPair {
+            first,
+            second,
+            reason: self.to_string(),
+            advice: self.advice(),
         }
     }
 }
@@ -278,13 +295,13 @@ impl Arc {
         let norm_u = sq.abs().sqrt();
         if c < 0.0 && sq <= 0.0 {
             return Err(if u.iter().all(|&v| v == 0.0) {
-                ArcError::Antipodal { c }
+                ArcError::Antipodal { space, c }
             } else {
-                ArcError::NoGeodesic { c }
+                ArcError::NoGeodesic { space, c }
             });
         }
         if c < 0.0 && norm_u <= ANTIPODAL_TOLERANCE {
-            return Err(ArcError::Antipodal { c });
+            return Err(ArcError::Antipodal { space, c });
         }
         let (regime, angle) = if sq > 0.0 {
             (Regime::Elliptic, norm_u.atan2(c))

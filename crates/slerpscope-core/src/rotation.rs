@@ -31,12 +31,7 @@ fn unit(q: DQuat, which: usize) -> Result<Coords> {
 fn arc(q0: DQuat, q1: DQuat) -> Result<Arc> {
     let (a, b) = (unit(q0, 0)?, unit(q1, 1)?);
     // on the group no pair is refused: −q₀ is the same rotation and is flipped away
-    Arc::new(Space::Quaternion, a, b).map_err(|e| Error::KeyPair {
-        first: 0,
-        second: 1,
-        reason: e.describe(Space::Quaternion),
-        advice: None,
-    })
+    Arc::new(Space::Quaternion, a, b).map_err(|e| e.at_keys(0, 1))
 }
 
 /// Spherical linear interpolation `q₀ (q₀⁻¹q₁)^t` (2.9) along the shortest arc, evaluated with

@@ -358,12 +358,7 @@ pub(crate) fn arcs_between(space: Space, keys: &[Coords], flip: bool) -> Result<
             } else {
                 Arc::unflipped(space, w[0], w[1])
             };
-            a.map_err(|e| Error::KeyPair {
-                first: i,
-                second: i + 1,
-                reason: e.describe(space),
-                advice: e.advice(space),
-            })
+            a.map_err(|e| e.at_keys(i, i + 1))
         })
         .collect()
 }

@@ -125,7 +125,7 @@ impl Squad {
         let arc = Arc::unflipped(self.space, *a, *b).map_err(|e| Error::SquadOuter {
             segment,
             h,
-            reason: e.describe(self.space),
+            reason: e.to_string(),
         })?;
         Ok(eval_arc(&arc, self.variant, 2.0 * h * (1.0 - h)))
     }
