@@ -248,14 +248,19 @@ fn div2(a: (f64, f64), b: (f64, f64)) -> (f64, f64) {
 
 impl Arc {
     /// The shortest arc: on `quaternion` and `split`, `q1` is replaced by `−q1` when `c < 0`
-    /// (same rotation). Errors: antipodal points of the sphere; `c ≤ −1` on the de Sitter
-    /// sphere.
+    /// (same rotation).
+    ///
+    /// # Errors
+    /// [`ArcError::Antipodal`] for antipodal points of the sphere,
+    /// [`ArcError::NoGeodesic`] for `c ≤ −1` on the de Sitter sphere.
     pub fn new(space: Space, q0: Coords, q1: Coords) -> Result<Arc, ArcError> {
         Self::build(space, q0, q1, space.is_group())
     }
 
     /// The arc from `q0` to `q1` as given, with no sign flip (the slerps inside squad).
-    /// Errors as [`Arc::new`], and also `q1 = −q0` on `quaternion` and `c ≤ −1` on `split`.
+    ///
+    /// # Errors
+    /// As [`Arc::new`], and also `q1 = −q0` on `quaternion` and `c ≤ −1` on `split`.
     pub fn unflipped(space: Space, q0: Coords, q1: Coords) -> Result<Arc, ArcError> {
         Self::build(space, q0, q1, false)
     }

@@ -133,6 +133,10 @@ impl Chart {
 
     /// Chooses the chart for `keys` of `space` automatically (see the module docs), checking
     /// that the smoothed curve stays inside it.
+    ///
+    /// # Errors
+    /// [`Error::NotASurface`] off the surfaces, [`Error::Chart`] where no chart holds the
+    /// keys or the smoothed curve leaves every chart that does.
     pub fn choose(space: Space, keys: &[Coords]) -> Result<Chart> {
         match space {
             Space::Hyperbolic => Ok(Chart::Hyperbolic),
@@ -299,8 +303,10 @@ pub struct Bezier {
 }
 
 impl Bezier {
-    /// Errors: fewer than two keys; a space that is not a surface; no chart holds the keys or
-    /// the smoothed curve leaves every chart that does.
+    /// The chapter-4 curve through `keys`.
+    ///
+    /// # Errors
+    /// [`Error::TooFewKeys`], [`Error::MixedSpaces`]; those of [`Chart::choose`].
     pub fn new(keys: &[Point], variant: Variant) -> Result<Self> {
         let space = check_keys(keys)?;
         let keys: Vec<Coords> = keys.iter().map(Point::coords).collect();
@@ -327,6 +333,9 @@ impl Bezier {
 
     /// Step 2: the piecewise geodesic interpolation through the keys (with the same variant),
     /// which on the de Sitter sphere may not exist.
+    ///
+    /// # Errors
+    /// As [`PiecewiseSlerp::new`].
     pub fn piecewise(&self) -> Result<PiecewiseSlerp> {
         let pts: Vec<Point> = self
             .keys

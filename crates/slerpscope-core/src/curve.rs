@@ -299,8 +299,12 @@ pub struct PiecewiseSlerp {
 }
 
 impl PiecewiseSlerp {
-    /// Errors: fewer than two keys; a pair of keys that no geodesic joins (antipodal points of
-    /// the sphere, de Sitter points with `⟨p,q⟩_L ≤ −1`), naming the pair.
+    /// Piecewise slerp through `keys` with `variant`.
+    ///
+    /// # Errors
+    /// [`Error::TooFewKeys`], [`Error::MixedSpaces`], and [`Error::KeyPair`] for a pair of
+    /// keys that no geodesic joins (antipodal points of the sphere, de Sitter points with
+    /// `⟨p,q⟩_L ≤ −1`).
     pub fn new(keys: &[Point], variant: Variant) -> Result<Self> {
         let space = check_keys(keys)?;
         let raw: Vec<Coords> = keys.iter().map(Point::coords).collect();
@@ -386,8 +390,10 @@ pub struct SamplePlan {
 }
 
 impl SamplePlan {
-    /// `n` samples in every one of `segments` segments. Errors: `n = 0`, or more than
-    /// [`MAX_SAMPLES`] samples in all.
+    /// `n` samples in every one of `segments` segments.
+    ///
+    /// # Errors
+    /// [`Error::Samples`] for `n = 0` or more than [`MAX_SAMPLES`] samples in all.
     pub fn uniform(segments: usize, n: usize) -> Result<Self> {
         Self::check(segments, n)?;
         Ok(Self {
@@ -399,6 +405,9 @@ impl SamplePlan {
     /// segments in proportion to their lengths (`lengths[i]`, the angle `θ` or rapidity `φ`
     /// between keys `i` and `i+1`), at least one each, by largest remainders. If every length
     /// is zero the samples are shared equally.
+    ///
+    /// # Errors
+    /// As [`SamplePlan::uniform`].
     pub fn reparametrised(lengths: &[f64], n: usize) -> Result<Self> {
         let m = lengths.len();
         Self::check(m, n)?;
@@ -476,6 +485,9 @@ pub fn key_lengths(space: Space, keys: &[Coords]) -> Vec<f64> {
 
 /// Samples a curve by a plan, calling `sink` with chunks of `(t, point)` in order (at most
 /// `chunk` points at a time), so that arbitrarily long outputs need bounded memory.
+///
+/// # Errors
+/// Those of [`Curve::sample_range`] and [`check_samples`], and the first error of `sink`.
 pub fn sample_chunked(
     curve: &dyn Curve,
     plan: &SamplePlan,
@@ -513,6 +525,9 @@ pub fn sample_chunked(
 /// Refuses a chunk of samples of which one is not a valid point of `space` (see
 /// [`Space::check_sample`]): non-finite, on the wrong side of the light cone, or beyond the
 /// supported range. No curve is printed or drawn with such a point.
+///
+/// # Errors
+/// [`Error::Sample`] for the first such sample.
 pub fn check_samples(space: Space, ts: &[f64], pts: &[Coords]) -> Result<()> {
     for (t, p) in ts.iter().zip(pts) {
         space.check_sample(p).map_err(|reason| Error::Sample {
@@ -526,6 +541,9 @@ pub fn check_samples(space: Space, ts: &[f64], pts: &[Coords]) -> Result<()> {
 }
 
 /// All samples of a curve by a plan: `(t, point)` pairs.
+///
+/// # Errors
+/// As [`sample_chunked`].
 pub fn sample(curve: &dyn Curve, plan: &SamplePlan) -> Result<(Vec<f64>, Vec<Coords>)> {
     let mut ts = Vec::with_capacity(plan.total());
     let mut pts = Vec::with_capacity(plan.total());

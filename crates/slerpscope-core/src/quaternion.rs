@@ -79,7 +79,10 @@ impl Quaternion {
         self.norm_squared().sqrt()
     }
 
-    /// `q / |q|`; an error for the zero quaternion or a non-finite one.
+    /// `q / |q|`.
+    ///
+    /// # Errors
+    /// [`AlgebraError::NotNormalizable`] for the zero quaternion or a non-finite one.
     pub fn normalize(self) -> Result<Self> {
         let n = self.norm();
         if !(n > 0.0 && n.is_finite()) {
@@ -88,7 +91,10 @@ impl Quaternion {
         Ok(self * (1.0 / n))
     }
 
-    /// `q⁻¹ = q̄ / N(q)`; an error for `q = 0`.
+    /// `q⁻¹ = q̄ / N(q)`.
+    ///
+    /// # Errors
+    /// [`AlgebraError::NoInverse`] for `q = 0` (or a non-finite `q`).
     pub fn inverse(self) -> Result<Self> {
         let n = self.norm_squared();
         if n == 0.0 || !n.is_finite() {
@@ -111,7 +117,9 @@ impl Quaternion {
 
     /// The principal logarithm `log q = ln|q| + V/|V| · atan2(|V|, S)`.
     ///
-    /// Errors: `q = 0` (no logarithm) and a negative real `q` (every axis is a logarithm).
+    /// # Errors
+    /// [`AlgebraError::NoLog`] for `q = 0` (no logarithm), [`AlgebraError::NegativeRealLog`]
+    /// for a negative real `q` (every axis is a logarithm).
     pub fn log(self) -> Result<Self> {
         let n = self.norm();
         if n == 0.0 || !n.is_finite() {
@@ -123,7 +131,10 @@ impl Quaternion {
     }
 
     /// The logarithm of a quaternion taken to be of norm 1 (its norm is not recomputed):
-    /// `V/|V| · atan2(|V|, S)`, a pure quaternion. Errors for a negative real `q`.
+    /// `V/|V| · atan2(|V|, S)`, a pure quaternion.
+    ///
+    /// # Errors
+    /// [`AlgebraError::NegativeRealLog`] for a negative real `q`.
     pub fn log_unit(self) -> Result<Self> {
         let v = self.vector();
         let vn = v.length();
@@ -137,13 +148,19 @@ impl Quaternion {
         Ok(Self::pure(v * (angle / vn)))
     }
 
-    /// `q^h = exp(h log q)` (2.9); errors as [`Quaternion::log`].
+    /// `q^h = exp(h log q)` (2.9).
+    ///
+    /// # Errors
+    /// As [`Quaternion::log`].
     pub fn powf(self, h: f64) -> Result<Self> {
         Ok((self.log()? * h).exp())
     }
 
     /// The unit quaternion `[cos(angle/2), n sin(angle/2)]` that rotates R³ by `angle`
     /// (radians, right-handed) about `axis` (any non-zero length).
+    ///
+    /// # Errors
+    /// [`AlgebraError::RotationAxis`] for a zero or non-finite axis or a non-finite angle.
     pub fn from_axis_angle(axis: DVec3, angle: f64) -> Result<Self> {
         let l = axis.length();
         if !(l > 0.0 && l.is_finite() && angle.is_finite()) {

@@ -259,7 +259,10 @@ impl Space {
     /// Checks a computed point of the space: finite, on the right side of the light cone
     /// (strictly, as f64 sees it: `x > √(y²+z²)` on `hyperbolic`, `√(y²+z²) > |x|` on
     /// `lorentzian`, `√(w²+x²) > √(y²+z²)` on `split`), non-zero, and on the Minkowski
-    /// spaces within [`MINKOWSKI_LIMIT`]. Returns the reason when it is not.
+    /// spaces within [`MINKOWSKI_LIMIT`].
+    ///
+    /// # Errors
+    /// The reason when it is not, continuing the sentence "its point (…) …".
     pub fn check_sample(self, p: &Coords) -> std::result::Result<(), String> {
         if let Some(v) = p.iter().find(|v| !v.is_finite()) {
             return Err(format!("has a non-finite coordinate ({})", fmt_num(*v)));

@@ -145,7 +145,10 @@ impl SplitQuaternion {
         }
     }
 
-    /// `q⁻¹ = q̄ / N(q)`; an error for a lightlike `q` (`N = 0`), which has no inverse.
+    /// `q⁻¹ = q̄ / N(q)`.
+    ///
+    /// # Errors
+    /// [`AlgebraError::SplitNoInverse`] for a lightlike `q` (`N = 0`), which has no inverse.
     pub fn inverse(self) -> Result<Self> {
         let n = self.norm();
         if n == 0.0 || !n.is_finite() {
@@ -166,9 +169,11 @@ impl SplitQuaternion {
     /// The logarithm of a timelike split quaternion, `log q = ½ ln N + log(q/√N)`, with
     /// `log(cos φ + ε sin φ) = φε`, `log(1 + ν) = ν`, `log(cosh φ + ε sinh φ) = φε`.
     ///
-    /// Errors: `N ≤ 0` (spacelike or lightlike), and unit `q` with no real logarithm: a
-    /// vector part that is spacelike or lightlike together with `w < 0` (then `−q` has one),
-    /// and `q = −1` (every timelike axis is a logarithm).
+    /// # Errors
+    /// [`AlgebraError::SplitNotTimelike`] for `N ≤ 0` (spacelike or lightlike), and
+    /// [`AlgebraError::SplitNoLog`] for unit `q` with no real logarithm: a vector part that is
+    /// spacelike or lightlike together with `w < 0` (then `−q` has one), and `q = −1` (every
+    /// timelike axis is a logarithm).
     pub fn log(self) -> Result<Self> {
         let n = self.norm();
         if !(n > 0.0 && n.is_finite()) {
@@ -181,7 +186,10 @@ impl SplitQuaternion {
 
     /// The logarithm of a split quaternion taken to be unit timelike (`N = 1`; `N` is not
     /// recomputed: for a large boost `w² + x² − y² − z²` is all rounding). A pure split
-    /// quaternion; errors as [`SplitQuaternion::log`] for the unit case.
+    /// quaternion.
+    ///
+    /// # Errors
+    /// [`AlgebraError::SplitNoLog`], as [`SplitQuaternion::log`] for the unit case.
     pub fn log_unit(self) -> Result<Self> {
         let (w, v) = (self.w, self.vector());
         let s = lorentz_dot(v, v);
@@ -203,13 +211,19 @@ impl SplitQuaternion {
         Ok(Self::pure(v * ratio))
     }
 
-    /// `q^h = exp(h log q)` (3.10); errors as [`SplitQuaternion::log`].
+    /// `q^h = exp(h log q)` (3.10).
+    ///
+    /// # Errors
+    /// As [`SplitQuaternion::log`].
     pub fn powf(self, h: f64) -> Result<Self> {
         Ok((self.log()? * h).exp())
     }
 
     /// The polar form of a unit timelike split quaternion (`q` is scaled to `N = 1` first).
-    /// `rel_tol` decides when the vector part counts as lightlike. Errors for `N ≤ 0`.
+    /// `rel_tol` decides when the vector part counts as lightlike.
+    ///
+    /// # Errors
+    /// [`AlgebraError::NoPolarForm`] for `N ≤ 0`.
     pub fn polar(self, rel_tol: f64) -> Result<Polar> {
         let n = self.norm();
         if !(n > 0.0 && n.is_finite()) {
@@ -245,7 +259,10 @@ impl SplitQuaternion {
 
     /// The unit split quaternion `cosh(r/2) + ε sinh(r/2)` whose action is the boost
     /// (hyperbolic rotation) by rapidity `r` about the spacelike `axis` (Thm 3.1.1).
-    /// Errors unless `axis` is spacelike and finite.
+    ///
+    /// # Errors
+    /// [`AlgebraError::BoostAxis`] unless `axis` is spacelike and finite (and `rapidity`
+    /// finite).
     pub fn from_boost(axis: DVec3, rapidity: f64) -> Result<Self> {
         let l2 = lorentz_dot(axis, axis);
         if !(l2 > 0.0 && l2.is_finite() && rapidity.is_finite()) {
@@ -257,7 +274,11 @@ impl SplitQuaternion {
     }
 
     /// The unit split quaternion `cos(a/2) + ε sin(a/2)` whose action is the rotation by
-    /// `angle` about the timelike `axis` (Thm 3.1.2). Errors unless `axis` is timelike.
+    /// `angle` about the timelike `axis` (Thm 3.1.2).
+    ///
+    /// # Errors
+    /// [`AlgebraError::TimelikeAxis`] unless `axis` is timelike and finite (and `angle`
+    /// finite).
     pub fn from_timelike_rotation(axis: DVec3, angle: f64) -> Result<Self> {
         let l2 = -lorentz_dot(axis, axis);
         if !(l2 > 0.0 && l2.is_finite() && angle.is_finite()) {

@@ -37,6 +37,10 @@ pub struct Squad {
 }
 
 /// The inner quadrangle points `s_i` of sign-fixed keys (`s₀ = q₀`, `s_{K−1} = q_{K−1}`).
+///
+/// # Errors
+/// [`Error::Algebra`] where a quotient of neighbouring keys has no logarithm (on
+/// `lorentzian`), [`Error::InnerPoint`] for an `s_i` that is not a valid point.
 pub fn inner_quadrangle_points(space: Space, keys: &[Coords]) -> Result<Vec<Coords>> {
     let k = keys.len();
     let mut s = keys.to_vec();
@@ -69,8 +73,12 @@ pub fn inner_quadrangle_points(space: Space, keys: &[Coords]) -> Result<Vec<Coor
 }
 
 impl Squad {
-    /// Errors: fewer than two keys; consecutive keys no geodesic joins; on `lorentzian`, a
-    /// log that does not exist; inner quadrangle points no geodesic joins.
+    /// Squad / MSquad through `keys` with `variant`.
+    ///
+    /// # Errors
+    /// [`Error::TooFewKeys`], [`Error::MixedSpaces`]; [`Error::KeyPair`] for consecutive keys
+    /// no geodesic joins; those of [`inner_quadrangle_points`]; [`Error::InnerPair`] for inner
+    /// quadrangle points no geodesic joins.
     pub fn new(keys: &[Point], variant: Variant) -> Result<Self> {
         let space = check_keys(keys)?;
         let raw: Vec<Coords> = keys.iter().map(Point::coords).collect();
