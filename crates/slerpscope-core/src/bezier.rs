@@ -4,7 +4,7 @@
 //!
 //! 1. the keys on the surface;
 //! 2. the piecewise geodesic interpolation through them
-//!    ([`crate::curve::PiecewiseSlerp`]);
+//!    ([`crate::PiecewiseSlerp`]);
 //! 3. an orthogonal projection onto a plane that is one to one on a chart holding all keys
 //!    ([`Chart`]);
 //! 4. a cubic Bézier curve (4.4) `R(t) = (1−t)³P₀ + 3t(1−t)²P₁ + 3t²(1−t)P₂ + t³P₃` in the

@@ -631,7 +631,10 @@ unsafe fn squad_avx512<T: Component>(key: &DenseArc, inner: &DenseArc, out: &mut
 
 /// Samples `k = 0 .. out.len()` of segment `i` of a squad on `quaternion` or `sphere`
 /// (sampled `n` times) with `isa`. `None` for the Minkowski spaces, whose outer slerp can
-/// change regime from sample to sample (use [`crate::curve::Curve::sample_range`] there).
+/// change regime from sample to sample (use [`crate::Curve::sample_range`] there).
+///
+/// # Panics
+/// If `i` is not a segment of `squad`.
 pub fn squad_with<T: Component>(
     isa: Isa,
     squad: &Squad,

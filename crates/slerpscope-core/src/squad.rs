@@ -39,7 +39,7 @@ pub struct Squad {
 /// The inner quadrangle points `s_i` of sign-fixed keys (`s₀ = q₀`, `s_{K−1} = q_{K−1}`).
 ///
 /// # Errors
-/// [`Error::Algebra`] where a quotient of neighbouring keys has no logarithm (on
+/// [`Error::KeyPair`] where the quotient of neighbouring keys has no logarithm (on
 /// `lorentzian`), [`Error::InnerPoint`] for an `s_i` that is not a valid point.
 pub fn inner_quadrangle_points(space: Space, keys: &[Coords]) -> Result<Vec<Coords>> {
     let k = keys.len();
@@ -125,6 +125,9 @@ impl Squad {
 
     /// The point of the curve joining the inner quadrangle points, `slerp(s_i, s_{i+1}, h)`
     /// (Fig. 2.8b, 3.6b).
+    ///
+    /// # Panics
+    /// If `segment` is not a segment of the curve (`segment ≥ K − 1`).
     pub fn inner_curve(&self, segment: usize, h: f64) -> Coords {
         eval_arc(&self.inner_arcs[segment], self.variant, h)
     }
