@@ -20,18 +20,18 @@ pub enum Advice {
 pub enum Error {
     /// A key could not be used: `index` is 0-based, `coords` is the key as given, `reason`
     /// continues the sentence ("is not a unit quaternion: …").
-    #[error("key {index} ({coords}) {reason}")]
+    #[error("key {index} ({}) {reason}", crate::format_coords(.coords))]
     Key {
         index: usize,
-        coords: String,
+        coords: Vec<f64>,
         reason: String,
         advice: Option<Advice>,
     },
     /// Coordinates that are not a point of their space (see [`crate::Point::new`]): `coords`
     /// as given, `reason` continues the sentence. [`Error::at_key`] names the key.
-    #[error("point ({coords}) {reason}")]
+    #[error("point ({}) {reason}", crate::format_coords(.coords))]
     Point {
-        coords: String,
+        coords: Vec<f64>,
         reason: String,
         advice: Option<Advice>,
     },

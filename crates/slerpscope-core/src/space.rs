@@ -51,7 +51,7 @@ impl KeyRefusal {
 impl KeyRefusal {
     fn into_error(self, c: &[f64]) -> Error {
         Error::Point {
-            coords: format_coords(c),
+            coords: c.to_vec(),
             reason: self.reason,
             advice: self.advice,
         }
