@@ -12,7 +12,8 @@
 //! `slerpscope_core::Point`. The renderer is the crate `slerpscope-render`
 //! (`crates/slerpscope-render`, feature `render`), re-exported as [`render`]. This crate is the
 //! application on top: the viewer (feature `window`), the files a run writes ([`outfile`],
-//! `export`), what it reads from the environment (`env`) and the command line.
+//! `export`), what it reads from the environment (`env`), the words of its error messages
+//! ([`words`], shared by the command line and the Python package) and the command line.
 //!
 //! ```
 //! use slerpscope::{build_curve, sample, Method, Point, SamplePlan, Space, Variant};
@@ -26,6 +27,7 @@
 pub use slerpscope_core::*;
 
 pub mod outfile;
+pub mod words;
 
 #[cfg(feature = "render")]
 pub mod env;

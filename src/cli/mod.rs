@@ -132,37 +132,7 @@ impl CurveArgs {
     }
 }
 
-/// A core error in the command line's words: its advice and its sample counts as flags.
-pub fn cli_words(e: &slerpscope::Error) -> String {
-    use slerpscope::Advice;
-    use slerpscope::Error;
-    match e {
-        Error::Samples { per_segment: 0, .. } => {
-            "--samples is 0; each segment needs at least one sample".into()
-        }
-        Error::Samples {
-            per_segment,
-            segments,
-        } => format!(
-            "--samples {per_segment} with {segments} segment{} asks for {} samples; at most {} are allowed",
-            if *segments == 1 { "" } else { "s" },
-            (*segments as u128) * (*per_segment as u128) + 1,
-            slerpscope::MAX_SAMPLES
-        ),
-        Error::NotASurface { space } => format!(
-            "--method bezier works on the surfaces sphere, hyperbolic and lorentzian, not on {space}"
-        ),
-        _ => match e.advice() {
-            Some(Advice::Normalize) => {
-                format!("{e} (pass --normalize to project keys onto the quadric)")
-            }
-            Some(Advice::ProjectionMethod) => {
-                format!("{e} (use --method bezier, the projection method of thesis ch. 4)")
-            }
-            None => e.to_string(),
-        },
-    }
-}
+pub use slerpscope::words::cli_words;
 
 /// Parses `--key` values: comma-separated finite or non-finite numbers (validation of the
 /// values themselves is the space's job).

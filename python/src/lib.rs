@@ -1,0 +1,650 @@
+//! The extension module `slerpscope._slerpscope` of the Python package `slerpscope`: the
+//! curves of the core (`sample`, `velocity`, `slerp`) and the renderer (`render`,
+//! `render_png`) with numpy arrays in and out.
+//!
+//! Nothing here computes a curve: the core builds, samples and checks them, the renderer
+//! draws them, and [`slerpscope::words::cli_words`] phrases every core error as the command
+//! line prints it after `error: `, raised as `ValueError`. Every number returned has passed
+//! the core's sample check (finite, on the right side of the light cone, in range). No
+//! function panics on bad input; the heavy work runs with the GIL released.
+
+use numpy::ndarray::{Array2, ArrayD, IxDyn};
+use numpy::{AllowTypeChange, IntoPyArray, PyArray1, PyArray2, PyArray3, PyArrayDyn};
+use numpy::{PyArrayLike1, PyArrayLikeDyn, PyArrayMethods, PyUntypedArrayMethods};
+use pyo3::exceptions::{PyTypeError, PyValueError};
+use pyo3::prelude::*;
+use pyo3::types::{PyBool, PyDict, PyFloat, PyInt, PyList, PyString, PyTuple};
+use slerpscope::render::{limits, picture, scene, Painter};
+use slerpscope::words::cli_words;
+use slerpscope::{
+    angular_velocity, build_curve, check_samples, dense, fmt_num, key_lengths, AnyCurve, Arc,
+    Coords, Error, Method, Metric, Point, SamplePlan, Space, Variant,
+};
+use std::path::PathBuf;
+use std::sync::Mutex;
+
+/// A message as a `ValueError`.
+fn value_error(msg: impl Into<String>) -> PyErr {
+    PyValueError::new_err(msg.into())
+}
+
+/// A core error in the command line's words, as a `ValueError`.
+fn core_error(e: Error) -> PyErr {
+    value_error(cli_words(&e))
+}
+
+/// The keys as rows of numbers: a 2-D float array, or any sequence of sequences of numbers
+/// (keys of different lengths reach the core, which names the key that is wrong).
+fn read_keys(obj: &Bound<'_, PyAny>) -> PyResult<Vec<Vec<f64>>> {
+    if let Ok(a) = obj.cast::<PyArray2<f64>>() {
+        let a = a.readonly();
+        return Ok(a.as_array().rows().into_iter().map(|r| r.to_vec()).collect());
+    }
+    if obj.is_instance_of::<PyString>() {
+        return Err(PyTypeError::new_err(
+            "keys must be a sequence of keys, each a sequence of numbers like [0.6, -0.8, 0], not a string",
+        ));
+    }
+    let rows = obj.try_iter().map_err(|_| {
+        PyTypeError::new_err(format!(
+            "keys must be a sequence of keys, each a sequence of numbers like [0.6, -0.8, 0], not {}",
+            type_name(obj)
+        ))
+    })?;
+    let mut keys = Vec::new();
+    for (i, row) in rows.enumerate() {
+        keys.push(read_key(&row?, &format!("key {i}"))?);
+    }
+    Ok(keys)
+}
+
+/// One key (or quaternion): a sequence of numbers. `what` names it in errors.
+fn read_key(obj: &Bound<'_, PyAny>, what: &str) -> PyResult<Vec<f64>> {
+    let not_seq = || {
+        PyTypeError::new_err(format!(
+            "{what} must be a sequence of numbers like [0.6, -0.8, 0], not {}",
+            type_name(obj)
+        ))
+    };
+    if obj.is_instance_of::<PyString>() {
+        return Err(not_seq());
+    }
+    let items = obj.try_iter().map_err(|_| not_seq())?;
+    let mut out = Vec::new();
+    for (j, item) in items.enumerate() {
+        let item = item?;
+        out.push(number(&item).ok_or_else(|| {
+            PyTypeError::new_err(format!(
+                "{what}: coordinate {j} ({}) is not a number",
+                item.repr().map_or_else(|_| "?".into(), |r| r.to_string())
+            ))
+        })?);
+    }
+    Ok(out)
+}
+
+/// A real number: a Python or numpy float or integer (not a string, not a bool).
+fn number(obj: &Bound<'_, PyAny>) -> Option<f64> {
+    if obj.is_instance_of::<PyString>() || obj.is_instance_of::<PyBool>() {
+        return None;
+    }
+    obj.extract::<f64>().ok()
+}
+
+fn type_name(obj: &Bound<'_, PyAny>) -> String {
+    obj.get_type()
+        .name()
+        .map_or_else(|_| "this object".into(), |n| n.to_string())
+}
+
+/// The curve of the arguments and its keys, validated in the command line's order (names,
+/// then the number of keys, then each key, then the curve).
+struct Request {
+    space: Space,
+    curve: AnyCurve,
+    keys: Vec<Point>,
+}
+
+fn request(
+    space: &str,
+    method: &str,
+    variant: &str,
+    keys: &Bound<'_, PyAny>,
+    normalize: bool,
+) -> PyResult<Request> {
+    let space: Space = space.parse().map_err(core_error)?;
+    let method: Method = method.parse().map_err(core_error)?;
+    let variant: Variant = variant.parse().map_err(core_error)?;
+    let raw = read_keys(keys)?;
+    if raw.len() < 2 {
+        return Err(core_error(Error::TooFewKeys { got: raw.len() }));
+    }
+    let keys = Point::parse_keys(space, &raw, normalize).map_err(core_error)?;
+    let curve = build_curve(method, &keys, variant).map_err(core_error)?;
+    Ok(Request { space, curve, keys })
+}
+
+/// The sampling plan: `samples` per segment, or shared by angle with `reparam`; refused
+/// beyond the core's limit or the memory this machine has, before anything is allocated.
+fn plan(req: &Request, samples: i64, reparam: bool) -> PyResult<SamplePlan> {
+    if samples < 0 {
+        return Err(value_error(format!(
+            "--samples {samples} is negative; each segment needs at least one sample"
+        )));
+    }
+    let n = usize::try_from(samples).unwrap_or(usize::MAX);
+    let segments = req.keys.len() - 1;
+    let plan = if reparam {
+        let coords: Vec<Coords> = req.keys.iter().map(Point::coords).collect();
+        SamplePlan::reparametrised(&key_lengths(req.space, &coords), n)
+    } else {
+        SamplePlan::uniform(segments, n)
+    }
+    .map_err(core_error)?;
+    limits::check_samples(
+        &format!("--samples {samples} with {} keys", req.keys.len()),
+        plan.total() as u64,
+    )
+    .map_err(value_error)?;
+    Ok(plan)
+}
+
+/// The points as an `(M, dim)` array in the coordinate order of the space.
+fn points_array<'py>(py: Python<'py>, space: Space, pts: &[Coords]) -> Bound<'py, PyArray2<f64>> {
+    let dim = space.dim();
+    let flat: Vec<f64> = pts.iter().flat_map(|p| p[4 - dim..].to_vec()).collect();
+    match Array2::from_shape_vec((pts.len(), dim), flat) {
+        Ok(a) => a.into_pyarray(py),
+        // unreachable: the vector has exactly pts.len()·dim values
+        Err(_) => PyArray2::zeros(py, (0, dim), false),
+    }
+}
+
+/// Key times: one per key, finite, strictly increasing, with finite differences.
+fn check_times(times: &[f64], keys: usize) -> PyResult<()> {
+    if times.len() != keys {
+        return Err(value_error(format!(
+            "times has {} value{} for {keys} keys; give one time per key",
+            times.len(),
+            if times.len() == 1 { "" } else { "s" }
+        )));
+    }
+    for (i, &t) in times.iter().enumerate() {
+        if !t.is_finite() {
+            return Err(value_error(format!("times[{i}] = {} is not finite", fmt_num(t))));
+        }
+        if i > 0 {
+            let p = times[i - 1];
+            if t <= p {
+                return Err(value_error(format!(
+                    "times[{i}] = {} is not after times[{}] = {}; key times must be strictly increasing",
+                    fmt_num(t),
+                    i - 1,
+                    fmt_num(p)
+                )));
+            }
+            if !(t - p).is_finite() {
+                return Err(value_error(format!(
+                    "times[{i}] − times[{}] = {} − {} overflows",
+                    i - 1,
+                    fmt_num(t),
+                    fmt_num(p)
+                )));
+            }
+        }
+    }
+    Ok(())
+}
+
+/// `(segment, h)` of a time `tau ∈ [T₀, T_{K−1}]`: the segment whose key times hold it (the
+/// last one at `T_{K−1}`), `h = (τ − T_i)/(T_{i+1} − T_i)`.
+fn locate(times: &[f64], tau: f64) -> (usize, f64) {
+    let m = times.len() - 1;
+    let i = times.partition_point(|&t| t <= tau).clamp(1, m) - 1;
+    let h = ((tau - times[i]) / (times[i + 1] - times[i])).clamp(0.0, 1.0);
+    (i, h)
+}
+
+/// The points of `curve` at `at` (global parameters, or times when `times` is given), each
+/// checked to lie in the curve's range and then as a sample.
+fn eval_at(curve: &AnyCurve, at: &[f64], times: Option<&[f64]>) -> Result<Vec<Coords>, String> {
+    let m = curve.segment_count();
+    let (lo, hi, what) = match times {
+        Some(t) => (t[0], t[m], "the key times"),
+        None => (0.0, m as f64, "the curve's parameters"),
+    };
+    let mut pts = Vec::with_capacity(at.len());
+    for (k, &t) in at.iter().enumerate() {
+        if !t.is_finite() {
+            return Err(format!("at[{k}] = {} is not finite", fmt_num(t)));
+        }
+        if !(lo..=hi).contains(&t) {
+            return Err(format!(
+                "at[{k}] = {} is outside {what} [{}, {}]",
+                fmt_num(t),
+                fmt_num(lo),
+                fmt_num(hi)
+            ));
+        }
+        let p = match times {
+            Some(ts) => {
+                let (i, h) = locate(ts, t);
+                curve.eval_segment(i, h)
+            }
+            None => curve.eval(t),
+        }
+        .map_err(|e| cli_words(&e))?;
+        check_samples(curve.space(), &[t], &[p]).map_err(|e| cli_words(&e))?;
+        pts.push(p);
+    }
+    Ok(pts)
+}
+
+/// Sample the curve of `method` ("slerp", "squad" or "bezier") through `keys` in `space`
+/// ("quaternion", "sphere", "split", "hyperbolic", "lorentzian"), as `slerpscope sample` does.
+///
+/// Returns `(t, points)`: `t` of shape (M,), `points` of shape (M, 4) (quaternion, split:
+/// w, x, y, z) or (M, 3) (sphere, hyperbolic, lorentzian: x, y, z; in Minkowski space x is
+/// timelike). Without `at`, M = (K−1)·samples + 1 at t = i + k/samples (with `reparam`, the
+/// samples shared among the segments by angle).
+///
+/// `times` (one per key, finite, strictly increasing; method "slerp" only) gives the keys
+/// times: segment i then runs from times[i] to times[i+1] at constant speed (scipy's
+/// `Slerp`), and `t` is returned in time units. `at` (any shape) evaluates the curve at those
+/// parameters instead of sampling it: global parameters in [0, K−1], or times in
+/// [times[0], times[-1]] when `times` is given; `points` then has shape at.shape + (dim,), and
+/// `samples`/`reparam` are not used. `normalize` projects keys onto the quadric by scaling.
+///
+/// Raises ValueError with the command line's one-line message for bad names, keys off the
+/// quadric, pairs no curve joins, bad sample counts and any sample that is not a valid point
+/// in f64 (nothing is returned then); TypeError for keys that are not sequences of numbers.
+#[pyfunction]
+#[pyo3(signature = (space, method, keys, samples=64, variant="de-moivre", reparam=false, times=None, at=None, normalize=false))]
+#[allow(clippy::too_many_arguments)]
+#[allow(clippy::type_complexity)]
+fn sample<'py>(
+    py: Python<'py>,
+    space: &str,
+    method: &str,
+    keys: &Bound<'py, PyAny>,
+    samples: i64,
+    variant: &str,
+    reparam: bool,
+    times: Option<PyArrayLike1<'py, f64, AllowTypeChange>>,
+    at: Option<PyArrayLikeDyn<'py, f64, AllowTypeChange>>,
+    normalize: bool,
+) -> PyResult<(Bound<'py, PyAny>, Bound<'py, PyAny>)> {
+    let req = request(space, method, variant, keys, normalize)?;
+    let times: Option<Vec<f64>> = times.map(|t| t.as_array().to_vec());
+    if let Some(ts) = &times {
+        if req.curve.method() != Method::Slerp {
+            return Err(value_error(format!(
+                "times works with method slerp only: {} through timed keys is not C¹ in time yet",
+                req.curve.method()
+            )));
+        }
+        check_times(ts, req.keys.len())?;
+    }
+    let space = req.space;
+    if let Some(at) = at {
+        let shape = at.shape().to_vec();
+        let values: Vec<f64> = at.as_array().iter().copied().collect();
+        let pts = py
+            .detach(|| eval_at(&req.curve, &values, times.as_deref()))
+            .map_err(value_error)?;
+        let dim = space.dim();
+        let flat: Vec<f64> = pts.iter().flat_map(|p| p[4 - dim..].to_vec()).collect();
+        let mut pshape = shape.clone();
+        pshape.push(dim);
+        let t = ArrayD::from_shape_vec(IxDyn(&shape), values)
+            .map_err(|e| value_error(e.to_string()))?;
+        let p = ArrayD::from_shape_vec(IxDyn(&pshape), flat)
+            .map_err(|e| value_error(e.to_string()))?;
+        return Ok((
+            t.into_pyarray(py).into_any(),
+            p.into_pyarray(py).into_any(),
+        ));
+    }
+    let plan = plan(&req, samples, reparam)?;
+    let (mut t, pts) = py
+        .detach(|| slerpscope::sample(req.curve.as_ref(), &plan))
+        .map_err(core_error)?;
+    if let Some(ts) = &times {
+        let m = ts.len() - 1;
+        for v in &mut t {
+            let i = (v.floor() as usize).min(m - 1);
+            let h = *v - i as f64;
+            *v = if h == 0.0 {
+                ts[i]
+            } else if i + 1 == m && h == 1.0 {
+                ts[m]
+            } else {
+                ts[i] + h * (ts[i + 1] - ts[i])
+            };
+        }
+    }
+    Ok((
+        PyArray1::from_vec(py, t).into_any(),
+        points_array(py, space, &pts).into_any(),
+    ))
+}
+
+/// Two 1-D float arrays.
+type Pair<'py> = (Bound<'py, PyArray1<f64>>, Bound<'py, PyArray1<f64>>);
+
+/// The approximate angular velocity V(q_i) = (d(q_i, q_{i−1}) + d(q_i, q_{i+1}))/2 of the
+/// sampled curve (thesis 2.1, 3.2; one-sided at the ends), as `slerpscope velocity` prints it:
+/// the step length per sample, not divided by the step in t, so piecewise slerp jumps at the
+/// keys and the reparametrised curve is flat.
+///
+/// Returns `(t, speed)`, both of shape (M,). `metric` is "euclidean" (the coordinate norm, as
+/// the thesis) or "intrinsic" (the geodesic angle or rapidity). The other arguments and the
+/// errors are those of `sample`.
+#[pyfunction]
+#[pyo3(signature = (space, method, keys, samples=64, variant="de-moivre", reparam=false, metric="euclidean", normalize=false))]
+#[allow(clippy::too_many_arguments)]
+fn velocity<'py>(
+    py: Python<'py>,
+    space: &str,
+    method: &str,
+    keys: &Bound<'py, PyAny>,
+    samples: i64,
+    variant: &str,
+    reparam: bool,
+    metric: &str,
+    normalize: bool,
+) -> PyResult<Pair<'py>> {
+    let req = request(space, method, variant, keys, normalize)?;
+    let metric: Metric = metric.parse().map_err(core_error)?;
+    let plan = plan(&req, samples, reparam)?;
+    let space = req.space;
+    let (t, v) = py
+        .detach(|| {
+            slerpscope::sample(req.curve.as_ref(), &plan)
+                .map(|(t, pts)| (t, angular_velocity(space, &pts, metric)))
+        })
+        .map_err(core_error)?;
+    Ok((PyArray1::from_vec(py, t), PyArray1::from_vec(py, v)))
+}
+
+/// A quaternion argument of `slerp`, `[w, x, y, z]`, scaled exactly onto S³.
+fn unit_quaternion(obj: &Bound<'_, PyAny>, index: usize) -> PyResult<Coords> {
+    let name = if index == 0 { "q0" } else { "q1" };
+    let c = read_key(obj, name)?;
+    Point::normalized(Space::Quaternion, &c)
+        .map(|p| p.coords())
+        .map_err(|e| core_error(e.at_key(index)))
+}
+
+/// `t` is the grid k/n, k = 0..n (n ≥ 1), within rounding (numpy's `linspace(0, 1, n+1)`).
+fn is_unit_grid(t: &[f64]) -> bool {
+    let n = t.len().saturating_sub(1);
+    n >= 1
+        && t.iter().enumerate().all(|(k, &v)| {
+            let want = k as f64 / n as f64;
+            (v - want).abs() <= 2.0 * f64::EPSILON * want
+        })
+}
+
+/// The points of the arc at every `t`: the dense eight-lane kernel for the grid k/n, the
+/// closed form point by point otherwise; every point checked.
+fn slerp_points(arc: &Arc, t: &[f64]) -> Result<Vec<f64>, String> {
+    if let Some((k, &v)) = t.iter().enumerate().find(|(_, v)| !v.is_finite()) {
+        return Err(format!("t[{k}] = {} is not finite", fmt_num(v)));
+    }
+    let mut pts: Vec<Coords> = vec![[0.0; 4]; t.len()];
+    if t.len() >= 2 && is_unit_grid(t) {
+        dense::slerp_into::<f64>(arc, t.len() - 1, &mut pts);
+    } else {
+        for (p, &h) in pts.iter_mut().zip(t) {
+            *p = slerpscope::eval_arc(arc, Variant::DeMoivre, h);
+        }
+    }
+    check_samples(Space::Quaternion, t, &pts).map_err(|e| cli_words(&e))?;
+    Ok(pts.iter().flatten().copied().collect())
+}
+
+/// Spherical linear interpolation of rotations, q0 (q0⁻¹ q1)^t (thesis 2.9), along the
+/// shortest arc (q1 is negated when q0·q1 < 0: the same rotation).
+///
+/// QUATERNIONS ARE SCALAR-FIRST: q0 and q1 are [w, x, y, z] (scipy's `Rotation.as_quat()` is
+/// [x, y, z, w]; pass `q[[3, 0, 1, 2]]`). Any finite non-zero q0, q1 is scaled onto the unit
+/// sphere first. `t` is a number or an array of any shape; t outside [0, 1] extrapolates along
+/// the same great circle.
+///
+/// Returns an array of shape t.shape + (4,), [w, x, y, z] per point: t = 0 gives q0, t = 1
+/// gives ±q1. A `t` that is the grid `linspace(0, 1, n + 1)` is evaluated by the dense
+/// eight-lane kernels (within 1e-13 of the closed form); any other `t` point by point.
+///
+/// Raises ValueError for a zero or non-finite quaternion or a non-finite t (naming it).
+#[pyfunction]
+fn slerp<'py>(
+    py: Python<'py>,
+    q0: &Bound<'py, PyAny>,
+    q1: &Bound<'py, PyAny>,
+    t: PyArrayLikeDyn<'py, f64, AllowTypeChange>,
+) -> PyResult<Bound<'py, PyArrayDyn<f64>>> {
+    let a = unit_quaternion(q0, 0)?;
+    let b = unit_quaternion(q1, 1)?;
+    let arc = Arc::new(Space::Quaternion, a, b).map_err(|e| core_error(e.at_keys(0, 1)))?;
+    let mut shape = t.shape().to_vec();
+    let values: Vec<f64> = t.as_array().iter().copied().collect();
+    let flat = py
+        .detach(|| slerp_points(&arc, &values))
+        .map_err(value_error)?;
+    shape.push(4);
+    let out = ArrayD::from_shape_vec(IxDyn(&shape), flat).map_err(|e| value_error(e.to_string()))?;
+    Ok(out.into_pyarray(py))
+}
+
+// ---------------------------------------------------------------------------------------
+// Pictures
+
+/// One device and renderer per process, made on the first picture (a failure is kept out so
+/// that a later call tries again).
+static PAINTER: Mutex<Option<Painter>> = Mutex::new(None);
+
+/// A scene argument: TOML text, or a dict (nested dicts, lists, strings, numbers, booleans)
+/// written as TOML. Returns the text and whether it came from the caller (for line numbers).
+fn scene_text(scene: &Bound<'_, PyAny>) -> PyResult<(String, bool)> {
+    if let Ok(s) = scene.cast::<PyString>() {
+        return Ok((s.to_cow()?.into_owned(), true));
+    }
+    if let Ok(d) = scene.cast::<PyDict>() {
+        let table = toml_table(d, "")?;
+        let text = toml::to_string(&table)
+            .map_err(|e| value_error(format!("the scene cannot be written as TOML: {e}")))?;
+        return Ok((text, false));
+    }
+    Err(PyTypeError::new_err(format!(
+        "scene must be TOML text (str) or a dict, not {}",
+        type_name(scene)
+    )))
+}
+
+fn toml_table(d: &Bound<'_, PyDict>, path: &str) -> PyResult<toml::Table> {
+    let mut table = toml::Table::new();
+    for (k, v) in d.iter() {
+        let key: String = k.extract().map_err(|_| {
+            PyTypeError::new_err(format!(
+                "scene{}: keys must be strings, not {}",
+                if path.is_empty() { String::new() } else { format!(" {path}") },
+                type_name(&k)
+            ))
+        })?;
+        let here = if path.is_empty() {
+            key.clone()
+        } else {
+            format!("{path}.{key}")
+        };
+        if v.is_none() {
+            continue; // None: the key is left out (its default)
+        }
+        table.insert(key, toml_value(&v, &here)?);
+    }
+    Ok(table)
+}
+
+fn toml_value(v: &Bound<'_, PyAny>, path: &str) -> PyResult<toml::Value> {
+    if v.is_instance_of::<PyBool>() {
+        return Ok(toml::Value::Boolean(v.extract()?));
+    }
+    if v.is_instance_of::<PyInt>() {
+        return match v.extract::<i64>() {
+            Ok(i) => Ok(toml::Value::Integer(i)),
+            Err(_) => Err(value_error(format!(
+                "scene {path}: the integer {} is out of TOML's range",
+                v.str().map_or_else(|_| "?".into(), |s| s.to_string())
+            ))),
+        };
+    }
+    if v.is_instance_of::<PyFloat>() {
+        return Ok(toml::Value::Float(v.extract()?));
+    }
+    if let Ok(s) = v.cast::<PyString>() {
+        return Ok(toml::Value::String(s.to_cow()?.into_owned()));
+    }
+    if let Ok(d) = v.cast::<PyDict>() {
+        return Ok(toml::Value::Table(toml_table(d, path)?));
+    }
+    if v.is_instance_of::<PyList>() || v.is_instance_of::<PyTuple>() || v.hasattr("__array__")? {
+        let mut out = Vec::new();
+        for (i, item) in v.try_iter()?.enumerate() {
+            out.push(toml_value(&item?, &format!("{path}[{i}]"))?);
+        }
+        return Ok(toml::Value::Array(out));
+    }
+    // numpy scalars and other numbers
+    if let Some(x) = number(v) {
+        return Ok(toml::Value::Float(x));
+    }
+    Err(PyTypeError::new_err(format!(
+        "scene {path}: {} cannot be written as TOML (give str, int, float, bool, list or dict)",
+        type_name(v)
+    )))
+}
+
+/// The picture of a scene as RGBA8 with its size.
+fn paint(
+    py: Python<'_>,
+    scene: &Bound<'_, PyAny>,
+    size: Option<(i64, i64)>,
+) -> PyResult<(Vec<u8>, u32, u32)> {
+    let (text, given) = scene_text(scene)?;
+    let mut file = scene::parse(&text).map_err(|e| value_error(format!("scene: {e}")))?;
+    if let Some((w, h)) = size {
+        let bad = || {
+            value_error(format!(
+                "size ({w}, {h}) is not a size; give (width, height) in positive whole pixels"
+            ))
+        };
+        let w = u32::try_from(w).ok().filter(|&w| w > 0).ok_or_else(bad)?;
+        let h = u32::try_from(h).ok().filter(|&h| h > 0).ok_or_else(bad)?;
+        limits::check_picture(&format!("size {w}x{h}"), w, h).map_err(value_error)?;
+        file.size = Some([w, h]);
+    }
+    // the GPU evaluates the curves unless the scene says otherwise, as on the command line
+    file.backend = file.backend.take().or(Some("gpu".into()));
+    let result = py.detach(move || -> Result<(Vec<u8>, u32, u32), String> {
+        let built = scene::build(&file).map_err(|e| {
+            if given {
+                scene::with_line(&text, &e)
+            } else {
+                e
+            }
+        })?;
+        let mut slot = PAINTER.lock().unwrap_or_else(|p| p.into_inner());
+        if slot.is_none() {
+            *slot = Some(Painter::new(slerpscope::env::gpu()?));
+        }
+        let Some(painter) = slot.as_ref() else {
+            return Err("no GPU device".into());
+        };
+        let (w, h) = built.size;
+        let max = painter.gpu.max_texture_side();
+        if w > max || h > max {
+            return Err(format!(
+                "size {w}x{h} exceeds the adapter's texture limit of {max} pixels per side"
+            ));
+        }
+        let px = painter.paint(&built)?;
+        let (w, h) = built.output_size();
+        Ok((px, w, h))
+    });
+    result.map_err(value_error)
+}
+
+/// Render a scene on the GPU (Vulkan, or GL; `SLERPSCOPE_GPU=vulkan|gl` picks one) as
+/// `slerpscope render` does, and return the picture as an (h, w, 4) uint8 RGBA array.
+///
+/// `scene` is the TOML text of a scene file (every key is documented in the renderer's
+/// `scene` module; see examples/*.toml) or a dict of the same shape (`None` values are left
+/// out). `size=(w, h)` overrides the scene's size; a plot under the scene adds its height.
+/// Curves are evaluated in the compute shader unless the scene says `backend = "cpu"`. The
+/// device is made on the first call and kept for the process.
+///
+/// Raises ValueError with the command line's message for a scene that does not parse or
+/// validate (with the line of the key for TOML text), a size beyond the limits, or a GPU
+/// error; TypeError for a scene that is neither str nor dict.
+#[pyfunction]
+#[pyo3(signature = (scene, size=None))]
+fn render<'py>(
+    py: Python<'py>,
+    scene: &Bound<'py, PyAny>,
+    size: Option<(i64, i64)>,
+) -> PyResult<Bound<'py, PyArray3<u8>>> {
+    let (px, w, h) = paint(py, scene, size)?;
+    let a = numpy::ndarray::Array3::from_shape_vec((h as usize, w as usize, 4), px)
+        .map_err(|e| value_error(format!("the renderer returned a picture of the wrong size: {e}")))?;
+    Ok(a.into_pyarray(py))
+}
+
+/// Render a scene as `render` does and write it to `path` (str or os.PathLike, ending in
+/// .png) as a PNG, all or nothing: on any error no file is created or changed (the picture
+/// goes to a temporary file that is renamed when complete; a symbolic link is followed).
+///
+/// Raises ValueError as `render`, and for a path that does not end in .png or cannot be
+/// written (naming it).
+#[pyfunction]
+#[pyo3(signature = (scene, path, size=None))]
+fn render_png(
+    py: Python<'_>,
+    scene: &Bound<'_, PyAny>,
+    path: PathBuf,
+    size: Option<(i64, i64)>,
+) -> PyResult<()> {
+    let png_ext = path
+        .extension()
+        .and_then(|e| e.to_str())
+        .is_some_and(|e| e.eq_ignore_ascii_case("png"));
+    if !png_ext {
+        return Err(value_error(format!(
+            "the output '{}' must end in .png",
+            path.display()
+        )));
+    }
+    slerpscope::outfile::target(&path).map_err(|e| value_error(e.to_string()))?;
+    let (px, w, h) = paint(py, scene, size)?;
+    py.detach(|| {
+        let png = picture::png_bytes(&px, w, h)?;
+        slerpscope::outfile::write_file(&path, ".tmp", |out| {
+            out.write_all(&png)
+                .map_err(|e| format!("cannot write '{}': {e}", path.display()))
+        })
+    })
+    .map_err(value_error)
+}
+
+/// The extension module.
+#[pymodule]
+fn _slerpscope(m: &Bound<'_, PyModule>) -> PyResult<()> {
+    // Mesa wants a private XDG_RUNTIME_DIR; give it one before any device exists
+    slerpscope::env::ensure_runtime_dir();
+    m.add_function(wrap_pyfunction!(sample, m)?)?;
+    m.add_function(wrap_pyfunction!(velocity, m)?)?;
+    m.add_function(wrap_pyfunction!(slerp, m)?)?;
+    m.add_function(wrap_pyfunction!(render, m)?)?;
+    m.add_function(wrap_pyfunction!(render_png, m)?)?;
+    m.add("MAX_SAMPLES", slerpscope::MAX_SAMPLES)?;
+    Ok(())
+}
