@@ -546,11 +546,12 @@ fn paint(
     // the GPU evaluates the curves unless the scene says otherwise, as on the command line
     file.backend = file.backend.take().or(Some("gpu".into()));
     let result = py.detach(move || -> Result<(Vec<u8>, u32, u32), String> {
+        // placed as the command line places a scene file's errors, with "scene" for its path
         let built = scene::build(&file).map_err(|e| {
             if given {
-                scene::with_line(&text, &e)
+                format!("scene: {}", scene::with_line(&text, &e))
             } else {
-                e
+                format!("scene: {e}")
             }
         })?;
         let mut slot = PAINTER.lock().unwrap_or_else(|p| p.into_inner());

@@ -1,0 +1,103 @@
+"""Type stubs of slerpscope (the extension module slerpscope._slerpscope)."""
+
+import os
+from typing import Any, Literal, Mapping, Optional, Sequence, Tuple, Union
+
+import numpy as np
+import numpy.typing as npt
+
+__version__: str
+MAX_SAMPLES: int
+"""The most samples one request may give: (K−1)·samples + 1 ≤ MAX_SAMPLES."""
+
+Space = Literal["quaternion", "sphere", "split", "hyperbolic", "lorentzian"]
+Method = Literal["slerp", "squad", "bezier"]
+Variant = Literal["definition", "sine", "gram-schmidt", "de-moivre", "fast-de-moivre"]
+Metric = Literal["euclidean", "intrinsic"]
+Keys = Union[npt.ArrayLike, Sequence[Sequence[float]]]
+Scene = Union[str, Mapping[str, Any]]
+
+def sample(
+    space: Space,
+    method: Method,
+    keys: Keys,
+    samples: int = 64,
+    variant: Variant = "de-moivre",
+    reparam: bool = False,
+    times: Optional[npt.ArrayLike] = None,
+    at: Optional[npt.ArrayLike] = None,
+    normalize: bool = False,
+) -> Tuple[npt.NDArray[np.float64], npt.NDArray[np.float64]]:
+    """Sample the curve of `method` through `keys` in `space`, as `slerpscope sample` does.
+
+    Returns ``(t, points)``: `t` of shape (M,) and `points` of shape (M, 4) (quaternion,
+    split: w, x, y, z) or (M, 3) (sphere, hyperbolic, lorentzian: x, y, z; x timelike in
+    Minkowski space). Without `at`, M = (K−1)·samples + 1 at t = i + k/samples (with
+    `reparam`, the samples shared among the segments in proportion to their angles).
+
+    `times` (one per key, finite, strictly increasing; method "slerp" only, squad and bezier
+    are refused) gives the keys times: segment i runs from times[i] to times[i+1] at
+    constant speed, as scipy's ``Slerp``, and `t` is returned in time units. `at` (any
+    shape) evaluates the curve at those parameters instead: global parameters in [0, K−1],
+    or times in [times[0], times[-1]] with `times`; `points` then has shape
+    ``at.shape + (dim,)`` and `samples`/`reparam` are not used. `normalize` projects keys
+    onto the quadric by scaling instead of refusing them.
+
+    Raises ValueError with the command line's one-line message (unknown names, keys off
+    the quadric, pairs no curve joins, sample counts, a sample that is not a valid point
+    in f64, an `at` value outside the range or not finite, bad `times`); TypeError for keys
+    that are not sequences of numbers.
+    """
+
+def velocity(
+    space: Space,
+    method: Method,
+    keys: Keys,
+    samples: int = 64,
+    variant: Variant = "de-moivre",
+    reparam: bool = False,
+    metric: Metric = "euclidean",
+    normalize: bool = False,
+) -> Tuple[npt.NDArray[np.float64], npt.NDArray[np.float64]]:
+    """The approximate angular velocity V(q_i) = (d(q_i, q_{i−1}) + d(q_i, q_{i+1}))/2 of the
+    sampled curve (thesis 2.1, 3.2; one-sided at the ends), as `slerpscope velocity` prints it:
+    the step per sample, not divided by the step in t.
+
+    Returns ``(t, speed)``, both of shape (M,). `metric`: "euclidean" (coordinate norm, as
+    the thesis) or "intrinsic" (geodesic angle or rapidity). Arguments and errors otherwise
+    as `sample`.
+    """
+
+def slerp(
+    q0: Sequence[float] | npt.ArrayLike,
+    q1: Sequence[float] | npt.ArrayLike,
+    t: npt.ArrayLike,
+) -> npt.NDArray[np.float64]:
+    """Slerp of rotations q0 (q0⁻¹ q1)^t (thesis 2.9) along the shortest arc.
+
+    QUATERNIONS ARE SCALAR-FIRST: q0, q1 and the result are [w, x, y, z] (scipy's
+    ``Rotation.as_quat()`` is [x, y, z, w]). Any finite non-zero q0, q1 is scaled onto the
+    unit sphere. `t`: a number or an array of any shape; outside [0, 1] it extrapolates.
+    Returns shape ``t.shape + (4,)``; `linspace(0, 1, n + 1)` runs on the dense kernels.
+
+    Raises ValueError for a zero or non-finite quaternion or a non-finite t.
+    """
+
+def render(
+    scene: Scene, size: Optional[Tuple[int, int]] = None
+) -> npt.NDArray[np.uint8]:
+    """Render a scene (TOML text or a dict of the same shape) on the GPU, as
+    `slerpscope render` does; returns an (h, w, 4) uint8 RGBA array. `size=(w, h)`
+    overrides the scene's size. Raises ValueError with the command line's message for a
+    scene that does not parse or validate, a size beyond the limits or a GPU error;
+    TypeError for a scene that is neither str nor dict.
+    """
+
+def render_png(
+    scene: Scene,
+    path: Union[str, "os.PathLike[str]"],
+    size: Optional[Tuple[int, int]] = None,
+) -> None:
+    """Render as `render` and write a PNG to `path` (ending in .png), all or nothing.
+    Raises ValueError as `render`, and for a path that is not .png or cannot be written.
+    """
