@@ -69,8 +69,8 @@ def velocity(
     """
 
 def slerp(
-    q0: Sequence[float] | npt.ArrayLike,
-    q1: Sequence[float] | npt.ArrayLike,
+    q0: npt.ArrayLike,
+    q1: npt.ArrayLike,
     t: npt.ArrayLike,
 ) -> npt.NDArray[np.float64]:
     """Slerp of rotations q0 (q0⁻¹ q1)^t (thesis 2.9) along the shortest arc.
@@ -84,11 +84,12 @@ def slerp(
     """
 
 def render(
-    scene: Scene, size: Optional[Tuple[int, int]] = None
+    scene: Scene, size: Optional[Sequence[int]] = None
 ) -> npt.NDArray[np.uint8]:
     """Render a scene (TOML text or a dict of the same shape) on the GPU, as
     `slerpscope render` does; returns an (h, w, 4) uint8 RGBA array. `size=(w, h)`
-    overrides the scene's size. Raises ValueError with the command line's message for a
+    overrides the scene's size (a plot under the scene adds its height). The GPU device is
+    made on the first call and kept for the process (`SLERPSCOPE_GPU=vulkan|gl`). Raises ValueError with the command line's message for a
     scene that does not parse or validate, a size beyond the limits or a GPU error;
     TypeError for a scene that is neither str nor dict.
     """
@@ -96,7 +97,7 @@ def render(
 def render_png(
     scene: Scene,
     path: Union[str, "os.PathLike[str]"],
-    size: Optional[Tuple[int, int]] = None,
+    size: Optional[Sequence[int]] = None,
 ) -> None:
     """Render as `render` and write a PNG to `path` (ending in .png), all or nothing.
     Raises ValueError as `render`, and for a path that is not .png or cannot be written.

@@ -141,19 +141,40 @@ fn plan(req: &Request, samples: i64, reparam: bool) -> PyResult<SamplePlan> {
         SamplePlan::uniform(segments, n)
     }
     .map_err(core_error)?;
-    limits::check_samples(
+    check_memory(
         &format!("--samples {samples} with {} keys", req.keys.len()),
-        plan.total() as u64,
-    )
-    .map_err(value_error)?;
+        plan.total(),
+    )?;
     Ok(plan)
 }
 
+/// Bytes one returned point costs at the peak: the core's point and parameter, the array of
+/// coordinates and the parameter's array.
+const BYTES_PER_POINT: u64 = 32 + 8 + 32 + 8;
+
+/// Refuses `count` points when they would not fit in the memory this machine has available
+/// (the arrays are built whole; an allocation that fails would end the process).
+fn check_memory(what: &str, count: usize) -> PyResult<()> {
+    let need = (count as u64).saturating_mul(BYTES_PER_POINT);
+    match limits::available_memory() {
+        Some(avail) if need > avail => Err(value_error(format!(
+            "{what}: {count} samples would need about {} of memory; {} are available",
+            limits::bytes(need),
+            limits::bytes(avail)
+        ))),
+        _ => Ok(()),
+    }
+}
+
 /// The points as an `(M, dim)` array in the coordinate order of the space.
-fn points_array<'py>(py: Python<'py>, space: Space, pts: &[Coords]) -> Bound<'py, PyArray2<f64>> {
-    let dim = space.dim();
-    let flat: Vec<f64> = pts.iter().flat_map(|p| p[4 - dim..].to_vec()).collect();
-    match Array2::from_shape_vec((pts.len(), dim), flat) {
+fn points_array<'py>(py: Python<'py>, space: Space, pts: Vec<Coords>) -> Bound<'py, PyArray2<f64>> {
+    let (dim, len) = (space.dim(), pts.len());
+    let flat: Vec<f64> = if dim == 4 {
+        pts.into_flattened()
+    } else {
+        pts.iter().flat_map(|p| p[4 - dim..].iter().copied()).collect()
+    };
+    match Array2::from_shape_vec((len, dim), flat) {
         Ok(a) => a.into_pyarray(py),
         // unreachable: the vector has exactly pts.len()·dim values
         Err(_) => PyArray2::zeros(py, (0, dim), false),
@@ -288,12 +309,13 @@ fn sample<'py>(
     let space = req.space;
     if let Some(at) = at {
         let shape = at.shape().to_vec();
+        check_memory("at", at.len())?;
         let values: Vec<f64> = at.as_array().iter().copied().collect();
         let pts = py
             .detach(|| eval_at(&req.curve, &values, times.as_deref()))
             .map_err(value_error)?;
         let dim = space.dim();
-        let flat: Vec<f64> = pts.iter().flat_map(|p| p[4 - dim..].to_vec()).collect();
+        let flat: Vec<f64> = pts.iter().flat_map(|p| p[4 - dim..].iter().copied()).collect();
         let mut pshape = shape.clone();
         pshape.push(dim);
         let t = ArrayD::from_shape_vec(IxDyn(&shape), values)
@@ -325,7 +347,7 @@ fn sample<'py>(
     }
     Ok((
         PyArray1::from_vec(py, t).into_any(),
-        points_array(py, space, &pts).into_any(),
+        points_array(py, space, pts).into_any(),
     ))
 }
 
@@ -401,7 +423,7 @@ fn slerp_points(arc: &Arc, t: &[f64]) -> Result<Vec<f64>, String> {
         }
     }
     check_samples(Space::Quaternion, t, &pts).map_err(|e| cli_words(&e))?;
-    Ok(pts.iter().flatten().copied().collect())
+    Ok(pts.into_flattened())
 }
 
 /// Spherical linear interpolation of rotations, q0 (q0⁻¹ q1)^t (thesis 2.9), along the
@@ -428,6 +450,7 @@ fn slerp<'py>(
     let b = unit_quaternion(q1, 1)?;
     let arc = Arc::new(Space::Quaternion, a, b).map_err(|e| core_error(e.at_keys(0, 1)))?;
     let mut shape = t.shape().to_vec();
+    check_memory("t", t.len())?;
     let values: Vec<f64> = t.as_array().iter().copied().collect();
     let flat = py
         .detach(|| slerp_points(&arc, &values))
@@ -528,15 +551,19 @@ fn toml_value(v: &Bound<'_, PyAny>, path: &str) -> PyResult<toml::Value> {
 fn paint(
     py: Python<'_>,
     scene: &Bound<'_, PyAny>,
-    size: Option<(i64, i64)>,
+    size: Option<Vec<i64>>,
 ) -> PyResult<(Vec<u8>, u32, u32)> {
     let (text, given) = scene_text(scene)?;
     let mut file = scene::parse(&text).map_err(|e| value_error(format!("scene: {e}")))?;
-    if let Some((w, h)) = size {
+    if let Some(size) = size {
+        let shown = size.iter().map(i64::to_string).collect::<Vec<_>>().join(", ");
         let bad = || {
             value_error(format!(
-                "size ({w}, {h}) is not a size; give (width, height) in positive whole pixels"
+                "size ({shown}) is not a size; give (width, height) in positive whole pixels"
             ))
+        };
+        let [w, h] = size[..] else {
+            return Err(bad());
         };
         let w = u32::try_from(w).ok().filter(|&w| w > 0).ok_or_else(bad)?;
         let h = u32::try_from(h).ok().filter(|&h| h > 0).ok_or_else(bad)?;
@@ -556,6 +583,8 @@ fn paint(
         })?;
         let mut slot = PAINTER.lock().unwrap_or_else(|p| p.into_inner());
         if slot.is_none() {
+            // Mesa wants a private XDG_RUNTIME_DIR; give it one before the first device
+            slerpscope::env::ensure_runtime_dir();
             *slot = Some(Painter::new(slerpscope::env::gpu()?));
         }
         let Some(painter) = slot.as_ref() else {
@@ -592,7 +621,7 @@ fn paint(
 fn render<'py>(
     py: Python<'py>,
     scene: &Bound<'py, PyAny>,
-    size: Option<(i64, i64)>,
+    size: Option<Vec<i64>>,
 ) -> PyResult<Bound<'py, PyArray3<u8>>> {
     let (px, w, h) = paint(py, scene, size)?;
     let a = numpy::ndarray::Array3::from_shape_vec((h as usize, w as usize, 4), px)
@@ -612,7 +641,7 @@ fn render_png(
     py: Python<'_>,
     scene: &Bound<'_, PyAny>,
     path: PathBuf,
-    size: Option<(i64, i64)>,
+    size: Option<Vec<i64>>,
 ) -> PyResult<()> {
     let png_ext = path
         .extension()
@@ -639,8 +668,6 @@ fn render_png(
 /// The extension module.
 #[pymodule]
 fn _slerpscope(m: &Bound<'_, PyModule>) -> PyResult<()> {
-    // Mesa wants a private XDG_RUNTIME_DIR; give it one before any device exists
-    slerpscope::env::ensure_runtime_dir();
     m.add_function(wrap_pyfunction!(sample, m)?)?;
     m.add_function(wrap_pyfunction!(velocity, m)?)?;
     m.add_function(wrap_pyfunction!(slerp, m)?)?;

@@ -197,7 +197,11 @@ def test_velocity_jumps_at_keys_unless_reparametrised():
 
 
 def cli_binary():
-    for c in [os.environ.get("SLERPSCOPE_CLI")] + [
+    env = os.environ.get("SLERPSCOPE_CLI")
+    if env:  # CI names the binary it built: it must be there
+        assert os.access(env, os.X_OK), f"SLERPSCOPE_CLI={env} is not an executable"
+        return env
+    for c in [
         str(REPO / "target" / p / "slerpscope") for p in ("debug", "release")
     ]:
         if c and os.access(c, os.X_OK):
@@ -355,7 +359,7 @@ def png_pixels(data):
 
 
 def test_render_gives_an_rgba_picture():
-    img = slerpscope.render(SCENE, size=(96, 64))
+    img = slerpscope.render(SCENE, size=[96, 64])
     assert img.shape == (64, 96, 4) and img.dtype == np.uint8
     assert len(np.unique(img.reshape(-1, 4), axis=0)) > 10
     # the same scene as TOML text, twice: the same picture (one device for the process)
@@ -386,6 +390,10 @@ def test_render_errors_name_the_key_and_line():
         slerpscope.render("bogus = 1\n")
     with pytest.raises(ValueError, match=r"^size \(0, 10\) is not a size"):
         slerpscope.render(SCENE, size=(0, 10))
+    with pytest.raises(ValueError, match=r"^size \(10, 10, 3\) is not a size"):
+        slerpscope.render(SCENE, size=[10, 10, 3])
+    with pytest.raises(ValueError, match=r"^size 9000x9000 has 81000000 pixels"):
+        slerpscope.render(SCENE, size=(9000, 9000))
     with pytest.raises(TypeError, match="scene must be TOML text"):
         slerpscope.render(42)
 
