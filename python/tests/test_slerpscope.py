@@ -403,3 +403,35 @@ def test_readme_example_runs():
     text = (REPO / "python" / "README.md").read_text()
     code = text.split("```python\n", 1)[1].split("```", 1)[0]
     exec(compile(code, "README.md", "exec"), {})
+
+
+def test_root_readme_example_runs(monkeypatch):
+    """The "From Python" example of the top README, run from the repository's root."""
+    text = (REPO / "README.md").read_text()
+    code = text.split("## From Python", 1)[1].split("```python\n", 1)[1].split("```", 1)[0]
+    monkeypatch.chdir(REPO)
+    exec(compile(code, "README.md", "exec"), {})
+
+
+@pytest.mark.parametrize(
+    "space, method, variant, keys, extra",
+    [
+        ("hyperbolic", "slerp", "fast-de-moivre", [[1, 0, 0], [1.5430806348152437, 1.1752011936438014, 0]], []),
+        ("quaternion", "squad", "de-moivre", [[1, 0, 0, 0], [0.6, 0.8, 0, 0], [0.5, 0.5, 0.5, 0.5]], []),
+        ("lorentzian", "bezier", "sine", [[0, 1, 0], [0.5, 0.6, 1], [-0.3, -0.2, 1.1], [0.2, -1, 0.2]], ["--normalize"]),
+        ("split", "slerp", "gram-schmidt", CASES["split"], ["--reparam"]),
+    ],
+)
+def test_the_same_numbers_as_the_command_line(space, method, variant, keys, extra):
+    exe = cli_binary()
+    if exe is None:
+        pytest.skip("no slerpscope binary built (cargo build)")
+    args = ["sample", "--space", space, "--method", method, "--variant", variant, "--samples", "7", *extra]
+    for k in keys:
+        args += ["--key", ",".join(repr(float(c)) for c in k)]
+    r = subprocess.run([exe, *args], capture_output=True, text=True, timeout=60, check=True)
+    rows = np.array([[float(v) for v in line.split(",")] for line in r.stdout.splitlines()[1:]])
+    t, pts = slerpscope.sample(
+        space, method, keys, samples=7, variant=variant, reparam="--reparam" in extra, normalize="--normalize" in extra
+    )
+    assert np.array_equal(rows[:, 0], t) and np.array_equal(rows[:, 1:], pts)
