@@ -38,7 +38,12 @@ fn core_error(e: Error) -> PyErr {
 fn read_keys(obj: &Bound<'_, PyAny>) -> PyResult<Vec<Vec<f64>>> {
     if let Ok(a) = obj.cast::<PyArray2<f64>>() {
         let a = a.readonly();
-        return Ok(a.as_array().rows().into_iter().map(|r| r.to_vec()).collect());
+        return Ok(a
+            .as_array()
+            .rows()
+            .into_iter()
+            .map(|r| r.to_vec())
+            .collect());
     }
     if obj.is_instance_of::<PyString>() {
         return Err(PyTypeError::new_err(
@@ -172,7 +177,9 @@ fn points_array<'py>(py: Python<'py>, space: Space, pts: Vec<Coords>) -> Bound<'
     let flat: Vec<f64> = if dim == 4 {
         pts.into_flattened()
     } else {
-        pts.iter().flat_map(|p| p[4 - dim..].iter().copied()).collect()
+        pts.iter()
+            .flat_map(|p| p[4 - dim..].iter().copied())
+            .collect()
     };
     match Array2::from_shape_vec((len, dim), flat) {
         Ok(a) => a.into_pyarray(py),
@@ -192,7 +199,10 @@ fn check_times(times: &[f64], keys: usize) -> PyResult<()> {
     }
     for (i, &t) in times.iter().enumerate() {
         if !t.is_finite() {
-            return Err(value_error(format!("times[{i}] = {} is not finite", fmt_num(t))));
+            return Err(value_error(format!(
+                "times[{i}] = {} is not finite",
+                fmt_num(t)
+            )));
         }
         if i > 0 {
             let p = times[i - 1];
@@ -217,6 +227,23 @@ fn check_times(times: &[f64], keys: usize) -> PyResult<()> {
     Ok(())
 }
 
+/// The index of the `k`-th value (C order) of an array of `shape`, as Python writes it:
+/// `[3]`, `[1, 0]`; `` for a 0-d array.
+fn index_text(k: usize, shape: &[usize]) -> String {
+    if shape.is_empty() {
+        return String::new();
+    }
+    let mut rest = k;
+    let mut idx = vec![0; shape.len()];
+    for (d, &n) in shape.iter().enumerate().rev() {
+        let n = n.max(1);
+        idx[d] = rest % n;
+        rest /= n;
+    }
+    let parts: Vec<String> = idx.iter().map(usize::to_string).collect();
+    format!("[{}]", parts.join(", "))
+}
+
 /// `(segment, h)` of a time `tau ∈ [T₀, T_{K−1}]`: the segment whose key times hold it (the
 /// last one at `T_{K−1}`), `h = (τ − T_i)/(T_{i+1} − T_i)`.
 fn locate(times: &[f64], tau: f64) -> (usize, f64) {
@@ -228,7 +255,12 @@ fn locate(times: &[f64], tau: f64) -> (usize, f64) {
 
 /// The points of `curve` at `at` (global parameters, or times when `times` is given), each
 /// checked to lie in the curve's range and then as a sample.
-fn eval_at(curve: &AnyCurve, at: &[f64], times: Option<&[f64]>) -> Result<Vec<Coords>, String> {
+fn eval_at(
+    curve: &AnyCurve,
+    at: &[f64],
+    shape: &[usize],
+    times: Option<&[f64]>,
+) -> Result<Vec<Coords>, String> {
     let m = curve.segment_count();
     let (lo, hi, what) = match times {
         Some(t) => (t[0], t[m], "the key times"),
@@ -237,11 +269,16 @@ fn eval_at(curve: &AnyCurve, at: &[f64], times: Option<&[f64]>) -> Result<Vec<Co
     let mut pts = Vec::with_capacity(at.len());
     for (k, &t) in at.iter().enumerate() {
         if !t.is_finite() {
-            return Err(format!("at[{k}] = {} is not finite", fmt_num(t)));
+            return Err(format!(
+                "at{} = {} is not finite",
+                index_text(k, shape),
+                fmt_num(t)
+            ));
         }
         if !(lo..=hi).contains(&t) {
             return Err(format!(
-                "at[{k}] = {} is outside {what} [{}, {}]",
+                "at{} = {} is outside {what} [{}, {}]",
+                index_text(k, shape),
                 fmt_num(t),
                 fmt_num(lo),
                 fmt_num(hi)
@@ -312,20 +349,20 @@ fn sample<'py>(
         check_memory("at", at.len())?;
         let values: Vec<f64> = at.as_array().iter().copied().collect();
         let pts = py
-            .detach(|| eval_at(&req.curve, &values, times.as_deref()))
+            .detach(|| eval_at(&req.curve, &values, &shape, times.as_deref()))
             .map_err(value_error)?;
         let dim = space.dim();
-        let flat: Vec<f64> = pts.iter().flat_map(|p| p[4 - dim..].iter().copied()).collect();
+        let flat: Vec<f64> = pts
+            .iter()
+            .flat_map(|p| p[4 - dim..].iter().copied())
+            .collect();
         let mut pshape = shape.clone();
         pshape.push(dim);
         let t = ArrayD::from_shape_vec(IxDyn(&shape), values)
             .map_err(|e| value_error(e.to_string()))?;
-        let p = ArrayD::from_shape_vec(IxDyn(&pshape), flat)
-            .map_err(|e| value_error(e.to_string()))?;
-        return Ok((
-            t.into_pyarray(py).into_any(),
-            p.into_pyarray(py).into_any(),
-        ));
+        let p =
+            ArrayD::from_shape_vec(IxDyn(&pshape), flat).map_err(|e| value_error(e.to_string()))?;
+        return Ok((t.into_pyarray(py).into_any(), p.into_pyarray(py).into_any()));
     }
     let plan = plan(&req, samples, reparam)?;
     let (mut t, pts) = py
@@ -410,9 +447,13 @@ fn is_unit_grid(t: &[f64]) -> bool {
 
 /// The points of the arc at every `t`: the dense eight-lane kernel for the grid k/n, the
 /// closed form point by point otherwise; every point checked.
-fn slerp_points(arc: &Arc, t: &[f64]) -> Result<Vec<f64>, String> {
+fn slerp_points(arc: &Arc, t: &[f64], shape: &[usize]) -> Result<Vec<f64>, String> {
     if let Some((k, &v)) = t.iter().enumerate().find(|(_, v)| !v.is_finite()) {
-        return Err(format!("t[{k}] = {} is not finite", fmt_num(v)));
+        return Err(format!(
+            "t{} = {} is not finite",
+            index_text(k, shape),
+            fmt_num(v)
+        ));
     }
     let mut pts: Vec<Coords> = vec![[0.0; 4]; t.len()];
     if t.len() >= 2 && is_unit_grid(t) {
@@ -453,10 +494,11 @@ fn slerp<'py>(
     check_memory("t", t.len())?;
     let values: Vec<f64> = t.as_array().iter().copied().collect();
     let flat = py
-        .detach(|| slerp_points(&arc, &values))
+        .detach(|| slerp_points(&arc, &values, &shape))
         .map_err(value_error)?;
     shape.push(4);
-    let out = ArrayD::from_shape_vec(IxDyn(&shape), flat).map_err(|e| value_error(e.to_string()))?;
+    let out =
+        ArrayD::from_shape_vec(IxDyn(&shape), flat).map_err(|e| value_error(e.to_string()))?;
     Ok(out.into_pyarray(py))
 }
 
@@ -491,7 +533,11 @@ fn toml_table(d: &Bound<'_, PyDict>, path: &str) -> PyResult<toml::Table> {
         let key: String = k.extract().map_err(|_| {
             PyTypeError::new_err(format!(
                 "scene{}: keys must be strings, not {}",
-                if path.is_empty() { String::new() } else { format!(" {path}") },
+                if path.is_empty() {
+                    String::new()
+                } else {
+                    format!(" {path}")
+                },
                 type_name(&k)
             ))
         })?;
@@ -556,7 +602,11 @@ fn paint(
     let (text, given) = scene_text(scene)?;
     let mut file = scene::parse(&text).map_err(|e| value_error(format!("scene: {e}")))?;
     if let Some(size) = size {
-        let shown = size.iter().map(i64::to_string).collect::<Vec<_>>().join(", ");
+        let shown = size
+            .iter()
+            .map(i64::to_string)
+            .collect::<Vec<_>>()
+            .join(", ");
         let bad = || {
             value_error(format!(
                 "size ({shown}) is not a size; give (width, height) in positive whole pixels"
@@ -624,8 +674,12 @@ fn render<'py>(
     size: Option<Vec<i64>>,
 ) -> PyResult<Bound<'py, PyArray3<u8>>> {
     let (px, w, h) = paint(py, scene, size)?;
-    let a = numpy::ndarray::Array3::from_shape_vec((h as usize, w as usize, 4), px)
-        .map_err(|e| value_error(format!("the renderer returned a picture of the wrong size: {e}")))?;
+    let a =
+        numpy::ndarray::Array3::from_shape_vec((h as usize, w as usize, 4), px).map_err(|e| {
+            value_error(format!(
+                "the renderer returned a picture of the wrong size: {e}"
+            ))
+        })?;
     Ok(a.into_pyarray(py))
 }
 

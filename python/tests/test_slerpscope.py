@@ -285,6 +285,8 @@ def test_errors_of_the_python_arguments():
         slerpscope.sample("sphere", "slerp", sphere, at=[0.5, 1.5])
     with pytest.raises(ValueError, match=r"^at\[0\] = NaN is not finite$"):
         slerpscope.sample("sphere", "slerp", sphere, at=[np.nan])
+    with pytest.raises(ValueError, match=r"^at\[1, 0\] = -0.5 is outside the curve's parameters \[0, 1\]$"):
+        slerpscope.sample("sphere", "slerp", sphere, at=[[0, 1], [-0.5, 0]])
     with pytest.raises(ValueError, match=r"^times works with method slerp only: squad"):
         slerpscope.sample("sphere", "squad", CASES["sphere"], times=[0, 1, 2, 3])
     with pytest.raises(ValueError, match=r"^times has 3 values for 2 keys"):
@@ -303,6 +305,8 @@ def test_errors_of_the_python_arguments():
         slerpscope.slerp([0, 0, 0, 0], [1, 0, 0, 0], 0.5)
     with pytest.raises(ValueError, match=r"^t\[2\] = inf is not finite$"):
         slerpscope.slerp([1, 0, 0, 0], [0, 1, 0, 0], [0, 0.5, np.inf])
+    with pytest.raises(ValueError, match=r"^t = NaN is not finite$"):
+        slerpscope.slerp([1, 0, 0, 0], [0, 1, 0, 0], np.nan)
 
 
 def test_keys_off_the_quadric_are_projected_with_normalize():
