@@ -53,7 +53,7 @@ fn bench(c: &mut Criterion) {
                 let mut count = 0;
                 ev.coords_chunked(&gpu, std::slice::from_ref(&ec), |_, d| {
                     count += d.len();
-                    Ok(())
+                    Ok::<(), slerpscope::render::EvalError>(())
                 })
                 .unwrap();
                 count

@@ -1,12 +1,15 @@
 // Curve evaluation on the GPU: slerp / MSlerp in the elliptic, parabolic and hyperbolic
 // regimes on all five spaces, squad / MSquad, and the chapter-4 Bézier curves, in f32.
 //
-// CPU mirror: src/render/eval.rs (same names, same structure). The CPU computes, in f64,
-// everything per segment (the arc set-up q0, u, the step angle, 1/sin θ) and per block of at
+// CPU mirror: crates/slerpscope-render/src/shaders/eval.rs (same names, same structure, the
+// buffer layouts); the f64 set-up is tables.rs and the dispatch eval.rs. The CPU computes, in
+// f64, everything per segment (the arc set-up q0, u, the step angle, 1/sin θ) and per block of at
 // most 64 samples (the power Z^k0 of the De Moivre recurrence at the block's first sample);
 // a thread only multiplies the seed by Z^(k−k0), evaluated by a polynomial on |δ| ≤ 1/2.
 // No WGSL built-in with a loose error bound (sin, cos, exp, log, atan2) is used: the
-// elementary functions below are polynomials in +, −, ×, ÷, sqrt, ldexp and frexp.
+// elementary functions below are polynomials in +, −, ×, ÷, sqrt, ldexp and frexp, whose
+// coefficients are the tables of slerpscope_core::poly (named in a comment before each; the
+// mirror's tests check every literal against them).
 
 struct ArcGpu {
     q0: vec4<f32>,
@@ -88,8 +91,10 @@ const LN2: f32 = 0.693147180559945;
 // (cos x, sin x) for |x| ≤ π/2: Taylor to x¹⁶ / x¹⁷, truncation < 1e-12.
 fn cos_sin_poly(x: f32) -> vec2<f32> {
     let z = x * x;
+    // coefficients: COS[..9]
     let c = 1.0 + z * (-1.0 / 2.0 + z * (1.0 / 24.0 + z * (-1.0 / 720.0 + z * (1.0 / 40320.0
         + z * (-1.0 / 3628800.0 + z * (1.0 / 479001600.0 + z * (-1.0 / 87178291200.0 + z * (1.0 / 20922789888000.0))))))));
+    // coefficients: SIN[..9]
     let s = x * (1.0 + z * (-1.0 / 6.0 + z * (1.0 / 120.0 + z * (-1.0 / 5040.0 + z * (1.0 / 362880.0
         + z * (-1.0 / 39916800.0 + z * (1.0 / 6227020800.0 + z * (-1.0 / 1307674368000.0 + z * (1.0 / 355687428096000.0)))))))));
     return vec2<f32>(c, s);
@@ -99,6 +104,7 @@ fn cos_sin_poly(x: f32) -> vec2<f32> {
 fn exp_poly(x: f32) -> f32 {
     let k = round(x / LN2);
     let r = x - k * LN2;
+    // coefficients: EXP[..11]
     let e = 1.0 + r * (1.0 + r * (1.0 / 2.0 + r * (1.0 / 6.0 + r * (1.0 / 24.0 + r * (1.0 / 120.0
         + r * (1.0 / 720.0 + r * (1.0 / 5040.0 + r * (1.0 / 40320.0 + r * (1.0 / 362880.0 + r * (1.0 / 3628800.0))))))))));
     return ldexp(e, i32(k));
@@ -108,7 +114,9 @@ fn exp_poly(x: f32) -> f32 {
 fn cosh_sinh(x: f32) -> vec2<f32> {
     if abs(x) < 0.5 {
         let z = x * x;
+        // coefficients: COSH[..7]
         let c = 1.0 + z * (1.0 / 2.0 + z * (1.0 / 24.0 + z * (1.0 / 720.0 + z * (1.0 / 40320.0 + z * (1.0 / 3628800.0 + z * (1.0 / 479001600.0))))));
+        // coefficients: SINH[..7]
         let s = x * (1.0 + z * (1.0 / 6.0 + z * (1.0 / 120.0 + z * (1.0 / 5040.0 + z * (1.0 / 362880.0 + z * (1.0 / 39916800.0 + z * (1.0 / 6227020800.0)))))));
         return vec2<f32>(c, s);
     }
@@ -144,6 +152,7 @@ fn atan_unit(t: f32) -> f32 {
         base = 0.78539816339745;
     }
     let z = w * w;
+    // coefficients: ATAN[..10]
     let p = w * (1.0 + z * (-1.0 / 3.0 + z * (1.0 / 5.0 + z * (-1.0 / 7.0 + z * (1.0 / 9.0 + z * (-1.0 / 11.0
         + z * (1.0 / 13.0 + z * (-1.0 / 15.0 + z * (1.0 / 17.0 + z * (-1.0 / 19.0))))))))));
     return base + p;
@@ -185,6 +194,7 @@ fn log1p_pos(y: f32) -> f32 {
         s = (m - 1.0) / (m + 1.0);
     }
     let z = s * s;
+    // coefficients: ATANH[..9]
     let l = 2.0 * s * (1.0 + z * (1.0 / 3.0 + z * (1.0 / 5.0 + z * (1.0 / 7.0 + z * (1.0 / 9.0 + z * (1.0 / 11.0 + z * (1.0 / 13.0 + z * (1.0 / 15.0 + z * (1.0 / 17.0)))))))));
     return e * LN2 + l;
 }
@@ -286,7 +296,7 @@ fn eval_sample(b: Block, k: u32) -> vec4<f32> {
 }
 
 // ---------------------------------------------------------------------------------------
-// Where a sample is drawn (CPU mirror: render::scene::position_of)
+// Where a sample is drawn (CPU mirror in f64: shaders/eval.rs, position_of)
 
 fn hamilton(a: vec4<f32>, b: vec4<f32>) -> vec4<f32> {
     let va = a.yzw;

@@ -5,7 +5,7 @@
 //! - `SLERPSCOPE_MSAA=1` turns multisampling off ([`gpu`]);
 //! - `XDG_RUNTIME_DIR` is given a private directory when it has none ([`ensure_runtime_dir`]).
 
-use crate::render::gpu::{Api, Gpu};
+use crate::render::gpu::{Api, Gpu, GpuError};
 
 /// The graphics API named by `SLERPSCOPE_GPU`, else [`Api::Auto`].
 ///
@@ -21,9 +21,13 @@ pub fn gpu_api() -> Result<Api, String> {
 /// A [`Gpu`] as the environment asks for it (API and multisampling).
 ///
 /// # Errors
-/// As [`gpu_api`] and [`Gpu::new`].
+/// As [`gpu_api`] and [`Gpu::request`]; without Vulkan the message also names the variable that
+/// picks GL.
 pub fn gpu() -> Result<Gpu, String> {
-    let mut g = Gpu::new(gpu_api()?)?;
+    let mut g = Gpu::request(gpu_api()?).map_err(|e| match e {
+        GpuError::NoVulkan { .. } => format!("{e}, or use SLERPSCOPE_GPU=gl"),
+        e => e.to_string(),
+    })?;
     g.msaa = std::env::var("SLERPSCOPE_MSAA").as_deref() != Ok("1");
     Ok(g)
 }

@@ -23,6 +23,7 @@
 //! give bit-identical answers (`tests/dense.rs` checks this).
 
 use crate::arc::{Arc, Regime};
+use crate::poly;
 use crate::slerp::Variant;
 use crate::space::Coords;
 use crate::squad::Squad;
@@ -329,20 +330,7 @@ pub fn atan_unit(t: f64) -> f64 {
     let w = w / (1.0 + (1.0 + w * w).sqrt());
     let z = w * w;
     // Horner in z of Σ (−1)^k z^k / (2k+1), k = 0..11
-    const C: [f64; 12] = [
-        1.0,
-        -1.0 / 3.0,
-        1.0 / 5.0,
-        -1.0 / 7.0,
-        1.0 / 9.0,
-        -1.0 / 11.0,
-        1.0 / 13.0,
-        -1.0 / 15.0,
-        1.0 / 17.0,
-        -1.0 / 19.0,
-        1.0 / 21.0,
-        -1.0 / 23.0,
-    ];
+    const C: [f64; 12] = poly::ATAN;
     let mut h = C[11];
     for &c in C[..11].iter().rev() {
         h = c + z * h;
@@ -380,30 +368,8 @@ pub fn cos_sin(x: f64) -> (f64, f64) {
     };
     let z = r * r;
     // Horner with the exact reciprocal factorials
-    const CC: [f64; 10] = [
-        1.0,
-        -0.5,
-        1.0 / 24.0,
-        -1.0 / 720.0,
-        1.0 / 40320.0,
-        -1.0 / 3628800.0,
-        1.0 / 479001600.0,
-        -1.0 / 87178291200.0,
-        1.0 / 20922789888000.0,
-        -1.0 / 6402373705728000.0,
-    ];
-    const SS: [f64; 10] = [
-        1.0,
-        -1.0 / 6.0,
-        1.0 / 120.0,
-        -1.0 / 5040.0,
-        1.0 / 362880.0,
-        -1.0 / 39916800.0,
-        1.0 / 6227020800.0,
-        -1.0 / 1307674368000.0,
-        1.0 / 355687428096000.0,
-        -1.0 / 121645100408832000.0,
-    ];
+    const CC: [f64; 10] = poly::COS;
+    const SS: [f64; 10] = poly::SIN;
     let mut hc = CC[9];
     let mut hs = SS[9];
     for k in (0..9).rev() {
@@ -456,20 +422,7 @@ fn atan_unit_x4(t: f64x4) -> f64x4 {
     let base = big.bitselect(f64x4::splat(std::f64::consts::FRAC_PI_4), f64x4::splat(0.0));
     let w = w / (one + (one + w * w).sqrt());
     let z = w * w;
-    const C: [f64; 12] = [
-        1.0,
-        -1.0 / 3.0,
-        1.0 / 5.0,
-        -1.0 / 7.0,
-        1.0 / 9.0,
-        -1.0 / 11.0,
-        1.0 / 13.0,
-        -1.0 / 15.0,
-        1.0 / 17.0,
-        -1.0 / 19.0,
-        1.0 / 21.0,
-        -1.0 / 23.0,
-    ];
+    const C: [f64; 12] = poly::ATAN;
     let mut h = f64x4::splat(C[11]);
     for &c in C[..11].iter().rev() {
         h = f64x4::splat(c) + z * h;
@@ -497,30 +450,8 @@ fn cos_sin_x4(x: f64x4) -> (f64x4, f64x4) {
     let q = x.simd_gt(f64x4::splat(std::f64::consts::FRAC_PI_4));
     let r = q.bitselect(f64x4::splat(std::f64::consts::FRAC_PI_2) - x, x);
     let z = r * r;
-    const CC: [f64; 10] = [
-        1.0,
-        -0.5,
-        1.0 / 24.0,
-        -1.0 / 720.0,
-        1.0 / 40320.0,
-        -1.0 / 3628800.0,
-        1.0 / 479001600.0,
-        -1.0 / 87178291200.0,
-        1.0 / 20922789888000.0,
-        -1.0 / 6402373705728000.0,
-    ];
-    const SS: [f64; 10] = [
-        1.0,
-        -1.0 / 6.0,
-        1.0 / 120.0,
-        -1.0 / 5040.0,
-        1.0 / 362880.0,
-        -1.0 / 39916800.0,
-        1.0 / 6227020800.0,
-        -1.0 / 1307674368000.0,
-        1.0 / 355687428096000.0,
-        -1.0 / 121645100408832000.0,
-    ];
+    const CC: [f64; 10] = poly::COS;
+    const SS: [f64; 10] = poly::SIN;
     let mut hc = f64x4::splat(CC[9]);
     let mut hs = f64x4::splat(SS[9]);
     for k in (0..9).rev() {

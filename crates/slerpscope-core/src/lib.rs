@@ -30,6 +30,7 @@ pub mod dense;
 pub mod error;
 pub mod minkowski;
 mod num;
+pub mod poly;
 pub mod quaternion;
 pub mod rotation;
 pub mod slerp;

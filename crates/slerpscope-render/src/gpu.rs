@@ -25,16 +25,44 @@ impl Api {
     /// From its name: `vulkan`, `gl`, or `auto` (or empty) for [`Api::Auto`].
     ///
     /// # Errors
-    /// Any other name, in a message that lists the three.
-    pub fn parse(name: &str) -> Result<Api, String> {
+    /// Any other name ([`GpuError::UnknownApi`], a message that lists the three).
+    pub fn parse(name: &str) -> Result<Api, GpuError> {
         match name {
             "" | "auto" => Ok(Api::Auto),
             "vulkan" => Ok(Api::Vulkan),
             "gl" => Ok(Api::Gl),
-            other => Err(format!(
-                "'{other}' is not a graphics API; expected vulkan, gl or auto"
-            )),
+            other => Err(GpuError::UnknownApi(other.to_string())),
         }
+    }
+}
+
+/// What went wrong with the GPU: no adapter, no device, or an error the device reported.
+#[derive(Clone, Debug, PartialEq, Eq, thiserror::Error)]
+pub enum GpuError {
+    /// A graphics API name other than `vulkan`, `gl` or `auto`.
+    #[error("'{0}' is not a graphics API; expected vulkan, gl or auto")]
+    UnknownApi(String),
+    /// Neither a Vulkan nor a GL adapter ([`NO_ADAPTER`]).
+    #[error("{NO_ADAPTER}")]
+    NoAdapter,
+    /// No Vulkan adapter (for [`Api::Vulkan`]); `reason` is wgpu's.
+    #[error("no Vulkan adapter ({reason}); install mesa-vulkan-drivers and libvulkan1")]
+    NoVulkan { reason: String },
+    /// No GL adapter (for [`Api::Gl`]); `reason` is wgpu's.
+    #[error("no OpenGL (EGL) adapter ({reason}); install libegl1 and libgl1-mesa-dri")]
+    NoGl { reason: String },
+    /// The adapter would not open a device.
+    #[error("cannot open the GPU device on {adapter}: {reason}")]
+    Device { adapter: String, reason: String },
+    /// The device reported `error` (out of memory, a validation error) while the renderer
+    /// was doing `what`.
+    #[error("{what} failed: {error}")]
+    Reported { what: String, error: String },
+}
+
+impl From<GpuError> for String {
+    fn from(e: GpuError) -> String {
+        e.to_string()
     }
 }
 
@@ -93,8 +121,20 @@ fn instance(backends: wgpu::Backends) -> wgpu::Instance {
 }
 
 impl Gpu {
-    /// Opens the device for `api`. `Auto` prefers Vulkan and falls back to GL.
+    /// Opens the device for `api`: [`Gpu::request`] with its error as the message.
+    ///
+    /// # Errors
+    /// As [`Gpu::request`].
     pub fn new(api: Api) -> Result<Gpu, String> {
+        Ok(Self::request(api)?)
+    }
+
+    /// Opens the device for `api`. `Auto` prefers Vulkan and falls back to GL.
+    ///
+    /// # Errors
+    /// No adapter for `api` ([`GpuError::NoAdapter`], [`GpuError::NoVulkan`],
+    /// [`GpuError::NoGl`], each saying what to install), or no device on it.
+    pub fn request(api: Api) -> Result<Gpu, GpuError> {
         let order: &[Api] = match api {
             Api::Auto => &[Api::Vulkan, Api::Gl],
             Api::Vulkan => &[Api::Vulkan],
@@ -115,21 +155,19 @@ impl Gpu {
                 Err(e) => last = Some(e.to_string()),
             }
         }
+        let reason = last.unwrap_or_default();
         Err(match api {
-            Api::Auto => NO_ADAPTER.to_string(),
-            Api::Vulkan => format!(
-                "no Vulkan adapter ({}); install mesa-vulkan-drivers and libvulkan1, or use SLERPSCOPE_GPU=gl",
-                last.unwrap_or_default()
-            ),
-            Api::Gl => format!(
-                "no OpenGL (EGL) adapter ({}); install libegl1 and libgl1-mesa-dri",
-                last.unwrap_or_default()
-            ),
+            Api::Auto => GpuError::NoAdapter,
+            Api::Vulkan => GpuError::NoVulkan { reason },
+            Api::Gl => GpuError::NoGl { reason },
         })
     }
 
     /// Opens a device on an adapter already chosen (the viewer chooses one for its surface).
-    pub fn open(instance: wgpu::Instance, adapter: wgpu::Adapter) -> Result<Gpu, String> {
+    ///
+    /// # Errors
+    /// The adapter would not open a device ([`GpuError::Device`]).
+    pub fn open(instance: wgpu::Instance, adapter: wgpu::Adapter) -> Result<Gpu, GpuError> {
         let info = adapter.get_info();
         let (device, queue) = pollster::block_on(adapter.request_device(&wgpu::DeviceDescriptor {
             label: Some("slerpscope"),
@@ -139,7 +177,10 @@ impl Gpu {
             memory_hints: wgpu::MemoryHints::Performance,
             trace: wgpu::Trace::Off,
         }))
-        .map_err(|e| format!("cannot open the GPU device on {}: {e}", info.name))?;
+        .map_err(|e| GpuError::Device {
+            adapter: info.name.clone(),
+            reason: e.to_string(),
+        })?;
         let errors = std::sync::Arc::new(std::sync::Mutex::new(Vec::new()));
         let sink = errors.clone();
         device.on_uncaptured_error(std::sync::Arc::new(move |e: wgpu::Error| {
@@ -187,14 +228,18 @@ impl Gpu {
     /// was being done), and forgets the errors.
     ///
     /// # Errors
-    /// The device reported an error: out of memory or a validation error.
-    pub fn check(&self, what: &str) -> Result<(), String> {
+    /// The device reported an error: out of memory or a validation error
+    /// ([`GpuError::Reported`]).
+    pub fn check(&self, what: &str) -> Result<(), GpuError> {
         let mut v = self.errors.lock().unwrap_or_else(|e| e.into_inner());
         match v.first().cloned() {
             None => Ok(()),
-            Some(first) => {
+            Some(error) => {
                 v.clear();
-                Err(format!("{what} failed: {first}"))
+                Err(GpuError::Reported {
+                    what: what.to_string(),
+                    error,
+                })
             }
         }
     }

@@ -23,12 +23,19 @@ pub mod picture;
 pub mod plot;
 pub mod renderer;
 pub mod scene;
-pub mod scene_shader;
+pub mod shaders;
+mod tables;
 pub mod text;
+
+/// [`shaders::scene`] under its former name.
+#[doc(hidden)]
+pub use shaders::scene as scene_shader;
 
 pub use camera::{Camera, Projection};
 pub use color::Color;
-pub use gpu::{Api, Gpu};
+pub use eval::EvalError;
+pub use gpu::{Api, Gpu, GpuError};
+pub use limits::{InputError, LimitError};
 pub use picture::Painter;
-pub use renderer::{CurveSource, DrawList, GpuScene, Offscreen, Renderer};
+pub use renderer::{CurveSource, DrawList, GpuScene, Offscreen, RenderError, Renderer};
 pub use scene::{Built, SceneFile};

@@ -3,8 +3,9 @@
 //! needs and well within the memory of an ordinary machine; a request beyond one is refused
 //! with the number asked for, what it would cost and the limit.
 
+use std::fmt;
 use std::io::Read;
-use std::path::Path;
+use std::path::{Path, PathBuf};
 
 /// The most pixels in one picture or plot: 8192 × 8192.
 pub const MAX_PIXELS: u64 = 1 << 26;
@@ -52,48 +53,204 @@ pub fn available_memory() -> Option<u64> {
     Some(kb.saturating_mul(1024))
 }
 
-/// Refuses an estimate beyond the memory available now (where the system tells).
-fn check_available(what: &str, need: u64) -> Result<(), String> {
+/// What a limit is on: the pixels of a picture or a number of samples.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum Quantity {
+    /// A picture of `width × height` pixels (limit [`MAX_PIXELS`]).
+    Pixels { width: u32, height: u32 },
+    /// Samples of curves and polylines together (limit [`MAX_SAMPLES`]).
+    Samples(u64),
+}
+
+impl Quantity {
+    /// The number that is limited: pixels or samples.
+    pub fn count(self) -> u64 {
+        match self {
+            Quantity::Pixels { width, height } => width as u64 * height as u64,
+            Quantity::Samples(n) => n,
+        }
+    }
+
+    /// The memory it would need, in bytes (an estimate).
+    pub fn bytes(self) -> u64 {
+        match self {
+            Quantity::Pixels { .. } => self.count().saturating_mul(RENDER_BYTES_PER_PIXEL),
+            Quantity::Samples(n) => n.saturating_mul(BYTES_PER_SAMPLE),
+        }
+    }
+}
+
+/// A request refused before any memory is committed: the quantity asked for, the memory it
+/// would need, and the limit it is beyond. The message names the request by the words of the
+/// caller ([`LimitError::message`]: a flag, a scene key); [`fmt::Display`] names it by
+/// itself (`a picture of 12000x12000`, `999999999 samples`).
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum LimitError {
+    /// Over the renderer's limit for the quantity ([`MAX_PIXELS`], [`MAX_SAMPLES`]).
+    Exceeds { quantity: Quantity, need: u64 },
+    /// Within the limit, but beyond the memory the system says is `available`.
+    Memory {
+        quantity: Quantity,
+        need: u64,
+        available: u64,
+    },
+}
+
+impl LimitError {
+    /// What was asked for.
+    pub fn quantity(&self) -> Quantity {
+        match *self {
+            LimitError::Exceeds { quantity, .. } | LimitError::Memory { quantity, .. } => {
+                quantity
+            }
+        }
+    }
+
+    /// The message, naming the request as `subject` (`--size 12000x12000`,
+    /// `size = [12000, 12000]`, `--samples 5000000 with 2 keys`).
+    pub fn message(&self, subject: &str) -> String {
+        self.phrase(Some(subject))
+    }
+
+    fn phrase(&self, subject: Option<&str>) -> String {
+        let q = self.quantity();
+        // the request named: "--size 9x9" / "a picture of 9x9"; "--samples 9: 9 samples"
+        let named = match (q, subject) {
+            (Quantity::Pixels { .. }, Some(s)) => s.to_string(),
+            (Quantity::Pixels { width, height }, None) => format!("a picture of {width}x{height}"),
+            (Quantity::Samples(n), Some(s)) => format!("{s}: {n} samples"),
+            (Quantity::Samples(n), None) => format!("{n} samples"),
+        };
+        match *self {
+            LimitError::Exceeds {
+                quantity: Quantity::Pixels { .. },
+                need,
+            } => format!(
+                "{named} has {} pixels and would need about {} of memory; at most {MAX_PIXELS} pixels (8192x8192) are possible",
+                q.count(),
+                bytes(need)
+            ),
+            LimitError::Exceeds {
+                quantity: Quantity::Samples(_),
+                need,
+            } => format!(
+                "{named} would need about {} of memory; at most {MAX_SAMPLES} samples are possible",
+                bytes(need)
+            ),
+            LimitError::Memory {
+                need, available, ..
+            } => format!(
+                "{named} would need about {} of memory; {} are available",
+                bytes(need),
+                bytes(available)
+            ),
+        }
+    }
+}
+
+impl fmt::Display for LimitError {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        f.write_str(&self.phrase(None))
+    }
+}
+
+impl std::error::Error for LimitError {}
+
+/// Refuses `quantity` beyond `limit`, or beyond the memory available now (where the system
+/// tells).
+fn check(quantity: Quantity, limit: u64) -> Result<(), LimitError> {
+    let need = quantity.bytes();
+    if quantity.count() > limit {
+        return Err(LimitError::Exceeds { quantity, need });
+    }
     match available_memory() {
-        Some(avail) if need > avail => Err(format!(
-            "{what} would need about {} of memory; {} are available",
-            bytes(need),
-            bytes(avail)
-        )),
+        Some(available) if need > available => Err(LimitError::Memory {
+            quantity,
+            need,
+            available,
+        }),
         _ => Ok(()),
     }
 }
 
-/// Checks a picture of `w × h` pixels (`what` names it in the message, e.g. `size 12000x12000`).
+/// Checks a picture of `w × h` pixels.
 ///
 /// # Errors
-/// Over [`MAX_PIXELS`], or more memory than is available: the message gives the pixels, the
-/// memory they would need and the limit.
-pub fn check_picture(what: &str, w: u32, h: u32) -> Result<(), String> {
-    let px = w as u64 * h as u64;
-    let need = px.saturating_mul(RENDER_BYTES_PER_PIXEL);
-    if px > MAX_PIXELS {
-        return Err(format!(
-            "{what} has {px} pixels and would need about {} of memory; at most {MAX_PIXELS} pixels (8192x8192) are possible",
-            bytes(need)
-        ));
-    }
-    check_available(what, need)
+/// Over [`MAX_PIXELS`], or more memory than is available: the pixels, the memory they would
+/// need and the limit.
+pub fn picture(w: u32, h: u32) -> Result<(), LimitError> {
+    check(
+        Quantity::Pixels {
+            width: w,
+            height: h,
+        },
+        MAX_PIXELS,
+    )
 }
 
-/// Checks a number of samples (`what` names it in the message, e.g. `--samples 999999999`).
+/// Checks a number of samples.
 ///
 /// # Errors
-/// Over [`MAX_SAMPLES`], or more memory than is available: the message gives the count, the
-/// memory it would need and the limit.
+/// Over [`MAX_SAMPLES`], or more memory than is available: the count, the memory it would
+/// need and the limit.
+pub fn samples(n: u64) -> Result<(), LimitError> {
+    check(Quantity::Samples(n), MAX_SAMPLES)
+}
+
+/// [`picture`], its message naming the request as `what` (e.g. `size = [12000, 12000]`).
+///
+/// # Errors
+/// As [`picture`].
+pub fn check_picture(what: &str, w: u32, h: u32) -> Result<(), String> {
+    picture(w, h).map_err(|e| e.message(what))
+}
+
+/// [`samples`], its message naming the request as `what` (e.g. `samples = 9 with 2 keys`).
+///
+/// # Errors
+/// As [`samples`].
 pub fn check_samples(what: &str, n: u64) -> Result<(), String> {
-    if n > MAX_SAMPLES {
-        return Err(format!(
-            "{what}: {n} samples would need about {} of memory; at most {MAX_SAMPLES} samples are possible",
-            bytes(n.saturating_mul(BYTES_PER_SAMPLE))
-        ));
+    samples(n).map_err(|e| e.message(what))
+}
+
+/// Why an input file was not read; `what` names the kind of file (`scene`, `OBJ file`).
+#[derive(Debug, thiserror::Error)]
+pub enum InputError {
+    /// It cannot be opened or read.
+    #[error("cannot read the {what} '{}': {source}", path.display())]
+    Io {
+        what: &'static str,
+        path: PathBuf,
+        source: std::io::Error,
+    },
+    /// It is a directory.
+    #[error("the {what} '{}' is a directory; expected a file", path.display())]
+    Directory { what: &'static str, path: PathBuf },
+    /// It is a device, a socket, or a FIFO where pipes are not read.
+    #[error(
+        "the {what} '{}' is not a regular file (a device, FIFO or socket); expected a file",
+        path.display()
+    )]
+    NotRegular { what: &'static str, path: PathBuf },
+    /// It has `size` bytes, more than `limit`.
+    #[error(
+        "the {what} '{}' has {} ({size} bytes); at most {} ({limit} bytes) are read",
+        path.display(),
+        bytes(*size),
+        bytes(*limit)
+    )]
+    TooBig {
+        what: &'static str,
+        path: PathBuf,
+        size: u64,
+        limit: u64,
+    },
+}
+
+impl From<InputError> for String {
+    fn from(e: InputError) -> String {
+        e.to_string()
     }
-    check_available(&format!("{what}: {n} samples"), n * BYTES_PER_SAMPLE)
 }
 
 /// Reads a whole input file (a scene or a model) of at most `limit` bytes; only regular files
@@ -103,17 +260,24 @@ pub fn check_samples(what: &str, n: u64) -> Result<(), String> {
 /// # Errors
 /// The file cannot be opened or read, is not a regular file (a directory, a device such as
 /// `/dev/zero`, a socket, a FIFO unless `pipes`), or is larger than `limit`.
-pub fn read_input(what: &str, path: &Path, limit: u64, pipes: bool) -> Result<Vec<u8>, String> {
-    let f = std::fs::File::open(path)
-        .map_err(|e| format!("cannot read the {what} '{}': {e}", path.display()))?;
-    let m = f
-        .metadata()
-        .map_err(|e| format!("cannot read the {what} '{}': {e}", path.display()))?;
+pub fn read_input(
+    what: &'static str,
+    path: &Path,
+    limit: u64,
+    pipes: bool,
+) -> Result<Vec<u8>, InputError> {
+    let io = |source| InputError::Io {
+        what,
+        path: path.to_path_buf(),
+        source,
+    };
+    let f = std::fs::File::open(path).map_err(io)?;
+    let m = f.metadata().map_err(io)?;
     if m.is_dir() {
-        return Err(format!(
-            "the {what} '{}' is a directory; expected a file",
-            path.display()
-        ));
+        return Err(InputError::Directory {
+            what,
+            path: path.to_path_buf(),
+        });
     }
     #[cfg(unix)]
     let pipe = pipes && std::os::unix::fs::FileTypeExt::is_fifo(&m.file_type());
@@ -123,26 +287,22 @@ pub fn read_input(what: &str, path: &Path, limit: u64, pipes: bool) -> Result<Ve
         false
     };
     if !m.is_file() && !pipe {
-        return Err(format!(
-            "the {what} '{}' is not a regular file (a device, FIFO or socket); expected a file",
-            path.display()
-        ));
+        return Err(InputError::NotRegular {
+            what,
+            path: path.to_path_buf(),
+        });
     }
-    let too_big = |n: u64| {
-        format!(
-            "the {what} '{}' has {} ({n} bytes); at most {} ({limit} bytes) are read",
-            path.display(),
-            bytes(n),
-            bytes(limit)
-        )
+    let too_big = |size: u64| InputError::TooBig {
+        what,
+        path: path.to_path_buf(),
+        size,
+        limit,
     };
     if m.is_file() && m.len() > limit {
         return Err(too_big(m.len()));
     }
     let mut out = Vec::new();
-    f.take(limit + 1)
-        .read_to_end(&mut out)
-        .map_err(|e| format!("cannot read the {what} '{}': {e}", path.display()))?;
+    f.take(limit + 1).read_to_end(&mut out).map_err(io)?;
     if out.len() as u64 > limit {
         return Err(too_big(out.len() as u64));
     }
@@ -167,5 +327,15 @@ mod tests {
         assert!(check_samples("n", MAX_SAMPLES + 1).is_err());
         assert!(check_samples("n", u64::MAX).is_err());
         assert!(check_samples("n", 1000).is_ok());
+        let e = samples(MAX_SAMPLES + 1).unwrap_err();
+        assert_eq!(e.quantity(), Quantity::Samples(MAX_SAMPLES + 1));
+        assert_eq!(
+            e.message("--samples 4194305 with 2 keys"),
+            "--samples 4194305 with 2 keys: 4194305 samples would need about 771.8 MB of memory; at most 4194304 samples are possible"
+        );
+        assert_eq!(
+            picture(9000, 9000).unwrap_err().to_string(),
+            "a picture of 9000x9000 has 81000000 pixels and would need about 3.9 GB of memory; at most 67108864 pixels (8192x8192) are possible"
+        );
     }
 }

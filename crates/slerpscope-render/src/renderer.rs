@@ -8,11 +8,12 @@
 //! reads as behind, and a curve on a surface never z-fights with it (the surface does not
 //! write depth, and the tube stands out of it by its radius).
 
-use super::camera::Camera;
-use super::color::Color;
-use super::gpu::Gpu;
-use super::mesh::{Mesh, Vertex};
-use super::scene_shader::{self, CurvePoint, Draw, Globals, Light, FLAG_GRID, FLAG_VERTEX_COLOR};
+use crate::camera::Camera;
+use crate::color::Color;
+use crate::gpu::{Gpu, GpuError};
+use crate::mesh::{Mesh, Vertex};
+use crate::shaders::scene::{self as shader, CurvePoint, Draw, Globals, Light};
+use crate::shaders::scene::{FLAG_GRID, FLAG_VERTEX_COLOR};
 use glam::{Mat4, Vec3};
 use std::sync::Arc;
 use wgpu::util::DeviceExt;
@@ -20,6 +21,39 @@ use wgpu::util::DeviceExt;
 /// The offscreen colour format (sRGB, so shading happens in linear light).
 pub const OFFSCREEN_FORMAT: wgpu::TextureFormat = wgpu::TextureFormat::Rgba8UnormSrgb;
 const DEPTH_FORMAT: wgpu::TextureFormat = wgpu::TextureFormat::Depth32Float;
+
+/// Why a picture could not be made.
+#[derive(Clone, Debug, PartialEq, Eq, thiserror::Error)]
+pub enum RenderError {
+    /// A curve drawn from the CPU with more `points` than the device binds (`max`).
+    #[error(
+        "a curve drawn from the CPU has {points} points; this GPU binds at most {max} points per curve (use fewer samples, or the gpu backend)"
+    )]
+    CurveTooLong { points: usize, max: u64 },
+    /// A picture side of 0 or beyond the adapter's texture limit `max`.
+    #[error(
+        "image size {width}x{height} is not possible: each side must be between 1 and {max} (the adapter's texture limit)"
+    )]
+    Size { width: u32, height: u32, max: u32 },
+    /// No memory for the pixels of a `width × height` picture.
+    #[error("not enough memory for a {width}x{height} picture")]
+    NoMemory { width: u32, height: u32 },
+    /// Reading the picture back failed (wgpu's words, or no answer).
+    #[error("cannot read the picture back from the GPU: {0}")]
+    ReadBack(String),
+    /// The read-back gave `bytes` bytes, not the picture's.
+    #[error("the GPU gave back {bytes} bytes for a {width}x{height} picture")]
+    ShortRead { bytes: usize, width: u32, height: u32 },
+    /// The device reported an error.
+    #[error(transparent)]
+    Gpu(#[from] GpuError),
+}
+
+impl From<RenderError> for String {
+    fn from(e: RenderError) -> String {
+        e.to_string()
+    }
+}
 
 /// Where the points of a curve come from: the CPU, or a GPU buffer of [`CurvePoint`]s that a
 /// compute shader wrote (drawn with no read-back).
@@ -32,7 +66,7 @@ pub enum CurveSource {
         count: u32,
     },
     /// A curve still to be evaluated by the compute shader when the scene is painted.
-    Job(Box<super::scene::GpuJob>),
+    Job(Box<crate::scene::GpuJob>),
 }
 
 impl CurveSource {
@@ -112,8 +146,8 @@ impl DrawList {
     /// (the renderer binds a curve's points whole).
     ///
     /// # Errors
-    /// A curve with more points than the device can bind, naming both numbers.
-    pub fn check_fits(&self, gpu: &Gpu) -> Result<(), String> {
+    /// A curve with more points than the device can bind ([`RenderError::CurveTooLong`]).
+    pub fn check_fits(&self, gpu: &Gpu) -> Result<(), RenderError> {
         let lim = gpu.device.limits();
         let bind = lim.max_storage_buffer_binding_size.min(lim.max_buffer_size);
         let max = bind / std::mem::size_of::<CurvePoint>() as u64;
@@ -125,10 +159,10 @@ impl DrawList {
         {
             if let CurveSource::Cpu(p) = src {
                 if p.len() as u64 > max {
-                    return Err(format!(
-                        "a curve drawn from the CPU has {} points; this GPU binds at most {max} points per curve (use fewer samples, or the gpu backend)",
-                        p.len()
-                    ));
+                    return Err(RenderError::CurveTooLong {
+                        points: p.len(),
+                        max,
+                    });
                 }
             }
         }
@@ -250,7 +284,7 @@ impl Renderer {
         let samples = gpu.msaa_for(format);
         let module = device.create_shader_module(wgpu::ShaderModuleDescriptor {
             label: Some("scene.wgsl"),
-            source: wgpu::ShaderSource::Wgsl(scene_shader::SOURCE.into()),
+            source: wgpu::ShaderSource::Wgsl(shader::SOURCE.into()),
         });
         let globals_layout = device.create_bind_group_layout(&wgpu::BindGroupLayoutDescriptor {
             label: Some("globals"),
@@ -743,7 +777,7 @@ impl Renderer {
                     Kind::Tube => {
                         let n = it.draw.params[2] as u32;
                         let sides = it.draw.params[1] as u32;
-                        pass.draw(0..scene_shader::tube_vertex_count(n, sides), 0..1);
+                        pass.draw(0..shader::tube_vertex_count(n, sides), 0..1);
                     }
                     Kind::Line => {
                         pass.draw(0..it.draw.params[2] as u32, 0..1);
@@ -797,19 +831,20 @@ pub struct Offscreen {
 }
 
 impl Offscreen {
-    /// Targets of `width × height` for `renderer`. Errors for a size of 0 or beyond the
-    /// device's texture limit.
+    /// Targets of `width × height` for `renderer`.
+    ///
+    /// # Errors
+    /// A size of 0 or beyond the device's texture limit ([`RenderError::Size`]), or the
+    /// device failed to make the targets.
     pub fn new(
         gpu: &Gpu,
         renderer: &Renderer,
         width: u32,
         height: u32,
-    ) -> Result<Offscreen, String> {
+    ) -> Result<Offscreen, RenderError> {
         let max = gpu.max_texture_side();
         if width == 0 || height == 0 || width > max || height > max {
-            return Err(format!(
-                "image size {width}x{height} is not possible: each side must be between 1 and {max} (the adapter's texture limit)"
-            ));
+            return Err(RenderError::Size { width, height, max });
         }
         let size = wgpu::Extent3d {
             width,
@@ -889,7 +924,7 @@ impl Offscreen {
         renderer: &Renderer,
         scene: &GpuScene,
         camera: &Camera,
-    ) -> Result<Vec<u8>, String> {
+    ) -> Result<Vec<u8>, RenderError> {
         gpu.check("rendering")?;
         let cv = self.color.create_view(&Default::default());
         let rv = self
@@ -942,11 +977,14 @@ impl Offscreen {
         let mut pixels = Vec::new();
         pixels
             .try_reserve_exact(row * h as usize)
-            .map_err(|_| format!("not enough memory for a {w}x{h} picture"))?;
+            .map_err(|_| RenderError::NoMemory {
+                width: w,
+                height: h,
+            })?;
         let mapped = match rx.recv() {
             Ok(Ok(())) => Ok(()),
-            Ok(Err(e)) => Err(format!("cannot read the picture back from the GPU: {e}")),
-            Err(_) => Err("cannot read the picture back from the GPU: no answer".to_string()),
+            Ok(Err(e)) => Err(RenderError::ReadBack(e.to_string())),
+            Err(_) => Err(RenderError::ReadBack("no answer".to_string())),
         };
         mapped?;
         match self.readback.slice(..).get_mapped_range() {
@@ -957,16 +995,17 @@ impl Offscreen {
             }
             Err(e) => {
                 self.readback.unmap();
-                return Err(format!("cannot read the picture back from the GPU: {e}"));
+                return Err(RenderError::ReadBack(e.to_string()));
             }
         }
         self.readback.unmap();
         gpu.check("rendering")?;
         if pixels.len() != row * h as usize {
-            return Err(format!(
-                "the GPU gave back {} bytes for a {w}x{h} picture",
-                pixels.len()
-            ));
+            return Err(RenderError::ShortRead {
+                bytes: pixels.len(),
+                width: w,
+                height: h,
+            });
         }
         Ok(pixels)
     }

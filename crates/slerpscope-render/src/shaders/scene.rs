@@ -1,12 +1,12 @@
-//! CPU mirror of `shaders/scene.wgsl`: the uniform and storage layouts it reads, and the tube
-//! vertex construction of `vs_tube`, written in the same shape so that the two can be read
-//! side by side (and so that tests can predict the geometry the GPU draws).
+//! The CPU mirror of `shaders/scene.wgsl`: the uniform and storage layouts it reads, and the
+//! tube vertex construction of `vs_tube`, written in the same shape so that the two can be
+//! read side by side (and so that tests can predict the geometry the GPU draws).
 
 use bytemuck::{Pod, Zeroable};
 use glam::{Mat4, Vec3};
 
 /// The WGSL source.
-pub const SOURCE: &str = include_str!("../../../shaders/scene.wgsl");
+pub const SOURCE: &str = include_str!("../../../../shaders/scene.wgsl");
 
 /// `struct Light`.
 #[repr(C)]
@@ -121,27 +121,24 @@ pub fn tube_vertex(points: &[CurvePoint], radius: f32, sides: u32, vi: u32) -> (
 mod tests {
     use super::*;
 
+    /// Every buffer layout of `shaders/scene.wgsl` against its Rust mirror, member by member.
     #[test]
-    fn layouts_match_the_wgsl_structs() {
-        // sizes that the WGSL uniform/storage layout rules give for the structs
-        assert_eq!(std::mem::size_of::<Globals>(), 64 + 16 + 16 + 3 * 32 + 16);
-        assert_eq!(std::mem::size_of::<Draw>(), 64 + 64 + 16 + 16 + 16);
-        assert_eq!(std::mem::size_of::<CurvePoint>(), 48);
+    fn buffer_layouts_match_the_wgsl_structs() {
         let module = naga::front::wgsl::parse_str(SOURCE).expect("scene.wgsl parses");
-        let size = |name: &str| {
-            let (_, ty) = module
-                .types
-                .iter()
-                .find(|(_, t)| t.name.as_deref() == Some(name))
-                .unwrap();
-            ty.inner.size(module.to_ctx())
-        };
-        assert_eq!(size("Globals") as usize, std::mem::size_of::<Globals>());
-        assert_eq!(size("Draw") as usize, std::mem::size_of::<Draw>());
-        assert_eq!(
-            size("CurvePoint") as usize,
-            std::mem::size_of::<CurvePoint>()
+        crate::shaders::assert_layout!(module, "Light", Light, [dir, color]);
+        crate::shaders::assert_layout!(
+            module,
+            "Globals",
+            Globals,
+            [view_proj, eye, view_dir, lights, ambient]
         );
+        crate::shaders::assert_layout!(
+            module,
+            "Draw",
+            Draw,
+            [model, normal_matrix, color, params, grid]
+        );
+        crate::shaders::assert_layout!(module, "CurvePoint", CurvePoint, [pos, nref, color]);
     }
 
     #[test]

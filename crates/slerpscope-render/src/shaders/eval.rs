@@ -1,0 +1,522 @@
+//! The CPU mirror of `shaders/eval.wgsl`, the compute kernel that evaluates curves: its
+//! buffer layouts, the codes it reads, and its functions in f32, with the shader's names and in
+//! the same shape (`tests/gpu.rs` checks them against the GPU and against f64).
+//!
+//! The CPU does, in f64, all the per-segment set-up (arcs, inner quadrangle points, signs,
+//! the chart and Bézier spans of chapter 4) and, for every block of at most [`BLOCK`] samples,
+//! the power `Z^k₀` of the De Moivre recurrence at the block's first sample
+//! ([`Tables`](crate::eval::Tables)). A GPU thread then only multiplies that seed by
+//! `Z^(k−k₀)`, which it evaluates by a polynomial on `|δ| ≤ 1/2` (blocks are shortened so that
+//! `(count−1)·step ≤ 1/2`, [`MAX_DELTA`]). Squad's outer slerp, whose end points change at
+//! every sample, uses polynomial `atan2`, `asinh`, `cos/sin` on `|x| ≤ π/2` and `exp`. No WGSL
+//! built-in with a loose error bound is used, so the result is the same on every backend. The
+//! polynomials' coefficients are the core's tables ([`slerpscope_core::poly`]); a test here
+//! checks the shader's literals against them.
+//!
+//! **Error bound** (f32 on the GPU against the f64 CPU result, measured by `tests/gpu.rs`
+//! over every space, method and regime, degenerate keys and N up to 10⁶):
+//! `|q_gpu − q_cpu|∞ ≤ 2e-6 · max(1, |q_cpu|∞)`.
+
+use bytemuck::{Pod, Zeroable};
+use glam::{DVec3, Vec3, Vec4};
+use slerpscope_core::poly;
+use slerpscope_core::{Coords, Quaternion, Regime, Space, SplitQuaternion};
+
+/// The WGSL source.
+pub const SOURCE: &str = include_str!("../../../../shaders/eval.wgsl");
+
+/// Samples per block (the workgroup size).
+pub const BLOCK: u32 = 64;
+
+/// The largest `|δ| = (k − k₀)·step` a block may reach.
+pub const MAX_DELTA: f64 = 0.5;
+
+// ---------------------------------------------------------------------------------------
+// Buffer layouts (the WGSL structs)
+
+#[repr(C)]
+#[derive(Clone, Copy, Debug, Default, PartialEq, Pod, Zeroable)]
+pub struct ArcGpu {
+    pub q0: [f32; 4],
+    pub u: [f32; 4],
+    /// x: regime (0 elliptic, 1 parabolic, 2 hyperbolic), y: step, z: 1/sin θ.
+    pub p: [f32; 4],
+}
+
+#[repr(C)]
+#[derive(Clone, Copy, Debug, Default, PartialEq, Pod, Zeroable)]
+pub struct SegmentGpu {
+    pub key: ArcGpu,
+    pub inner: ArcGpu,
+    /// x: samples n, y: segment index, z: curve index.
+    pub info: [u32; 4],
+}
+
+#[repr(C)]
+#[derive(Clone, Copy, Debug, Default, PartialEq, Pod, Zeroable)]
+pub struct CurveGpu {
+    /// x: space, y: method, z: view, w: first span.
+    pub kind: [u32; 4],
+    /// x: spans, y: segments.
+    pub spans: [u32; 4],
+    pub reference: [f32; 4],
+    pub color: [f32; 4],
+    pub axis: [f32; 4],
+    pub b0: [f32; 4],
+    pub b1: [f32; 4],
+    pub sigma: [f32; 4],
+}
+
+#[repr(C)]
+#[derive(Clone, Copy, Debug, Default, PartialEq, Pod, Zeroable)]
+pub struct BlockGpu {
+    pub seg: u32,
+    pub k0: u32,
+    pub count: u32,
+    pub out: u32,
+    pub seed_key: [f32; 2],
+    pub seed_inner: [f32; 2],
+}
+
+#[repr(C)]
+#[derive(Clone, Copy, Debug, Default, PartialEq, Pod, Zeroable)]
+pub struct SpanGpu {
+    pub p01: [f32; 4],
+    pub p23: [f32; 4],
+}
+
+#[repr(C)]
+#[derive(Clone, Copy, Debug, Default, PartialEq, Pod, Zeroable)]
+pub(crate) struct ParamsGpu {
+    pub(crate) nblocks: u32,
+    pub(crate) out_base: u32,
+    pub(crate) out_count: u32,
+    pub(crate) pad: u32,
+}
+
+
+// ---------------------------------------------------------------------------------------
+// The functions of the shader (f32, same names)
+
+const PI: f32 = std::f32::consts::PI;
+const HALF_PI: f32 = std::f32::consts::FRAC_PI_2;
+const LN2: f32 = std::f32::consts::LN_2;
+
+/// The first `N` coefficients of a table of [`slerpscope_core::poly`], rounded to f32 as the
+/// shader's literals are (naga evaluates `1.0 / 24.0` in f64 and rounds the quotient).
+const fn f32s<const N: usize>(c: &[f64]) -> [f32; N] {
+    let mut out = [0.0; N];
+    let mut i = 0;
+    while i < N {
+        out[i] = c[i] as f32;
+        i += 1;
+    }
+    out
+}
+
+/// `c₀ + z(c₁ + z(c₂ + …))`: the nested polynomials of the shader, in the same order of
+/// operations.
+#[inline(always)]
+fn horner(z: f32, c: &[f32]) -> f32 {
+    let mut h = c[c.len() - 1];
+    for &k in c[..c.len() - 1].iter().rev() {
+        h = k + z * h;
+    }
+    h
+}
+
+/// `(cos x, sin x)` for `|x| ≤ π/2`.
+pub(crate) fn cos_sin_poly(x: f32) -> (f32, f32) {
+    const C: [f32; 9] = f32s(&poly::COS);
+    const S: [f32; 9] = f32s(&poly::SIN);
+    let z = x * x;
+    (horner(z, &C), x * horner(z, &S))
+}
+
+/// `e^x` by `x = k ln 2 + r`.
+pub(crate) fn exp_poly(x: f32) -> f32 {
+    const E: [f32; 11] = f32s(&poly::EXP);
+    let k = (x / LN2).round();
+    let r = x - k * LN2;
+    horner(r, &E) * 2f32.powi(k as i32)
+}
+
+/// `(cosh x, sinh x)`.
+pub(crate) fn cosh_sinh(x: f32) -> (f32, f32) {
+    const C: [f32; 7] = f32s(&poly::COSH);
+    const S: [f32; 7] = f32s(&poly::SINH);
+    if x.abs() < 0.5 {
+        let z = x * x;
+        return (horner(z, &C), x * horner(z, &S));
+    }
+    let e = exp_poly(x);
+    let ei = 1.0 / e;
+    (0.5 * (e + ei), 0.5 * (e - ei))
+}
+
+/// The generalised `(cos, sin)` of the regime.
+pub fn gtrig(regime: f32, x: f32) -> (f32, f32) {
+    if regime < 0.5 {
+        cos_sin_poly(x)
+    } else if regime < 1.5 {
+        (1.0, x)
+    } else {
+        cosh_sinh(x)
+    }
+}
+
+/// `(a + ιb)(c + ιd)` with `ι² = regime − 1`.
+pub fn gmul(regime: f32, a: (f32, f32), b: (f32, f32)) -> (f32, f32) {
+    let sq = regime - 1.0;
+    (a.0 * b.0 + sq * a.1 * b.1, a.0 * b.1 + a.1 * b.0)
+}
+
+/// `atan t` for `t ∈ [0, 1]`.
+pub(crate) fn atan_unit(t: f32) -> f32 {
+    const A: [f32; 10] = f32s(&poly::ATAN);
+    let (w, base) = if t > 0.41421356 {
+        ((t - 1.0) / (t + 1.0), std::f32::consts::FRAC_PI_4)
+    } else {
+        (t, 0.0)
+    };
+    base + w * horner(w * w, &A)
+}
+
+/// `atan2(y, x)` for `y ≥ 0`.
+pub(crate) fn atan2_pos(y: f32, x: f32) -> f32 {
+    if y == 0.0 && x >= 0.0 {
+        return 0.0;
+    }
+    let ax = x.abs();
+    let mut a = if y <= ax {
+        atan_unit(y / ax)
+    } else {
+        HALF_PI - atan_unit(ax / y)
+    };
+    if x < 0.0 {
+        a = PI - a;
+    }
+    a
+}
+
+/// `ln(1 + y)` for `y ≥ 0`.
+pub(crate) fn log1p_pos(y: f32) -> f32 {
+    let (s, e) = if y < 1.0 {
+        (y / (2.0 + y), 0.0)
+    } else {
+        let m = 1.0 + y;
+        let bits = m.to_bits();
+        let ex = ((bits >> 23) & 0xff) as i32 - 127;
+        let mut mm = f32::from_bits((bits & 0x007f_ffff) | 0x3f80_0000); // in [1, 2)
+        let mut e = ex as f32;
+        if mm > std::f32::consts::SQRT_2 {
+            mm *= 0.5;
+            e += 1.0;
+        }
+        ((mm - 1.0) / (mm + 1.0), e)
+    };
+    const L: [f32; 9] = f32s(&poly::ATANH);
+    e * LN2 + 2.0 * s * horner(s * s, &L)
+}
+
+/// `asinh x` for `x ≥ 0`.
+pub(crate) fn asinh_pos(x: f32) -> f32 {
+    log1p_pos(x + x * x / (1.0 + (1.0 + x * x).sqrt()))
+}
+
+/// The form of the space (`space` as in [`space_code`]).
+pub fn form(space: u32, a: Vec4, b: Vec4) -> f32 {
+    match space {
+        0 | 1 => a.dot(b),
+        2 => a.x * b.x + a.y * b.y - a.z * b.z - a.w * b.w,
+        _ => -a.y * b.y + a.z * b.z + a.w * b.w,
+    }
+}
+
+/// `κ` of the space: −1 on H₀², else 1.
+pub fn kappa(space: u32) -> f32 {
+    if space == 3 {
+        -1.0
+    } else {
+        1.0
+    }
+}
+
+fn v4(a: [f32; 4]) -> Vec4 {
+    Vec4::from_array(a)
+}
+
+/// Sample `q0 + dk` of an arc from its block seed.
+pub fn arc_sample(arc: &ArcGpu, seed: (f32, f32), dk: u32) -> Vec4 {
+    let z = gmul(arc.p[0], seed, gtrig(arc.p[0], dk as f32 * arc.p[1]));
+    z.0 * v4(arc.q0) + (z.1 * arc.p[2]) * v4(arc.u)
+}
+
+/// Squad's outer slerp `slerp(a, b, τ)`.
+pub fn outer_slerp(space: u32, a: Vec4, b: Vec4, tau: f32) -> Vec4 {
+    let k = kappa(space);
+    let c = form(space, a, b) / k;
+    let u = b - c * a;
+    let sq = k * form(space, u, u);
+    let nu = sq.abs().sqrt();
+    let (co, s1) = if sq > 0.0 {
+        let th = atan2_pos(nu, c);
+        (cos_sin_poly(tau * th), nu / (c * c + nu * nu).sqrt())
+    } else if sq < 0.0 {
+        let ph = asinh_pos(nu);
+        (cosh_sinh(tau * ph), nu)
+    } else {
+        ((1.0, tau), 1.0)
+    };
+    if s1 == 0.0 {
+        return a;
+    }
+    co.0 * a + (co.1 / s1) * u
+}
+
+/// A chapter-4 sample.
+pub fn bezier_sample(curve: &CurveGpu, seg: &SegmentGpu, spans: &[SpanGpu], k: u32) -> Vec4 {
+    let n = seg.info[0] as f32;
+    let t = seg.info[1] as f32 + k as f32 / n;
+    let ns = curve.spans[0];
+    let uu = t / curve.spans[1] as f32 * ns as f32;
+    let j = (uu.floor() as u32).min(ns - 1);
+    let s = uu - j as f32;
+    let sp = spans[(curve.kind[3] + j) as usize];
+    let r = 1.0 - s;
+    let p = |i: usize| {
+        glam::Vec2::new(
+            if i < 2 {
+                sp.p01[2 * i]
+            } else {
+                sp.p23[2 * (i - 2)]
+            },
+            if i < 2 {
+                sp.p01[2 * i + 1]
+            } else {
+                sp.p23[2 * (i - 2) + 1]
+            },
+        )
+    };
+    let v = r * r * r * p(0) + 3.0 * s * r * r * p(1) + 3.0 * s * s * r * p(2) + s * s * s * p(3);
+    let rad = 1.0 + curve.sigma[0] * v.x * v.x + curve.sigma[1] * v.y * v.y;
+    let q = Vec3::from_slice(&curve.b0[..3]) * v.x
+        + Vec3::from_slice(&curve.b1[..3]) * v.y
+        + Vec3::from_slice(&curve.axis[..3]) * rad.max(0.0).sqrt();
+    Vec4::new(0.0, q.x, q.y, q.z)
+}
+
+/// The sample `k` of block `b` (`eval_sample` of the shader).
+pub fn eval_sample(
+    b: &BlockGpu,
+    k: u32,
+    segments: &[SegmentGpu],
+    curves: &[CurveGpu],
+    spans: &[SpanGpu],
+) -> Vec4 {
+    let seg = &segments[b.seg as usize];
+    let curve = &curves[seg.info[2] as usize];
+    let method = curve.kind[1];
+    let dk = k - b.k0;
+    if method == 2 {
+        return bezier_sample(curve, seg, spans, k);
+    }
+    let mut q = arc_sample(&seg.key, (b.seed_key[0], b.seed_key[1]), dk);
+    if method == 1 {
+        let s = arc_sample(&seg.inner, (b.seed_inner[0], b.seed_inner[1]), dk);
+        let h = k as f32 / seg.info[0] as f32;
+        q = outer_slerp(curve.kind[0], q, s, 2.0 * h * (1.0 - h));
+    }
+    if curve.kind[0] == 1 || curve.kind[0] >= 3 {
+        q.x = 0.0;
+    }
+    q
+}
+
+
+// ---------------------------------------------------------------------------------------
+// The codes the shader reads, and where a sample is drawn
+
+/// The shader's code of a space (`CurveGpu.kind.x`).
+pub fn space_code(s: Space) -> u32 {
+    match s {
+        Space::Quaternion => 0,
+        Space::Sphere => 1,
+        Space::Split => 2,
+        Space::Hyperbolic => 3,
+        Space::Lorentzian => 4,
+    }
+}
+
+/// The shader's code of a regime (`ArcGpu.p.x`).
+pub fn regime_code(r: Regime) -> f32 {
+    match r {
+        Regime::Elliptic => 0.0,
+        Regime::Parabolic => 1.0,
+        Regime::Hyperbolic => 2.0,
+    }
+}
+
+/// Where a point `q` of a curve is drawn, in f64: the shader's `position`. Points of the
+/// surfaces as they are (`q.yzw`); rotations as the trace `q v q⁻¹` of the reference point `v`
+/// (`q v q̄ / |q|²` on S³, the split conjugation `q v q̄ / n(q)` on the split quaternions), or
+/// stereographically from −1 (`q.yzw / (1 + q.w)`, S³ → R³).
+pub fn position_of(space: Space, q: &Coords, reference: DVec3, stereographic: bool) -> DVec3 {
+    match space {
+        Space::Quaternion if stereographic => {
+            let d = 1.0 + q[0];
+            DVec3::new(q[1], q[2], q[3]) / d.max(1e-9)
+        }
+        Space::Quaternion => Quaternion::from_array(*q).rotate(reference),
+        Space::Split => SplitQuaternion::from_array(*q).transform(reference),
+        _ => DVec3::new(q[1], q[2], q[3]),
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::shaders::scene::CurvePoint;
+
+    /// Every buffer layout of `shaders/eval.wgsl` against its Rust mirror, member by member.
+    #[test]
+    fn buffer_layouts_match_the_wgsl_structs() {
+        let module = naga::front::wgsl::parse_str(SOURCE).expect("eval.wgsl parses");
+        crate::shaders::assert_layout!(module, "ArcGpu", ArcGpu, [q0, u, p]);
+        crate::shaders::assert_layout!(module, "SegmentGpu", SegmentGpu, [key, inner, info]);
+        crate::shaders::assert_layout!(
+            module,
+            "CurveGpu",
+            CurveGpu,
+            [kind, spans, reference, color, axis, b0, b1, sigma]
+        );
+        crate::shaders::assert_layout!(
+            module,
+            "Block",
+            BlockGpu,
+            [seg, k0, count, out, seed_key, seed_inner]
+        );
+        crate::shaders::assert_layout!(module, "Span", SpanGpu, [p01, p23]);
+        crate::shaders::assert_layout!(
+            module,
+            "Params",
+            ParamsGpu,
+            [nblocks, out_base, out_count, pad]
+        );
+        crate::shaders::assert_layout!(module, "CurvePoint", CurvePoint, [pos, nref, color]);
+    }
+
+    /// The coefficients of the polynomial that follows the comment `// coefficients: NAME[..N]`
+    /// in the shader, in order: every `a` or `a / b` (signs included) that is not a factor of
+    /// a product, evaluated as naga evaluates a constant expression (in f64) and rounded to f32.
+    fn wgsl_coefficients(source: &str, marker: &str) -> Vec<f32> {
+        let at = source
+            .find(marker)
+            .unwrap_or_else(|| panic!("eval.wgsl has no comment {marker:?}"));
+        let rest = &source[at..];
+        let start = rest.find('\n').expect("a line after the marker") + 1;
+        let expr = &rest[start..start + rest[start..].find(';').expect("a statement")];
+        let expr = &expr[expr.find('=').expect("a let statement") + 1..];
+        // tokens: numbers, identifiers and single characters
+        let mut tokens: Vec<String> = Vec::new();
+        let mut chars = expr.chars().peekable();
+        while let Some(&c) = chars.peek() {
+            if c.is_ascii_digit() || c == '.' {
+                let mut t = String::new();
+                while let Some(&d) = chars.peek() {
+                    if d.is_ascii_alphanumeric() || d == '.' {
+                        t.push(d);
+                        chars.next();
+                    } else {
+                        break;
+                    }
+                }
+                tokens.push(t);
+            } else if c.is_alphabetic() || c == '_' {
+                let mut t = String::new();
+                while let Some(&d) = chars.peek() {
+                    if d.is_alphanumeric() || d == '_' {
+                        t.push(d);
+                        chars.next();
+                    } else {
+                        break;
+                    }
+                }
+                tokens.push(t);
+            } else {
+                if !c.is_whitespace() {
+                    tokens.push(c.to_string());
+                }
+                chars.next();
+            }
+        }
+        let num = |t: &str| t.parse::<f64>().ok();
+        let mut out = Vec::new();
+        let mut i = 0;
+        while i < tokens.len() {
+            let neg = tokens[i] == "-" && i + 1 < tokens.len() && num(&tokens[i + 1]).is_some();
+            let j = if neg { i + 1 } else { i };
+            let Some(a) = num(&tokens[j]) else {
+                i += 1;
+                continue;
+            };
+            let (value, end) = if tokens.get(j + 1).map(String::as_str) == Some("/") {
+                let b = num(&tokens[j + 2]).expect("a literal divisor");
+                (a / b, j + 3)
+            } else {
+                (a, j + 1)
+            };
+            let factor = i.checked_sub(1).is_some_and(|b| tokens[b] == "*")
+                || tokens.get(end).map(String::as_str) == Some("*");
+            if !factor {
+                out.push((if neg { -value } else { value }) as f32);
+            }
+            i = end;
+        }
+        out
+    }
+
+    /// One home for the coefficients: every polynomial of `shaders/eval.wgsl` has the
+    /// literals of its table in `slerpscope_core::poly`, rounded to f32, and so does the mirror.
+    #[test]
+    fn wgsl_polynomials_are_the_core_tables() {
+        let tables: [(&str, &[f64], usize); 7] = [
+            ("COS", &poly::COS, 9),
+            ("SIN", &poly::SIN, 9),
+            ("EXP", &poly::EXP, 11),
+            ("COSH", &poly::COSH, 7),
+            ("SINH", &poly::SINH, 7),
+            ("ATAN", &poly::ATAN, 10),
+            ("ATANH", &poly::ATANH, 9),
+        ];
+        let mut seen = 0;
+        for (name, table, n) in tables {
+            let marker = format!("// coefficients: {name}[..{n}]");
+            let wgsl = wgsl_coefficients(SOURCE, &marker);
+            let ours: Vec<f32> = table[..n].iter().map(|&c| c as f32).collect();
+            assert_eq!(wgsl, ours, "eval.wgsl {marker}");
+            seen += 1;
+        }
+        assert_eq!(SOURCE.matches("// coefficients: ").count(), seen);
+        // the mirror reads the same prefixes
+        assert_eq!(cos_sin_poly(0.0), (1.0, 0.0));
+        assert_eq!(f32s::<9>(&poly::COS)[7], (-1.0f64 / 87178291200.0) as f32);
+    }
+
+    #[test]
+    fn the_mirror_functions_are_within_their_bounds() {
+        for i in 0..=1000 {
+            let t = i as f32 / 1000.0;
+            let x = t * std::f32::consts::FRAC_PI_2;
+            let (c, s) = cos_sin_poly(x);
+            assert!((c as f64 - (x as f64).cos()).abs() < 3e-7, "cos {x}");
+            assert!((s as f64 - (x as f64).sin()).abs() < 3e-7, "sin {x}");
+            assert!((atan_unit(t) as f64 - (t as f64).atan()).abs() < 3e-7, "atan {t}");
+            let y = 4.0 * t;
+            let l = log1p_pos(y) as f64;
+            assert!((l - (y as f64).ln_1p()).abs() < 3e-7 * (1.0 + l), "log1p {y}");
+            let e = exp_poly(y) as f64;
+            assert!((e / (y as f64).exp() - 1.0).abs() < 3e-7, "exp {y}");
+        }
+    }
+}
