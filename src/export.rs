@@ -85,15 +85,16 @@ pub fn write(
                 enc.encode_frame(image::Frame::from_parts(img, 0, 0, delay))
                     .map_err(|e| format!("cannot encode the GIF: {e}"))?;
                 progress(i);
-                Ok(())
+                Ok::<(), String>(())
             })
+            .map_err(String::from)
         }),
         Output::Frames(dir) => {
             let tmp = TempDir::beside(dir)?;
             render_frames(painter, built, timeline, |i, px| {
                 tmp.write(&format!("frame-{i:04}.png"), &png_bytes(&px, w, h)?)?;
                 progress(i);
-                Ok(())
+                Ok::<(), String>(())
             })?;
             tmp.commit()
         }
@@ -137,7 +138,7 @@ pub fn write(
                     .write_all(&px)
                     .map_err(|e| format!("ffmpeg stopped reading frames: {e}"))?;
                 progress(i);
-                Ok(())
+                Ok::<(), String>(())
             });
             drop(stdin);
             let out = child

@@ -356,17 +356,20 @@ fn flag_names(e: &str) -> String {
 
 /// Checks `--size` (the picture's pixels) before anything is allocated.
 fn check_size_flag(s: &str, (w, h): (u32, u32)) -> Result<(), String> {
-    limits::check_picture(&format!("--size {s}"), w, h)
+    limits::picture(w, h).map_err(|e| e.message(&format!("--size {s}")))
 }
 
 /// Checks that the curve of the flags can be sampled in memory ((K−1)·N + 1 samples).
 fn check_samples_flag(c: &CurveArgs) -> Result<(), String> {
     let segments = c.keys.len().saturating_sub(1).max(1) as u64;
     let total = c.samples.saturating_mul(segments).saturating_add(1);
-    limits::check_samples(
-        &format!("--samples {} with {} keys", c.samples, c.keys.len()),
-        total,
-    )
+    limits::samples(total).map_err(|e| {
+        e.message(&format!(
+            "--samples {} with {} keys",
+            c.samples,
+            c.keys.len()
+        ))
+    })
 }
 
 pub fn run_render(a: &RenderArgs) -> Result<(), String> {
@@ -581,7 +584,7 @@ pub fn run_figures(a: &FiguresArgs) -> Result<(), String> {
             ));
         }
     }
-    limits::check_picture(&format!("--size {}", a.size), a.size, a.size)?;
+    check_size_flag(&a.size.to_string(), (a.size, a.size))?;
     let painter = painter()?;
     let max = painter.gpu.max_texture_side();
     if a.size > max {

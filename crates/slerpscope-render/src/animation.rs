@@ -2,12 +2,36 @@
 //! up to t, optionally the camera orbiting), rendered headlessly as RGBA images. Writing them
 //! (GIF, numbered PNGs, MP4) is the application's business (`slerpscope::export`).
 
-use super::camera::Camera;
-use super::orbit::OrbitCamera;
-use super::picture::{annotate_with, resolve_jobs, Painter};
-use super::renderer::Offscreen;
-use super::scene::{Built, ModelSpec, SceneFile};
+use crate::camera::Camera;
+use crate::orbit::OrbitCamera;
+use crate::picture::{annotate_with, resolve_jobs, Painter};
+use crate::renderer::{Offscreen, RenderError};
+use crate::scene::{Built, ModelSpec, SceneFile};
 use glam::Mat4;
+
+/// Why the frames of an animation stopped: the renderer failed, the scene's GPU curves could
+/// not be evaluated, or the caller's sink failed (its error `E`, as it is).
+#[derive(Debug, thiserror::Error)]
+pub enum FrameError<E> {
+    /// Making or reading back a picture failed.
+    #[error(transparent)]
+    Render(#[from] RenderError),
+    /// Evaluating the curves of the scene on the GPU failed (the scene's message).
+    #[error("{0}")]
+    Curves(String),
+    /// The sink refused a frame.
+    #[error("{0}")]
+    Sink(E),
+}
+
+impl From<FrameError<String>> for String {
+    fn from(e: FrameError<String>) -> String {
+        match e {
+            FrameError::Sink(s) | FrameError::Curves(s) => s,
+            FrameError::Render(e) => e.to_string(),
+        }
+    }
+}
 
 /// How an animation is framed.
 #[derive(Clone, Copy, Debug, PartialEq)]
@@ -83,20 +107,28 @@ impl Timeline {
 }
 
 /// Renders every frame of `built`, calling `sink(i, rgba)` in order.
-pub fn render_frames(
+///
+/// # Errors
+/// The first failure of the renderer, of the evaluation of the scene's GPU curves, or of
+/// `sink`; no frame is rendered after it.
+pub fn render_frames<E>(
     painter: &Painter,
     built: &Built,
     timeline: &Timeline,
-    mut sink: impl FnMut(usize, Vec<u8>) -> Result<(), String>,
-) -> Result<(), String> {
+    mut sink: impl FnMut(usize, Vec<u8>) -> Result<(), E>,
+) -> Result<(), FrameError<E>> {
     let (w, h) = built.size;
     let target = Offscreen::new(&painter.gpu, &painter.renderer, w, h)?;
-    let list = resolve_jobs(&painter.gpu, painter.evaluator(), &built.list)?;
+    let list =
+        resolve_jobs(&painter.gpu, painter.evaluator(), &built.list).map_err(FrameError::Curves)?;
     list.check_fits(&painter.gpu)?;
     let mut gs = painter
         .renderer
         .upload(&painter.gpu, &list, built.background);
-    painter.gpu.check("uploading the scene")?;
+    painter
+        .gpu
+        .check("uploading the scene")
+        .map_err(RenderError::from)?;
     for i in 0..timeline.frames {
         let st = timeline.frame(built, i);
         if let Some(m) = st.model {
@@ -105,7 +137,7 @@ pub fn render_frames(
         gs.set_curve_fraction(&painter.gpu.queue, st.fraction);
         let mut px = target.try_render(&painter.gpu, &painter.renderer, &gs, &st.camera)?;
         annotate_with(&mut px, built, &st.camera);
-        sink(i, px)?;
+        sink(i, px).map_err(FrameError::Sink)?;
     }
     Ok(())
 }

@@ -19,8 +19,7 @@ pub use crate::shaders::eval::{
     space_code, ArcGpu, BlockGpu, CurveGpu, SegmentGpu, SpanGpu, BLOCK, MAX_DELTA, SOURCE,
 };
 pub use crate::tables::{
-    gpu_range_error, EvalCurve, RangeError, Tables, GPU_MINKOWSKI_LIMIT,
-    GPU_MINKOWSKI_SQUAD_LIMIT,
+    gpu_range_error, EvalCurve, RangeError, Tables, GPU_MINKOWSKI_LIMIT, GPU_MINKOWSKI_SQUAD_LIMIT,
 };
 
 /// Why the GPU could not evaluate curves.

@@ -100,9 +100,7 @@ impl LimitError {
     /// What was asked for.
     pub fn quantity(&self) -> Quantity {
         match *self {
-            LimitError::Exceeds { quantity, .. } | LimitError::Memory { quantity, .. } => {
-                quantity
-            }
+            LimitError::Exceeds { quantity, .. } | LimitError::Memory { quantity, .. } => quantity,
         }
     }
 

@@ -43,7 +43,11 @@ pub enum RenderError {
     ReadBack(String),
     /// The read-back gave `bytes` bytes, not the picture's.
     #[error("the GPU gave back {bytes} bytes for a {width}x{height} picture")]
-    ShortRead { bytes: usize, width: u32, height: u32 },
+    ShortRead {
+        bytes: usize,
+        width: u32,
+        height: u32,
+    },
     /// The device reported an error.
     #[error(transparent)]
     Gpu(#[from] GpuError),

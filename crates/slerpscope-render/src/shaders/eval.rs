@@ -34,6 +34,8 @@ pub const MAX_DELTA: f64 = 0.5;
 // ---------------------------------------------------------------------------------------
 // Buffer layouts (the WGSL structs)
 
+/// `struct ArcGpu`: an arc set up in f64 and rounded once, `q = a q₀ + (b / sin θ) u` with
+/// `(a, b) = Zᵏ`.
 #[repr(C)]
 #[derive(Clone, Copy, Debug, Default, PartialEq, Pod, Zeroable)]
 pub struct ArcGpu {
@@ -43,6 +45,8 @@ pub struct ArcGpu {
     pub p: [f32; 4],
 }
 
+/// `struct SegmentGpu`: a segment, its key arc and (squad) the arc of its inner quadrangle
+/// points.
 #[repr(C)]
 #[derive(Clone, Copy, Debug, Default, PartialEq, Pod, Zeroable)]
 pub struct SegmentGpu {
@@ -52,6 +56,8 @@ pub struct SegmentGpu {
     pub info: [u32; 4],
 }
 
+/// `struct CurveGpu`: what is shared by a curve's segments (space, method, view, colour, the
+/// chapter-4 chart).
 #[repr(C)]
 #[derive(Clone, Copy, Debug, Default, PartialEq, Pod, Zeroable)]
 pub struct CurveGpu {
@@ -67,6 +73,7 @@ pub struct CurveGpu {
     pub sigma: [f32; 4],
 }
 
+/// `struct Block`: at most [`BLOCK`] samples of one segment from the seed `Z^k₀` of each arc.
 #[repr(C)]
 #[derive(Clone, Copy, Debug, Default, PartialEq, Pod, Zeroable)]
 pub struct BlockGpu {
@@ -78,6 +85,7 @@ pub struct BlockGpu {
     pub seed_inner: [f32; 2],
 }
 
+/// `struct Span`: the Bézier control points of one span of a chapter-4 spline in its chart.
 #[repr(C)]
 #[derive(Clone, Copy, Debug, Default, PartialEq, Pod, Zeroable)]
 pub struct SpanGpu {
@@ -85,6 +93,7 @@ pub struct SpanGpu {
     pub p23: [f32; 4],
 }
 
+/// `struct Params` (the uniform): the blocks and the output range of one dispatch.
 #[repr(C)]
 #[derive(Clone, Copy, Debug, Default, PartialEq, Pod, Zeroable)]
 pub(crate) struct ParamsGpu {
@@ -93,7 +102,6 @@ pub(crate) struct ParamsGpu {
     pub(crate) out_count: u32,
     pub(crate) pad: u32,
 }
-
 
 // ---------------------------------------------------------------------------------------
 // The functions of the shader (f32, same names)
@@ -333,7 +341,6 @@ pub fn eval_sample(
     q
 }
 
-
 // ---------------------------------------------------------------------------------------
 // The codes the shader reads, and where a sample is drawn
 
@@ -511,10 +518,16 @@ mod tests {
             let (c, s) = cos_sin_poly(x);
             assert!((c as f64 - (x as f64).cos()).abs() < 3e-7, "cos {x}");
             assert!((s as f64 - (x as f64).sin()).abs() < 3e-7, "sin {x}");
-            assert!((atan_unit(t) as f64 - (t as f64).atan()).abs() < 3e-7, "atan {t}");
+            assert!(
+                (atan_unit(t) as f64 - (t as f64).atan()).abs() < 3e-7,
+                "atan {t}"
+            );
             let y = 4.0 * t;
             let l = log1p_pos(y) as f64;
-            assert!((l - (y as f64).ln_1p()).abs() < 3e-7 * (1.0 + l), "log1p {y}");
+            assert!(
+                (l - (y as f64).ln_1p()).abs() < 3e-7 * (1.0 + l),
+                "log1p {y}"
+            );
             let e = exp_poly(y) as f64;
             assert!((e / (y as f64).exp() - 1.0).abs() < 3e-7, "exp {y}");
         }
