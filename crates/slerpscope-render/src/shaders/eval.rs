@@ -18,7 +18,7 @@
 //! `|q_gpu − q_cpu|∞ ≤ 2e-6 · max(1, |q_cpu|∞)`.
 
 use bytemuck::{Pod, Zeroable};
-use glam::{DVec3, Vec3, Vec4};
+use glam::{DVec3, Vec3, Vec4, Vec4Swizzles};
 use slerpscope_core::poly;
 use slerpscope_core::{Coords, Quaternion, Regime, Space, SplitQuaternion};
 
@@ -364,6 +364,57 @@ pub fn regime_code(r: Regime) -> f32 {
     }
 }
 
+fn hamilton(a: Vec4, b: Vec4) -> Vec4 {
+    let (va, vb) = (a.yzw(), b.yzw());
+    let v = a.x * vb + b.x * va + va.cross(vb);
+    Vec4::new(a.x * b.x - va.dot(vb), v.x, v.y, v.z)
+}
+
+fn split_mul(a: Vec4, b: Vec4) -> Vec4 {
+    let (va, vb) = (a.yzw(), b.yzw());
+    let ld = -va.x * vb.x + va.y * vb.y + va.z * vb.z;
+    let lc = Vec3::new(
+        -(va.y * vb.z - va.z * vb.y),
+        va.z * vb.x - va.x * vb.z,
+        va.x * vb.y - va.y * vb.x,
+    );
+    let v = a.x * vb + b.x * va + lc;
+    Vec4::new(a.x * b.x + ld, v.x, v.y, v.z)
+}
+
+fn conj(q: Vec4) -> Vec4 {
+    Vec4::new(q.x, -q.y, -q.z, -q.w)
+}
+
+/// The shader's `position`: where the sample `q` of `curve` is drawn, in f32 ([`position_of`]
+/// in f64).
+pub fn position(curve: &CurveGpu, q: Vec4) -> Vec3 {
+    let space = curve.kind[0];
+    let r = curve.reference;
+    let v = Vec4::new(0.0, r[0], r[1], r[2]);
+    if space == 0 {
+        if curve.kind[2] == 1 {
+            return q.yzw() / (1.0 + q.x).max(1e-9);
+        }
+        return hamilton(hamilton(q, v), conj(q)).yzw() / q.dot(q);
+    }
+    if space == 2 {
+        let n = q.x * q.x + q.y * q.y - q.z * q.z - q.w * q.w;
+        return split_mul(split_mul(q, v), conj(q)).yzw() / n;
+    }
+    q.yzw()
+}
+
+/// The shader's `surface_normal`: the tube frame's reference at `p`, the Euclidean normal of
+/// the surface the point lies on.
+pub fn surface_normal(curve: &CurveGpu, p: Vec3) -> Vec3 {
+    if curve.kind[0] >= 2 {
+        Vec3::new(-p.x, p.y, p.z)
+    } else {
+        p
+    }
+}
+
 /// Where a point `q` of a curve is drawn, in f64: the shader's `position`. Points of the
 /// surfaces as they are (`q.yzw`); rotations as the trace `q v q⁻¹` of the reference point `v`
 /// (`q v q̄ / |q|²` on S³, the split conjugation `q v q̄ / n(q)` on the split quaternions), or
@@ -508,6 +559,44 @@ mod tests {
         // the mirror reads the same prefixes
         assert_eq!(cos_sin_poly(0.0), (1.0, 0.0));
         assert_eq!(f32s::<9>(&poly::COS)[7], (-1.0f64 / 87178291200.0) as f32);
+    }
+
+    /// The shader's `position` (in f32) draws a sample where [`position_of`] (in f64) does.
+    #[test]
+    fn position_is_position_of() {
+        let reference = DVec3::new(0.3, -0.4, 0.5);
+        let keys: [(Space, Coords); 4] = [
+            (Space::Quaternion, [0.5, 0.5, -0.5, 0.5]),
+            (Space::Quaternion, [0.8, 0.0, 0.6, 0.0]),
+            (Space::Split, [1.25, 0.5, 0.5, 0.25]),
+            (Space::Hyperbolic, [0.0, 1.5, 0.5, 1.0]),
+        ];
+        for (space, q) in keys {
+            for stereographic in [false, true] {
+                let curve = CurveGpu {
+                    kind: [space_code(space), 0, stereographic as u32, 0],
+                    reference: [
+                        reference.x as f32,
+                        reference.y as f32,
+                        reference.z as f32,
+                        0.0,
+                    ],
+                    ..Default::default()
+                };
+                let q32 = Vec4::from_array(q.map(|v| v as f32));
+                let p = position(&curve, q32).as_dvec3();
+                let want = position_of(
+                    space,
+                    &q,
+                    reference,
+                    stereographic && space == Space::Quaternion,
+                );
+                assert!(
+                    (p - want).abs().max_element() < 1e-6 * (1.0 + want.length()),
+                    "{space:?} {q:?}: {p} vs {want}"
+                );
+            }
+        }
     }
 
     #[test]
