@@ -270,3 +270,25 @@ impl Gpu {
         }
     }
 }
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn errors_carry_their_values_and_say_what_to_do() {
+        assert_eq!(Api::parse("gl"), Ok(Api::Gl));
+        let e = Api::parse("metal").unwrap_err();
+        assert_eq!(e, GpuError::UnknownApi("metal".into()));
+        assert_eq!(
+            e.to_string(),
+            "'metal' is not a graphics API; expected vulkan, gl or auto"
+        );
+        assert_eq!(GpuError::NoAdapter.to_string(), NO_ADAPTER);
+        let e = GpuError::Reported {
+            what: "rendering".into(),
+            error: "out of GPU memory: x".into(),
+        };
+        assert_eq!(String::from(e), "rendering failed: out of GPU memory: x");
+    }
+}

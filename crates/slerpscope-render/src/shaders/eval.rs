@@ -431,6 +431,17 @@ pub fn position_of(space: Space, q: &Coords, reference: DVec3, stereographic: bo
     }
 }
 
+/// The tube frame's reference at a drawn point `p`, in f64: the shader's `surface_normal`, the
+/// Euclidean normal of the surface `p` lies on (`(−x, y, z)` on the Minkowski spaces, `p` on
+/// the spheres).
+pub fn surface_normal_of(space: Space, p: DVec3) -> DVec3 {
+    if space.is_minkowski() {
+        DVec3::new(-p.x, p.y, p.z)
+    } else {
+        p
+    }
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;
@@ -585,12 +596,15 @@ mod tests {
                 };
                 let q32 = Vec4::from_array(q.map(|v| v as f32));
                 let p = position(&curve, q32).as_dvec3();
+                let n = surface_normal(&curve, p.as_vec3()).as_dvec3();
                 let want = position_of(
                     space,
                     &q,
                     reference,
                     stereographic && space == Space::Quaternion,
                 );
+                let nwant = surface_normal_of(space, want);
+                assert!((n - nwant).abs().max_element() < 1e-6 * (1.0 + nwant.length()));
                 assert!(
                     (p - want).abs().max_element() < 1e-6 * (1.0 + want.length()),
                     "{space:?} {q:?}: {p} vs {want}"
