@@ -9,16 +9,17 @@ use crate::renderer::{Offscreen, RenderError};
 use crate::scene::{Built, ModelSpec, SceneFile};
 use glam::Mat4;
 
-/// Why the frames of an animation stopped: the renderer failed, the scene's GPU curves could
-/// not be evaluated, or the caller's sink failed (its error `E`, as it is).
+/// Why the frames of an animation stopped: the renderer failed, the scene could not be
+/// prepared for drawing (its GPU curves evaluated), or the caller's sink failed (its error
+/// `E`, as it is).
 #[derive(Debug, thiserror::Error)]
 pub enum FrameError<E> {
     /// Making or reading back a picture failed.
     #[error(transparent)]
     Render(#[from] RenderError),
-    /// Evaluating the curves of the scene on the GPU failed (the scene's message).
+    /// Preparing the scene's draw list failed (the scene's message).
     #[error("{0}")]
-    Curves(String),
+    Scene(String),
     /// The sink refused a frame.
     #[error("{0}")]
     Sink(E),
@@ -27,7 +28,7 @@ pub enum FrameError<E> {
 impl From<FrameError<String>> for String {
     fn from(e: FrameError<String>) -> String {
         match e {
-            FrameError::Sink(s) | FrameError::Curves(s) => s,
+            FrameError::Sink(s) | FrameError::Scene(s) => s,
             FrameError::Render(e) => e.to_string(),
         }
     }
@@ -120,7 +121,7 @@ pub fn render_frames<E>(
     let (w, h) = built.size;
     let target = Offscreen::new(&painter.gpu, &painter.renderer, w, h)?;
     let list =
-        resolve_jobs(&painter.gpu, painter.evaluator(), &built.list).map_err(FrameError::Curves)?;
+        resolve_jobs(&painter.gpu, painter.evaluator(), &built.list).map_err(FrameError::Scene)?;
     list.check_fits(&painter.gpu)?;
     let mut gs = painter
         .renderer
