@@ -139,9 +139,9 @@ pub struct EvalCurve<'a> {
 /// The tables the shader reads, for a set of curves.
 #[derive(Clone, Debug, Default)]
 pub struct Tables {
-    pub segments: Vec<SegmentGpu>,
-    pub curves: Vec<CurveGpu>,
-    pub spans: Vec<SpanGpu>,
+    pub(crate) segments: Vec<SegmentGpu>,
+    pub(crate) curves: Vec<CurveGpu>,
+    pub(crate) spans: Vec<SpanGpu>,
     /// Per segment: its first output index, samples written (n, or n+1 on a curve's last
     /// segment), block limit and the arcs (for seeds).
     seg_out: Vec<(u64, u32, u32)>,
@@ -149,7 +149,7 @@ pub struct Tables {
     /// Total samples.
     pub total: u64,
     /// Per curve: first output index and sample count.
-    pub curve_ranges: Vec<(u64, u64)>,
+    curve_ranges: Vec<(u64, u64)>,
 }
 
 fn chart_gpu(c: &mut CurveGpu, chart: Chart) {
@@ -265,6 +265,26 @@ impl Tables {
             t.curve_ranges.push((start, t.total - start));
         }
         Ok(t)
+    }
+
+    /// One [`SegmentGpu`] per segment of every curve, in order.
+    pub fn segments(&self) -> &[SegmentGpu] {
+        &self.segments
+    }
+
+    /// One [`CurveGpu`] per curve.
+    pub fn curves(&self) -> &[CurveGpu] {
+        &self.curves
+    }
+
+    /// The Bézier spans of the chapter-4 curves (a curve's first is `CurveGpu.kind[3]`).
+    pub fn spans(&self) -> &[SpanGpu] {
+        &self.spans
+    }
+
+    /// Per curve: the output index of its first sample and its number of samples.
+    pub fn curve_ranges(&self) -> &[(u64, u64)] {
+        &self.curve_ranges
     }
 
     /// The blocks that cover output samples `[g0, g1)`.
