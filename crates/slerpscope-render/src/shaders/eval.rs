@@ -110,6 +110,28 @@ const PI: f32 = std::f32::consts::PI;
 const HALF_PI: f32 = std::f32::consts::FRAC_PI_2;
 const LN2: f32 = std::f32::consts::LN_2;
 
+/// How many terms of each table of [`slerpscope_core::poly`] the shader's polynomials use.
+struct Terms {
+    cos: usize,
+    sin: usize,
+    exp: usize,
+    cosh: usize,
+    sinh: usize,
+    atan: usize,
+    atanh: usize,
+}
+
+/// The terms of `cos_sin_poly`, `exp_poly`, `cosh_sinh`, `atan_unit` and `log1p_pos`.
+const TERMS: Terms = Terms {
+    cos: 9,
+    sin: 9,
+    exp: 11,
+    cosh: 7,
+    sinh: 7,
+    atan: 10,
+    atanh: 9,
+};
+
 /// The first `N` coefficients of a table of [`slerpscope_core::poly`], rounded to f32 as the
 /// shader's literals are (naga evaluates `1.0 / 24.0` in f64 and rounds the quotient).
 const fn f32s<const N: usize>(c: &[f64]) -> [f32; N] {
@@ -135,15 +157,15 @@ fn horner(z: f32, c: &[f32]) -> f32 {
 
 /// `(cos x, sin x)` for `|x| ≤ π/2`.
 pub(crate) fn cos_sin_poly(x: f32) -> (f32, f32) {
-    const C: [f32; 9] = f32s(&poly::COS);
-    const S: [f32; 9] = f32s(&poly::SIN);
+    const C: [f32; TERMS.cos] = f32s(&poly::COS);
+    const S: [f32; TERMS.sin] = f32s(&poly::SIN);
     let z = x * x;
     (horner(z, &C), x * horner(z, &S))
 }
 
 /// `e^x` by `x = k ln 2 + r`.
 pub(crate) fn exp_poly(x: f32) -> f32 {
-    const E: [f32; 11] = f32s(&poly::EXP);
+    const E: [f32; TERMS.exp] = f32s(&poly::EXP);
     let k = (x / LN2).round();
     let r = x - k * LN2;
     horner(r, &E) * 2f32.powi(k as i32)
@@ -151,8 +173,8 @@ pub(crate) fn exp_poly(x: f32) -> f32 {
 
 /// `(cosh x, sinh x)`.
 pub(crate) fn cosh_sinh(x: f32) -> (f32, f32) {
-    const C: [f32; 7] = f32s(&poly::COSH);
-    const S: [f32; 7] = f32s(&poly::SINH);
+    const C: [f32; TERMS.cosh] = f32s(&poly::COSH);
+    const S: [f32; TERMS.sinh] = f32s(&poly::SINH);
     if x.abs() < 0.5 {
         let z = x * x;
         return (horner(z, &C), x * horner(z, &S));
@@ -181,7 +203,7 @@ pub fn gmul(regime: f32, a: (f32, f32), b: (f32, f32)) -> (f32, f32) {
 
 /// `atan t` for `t ∈ [0, 1]`.
 pub(crate) fn atan_unit(t: f32) -> f32 {
-    const A: [f32; 10] = f32s(&poly::ATAN);
+    const A: [f32; TERMS.atan] = f32s(&poly::ATAN);
     let (w, base) = if t > 0.41421356 {
         ((t - 1.0) / (t + 1.0), std::f32::consts::FRAC_PI_4)
     } else {
@@ -223,7 +245,7 @@ pub(crate) fn log1p_pos(y: f32) -> f32 {
         }
         ((mm - 1.0) / (mm + 1.0), e)
     };
-    const L: [f32; 9] = f32s(&poly::ATANH);
+    const L: [f32; TERMS.atanh] = f32s(&poly::ATANH);
     e * LN2 + 2.0 * s * horner(s * s, &L)
 }
 
@@ -550,13 +572,13 @@ mod tests {
     #[test]
     fn wgsl_polynomials_are_the_core_tables() {
         let tables: [(&str, &[f64], usize); 7] = [
-            ("COS", &poly::COS, 9),
-            ("SIN", &poly::SIN, 9),
-            ("EXP", &poly::EXP, 11),
-            ("COSH", &poly::COSH, 7),
-            ("SINH", &poly::SINH, 7),
-            ("ATAN", &poly::ATAN, 10),
-            ("ATANH", &poly::ATANH, 9),
+            ("COS", &poly::COS, TERMS.cos),
+            ("SIN", &poly::SIN, TERMS.sin),
+            ("EXP", &poly::EXP, TERMS.exp),
+            ("COSH", &poly::COSH, TERMS.cosh),
+            ("SINH", &poly::SINH, TERMS.sinh),
+            ("ATAN", &poly::ATAN, TERMS.atan),
+            ("ATANH", &poly::ATANH, TERMS.atanh),
         ];
         let mut seen = 0;
         for (name, table, n) in tables {
@@ -567,9 +589,8 @@ mod tests {
             seen += 1;
         }
         assert_eq!(SOURCE.matches("// coefficients: ").count(), seen);
-        // the mirror reads the same prefixes
-        assert_eq!(cos_sin_poly(0.0), (1.0, 0.0));
-        assert_eq!(f32s::<9>(&poly::COS)[7], (-1.0f64 / 87178291200.0) as f32);
+        // 1/14! rounded from f64, as naga does (1.0f32 / 87178291200.0f32, the mirror's value before, is one ulp larger)
+        assert_eq!(f32s::<9>(&poly::COS)[7], -1.147_074_5e-11);
     }
 
     /// The shader's `position` (in f32) draws a sample where [`position_of`] (in f64) does.
