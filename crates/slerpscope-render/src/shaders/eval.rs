@@ -589,7 +589,8 @@ mod tests {
             seen += 1;
         }
         assert_eq!(SOURCE.matches("// coefficients: ").count(), seen);
-        // 1/14! rounded from f64, as naga does (1.0f32 / 87178291200.0f32, the mirror's value before, is one ulp larger)
+        // 1/14! rounded from f64, as naga does (1.0f32 / 87178291200.0f32, the mirror's value
+        // before, is one ulp larger)
         assert_eq!(f32s::<9>(&poly::COS)[7], -1.147_074_5e-11);
     }
 
