@@ -24,16 +24,14 @@ pub enum Error {
     Key {
         index: usize,
         coords: Vec<f64>,
-        reason: String,
-        advice: Option<Advice>,
+        reason: crate::KeyProblem,
     },
     /// Coordinates that are not a point of their space (see [`crate::Point::new`]): `coords`
     /// as given, `reason` continues the sentence. [`Error::at_key`] names the key.
     #[error("point ({}) {reason}", crate::format_coords(.coords))]
     Point {
         coords: Vec<f64>,
-        reason: String,
-        advice: Option<Advice>,
+        reason: crate::KeyProblem,
     },
     /// Two keys that no curve of the requested kind can join.
     #[error("keys {first} and {second} {reason}")]
@@ -236,9 +234,8 @@ impl Error {
     /// What the front end may suggest after this error.
     pub fn advice(&self) -> Option<Advice> {
         match self {
-            Error::Key { advice, .. }
-            | Error::KeyPair { advice, .. }
-            | Error::Point { advice, .. } => *advice,
+            Error::KeyPair { advice, .. } => *advice,
+            Error::Key { reason, .. } | Error::Point { reason, .. } => reason.advice(),
             _ => None,
         }
     }
@@ -249,15 +246,10 @@ impl Error {
     /// that index; every other error is returned as it is.
     pub fn at_key(self, index: usize) -> Error {
         match self {
-            Error::Point {
-                coords,
-                reason,
-                advice,
-            } => Error::Key {
+            Error::Point { coords, reason } => Error::Key {
                 index,
                 coords,
                 reason,
-                advice,
             },
             e => e,
         }

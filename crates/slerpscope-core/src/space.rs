@@ -31,39 +31,113 @@ pub const KEY_TOLERANCE: f64 = 1e-9;
 /// would leave the range ends in an error.
 pub const MINKOWSKI_LIMIT: f64 = 16_777_216.0;
 
-/// Why a key was refused: the reason (continuing "key i (…) …") and what a front end may
-/// suggest.
-struct KeyRefusal {
-    reason: String,
-    advice: Option<Advice>,
+/// Why coordinates are not a point of their space ([`Point::new`]); `Display` continues the
+/// sentence "key i (…) …". Every variant carries the values at fault; `form` is the value of
+/// the quadric's form as printed (it may lie beyond the range of f64).
+#[derive(Clone, Debug, PartialEq)]
+pub enum KeyProblem {
+    /// `got` coordinates where `space` has [`Space::dim`].
+    Dimension { space: Space, got: usize },
+    /// The coordinate `name` is `value`, which is not finite.
+    NotFinite { name: &'static str, value: f64 },
+    /// All coordinates are zero.
+    Zero { space: Space },
+    /// A hyperbolic key on the lower sheet (`x ≤ 0`).
+    LowerSheet { x: f64 },
+    /// A Minkowski key whose causal character f64 cannot decide: its form is within rounding
+    /// of 0 for coordinates as large as `largest`.
+    LightCone {
+        space: Space,
+        form: String,
+        largest: f64,
+    },
+    /// A Minkowski key of the wrong causal character (no scaling puts it on the quadric).
+    Character { space: Space, form: String },
+    /// A key of a Minkowski space whose largest coordinate on the quadric, `largest`, is
+    /// beyond [`MINKOWSKI_LIMIT`].
+    TooFar { space: Space, largest: f64 },
+    /// A key off the quadric (normalisation would project it there).
+    OffQuadric { space: Space, form: String },
 }
 
-impl KeyRefusal {
-    /// A key off its quadric, which normalisation would project onto it.
-    fn off_quadric(reason: String) -> KeyRefusal {
-        KeyRefusal {
-            reason,
-            advice: Some(Advice::Normalize),
+impl KeyProblem {
+    /// What a front end may suggest: normalisation for a key off its quadric.
+    pub fn advice(&self) -> Option<Advice> {
+        matches!(self, KeyProblem::OffQuadric { .. }).then_some(Advice::Normalize)
+    }
+}
+
+impl fmt::Display for KeyProblem {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        match self {
+            KeyProblem::Dimension { space, got } => write!(
+                f,
+                "has {got} coordinate{}; {space} keys have {} ({})",
+                if *got == 1 { "" } else { "s" },
+                space.dim(),
+                space.coordinate_names().join(",")
+            ),
+            KeyProblem::NotFinite { name, value } => {
+                write!(f, "has {name} = {}; coordinates must be finite", fmt_num(*value))
+            }
+            KeyProblem::Zero { space } => write!(f, "is zero; expected {}", space.describe()),
+            KeyProblem::LowerSheet { x } => write!(
+                f,
+                "has x = {} ≤ 0: it is not on the upper sheet H₀²⁺ (x > 0) of the hyperbolic sphere",
+                fmt_num(*x)
+            ),
+            KeyProblem::LightCone {
+                space,
+                form,
+                largest,
+            } => write!(
+                f,
+                "cannot be told from the light cone in f64: {} = {form}, which for coordinates as large as {} is within rounding of 0; {space} points are supported up to {} in every coordinate ({})",
+                space.quadric_lhs(),
+                fmt_num(*largest),
+                fmt_num(MINKOWSKI_LIMIT),
+                space.limit_meaning()
+            ),
+            KeyProblem::Character { space, form } => {
+                let lhs = space.quadric_lhs();
+                match space {
+                    Space::Split => write!(
+                        f,
+                        "is not timelike: {lhs} = {form} (split keys must have {lhs} > 0; no scaling fixes this)"
+                    ),
+                    Space::Hyperbolic => write!(
+                        f,
+                        "is not timelike: {lhs} = {form} (hyperbolic points have {lhs} = −1; no scaling fixes this)"
+                    ),
+                    _ => write!(
+                        f,
+                        "is not spacelike: {lhs} = {form} (Lorentzian-sphere points have {lhs} = 1; no scaling fixes this)"
+                    ),
+                }
+            }
+            KeyProblem::TooFar { space, largest } => write!(
+                f,
+                "is too far from the origin: its largest coordinate is {} on the quadric; {} points are supported up to {} in every coordinate ({}), beyond which f64 cannot tell the samples of a curve from the light cone",
+                fmt_num(*largest),
+                space,
+                fmt_num(MINKOWSKI_LIMIT),
+                space.limit_meaning()
+            ),
+            KeyProblem::OffQuadric { space, form } => write!(
+                f,
+                "is not {}: {} = {form}, expected {}",
+                space.describe(),
+                space.quadric_lhs(),
+                fmt_num(space.kappa())
+            ),
         }
     }
 }
 
-impl KeyRefusal {
-    fn into_error(self, c: &[f64]) -> Error {
-        Error::Point {
-            coords: c.to_vec(),
-            reason: self.reason,
-            advice: self.advice,
-        }
-    }
-}
-
-impl From<String> for KeyRefusal {
-    fn from(reason: String) -> KeyRefusal {
-        KeyRefusal {
-            reason,
-            advice: None,
-        }
+fn key_error(reason: KeyProblem, c: &[f64]) -> Error {
+    Error::Point {
+        coords: c.to_vec(),
+        reason,
     }
 }
 
@@ -395,7 +469,7 @@ impl Point {
     /// [`Error::Point`]: which rule failed, with the value found and the one expected; it has
     /// no key index (see [`Point::parse_keys`] and [`Error::at_key`]).
     pub fn new(space: Space, c: &[f64]) -> Result<Point> {
-        Self::build(space, c, false).map_err(|r| r.into_error(c))
+        Self::build(space, c, false).map_err(|r| key_error(r, c))
     }
 
     /// Like [`Point::new`] but a key off the quadric is first projected onto it by scaling
@@ -407,7 +481,7 @@ impl Point {
     /// # Errors
     /// As [`Point::new`].
     pub fn normalized(space: Space, c: &[f64]) -> Result<Point> {
-        Self::build(space, c, true).map_err(|r| r.into_error(c))
+        Self::build(space, c, true).map_err(|r| key_error(r, c))
     }
 
     /// [`Point::normalized`] if `normalize`, else [`Point::new`].
@@ -415,43 +489,30 @@ impl Point {
     /// # Errors
     /// As [`Point::new`].
     pub fn new_or_normalized(space: Space, c: &[f64], normalize: bool) -> Result<Point> {
-        Self::build(space, c, normalize).map_err(|r| r.into_error(c))
+        Self::build(space, c, normalize).map_err(|r| key_error(r, c))
     }
 
-    fn build(space: Space, c: &[f64], normalize: bool) -> std::result::Result<Point, KeyRefusal> {
+    fn build(space: Space, c: &[f64], normalize: bool) -> std::result::Result<Point, KeyProblem> {
         let d = space.dim();
         if c.len() != d {
-            return Err(KeyRefusal::from(format!(
-                "has {} coordinate{}; {} keys have {} ({})",
-                c.len(),
-                if c.len() == 1 { "" } else { "s" },
+            return Err(KeyProblem::Dimension {
                 space,
-                d,
-                space.coordinate_names().join(",")
-            )));
+                got: c.len(),
+            });
         }
         for (v, n) in c.iter().zip(space.coordinate_names()) {
             if !v.is_finite() {
-                return Err(KeyRefusal::from(format!(
-                    "has {n} = {}; coordinates must be finite",
-                    fmt_num(*v)
-                )));
+                return Err(KeyProblem::NotFinite { name: n, value: *v });
             }
         }
         let mut p: Coords = [0.0; 4];
         p[4 - d..].copy_from_slice(c);
         let big = p.iter().fold(0.0f64, |m, v| m.max(v.abs()));
         if big == 0.0 {
-            return Err(KeyRefusal::from(format!(
-                "is zero; expected {}",
-                space.describe()
-            )));
+            return Err(KeyProblem::Zero { space });
         }
         if space == Space::Hyperbolic && p[1] <= 0.0 {
-            return Err(KeyRefusal::from(format!(
-                "has x = {} ≤ 0: it is not on the upper sheet H₀²⁺ (x > 0) of the hyperbolic sphere",
-                fmt_num(p[1])
-            )));
+            return Err(KeyProblem::LowerSheet { x: p[1] });
         }
         // Work with p̂ = p·2⁻ᵏ, whose largest coordinate is in [1, 2): an exact scaling, so
         // that neither huge nor tiny keys overflow or underflow, and the form of p̂ in twice
@@ -462,7 +523,6 @@ impl Point {
         let eh: f64 = ph.iter().map(|v| v * v).sum();
         let qh = space.form_accurate(&ph, &ph);
         let kappa = space.kappa();
-        let lhs = space.quadric_lhs();
         // Q(p) = qh·4ᵏ, printed without overflowing.
         let q_text = || fmt_scaled(qh, 2 * k);
         if space.is_minkowski() && qh * kappa <= 4.0 * f64::EPSILON * f64::EPSILON * eh {
@@ -472,47 +532,28 @@ impl Point {
                 q_text()
             };
             if !normalize && qh.abs() <= 2.0 * KEY_TOLERANCE * eh && big > 0.5 * MINKOWSKI_LIMIT {
-                return Err(KeyRefusal::from(format!(
-                    "cannot be told from the light cone in f64: {lhs} = {value}, which for coordinates as large as {} is within rounding of 0; {space} points are supported up to {} in every coordinate ({})",
-                    fmt_num(big),
-                    fmt_num(MINKOWSKI_LIMIT),
-                    space.limit_meaning()
-                )));
+                return Err(KeyProblem::LightCone {
+                    space,
+                    form: value,
+                    largest: big,
+                });
             }
-            return Err(KeyRefusal::from(match space {
-                Space::Split => format!(
-                    "is not timelike: {lhs} = {value} (split keys must have {lhs} > 0; no scaling fixes this)"
-                ),
-                Space::Hyperbolic => format!(
-                    "is not timelike: {lhs} = {value} (hyperbolic points have {lhs} = −1; no scaling fixes this)"
-                ),
-                _ => format!(
-                    "is not spacelike: {lhs} = {value} (Lorentzian-sphere points have {lhs} = 1; no scaling fixes this)"
-                ),
-            }));
+            return Err(KeyProblem::Character { space, form: value });
         }
-        let too_far = |far: f64| {
-            format!(
-                "is too far from the origin: its largest coordinate is {} on the quadric; {} points are supported up to {} in every coordinate ({}), beyond which f64 cannot tell the samples of a curve from the light cone",
-                fmt_num(far),
-                space,
-                fmt_num(MINKOWSKI_LIMIT),
-                space.limit_meaning()
-            )
-        };
         if space.is_minkowski() && !normalize && big > 2.0 * MINKOWSKI_LIMIT {
             // On the right side of the light cone but far outside the range: a point of the
             // quadric there has |Q|/Σcᵢ² ≈ 0 — say it is too far rather than report the
             // rounding of its form. Otherwise it is simply not on the quadric.
             if qh.abs() <= 2.0 * KEY_TOLERANCE * eh {
-                return Err(KeyRefusal::from(too_far(big)));
+                return Err(KeyProblem::TooFar {
+                    space,
+                    largest: big,
+                });
             }
-            return Err(KeyRefusal::off_quadric(format!(
-                "is not {}: {lhs} = {}, expected {}",
-                space.describe(),
-                q_text(),
-                fmt_num(kappa)
-            )));
+            return Err(KeyProblem::OffQuadric {
+                space,
+                form: q_text(),
+            });
         }
         // The nearest point of the quadric (see `Space::project`), or with `normalize` the
         // point on the ray through p: p̂/√(qh/κ), exact to rounding at any scale.
@@ -539,16 +580,17 @@ impl Point {
             let r = (qh / kappa).sqrt();
             space.project(&ph.map(|v| v / r))
         } else {
-            return Err(KeyRefusal::off_quadric(format!(
-                "is not {}: {lhs} = {}, expected {}",
-                space.describe(),
-                q_text(),
-                fmt_num(kappa)
-            )));
+            return Err(KeyProblem::OffQuadric {
+                space,
+                form: q_text(),
+            });
         };
         let far = on.iter().fold(0.0f64, |m, v| m.max(v.abs()));
         if space.is_minkowski() && (far > MINKOWSKI_LIMIT || far.is_nan()) {
-            return Err(KeyRefusal::from(too_far(far)));
+            return Err(KeyProblem::TooFar {
+                space,
+                largest: far,
+            });
         }
         Ok(Point { space, coords: on })
     }
@@ -589,6 +631,41 @@ impl Point {
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    #[test]
+    fn refusals_carry_their_values() {
+        let e = Point::parse_keys(
+            Space::Sphere,
+            &[vec![1.0, 0.0, 0.0], vec![1.0, 1.0, 0.0]],
+            false,
+        )
+        .unwrap_err();
+        assert_eq!(
+            e,
+            Error::Key {
+                index: 1,
+                coords: vec![1.0, 1.0, 0.0],
+                reason: KeyProblem::OffQuadric {
+                    space: Space::Sphere,
+                    form: "2".into()
+                },
+            }
+        );
+        assert_eq!(e.advice(), Some(Advice::Normalize));
+        assert_eq!(
+            e.to_string(),
+            "key 1 (1,1,0) is not a point of the unit sphere S²: x²+y²+z² = 2, expected 1"
+        );
+        let e = Point::new(Space::Hyperbolic, &[-1.0, 0.0, 0.0]).unwrap_err();
+        assert!(matches!(
+            e,
+            Error::Point {
+                reason: KeyProblem::LowerSheet { x },
+                ..
+            } if x == -1.0
+        ));
+        assert_eq!(e.advice(), None);
+    }
 
     #[test]
     fn validation_rules() {
