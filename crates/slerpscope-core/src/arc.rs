@@ -40,6 +40,29 @@ impl Regime {
         }
     }
 
+    /// `ι²` of the generalised complex numbers `a + ι b` of the regime: `−1` (complex),
+    /// `0` (dual) or `+1` (split-complex, 3.19–3.25). The one encoding of the regime as a
+    /// number: the De Moivre step [`Regime::mul`] and the dense kernels read it from here.
+    #[inline]
+    pub const fn iota_squared(self) -> f64 {
+        match self {
+            Regime::Elliptic => -1.0,
+            Regime::Parabolic => 0.0,
+            Regime::Hyperbolic => 1.0,
+        }
+    }
+
+    /// The regime's code in the GPU tables: `0` elliptic, `1` parabolic, `2` hyperbolic
+    /// (`ι² + 1`).
+    #[inline]
+    pub const fn code(self) -> u32 {
+        match self {
+            Regime::Elliptic => 0,
+            Regime::Parabolic => 1,
+            Regime::Hyperbolic => 2,
+        }
+    }
+
     /// The generalised `(cos x, sin x)`: `(cos, sin)`, `(1, x)` (dual numbers) or
     /// `(cosh, sinh)`.
     #[inline]
@@ -59,53 +82,66 @@ impl Regime {
     /// step `Zᵏ⁺¹ = Zᵏ Z`.
     #[inline]
     pub fn mul(self, a: (f64, f64), b: (f64, f64)) -> (f64, f64) {
-        let sq = match self {
-            Regime::Elliptic => -1.0,
-            Regime::Parabolic => 0.0,
-            Regime::Hyperbolic => 1.0,
-        };
+        let sq = self.iota_squared();
         (a.0 * b.0 + sq * a.1 * b.1, a.0 * b.1 + a.1 * b.0)
     }
 }
 
-/// Why two points cannot be joined.
-#[derive(Clone, Debug, PartialEq)]
+/// Why two points of `space` cannot be joined. `Display` continues the sentence "keys i and
+/// j …" ("are antipodal on the sphere: …").
+#[derive(Clone, Debug, PartialEq, thiserror::Error)]
 pub enum ArcError {
     /// `c < 0` and `u ≈ 0`: antipodal points (sphere) or `q₁ = −q₀` without a sign flip.
-    Antipodal { c: f64 },
+    #[error("{}", describe(self))]
+    Antipodal { space: Space, c: f64 },
     /// `c ≤ −1` on an indefinite form: no geodesic joins the points (de Sitter sphere, or
     /// split quaternions whose quotient has no logarithm).
-    NoGeodesic { c: f64 },
+    #[error("{}", describe(self))]
+    NoGeodesic { space: Space, c: f64 },
+}
+
+fn describe(e: &ArcError) -> String {
+    match *e {
+        ArcError::Antipodal {
+            space: Space::Sphere,
+            ..
+        } => "are antipodal on the sphere: no unique great arc joins them".into(),
+        ArcError::Antipodal { .. } => "are negatives of each other: no unique arc joins them".into(),
+        ArcError::NoGeodesic {
+            space: Space::Lorentzian,
+            c,
+        } => format!(
+            "have ⟨p,q⟩_L = {} ≤ −1 on the de Sitter sphere: no geodesic joins them",
+            crate::error::fmt_num(c)
+        ),
+        ArcError::NoGeodesic { c, .. } => format!(
+            "have ⟨p,q⟩ = {} ≤ −1: p⁻¹q has no logarithm, so no MSlerp joins them without a sign flip",
+            crate::error::fmt_num(c)
+        ),
+    }
 }
 
 impl ArcError {
     /// What a front end may suggest: the projection method of chapter 4 where no geodesic of
     /// the de Sitter sphere joins the keys.
-    pub fn advice(&self, space: Space) -> Option<crate::error::Advice> {
+    pub fn advice(&self) -> Option<crate::error::Advice> {
         matches!(
-            (self, space),
-            (ArcError::NoGeodesic { .. }, Space::Lorentzian)
+            self,
+            ArcError::NoGeodesic {
+                space: Space::Lorentzian,
+                ..
+            }
         )
         .then_some(crate::error::Advice::ProjectionMethod)
     }
 
-    /// The one-line reason for a message about `space`.
-    pub fn describe(&self, space: Space) -> String {
-        match (self, space) {
-            (ArcError::Antipodal { .. }, Space::Sphere) => {
-                "are antipodal on the sphere: no unique great arc joins them".into()
-            }
-            (ArcError::Antipodal { .. }, _) => {
-                "are negatives of each other: no unique arc joins them".into()
-            }
-            (ArcError::NoGeodesic { c }, Space::Lorentzian) => format!(
-                "have ⟨p,q⟩_L = {} ≤ −1 on the de Sitter sphere: no geodesic joins them",
-                crate::error::fmt_num(*c)
-            ),
-            (ArcError::NoGeodesic { c }, _) => format!(
-                "have ⟨p,q⟩ = {} ≤ −1: p⁻¹q has no logarithm, so no MSlerp joins them without a sign flip",
-                crate::error::fmt_num(*c)
-            ),
+    /// The error as one about the keys `first` and `second`.
+    pub fn at_keys(&self, first: usize, second: usize) -> crate::Error {
+        crate::Error::KeyPair {
+            first,
+            second,
+            reason: self.to_string(),
+            advice: self.advice(),
         }
     }
 }
@@ -114,24 +150,24 @@ impl ArcError {
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct Arc {
     /// The space of both points.
-    pub space: Space,
+    space: Space,
     /// Start point.
-    pub q0: Coords,
+    q0: Coords,
     /// End point, after the shortest-path sign flip where one was made.
-    pub q1: Coords,
+    q1: Coords,
     /// `c = ⟨q₀,q₁⟩/κ` (after the flip), rounded from the double-length value used inside.
-    pub c: f64,
+    c: f64,
     /// The tangent `u = q₁ − c q₀`.
-    pub u: Coords,
+    u: Coords,
     /// `‖u‖ = √|⟨u,u⟩|`.
-    pub norm_u: f64,
+    norm_u: f64,
     /// The regime, by the sign of `κ⟨u,u⟩` as computed.
-    pub regime: Regime,
+    regime: Regime,
     /// `θ` (elliptic), `φ` (hyperbolic) or `1` (parabolic: the dual-number "angle" for which
     /// [`Regime::trig`] gives `(1, h)`).
-    pub angle: f64,
+    angle: f64,
     /// Whether `q1` was negated (groups only, when `c < 0`).
-    pub flipped: bool,
+    flipped: bool,
     /// The unit tangent `u/‖u‖` (elliptic), `u` (parabolic), unused (hyperbolic).
     e1: Coords,
     /// `(cos θ, sin θ)`, `(cosh φ, sinh φ)` or `(1, 1)`: [`Regime::trig`] of the angle.
@@ -212,14 +248,19 @@ fn div2(a: (f64, f64), b: (f64, f64)) -> (f64, f64) {
 
 impl Arc {
     /// The shortest arc: on `quaternion` and `split`, `q1` is replaced by `−q1` when `c < 0`
-    /// (same rotation). Errors: antipodal points of the sphere; `c ≤ −1` on the de Sitter
-    /// sphere.
+    /// (same rotation).
+    ///
+    /// # Errors
+    /// [`ArcError::Antipodal`] for antipodal points of the sphere,
+    /// [`ArcError::NoGeodesic`] for `c ≤ −1` on the de Sitter sphere.
     pub fn new(space: Space, q0: Coords, q1: Coords) -> Result<Arc, ArcError> {
         Self::build(space, q0, q1, space.is_group())
     }
 
     /// The arc from `q0` to `q1` as given, with no sign flip (the slerps inside squad).
-    /// Errors as [`Arc::new`], and also `q1 = −q0` on `quaternion` and `c ≤ −1` on `split`.
+    ///
+    /// # Errors
+    /// As [`Arc::new`], and also `q1 = −q0` on `quaternion` and `c ≤ −1` on `split`.
     pub fn unflipped(space: Space, q0: Coords, q1: Coords) -> Result<Arc, ArcError> {
         Self::build(space, q0, q1, false)
     }
@@ -259,13 +300,13 @@ impl Arc {
         let norm_u = sq.abs().sqrt();
         if c < 0.0 && sq <= 0.0 {
             return Err(if u.iter().all(|&v| v == 0.0) {
-                ArcError::Antipodal { c }
+                ArcError::Antipodal { space, c }
             } else {
-                ArcError::NoGeodesic { c }
+                ArcError::NoGeodesic { space, c }
             });
         }
         if c < 0.0 && norm_u <= ANTIPODAL_TOLERANCE {
-            return Err(ArcError::Antipodal { c });
+            return Err(ArcError::Antipodal { space, c });
         }
         let (regime, angle) = if sq > 0.0 {
             (Regime::Elliptic, norm_u.atan2(c))
@@ -297,6 +338,89 @@ impl Arc {
             s1,
             cone,
         })
+    }
+
+    /// The space of both points.
+    #[inline]
+    pub fn space(&self) -> Space {
+        self.space
+    }
+
+    /// The start point `q₀`.
+    #[inline]
+    pub fn q0(&self) -> Coords {
+        self.q0
+    }
+
+    /// The end point `q₁`, after the shortest-path sign flip where one was made.
+    #[inline]
+    pub fn q1(&self) -> Coords {
+        self.q1
+    }
+
+    /// `c = ⟨q₀,q₁⟩/κ` (after the flip), rounded from the double-length value used inside.
+    #[inline]
+    pub fn c(&self) -> f64 {
+        self.c
+    }
+
+    /// The tangent `u = q₁ − c q₀`.
+    #[inline]
+    pub fn u(&self) -> Coords {
+        self.u
+    }
+
+    /// `‖u‖ = √|⟨u,u⟩|`.
+    #[inline]
+    pub fn norm_u(&self) -> f64 {
+        self.norm_u
+    }
+
+    /// The regime, by the sign of `κ⟨u,u⟩` as computed.
+    #[inline]
+    pub fn regime(&self) -> Regime {
+        self.regime
+    }
+
+    /// `θ` (elliptic), `φ` (hyperbolic) or `1` (parabolic: the dual-number "angle" for which
+    /// [`Regime::trig`] gives `(1, h)`).
+    #[inline]
+    pub fn angle(&self) -> f64 {
+        self.angle
+    }
+
+    /// `S(θ)`: `sin θ`, `sinh φ` or `1` (parabolic), the divisor of the tangent in the closed
+    /// form `q(h) = C(hθ) q₀ + S(hθ)/S(θ) u`.
+    #[inline]
+    pub fn sin_angle(&self) -> f64 {
+        self.s1
+    }
+
+    /// Whether `q1` was negated (groups only, when `c < 0`).
+    #[inline]
+    pub fn flipped(&self) -> bool {
+        self.flipped
+    }
+
+    /// `dq/dh` in closed form: with `(C, S)` the generalised cosine and sine of the regime
+    /// (`C′ = ι² S`, `S′ = C`), `q′(h) = θ (ι² S(hθ) q₀ + C(hθ) u/S(θ))` — the derivative of
+    /// (2.10)/(3.11); `u` itself for a parabolic arc.
+    ///
+    /// ```
+    /// use slerpscope_core::{Arc, Space};
+    /// let a = Arc::new(Space::Sphere, [0.0, 1.0, 0.0, 0.0], [0.0, 0.0, 1.0, 0.0]).unwrap();
+    /// let d = a.derivative(0.0);
+    /// assert!((d[2] - std::f64::consts::FRAC_PI_2).abs() < 1e-15 && d[1] == 0.0);
+    /// ```
+    pub fn derivative(&self, h: f64) -> Coords {
+        let (ch, sh) = self.regime.trig(h * self.angle);
+        let k = self.angle;
+        axpy(
+            k * self.regime.iota_squared() * sh,
+            &self.q0,
+            k * ch / self.s1,
+            &self.u,
+        )
     }
 
     /// The length of the arc in the metric of the space: `θ`, `φ`, or 0 for a null arc.

@@ -4,7 +4,7 @@
 //!
 //! 1. the keys on the surface;
 //! 2. the piecewise geodesic interpolation through them
-//!    ([`crate::curve::PiecewiseSlerp`]);
+//!    ([`crate::PiecewiseSlerp`]);
 //! 3. an orthogonal projection onto a plane that is one to one on a chart holding all keys
 //!    ([`Chart`]);
 //! 4. a cubic Bézier curve (4.4) `R(t) = (1−t)³P₀ + 3t(1−t)²P₁ + 3t²(1−t)P₂ + t³P₃` in the
@@ -29,7 +29,7 @@
 //! inside with the largest margin, and an error names the failure when none does.
 
 use crate::curve::{check_keys, Curve, PiecewiseSlerp};
-use crate::error::{Error, Result};
+use crate::error::{ChartError, Error, Result};
 use crate::slerp::Variant;
 use crate::space::{Coords, Point, Space};
 use glam::DVec3;
@@ -133,6 +133,10 @@ impl Chart {
 
     /// Chooses the chart for `keys` of `space` automatically (see the module docs), checking
     /// that the smoothed curve stays inside it.
+    ///
+    /// # Errors
+    /// [`Error::NotASurface`] off the surfaces, [`Error::Chart`] where no chart holds the
+    /// keys or the smoothed curve leaves every chart that does.
     pub fn choose(space: Space, keys: &[Coords]) -> Result<Chart> {
         match space {
             Space::Hyperbolic => Ok(Chart::Hyperbolic),
@@ -190,9 +194,7 @@ fn choose_sphere(keys: &[Coords]) -> Result<Chart> {
         }
     }
     if score(best) <= 1e-9 {
-        return Err(Error::Chart(
-            "no chart of the sphere holds all keys: they do not lie in one open hemisphere".into(),
-        ));
+        return Err(ChartError::NoSphereChart.into());
     }
     Ok(sphere_chart(best))
 }
@@ -220,12 +222,8 @@ fn choose_lorentzian(keys: &[Coords]) -> Result<Chart> {
     }
     match best {
         Some((_, c)) => Ok(c),
-        None if !any_side => Err(Error::Chart(
-            "no chart of the Lorentzian sphere holds all keys: no spacelike axis (0, cos α, sin α) has every key on its positive side ⟨a,p⟩_L > 0".into(),
-        )),
-        None => Err(Error::Chart(
-            "the smoothed curve leaves every chart of the Lorentzian sphere that holds the keys (1 + x² − s² < 0 somewhere): no one-to-one projection works for these keys".into(),
-        )),
+        None if !any_side => Err(ChartError::NoLorentzianChart.into()),
+        None => Err(ChartError::CurveLeavesCharts.into()),
     }
 }
 
@@ -305,8 +303,10 @@ pub struct Bezier {
 }
 
 impl Bezier {
-    /// Errors: fewer than two keys; a space that is not a surface; no chart holds the keys or
-    /// the smoothed curve leaves every chart that does.
+    /// The chapter-4 curve through `keys`.
+    ///
+    /// # Errors
+    /// [`Error::TooFewKeys`], [`Error::MixedSpaces`]; those of [`Chart::choose`].
     pub fn new(keys: &[Point], variant: Variant) -> Result<Self> {
         let space = check_keys(keys)?;
         let keys: Vec<Coords> = keys.iter().map(Point::coords).collect();
@@ -333,6 +333,9 @@ impl Bezier {
 
     /// Step 2: the piecewise geodesic interpolation through the keys (with the same variant),
     /// which on the de Sitter sphere may not exist.
+    ///
+    /// # Errors
+    /// As [`PiecewiseSlerp::new`].
     pub fn piecewise(&self) -> Result<PiecewiseSlerp> {
         let pts: Vec<Point> = self
             .keys
@@ -355,7 +358,7 @@ impl Curve for Bezier {
     fn keys(&self) -> &[Coords] {
         &self.keys
     }
-    fn eval(&self, segment: usize, h: f64) -> Result<Coords> {
+    fn eval_segment(&self, segment: usize, h: f64) -> Result<Coords> {
         let t = segment as f64 + h;
         // The spline starts and ends at the first and last keys: return them exactly.
         if t <= 0.0 {
@@ -366,11 +369,12 @@ impl Curve for Bezier {
         }
         let v = self.plane_point(t);
         self.chart.lift(v).ok_or_else(|| {
-            Error::Chart(format!(
-                "the smoothed curve leaves the chart ({}) at t = {t}: the lift's radicand is {}",
-                self.chart.describe(),
-                self.chart.radicand(v)
-            ))
+            ChartError::LeavesChart {
+                chart: self.chart.describe(),
+                t,
+                radicand: self.chart.radicand(v),
+            }
+            .into()
         })
     }
 }

@@ -10,6 +10,16 @@
 //! `wide` for the dense kernels); it knows nothing of GPUs, files, flags or windows. The
 //! renderer and the command line are built on top of it in the `slerpscope` crate.
 //!
+//! Everything is at the crate root (the modules are private), but for [`dense`], the
+//! eight-lane kernels, and [`poly`], the tables of polynomial coefficients they share with the
+//! renderer's compute shader. Rotations are glam's `DQuat` ([`slerp`], [`slerp_samples`] into a
+//! slice, [`SquadCurve`]); the other spaces have point types of their own ([`SpherePoint`],
+//! [`HyperbolicPoint`], [`DeSitterPoint`], [`UnitSplitQuaternion`], all [`SpacePoint`]s);
+//! [`Point`] carries the space as a run-time value for front ends that read it from a flag.
+//! Curves implement [`Curve`] (`eval(t)`, `start`, `end`, `segment_count`, `deriv`);
+//! [`build_curve`] returns an [`AnyCurve`]. Errors are one [`Error`] whose variants carry the
+//! values at fault.
+//!
 //! ```
 //! use slerpscope_core::{build_curve, sample, Method, Point, SamplePlan, Space, Variant};
 //! let keys = Point::parse_keys(Space::Sphere, &[vec![1.0, 0.0, 0.0], vec![0.0, 1.0, 0.0]], false)?;
@@ -21,31 +31,42 @@
 //! # Ok::<(), slerpscope_core::Error>(())
 //! ```
 
-pub mod algebra;
-pub mod arc;
-pub mod bezier;
-pub mod curve;
+mod algebra;
+mod arc;
+mod bezier;
+mod curve;
+// The dense eight-lane kernels stay a module of their own: their names (`LANES`,
+// `reference`, `slerp_into`, …) only make sense next to each other.
 #[cfg(feature = "simd")]
 pub mod dense;
-pub mod error;
-pub mod minkowski;
+mod error;
+mod minkowski;
 mod num;
+// The polynomial coefficients of the dense kernels and the compute shader: a namespace of
+// tables, like `dense`.
 pub mod poly;
-pub mod quaternion;
-pub mod rotation;
-pub mod slerp;
-pub mod space;
-pub mod split;
-pub mod squad;
-pub mod velocity;
+mod points;
+mod quaternion;
+mod rotation;
+mod slerp;
+mod space;
+mod split;
+mod squad;
+mod velocity;
 
-pub use arc::{Arc, Regime};
+pub use arc::{Arc, ArcError, Power, Regime, ANTIPODAL_TOLERANCE};
 pub use bezier::{Bezier, Chart, Spline};
-pub use curve::{build_curve, key_lengths, sample, Curve, Method, PiecewiseSlerp, SamplePlan};
-pub use error::{fmt_num, Error, Result};
+pub use curve::{
+    build_curve, check_samples, key_lengths, sample, sample_chunked, AnyCurve, Curve, Method,
+    PiecewiseSlerp, SamplePlan, MAX_SAMPLES,
+};
+pub use error::{fmt_num, Advice, AlgebraError, ChartError, Error, Result};
+pub use minkowski::{lorentz_cross, lorentz_dot, Character};
+pub use points::{DeSitterPoint, HyperbolicPoint, SpacePoint, SpherePoint, UnitSplitQuaternion};
 pub use quaternion::Quaternion;
-pub use slerp::Variant;
-pub use space::{Coords, Point, Space};
-pub use split::SplitQuaternion;
-pub use squad::Squad;
+pub use rotation::{slerp, slerp_f32, slerp_samples, slerp_variant, try_slerp, SquadCurve};
+pub use slerp::{eval_arc, fix_signs, sample_arc, Variant, RESEED_BLOCK};
+pub use space::{format_coords, Coords, KeyProblem, Point, Space, KEY_TOLERANCE, MINKOWSKI_LIMIT};
+pub use split::{Polar, SplitQuaternion};
+pub use squad::{inner_quadrangle_points, Squad};
 pub use velocity::{angular_velocity, Metric};

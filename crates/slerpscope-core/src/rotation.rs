@@ -3,22 +3,6 @@
 //!
 //! glam stores a quaternion as `(x, y, z, w)`; the rest of this crate uses `[w, x, y, z]`
 //! (the thesis's `w + x i + y j + z k`). These functions take and return glam's types.
-//!
-//! ```
-//! use glam::DQuat;
-//! use slerpscope_core::rotation;
-//! let a = DQuat::IDENTITY;
-//! let b = DQuat::from_rotation_z(std::f64::consts::FRAC_PI_2);
-//! let m = rotation::slerp(a, b, 0.5);
-//! assert!(m.abs_diff_eq(DQuat::from_rotation_z(std::f64::consts::FRAC_PI_4), 1e-15));
-//! // the shortest path: −b is the same rotation as b
-//! assert!(rotation::slerp(a, -b, 0.5).abs_diff_eq(m, 1e-15));
-//! // squad through three keys (the README's example)
-//! let curve = rotation::SquadCurve::new(&[a, b, DQuat::from_rotation_x(1.0)])?;
-//! let q = curve.eval(1.5)?; // C¹ at every key
-//! assert!((q.length() - 1.0).abs() < 1e-15);
-//! # Ok::<(), slerpscope_core::Error>(())
-//! ```
 
 use crate::curve::Curve;
 use crate::error::{Error, Result};
@@ -38,27 +22,16 @@ fn quat(c: &Coords) -> DQuat {
 
 /// `q` as a validated unit quaternion: scaled exactly onto S³ (any finite non-zero size).
 fn unit(q: DQuat, which: usize) -> Result<Coords> {
-    let c = coords(q);
-    Point::normalized(Space::Quaternion, &c)
+    Point::normalized(Space::Quaternion, &coords(q))
         .map(|p| p.coords())
-        .map_err(|reason| Error::Key {
-            index: which,
-            coords: crate::space::format_coords(&c),
-            reason,
-            advice: None,
-        })
+        .map_err(|e| e.at_key(which))
 }
 
 /// The shortest arc from `q0` to `q1` (with `q1 → −q1` when `q0·q1 < 0`).
 fn arc(q0: DQuat, q1: DQuat) -> Result<Arc> {
     let (a, b) = (unit(q0, 0)?, unit(q1, 1)?);
     // on the group no pair is refused: −q₀ is the same rotation and is flipped away
-    Arc::new(Space::Quaternion, a, b).map_err(|e| Error::KeyPair {
-        first: 0,
-        second: 1,
-        reason: e.describe(Space::Quaternion),
-        advice: None,
-    })
+    Arc::new(Space::Quaternion, a, b).map_err(|e| e.at_keys(0, 1))
 }
 
 /// Spherical linear interpolation `q₀ (q₀⁻¹q₁)^t` (2.9) along the shortest arc, evaluated with
@@ -66,10 +39,26 @@ fn arc(q0: DQuat, q1: DQuat) -> Result<Arc> {
 /// rotations included). `t = 0` gives `q0` and `t = 1` gives `q1` or `−q1` (normalised); `t`
 /// outside `[0, 1]` extrapolates along the same great circle.
 ///
+/// ```
+/// use glam::DQuat;
+/// use slerpscope_core::{slerp, SquadCurve};
+/// let a = DQuat::IDENTITY;
+/// let b = DQuat::from_rotation_z(std::f64::consts::FRAC_PI_2);
+/// let m = slerp(a, b, 0.5);
+/// assert!(m.abs_diff_eq(DQuat::from_rotation_z(std::f64::consts::FRAC_PI_4), 1e-15));
+/// // the shortest path: −b is the same rotation as b
+/// assert!(slerp(a, -b, 0.5).abs_diff_eq(m, 1e-15));
+/// // squad through three keys (the README's example)
+/// let curve = SquadCurve::new(&[a, b, DQuat::from_rotation_x(1.0)])?;
+/// let q = curve.eval(1.5)?; // C¹ at every key
+/// assert!((q.length() - 1.0).abs() < 1e-15);
+/// # Ok::<(), slerpscope_core::Error>(())
+/// ```
+///
 /// # Panics
 /// If `q0` or `q1` is zero or not finite. See [`try_slerp`] for a `Result`.
 pub fn slerp(q0: DQuat, q1: DQuat, t: f64) -> DQuat {
-    try_slerp(q0, q1, t).unwrap_or_else(|e| panic!("rotation::slerp: {e}"))
+    try_slerp(q0, q1, t).unwrap_or_else(|e| panic!("slerp: {e}"))
 }
 
 /// [`slerp`] that returns the error instead of panicking.
@@ -87,10 +76,10 @@ pub fn try_slerp(q0: DQuat, q1: DQuat, t: f64) -> Result<DQuat> {
 /// As [`try_slerp`].
 pub fn slerp_variant(q0: DQuat, q1: DQuat, t: f64, variant: Variant) -> Result<DQuat> {
     if !t.is_finite() {
-        return Err(Error::Request(format!(
-            "t = {} is not finite",
-            crate::error::fmt_num(t)
-        )));
+        return Err(Error::NotFinite {
+            name: "t",
+            value: t,
+        });
     }
     Ok(quat(&eval_arc(&arc(q0, q1)?, variant, t)))
 }
@@ -114,7 +103,7 @@ pub fn slerp_samples(q0: DQuat, q1: DQuat, out: &mut [DQuat]) -> Result<()> {
     let a = arc(q0, q1)?;
     match out.len() {
         0 => {}
-        1 => out[0] = quat(&a.q0),
+        1 => out[0] = quat(&a.q0()),
         len => {
             let n = len - 1;
             let mut pts = Vec::with_capacity(len);
@@ -133,7 +122,7 @@ pub fn slerp_samples(q0: DQuat, q1: DQuat, out: &mut [DQuat]) -> Result<()> {
 ///
 /// ```
 /// use glam::DQuat;
-/// use slerpscope_core::rotation::SquadCurve;
+/// use slerpscope_core::SquadCurve;
 /// let keys = [
 ///     DQuat::IDENTITY,
 ///     DQuat::from_rotation_x(1.0),
@@ -181,12 +170,12 @@ impl SquadCurve {
     /// opposite points, which no arc joins.
     pub fn eval(&self, t: f64) -> Result<DQuat> {
         if !t.is_finite() {
-            return Err(Error::Request(format!(
-                "t = {} is not finite",
-                crate::error::fmt_num(t)
-            )));
+            return Err(Error::NotFinite {
+                name: "t",
+                value: t,
+            });
         }
-        self.squad.eval_global(t).map(|c| quat(&c))
+        self.squad.eval(t).map(|c| quat(&c))
     }
 }
 

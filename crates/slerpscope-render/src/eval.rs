@@ -25,10 +25,6 @@ pub use crate::tables::{
 /// Why the GPU could not evaluate curves.
 #[derive(Debug, thiserror::Error)]
 pub enum EvalError {
-    /// A curve of a kind that has no GPU kernel (only piecewise slerp, squad and the
-    /// chapter-4 Bézier curves have one).
-    #[error("this kind of curve has no GPU kernel")]
-    NoKernel,
     /// A curve beyond the range of the f32 error bound.
     #[error(transparent)]
     Range(#[from] RangeError),

@@ -8,25 +8,24 @@
 
 use crate::eval::EvalError;
 use crate::shaders::eval::{
-    eval_sample, regime_code, space_code, ArcGpu, BlockGpu, CurveGpu, SegmentGpu, SpanGpu, BLOCK,
+    eval_sample, space_code, ArcGpu, BlockGpu, CurveGpu, SegmentGpu, SpanGpu, BLOCK,
     MAX_DELTA,
 };
 use glam::DVec3;
-use slerpscope_core::{fmt_num, Arc, Bezier, Chart, Coords, Curve, PiecewiseSlerp, Regime};
-use slerpscope_core::{SamplePlan, Space, Squad};
+use slerpscope_core::{fmt_num, AnyCurve, Arc, Bezier, Chart, Coords, Regime, SamplePlan, Space};
 
 fn f4(c: &Coords) -> [f32; 4] {
     c.map(|v| v as f32)
 }
 
 fn pack_arc(arc: &Arc, n: usize) -> ArcGpu {
-    let s1 = arc.regime.trig(arc.angle).1;
+    let s1 = arc.sin_angle();
     ArcGpu {
-        q0: f4(&arc.q0),
-        u: f4(&arc.u),
+        q0: f4(&arc.q0()),
+        u: f4(&arc.u()),
         p: [
-            regime_code(arc.regime),
-            (arc.angle / n as f64) as f32,
+            arc.regime().code() as f32,
+            (arc.angle() / n as f64) as f32,
             (1.0 / s1) as f32,
             0.0,
         ],
@@ -34,16 +33,16 @@ fn pack_arc(arc: &Arc, n: usize) -> ArcGpu {
 }
 
 fn seed(arc: &Arc, n: usize, k0: u32) -> [f32; 2] {
-    let (c, s) = arc.regime.trig(k0 as f64 * arc.angle / n as f64);
+    let (c, s) = arc.regime().trig(k0 as f64 * arc.angle() / n as f64);
     [c as f32, s as f32]
 }
 
 /// How many samples a block of `arc` sampled `n` times may hold.
 fn block_limit(arc: &Arc, n: usize) -> u32 {
-    if arc.regime == Regime::Parabolic {
+    if arc.regime() == Regime::Parabolic {
         return BLOCK;
     }
-    let step = arc.angle / n as f64;
+    let step = arc.angle() / n as f64;
     if step <= 0.0 {
         BLOCK
     } else {
@@ -58,16 +57,11 @@ enum Parts<'a> {
     Bezier(&'a Bezier),
 }
 
-fn parts(curve: &dyn Curve) -> Result<Parts<'_>, EvalError> {
-    let any: &dyn std::any::Any = curve;
-    if let Some(c) = any.downcast_ref::<PiecewiseSlerp>() {
-        Ok(Parts::Slerp(c.arcs()))
-    } else if let Some(c) = any.downcast_ref::<Squad>() {
-        Ok(Parts::Squad(c.key_arcs(), c.inner_arcs()))
-    } else if let Some(c) = any.downcast_ref::<Bezier>() {
-        Ok(Parts::Bezier(c))
-    } else {
-        Err(EvalError::NoKernel)
+fn parts(curve: &AnyCurve) -> Parts<'_> {
+    match curve {
+        AnyCurve::Slerp(c) => Parts::Slerp(c.arcs()),
+        AnyCurve::Squad(c) => Parts::Squad(c.key_arcs(), c.inner_arcs()),
+        AnyCurve::Bezier(c) => Parts::Bezier(c),
     }
 }
 
@@ -100,7 +94,7 @@ pub struct RangeError {
 /// on `split`, `hyperbolic` or `lorentzian` whose keys (for squad also its inner quadrangle
 /// points) lie beyond [`GPU_MINKOWSKI_LIMIT`] ([`GPU_MINKOWSKI_SQUAD_LIMIT`]). The renderer
 /// draws such curves from the CPU; `sample --backend gpu` refuses them.
-pub fn gpu_range_error(curve: &dyn Curve) -> Option<RangeError> {
+pub fn gpu_range_error(curve: &AnyCurve) -> Option<RangeError> {
     let space = curve.space();
     if !space.is_minkowski() {
         return None;
@@ -110,9 +104,13 @@ pub fn gpu_range_error(curve: &dyn Curve) -> Option<RangeError> {
         .iter()
         .flat_map(|k| k.iter())
         .fold(0.0f64, |m, v| m.max(v.abs()));
-    let limit = if let Ok(Parts::Squad(_, inner)) = parts(curve) {
+    let limit = if let Parts::Squad(_, inner) = parts(curve) {
         for a in inner {
-            big = a.q0.iter().chain(&a.q1).fold(big, |m, v| m.max(v.abs()));
+            big = a
+                .q0()
+                .iter()
+                .chain(&a.q1())
+                .fold(big, |m, v| m.max(v.abs()));
         }
         GPU_MINKOWSKI_SQUAD_LIMIT
     } else {
@@ -127,7 +125,7 @@ pub fn gpu_range_error(curve: &dyn Curve) -> Option<RangeError> {
 
 /// A curve to evaluate on the GPU.
 pub struct EvalCurve<'a> {
-    pub curve: &'a dyn Curve,
+    pub curve: &'a AnyCurve,
     pub plan: &'a SamplePlan,
     /// The reference point of a group space's trace (for [`Output::Points`](crate::eval::Output::Points)).
     pub reference: DVec3,
@@ -195,9 +193,8 @@ impl Tables {
     /// Builds the tables for `curves`.
     ///
     /// # Errors
-    /// A curve the GPU has no kernel for ([`EvalError::NoKernel`]), one beyond its range
-    /// ([`EvalError::Range`], see [`gpu_range_error`]), or a plan whose segments are not the
-    /// curve's ([`EvalError::PlanMismatch`]).
+    /// A curve beyond the GPU's range ([`EvalError::Range`], see [`gpu_range_error`]), or a
+    /// plan whose segments are not the curve's ([`EvalError::PlanMismatch`]).
     pub fn new(curves: &[EvalCurve]) -> Result<Tables, EvalError> {
         let mut t = Tables::default();
         for (ci, ec) in curves.iter().enumerate() {
@@ -205,7 +202,7 @@ impl Tables {
             if let Some(why) = gpu_range_error(ec.curve) {
                 return Err(EvalError::Range(why));
             }
-            let p = parts(ec.curve)?;
+            let p = parts(ec.curve);
             let method = match p {
                 Parts::Slerp(_) => 0,
                 Parts::Squad(..) => 1,

@@ -20,7 +20,7 @@
 use bytemuck::{Pod, Zeroable};
 use glam::{DVec3, Vec3, Vec4, Vec4Swizzles};
 use slerpscope_core::poly;
-use slerpscope_core::{Coords, Quaternion, Regime, Space, SplitQuaternion};
+use slerpscope_core::{Coords, Quaternion, Space, SplitQuaternion};
 
 /// The WGSL source.
 pub const SOURCE: &str = include_str!("../../../../shaders/eval.wgsl");
@@ -41,7 +41,8 @@ pub const MAX_DELTA: f64 = 0.5;
 pub struct ArcGpu {
     pub q0: [f32; 4],
     pub u: [f32; 4],
-    /// x: regime (0 elliptic, 1 parabolic, 2 hyperbolic), y: step, z: 1/sin θ.
+    /// x: regime ([`Regime::code`](slerpscope_core::Regime::code): 0 elliptic, 1 parabolic,
+    /// 2 hyperbolic), y: step, z: 1/sin θ.
     pub p: [f32; 4],
 }
 
@@ -374,15 +375,6 @@ pub fn space_code(s: Space) -> u32 {
         Space::Split => 2,
         Space::Hyperbolic => 3,
         Space::Lorentzian => 4,
-    }
-}
-
-/// The shader's code of a regime (`ArcGpu.p.x`).
-pub fn regime_code(r: Regime) -> f32 {
-    match r {
-        Regime::Elliptic => 0.0,
-        Regime::Parabolic => 1.0,
-        Regime::Hyperbolic => 2.0,
     }
 }
 
