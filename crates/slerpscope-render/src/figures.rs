@@ -6,14 +6,14 @@ use super::camera::Camera;
 use super::color::Color;
 use super::plot::{Plot, Series};
 use super::scene::{
-    self, ArrowSpec, Built, CameraSpec, CurveSpec, PointSpec, PolylineSpec, SceneFile, SurfaceSpec,
-    PALETTE,
+    self, ArrowSpec, Built, CameraSpec, CurveSpec, PointSpec, PolylineSpec, SceneFile, SurfaceKind,
+    SurfaceSpec, PALETTE,
 };
 use glam::DVec3;
 use slerpscope_core::arc::Arc;
 use slerpscope_core::slerp::{sample_arc, Variant};
 use slerpscope_core::velocity::{angular_velocity, Metric};
-use slerpscope_core::{Coords, Point, Space};
+use slerpscope_core::{Coords, CurveRequest, Point, Space};
 
 /// What a panel is.
 pub enum PanelKind {
@@ -97,25 +97,30 @@ fn desitter_four() -> Vec<Vec<f64>> {
 }
 
 fn surface(kind: &str) -> SurfaceSpec {
+    let kind: SurfaceKind = kind.parse().expect("a surface of the figures");
     SurfaceSpec {
-        kind: kind.into(),
         height: match kind {
-            "hyperbolic" => Some(1.9),
-            "lorentzian" => Some(1.6),
+            SurfaceKind::Hyperbolic => Some(1.9),
+            SurfaceKind::Lorentzian => Some(1.6),
             _ => None,
         },
-        ..Default::default()
+        ..SurfaceSpec::new(kind)
     }
 }
 
+/// Samples per segment of the figures' curves: finer than a request's default
+/// ([`CurveRequest::DEFAULT_SAMPLES`]).
+const FIGURE_SAMPLES: usize = 128;
+
 fn curve(space: &str, method: &str, keys: Vec<Vec<f64>>) -> CurveSpec {
-    CurveSpec {
-        space: space.into(),
-        method: method.into(),
+    let mut req = CurveRequest::new(
+        space.parse().expect("a space of the figures"),
+        method.parse().expect("a method of the figures"),
         keys,
-        normalize: Some(true),
-        ..Default::default()
-    }
+    );
+    req.samples = FIGURE_SAMPLES;
+    req.normalize = true;
+    CurveSpec::new(req)
 }
 
 fn scene(title: &str, surfaces: Vec<SurfaceSpec>, curves: Vec<CurveSpec>) -> SceneFile {
@@ -234,7 +239,7 @@ fn samples_figure(
         "hyperbolic"
     };
     let mut c = curve(space, "slerp", keys.clone());
-    c.variant = Some(variant.name().into());
+    c.variant = Some(variant);
     c.radius = Some(if sp.is_minkowski() { 0.014 } else { 0.008 });
     c.color = Some("#555555".into());
     let mut s = scene(title, vec![surface(surf)], vec![c]);
@@ -268,7 +273,7 @@ fn gram_schmidt_figure() -> SceneFile {
     let mut s = scene(
         "Fig. 2.2 — Gram–Schmidt: q_r = (q₁ − (q₀·q₁) q₀)/‖q₁ − (q₀·q₁) q₀‖ is orthogonal to q₀ in the plane of q₀, q₁",
         vec![SurfaceSpec { opacity: Some(0.15), ..surface("sphere") }, SurfaceSpec {
-            kind: "plane".into(),
+            kind: SurfaceKind::Plane,
             center: Some([0.0; 3]),
             u: Some(q0.to_array()),
             v: Some(qr.to_array()),
@@ -276,7 +281,7 @@ fn gram_schmidt_figure() -> SceneFile {
             step: Some(0.25),
             opacity: Some(0.18),
             color: Some("#c0c8e0".into()),
-            ..Default::default()
+            ..SurfaceSpec::new(SurfaceKind::Plane)
         }],
         vec![c],
     );
@@ -386,7 +391,7 @@ fn chapter4_plane(title: &str, space: Space, keys: Vec<Vec<f64>>) -> Result<Scen
                 ..surface(surf_kind)
             },
             SurfaceSpec {
-                kind: "plane".into(),
+                kind: SurfaceKind::Plane,
                 center: Some([0.0; 3]),
                 u: Some(b0.to_array()),
                 v: Some(b1.to_array()),
@@ -394,7 +399,7 @@ fn chapter4_plane(title: &str, space: Space, keys: Vec<Vec<f64>>) -> Result<Scen
                 step: Some(0.5),
                 opacity: Some(0.22),
                 color: Some("#c8d0e8".into()),
-                ..Default::default()
+                ..SurfaceSpec::new(SurfaceKind::Plane)
             },
         ],
         vec![gray_curve],

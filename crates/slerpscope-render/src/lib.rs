@@ -12,6 +12,7 @@
 pub mod animation;
 pub mod camera;
 pub mod color;
+pub mod draw;
 pub mod eval;
 pub mod figures;
 pub mod gpu;
@@ -30,5 +31,6 @@ pub use camera::{Camera, Projection};
 pub use color::Color;
 pub use gpu::{Api, Gpu};
 pub use picture::Painter;
-pub use renderer::{CurveSource, DrawList, GpuScene, Offscreen, Renderer};
-pub use scene::{Built, SceneFile};
+pub use draw::{CurveSource, DrawList, GpuJob};
+pub use renderer::{GpuScene, Offscreen, Renderer};
+pub use scene::{Built, SceneError, SceneFile};

@@ -4,9 +4,9 @@
 use super::color::Color;
 use super::eval::{EvalCurve, Evaluator};
 use super::gpu::Gpu;
-use super::renderer::{CurveSource, DrawList};
+use super::draw::{CurveSource, DrawList, GpuJob};
 use super::renderer::{Offscreen, Renderer, OFFSCREEN_FORMAT};
-use super::scene::{Built, GpuJob};
+use super::scene::Built;
 use super::text::{text_width, Canvas};
 use slerpscope_core::curve::build_curve;
 

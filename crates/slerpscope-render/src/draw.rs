@@ -1,0 +1,156 @@
+//! What a picture contains, in world coordinates: the [`DrawList`] a scene is built into
+//! and the renderer uploads, and where the points of each curve come from
+//! ([`CurveSource`]: the CPU, a GPU buffer, or a [`GpuJob`] still to be evaluated).
+//!
+//! The scene model builds these and the renderer draws them; neither names the other.
+
+use super::color::Color;
+use super::gpu::Gpu;
+use super::mesh::Mesh;
+use super::scene_shader::CurvePoint;
+use glam::{DVec3, Mat4, Vec3};
+use slerpscope_core::{Method, Point, SamplePlan, Variant};
+use std::sync::Arc;
+
+/// A curve to be evaluated by the compute shader at paint time.
+#[derive(Clone, Debug)]
+pub struct GpuJob {
+    pub keys: Vec<Point>,
+    pub method: Method,
+    pub variant: Variant,
+    pub plan: SamplePlan,
+    pub reference: DVec3,
+    pub stereographic: bool,
+    pub color: Color,
+    /// A coarse CPU sampling of where the curve is drawn (for bounds and the camera).
+    pub preview: Vec<Vec3>,
+}
+
+/// Where the points of a curve come from: the CPU, or a GPU buffer of [`CurvePoint`]s that a
+/// compute shader wrote (drawn with no read-back).
+#[derive(Clone, Debug)]
+pub enum CurveSource {
+    Cpu(Vec<CurvePoint>),
+    Gpu {
+        buffer: Arc<wgpu::Buffer>,
+        offset: u64,
+        count: u32,
+    },
+    /// A curve still to be evaluated by the compute shader when the scene is painted.
+    Job(Box<GpuJob>),
+}
+
+impl CurveSource {
+    pub fn len(&self) -> usize {
+        match self {
+            CurveSource::Cpu(p) => p.len(),
+            CurveSource::Gpu { count, .. } => *count as usize,
+            CurveSource::Job(j) => j.plan.total(),
+        }
+    }
+
+    pub fn is_empty(&self) -> bool {
+        self.len() == 0
+    }
+}
+
+/// Everything a picture contains, in world coordinates.
+#[derive(Clone, Debug, Default)]
+pub struct DrawList {
+    /// Opaque lit meshes with vertex colours.
+    pub meshes: Vec<Mesh>,
+    /// Surfaces: colour with opacity, optional grid colour (with its opacity).
+    pub surfaces: Vec<(Mesh, Color, Option<Color>)>,
+    /// Curves as lit tubes: points, radius, sides, a uniform colour (else per point).
+    pub tubes: Vec<(CurveSource, f32, u32, Option<Color>)>,
+    /// Curves as thin lines: points, uniform colour (else per point).
+    pub lines: Vec<(CurveSource, Option<Color>)>,
+    /// Meshes drawn with a model matrix that can change per frame (animated models).
+    pub models: Vec<(Mesh, Mat4)>,
+    /// Lights in world coordinates (direction towards the light, colour, intensity), at most
+    /// three; empty: the default rig fixed to the camera (key, fill and rim light).
+    pub lights: Vec<(Vec3, Color, f32)>,
+}
+
+impl DrawList {
+    /// A bounding sphere (centre of the bounds, largest distance from it) of everything drawn
+    /// from the CPU.
+    pub fn bounding_sphere(&self) -> Option<(glam::DVec3, f64)> {
+        let (lo, hi) = self.bounds()?;
+        let c = 0.5 * (lo + hi);
+        let mut r = 0.0f32;
+        self.for_each_point(|p| r = r.max((p - c).length()));
+        Some((c.as_dvec3(), r as f64))
+    }
+
+    /// Calls `f` with every point drawn from the CPU.
+    pub fn for_each_point(&self, mut f: impl FnMut(Vec3)) {
+        for m in self.meshes.iter().chain(self.surfaces.iter().map(|s| &s.0)) {
+            for v in &m.vertices {
+                f(Vec3::from(v.pos));
+            }
+        }
+        for (m, t) in &self.models {
+            for v in &m.vertices {
+                f(t.transform_point3(Vec3::from(v.pos)));
+            }
+        }
+        for src in self
+            .tubes
+            .iter()
+            .map(|t| &t.0)
+            .chain(self.lines.iter().map(|l| &l.0))
+        {
+            match src {
+                CurveSource::Cpu(p) => {
+                    for c in p {
+                        f(Vec3::from_slice(&c.pos[..3]));
+                    }
+                }
+                CurveSource::Job(j) => j.preview.iter().copied().for_each(&mut f),
+                CurveSource::Gpu { .. } => {}
+            }
+        }
+    }
+
+    /// Checks that every curve drawn from the CPU fits one storage binding of the device
+    /// (the renderer binds a curve's points whole).
+    ///
+    /// # Errors
+    /// A curve with more points than the device can bind, naming both numbers.
+    pub fn check_fits(&self, gpu: &Gpu) -> Result<(), String> {
+        let lim = gpu.device.limits();
+        let bind = lim.max_storage_buffer_binding_size.min(lim.max_buffer_size);
+        let max = bind / std::mem::size_of::<CurvePoint>() as u64;
+        for src in self
+            .tubes
+            .iter()
+            .map(|t| &t.0)
+            .chain(self.lines.iter().map(|l| &l.0))
+        {
+            if let CurveSource::Cpu(p) = src {
+                if p.len() as u64 > max {
+                    return Err(format!(
+                        "a curve drawn from the CPU has {} points; this GPU binds at most {max} points per curve (use fewer samples, or the gpu backend)",
+                        p.len()
+                    ));
+                }
+            }
+        }
+        Ok(())
+    }
+
+    /// Bounds of everything drawn from the CPU.
+    pub fn bounds(&self) -> Option<(Vec3, Vec3)> {
+        let mut lo = Vec3::splat(f32::INFINITY);
+        let mut hi = Vec3::splat(f32::NEG_INFINITY);
+        let mut any = false;
+        self.for_each_point(|p| {
+            lo = lo.min(p);
+            hi = hi.max(p);
+            any = true;
+        });
+        any.then_some((lo, hi))
+    }
+}
+

@@ -1,0 +1,117 @@
+//! `[model]`: a model turned by q(t) along a group curve, or carried along a surface curve by
+//! its moving frame.
+
+use super::curves::surface_normal;
+use super::spec::{ModelKind, ModelSpec};
+use super::validate::bad;
+use super::{BuiltCurve, Parts, SceneError};
+use crate::mesh::Mesh;
+use glam::{DMat3, DMat4, DVec3, Mat4};
+use slerpscope_core::{Coords, Quaternion, Space, SplitQuaternion};
+
+/// A model to be placed along a curve.
+#[derive(Clone, Debug)]
+pub struct BuiltModel {
+    pub mesh: Mesh,
+    pub curve: usize,
+    pub scale: f64,
+    pub position: Option<DVec3>,
+}
+
+impl BuiltModel {
+    /// The model matrix of the model at the sample nearest to global parameter `t`: turned by
+    /// q(t) on the group spaces; on the surfaces, carried along by the curve's moving frame
+    /// (x along the tangent, z along the surface normal).
+    pub fn matrix_at(&self, curve: &BuiltCurve, t: f64) -> Mat4 {
+        let i = nearest(&curve.t, t);
+        let pos = self.position.unwrap_or(curve.positions[i]);
+        if curve.space.is_group() {
+            return model_matrix(curve.space, &curve.points[i], pos, self.scale);
+        }
+        let p = &curve.positions;
+        let (a, b) = (p[i.saturating_sub(1)], p[(i + 1).min(p.len() - 1)]);
+        let n = surface_normal(curve.space, curve.positions[i]).normalize_or(DVec3::Z);
+        let x = (b - a).normalize_or(n.any_orthonormal_vector());
+        let x = (x - x.dot(n) * n).normalize_or(n.any_orthonormal_vector());
+        let y = n.cross(x);
+        let m = DMat3::from_cols(x, y, n) * self.scale;
+        (DMat4::from_translation(pos) * DMat4::from_mat3(m)).as_mat4()
+    }
+}
+
+/// The index of the parameter of `ts` (sorted) nearest to `t`.
+fn nearest(ts: &[f64], t: f64) -> usize {
+    let i = ts.partition_point(|&x| x < t).min(ts.len() - 1);
+    if i > 0 && (t - ts[i - 1]).abs() < (ts[i] - t).abs() {
+        i - 1
+    } else {
+        i
+    }
+}
+
+/// `translate(pos) · R(q) · scale`: `R` the rotation (Hamilton) or Lorentz transformation
+/// (split) of `q`.
+pub fn model_matrix(space: Space, q: &Coords, pos: DVec3, scale: f64) -> Mat4 {
+    let m: DMat3 = match space {
+        Space::Split => SplitQuaternion::from_array(*q).to_lorentz_matrix(),
+        _ => Quaternion::from_array(*q).to_rotation_matrix(),
+    };
+    let m4 = DMat4::from_translation(pos) * DMat4::from_mat3(m * scale);
+    m4.as_mat4()
+}
+
+/// The model of `m` on its curve (of `curves`).
+///
+/// # Errors
+/// A curve index the scene does not have, an OBJ model without `path` or that cannot be read.
+pub fn build_model(m: &ModelSpec, curves: &[BuiltCurve]) -> Result<BuiltModel, SceneError> {
+    let ci = m.curve.unwrap_or(0);
+    let curve = curves.get(ci).ok_or_else(|| {
+        bad(
+            "model.curve",
+            format!("there is no curve {ci} (the scene has {})", curves.len()),
+        )
+    })?;
+    let mesh = match m.kind.unwrap_or(ModelKind::Airplane) {
+        ModelKind::Airplane => crate::models::airplane(),
+        ModelKind::Triad => crate::models::triad(),
+        ModelKind::Obj => {
+            let p = m
+                .path
+                .as_deref()
+                .ok_or_else(|| bad("model.path", "kind = \"obj\" needs path = \"file.obj\""))?;
+            crate::models::load_obj(std::path::Path::new(p)).map_err(|e| bad("model.path", e))?
+        }
+    };
+    let scale = m.scale.unwrap_or(if curve.space.is_minkowski() {
+        0.35
+    } else {
+        0.22
+    });
+    Ok(BuiltModel {
+        mesh,
+        curve: ci,
+        scale,
+        position: m.position.map(DVec3::from),
+    })
+}
+
+/// Builds the scene's model and places its copies (default: 5 evenly spaced in t).
+pub(super) fn place(
+    parts: &mut Parts,
+    spec: Option<&ModelSpec>,
+) -> Result<Option<BuiltModel>, SceneError> {
+    let Some(spec) = spec else {
+        return Ok(None);
+    };
+    let m = build_model(spec, &parts.curves)?;
+    let curve = &parts.curves[m.curve];
+    let at = spec.at.clone().unwrap_or_else(|| {
+        let end = curve.t.last().copied().unwrap_or(1.0);
+        (0..5).map(|i| end * i as f64 / 4.0).collect()
+    });
+    for t in at {
+        parts.list.models.push((m.mesh.clone(), m.matrix_at(curve, t)));
+    }
+    Ok(Some(m))
+}
