@@ -9,11 +9,14 @@ use crate::render::gpu::{Api, Gpu};
 use crate::render::orbit::{Action, Button, Input, Key, OrbitCamera, Playback};
 use crate::render::picture::{annotate_with, png_bytes, resolve_jobs};
 use crate::render::renderer::{GpuScene, Offscreen, Renderer, OFFSCREEN_FORMAT};
-use crate::render::scene::{self, Built, CurveSpec, ModelSpec, SceneFile, SurfaceSpec};
+use crate::render::scene::{
+    self, Backend, Built, CurveSpec, ModelSpec, SceneFile, SurfaceKind, SurfaceSpec,
+};
 use crate::render::{eval::Evaluator, text};
 use crate::slerp::Variant;
 use crate::space::Space;
 use crate::velocity::{angular_velocity, Metric};
+use crate::CurveRequest;
 use std::path::PathBuf;
 use std::sync::Arc;
 use std::time::Instant;
@@ -39,13 +42,8 @@ pub struct Options {
 /// The editable state of the panel: the first curve of the scene and the display toggles.
 #[derive(Clone, Debug, PartialEq)]
 pub struct Edit {
-    pub space: Space,
-    pub method: Method,
-    pub variant: Variant,
-    pub samples: usize,
-    pub reparam: bool,
-    pub normalize: bool,
-    pub keys: Vec<Vec<f64>>,
+    /// The curve being edited, with the defaults every curve request shares.
+    pub curve: CurveRequest,
     pub show_surface: bool,
     pub show_grid: bool,
     pub show_cone: bool,
@@ -94,35 +92,24 @@ pub fn example_keys(space: Space) -> Vec<Vec<f64>> {
 impl Edit {
     /// From the first curve of a scene (or an example when it has none).
     pub fn from_scene(f: &SceneFile) -> Edit {
-        let c = f.curve.first().cloned().unwrap_or(CurveSpec {
-            space: "sphere".into(),
-            method: "squad".into(),
-            keys: example_keys(Space::Sphere),
-            normalize: Some(true),
-            ..Default::default()
+        let c = f.curve.first().cloned().unwrap_or_else(|| {
+            let mut req =
+                CurveRequest::new(Space::Sphere, Method::Squad, example_keys(Space::Sphere));
+            req.normalize = true;
+            CurveSpec::new(req)
         });
-        let space = c.space.parse().unwrap_or(Space::Sphere);
+        let curve = c.request();
         Edit {
-            space,
-            method: c.method.parse().unwrap_or(Method::Slerp),
-            variant: c
-                .variant
-                .as_deref()
-                .and_then(|v| v.parse().ok())
-                .unwrap_or_default(),
-            samples: c.samples.unwrap_or(128),
-            reparam: c.reparam.unwrap_or(false),
-            normalize: c.normalize.unwrap_or(false),
-            keys: c.keys.clone(),
             show_surface: !f.surface.is_empty() || f.curve.is_empty(),
             show_grid: f
                 .surface
                 .iter()
-                .filter(|s| s.kind != "light-cone")
+                .filter(|s| s.kind != SurfaceKind::LightCone)
                 .all(|s| s.grid.unwrap_or(true)),
-            show_cone: f.surface.iter().any(|s| s.kind == "light-cone"),
+            show_cone: f.surface.iter().any(|s| s.kind == SurfaceKind::LightCone),
             show_inner: c.show_inner.unwrap_or(false),
-            show_model: f.model.is_some() || space.is_group(),
+            show_model: f.model.is_some() || curve.space.is_group(),
+            curve,
             error: None,
         }
     }
@@ -131,46 +118,50 @@ impl Edit {
     /// and one model copy (moved by the playback).
     pub fn to_scene(&self, base: &SceneFile) -> SceneFile {
         let mut f = base.clone();
-        let mut c = f.curve.first().cloned().unwrap_or_default();
-        c.space = self.space.name().into();
-        c.method = self.method.name().into();
-        c.variant = Some(self.variant.name().into());
-        c.samples = Some(self.samples);
-        c.reparam = Some(self.reparam);
-        c.normalize = Some(self.normalize);
-        c.keys = self.keys.clone();
-        c.show_inner = Some(self.show_inner && self.method == Method::Squad);
+        let r = &self.curve;
+        let mut c = match f.curve.first() {
+            Some(c) => c.clone(),
+            None => CurveSpec::new(r.clone()),
+        };
+        c.space = r.space;
+        c.method = r.method;
+        c.variant = Some(r.variant);
+        c.samples = Some(r.samples);
+        c.reparam = Some(r.reparam);
+        c.normalize = Some(r.normalize);
+        c.keys = r.keys.clone();
+        c.show_inner = Some(self.show_inner && r.method == Method::Squad);
         if f.curve.is_empty() {
             f.curve.push(c);
         } else {
             f.curve[0] = c;
         }
-        let kind = match self.space {
-            Space::Quaternion | Space::Sphere => "sphere",
-            Space::Split | Space::Hyperbolic => "hyperbolic",
-            Space::Lorentzian => "lorentzian",
+        let kind = match r.space {
+            Space::Quaternion | Space::Sphere => SurfaceKind::Sphere,
+            Space::Split | Space::Hyperbolic => SurfaceKind::Hyperbolic,
+            Space::Lorentzian => SurfaceKind::Lorentzian,
         };
-        f.surface.retain(|s| s.kind != "light-cone");
+        f.surface.retain(|s| s.kind != SurfaceKind::LightCone);
         if f.surface.is_empty() || !f.surface.iter().any(|s| s.kind == kind) {
-            f.surface
-                .retain(|s| !matches!(s.kind.as_str(), "sphere" | "hyperbolic" | "lorentzian"));
-            f.surface.push(SurfaceSpec {
-                kind: kind.into(),
-                ..Default::default()
+            f.surface.retain(|s| {
+                !matches!(
+                    s.kind,
+                    SurfaceKind::Sphere | SurfaceKind::Hyperbolic | SurfaceKind::Lorentzian
+                )
             });
+            f.surface.push(SurfaceSpec::new(kind));
         }
         if !self.show_surface {
             f.surface.clear();
         }
-        if self.show_cone && self.space.is_minkowski() {
+        if self.show_cone && r.space.is_minkowski() {
             f.surface.push(SurfaceSpec {
-                kind: "light-cone".into(),
                 grid: Some(false),
-                ..Default::default()
+                ..SurfaceSpec::new(SurfaceKind::LightCone)
             });
         }
         for s in &mut f.surface {
-            s.grid = Some(self.show_grid && s.kind != "light-cone");
+            s.grid = Some(self.show_grid && s.kind != SurfaceKind::LightCone);
         }
         f.model = if self.show_model {
             let mut m = f.model.clone().unwrap_or(ModelSpec {
@@ -251,8 +242,9 @@ impl App {
         let Some(g) = self.gfx.as_mut() else { return };
         let mut f = self.edit.to_scene(&self.base);
         f.size = Some([g.config.width, g.config.height]);
-        f.backend = Some("gpu".into());
+        f.backend = Some(Backend::Gpu);
         match scene::build(&f)
+            .map_err(String::from)
             .map(crate::render::animation::one_model)
             .and_then(|b| {
                 let list = resolve_jobs(&g.gpu, &g.evaluator, &b.list)?;
@@ -532,28 +524,28 @@ fn panel(ui: &mut egui::Ui, e: &mut Edit, play: &mut Playback, info: &str) -> (b
     let before = e.clone();
     let r = egui::Panel::left("controls").show(ui, |ui| {
         ui.heading("slerpscope");
-        egui::ComboBox::from_label("space").selected_text(e.space.name()).show_ui(ui, |ui| {
+        egui::ComboBox::from_label("space").selected_text(e.curve.space.name()).show_ui(ui, |ui| {
             for s in Space::ALL {
-                ui.selectable_value(&mut e.space, s, s.name());
+                ui.selectable_value(&mut e.curve.space, s, s.name());
             }
         });
-        egui::ComboBox::from_label("method").selected_text(e.method.name()).show_ui(ui, |ui| {
+        egui::ComboBox::from_label("method").selected_text(e.curve.method.name()).show_ui(ui, |ui| {
             for m in Method::ALL {
-                ui.selectable_value(&mut e.method, m, m.name());
+                ui.selectable_value(&mut e.curve.method, m, m.name());
             }
         });
-        egui::ComboBox::from_label("variant").selected_text(e.variant.name()).show_ui(ui, |ui| {
+        egui::ComboBox::from_label("variant").selected_text(e.curve.variant.name()).show_ui(ui, |ui| {
             for v in Variant::ALL {
-                ui.selectable_value(&mut e.variant, v, v.name());
+                ui.selectable_value(&mut e.curve.variant, v, v.name());
             }
         });
-        ui.add(egui::Slider::new(&mut e.samples, 2..=2000).text("samples").logarithmic(true));
-        ui.checkbox(&mut e.reparam, "reparametrise by angle");
-        ui.checkbox(&mut e.normalize, "normalize keys");
+        ui.add(egui::Slider::new(&mut e.curve.samples, 2..=2000).text("samples").logarithmic(true));
+        ui.checkbox(&mut e.curve.reparam, "reparametrise by angle");
+        ui.checkbox(&mut e.curve.normalize, "normalize keys");
         ui.separator();
-        ui.label(format!("keys ({})", e.space.coordinate_names().join(", ")));
+        ui.label(format!("keys ({})", e.curve.space.coordinate_names().join(", ")));
         let mut remove = None;
-        for (i, k) in e.keys.iter_mut().enumerate() {
+        for (i, k) in e.curve.keys.iter_mut().enumerate() {
             ui.horizontal(|ui| {
                 ui.label(format!("q{}", scene::subscript(i)));
                 for v in k.iter_mut() {
@@ -565,20 +557,20 @@ fn panel(ui: &mut egui::Ui, e: &mut Edit, play: &mut Playback, info: &str) -> (b
             });
         }
         if let Some(i) = remove {
-            e.keys.remove(i);
+            e.curve.keys.remove(i);
         }
         ui.horizontal(|ui| {
             if ui.button("add key").clicked() {
-                let mut k = e.keys.last().cloned().unwrap_or_else(|| example_keys(e.space)[0].clone());
+                let mut k = e.curve.keys.last().cloned().unwrap_or_else(|| example_keys(e.curve.space)[0].clone());
                 if let Some(v) = k.last_mut() {
                     *v += 0.2;
                 }
-                e.keys.push(k);
-                e.normalize = true;
+                e.curve.keys.push(k);
+                e.curve.normalize = true;
             }
             if ui.button("example keys").clicked() {
-                e.keys = example_keys(e.space);
-                e.normalize = true;
+                e.curve.keys = example_keys(e.curve.space);
+                e.curve.normalize = true;
             }
         });
         ui.separator();
@@ -875,21 +867,24 @@ mod tests {
         let f = scene::parse("[[surface]]\nkind = \"sphere\"\n[[curve]]\nspace = \"sphere\"\nmethod = \"slerp\"\nkeys = [[1,0,0],[0,1,0]]\n").unwrap();
         let mut e = Edit::from_scene(&f);
         assert_eq!(
-            (e.space, e.method, e.keys.len()),
+            (e.curve.space, e.curve.method, e.curve.keys.len()),
             (Space::Sphere, Method::Slerp, 2)
         );
-        e.space = Space::Hyperbolic;
-        e.keys = example_keys(Space::Hyperbolic);
-        e.normalize = true;
+        e.curve.space = Space::Hyperbolic;
+        e.curve.keys = example_keys(Space::Hyperbolic);
+        e.curve.normalize = true;
         e.show_cone = true;
         let s = e.to_scene(&f);
         assert!(
-            s.surface.iter().any(|s| s.kind == "hyperbolic")
-                && s.surface.iter().any(|s| s.kind == "light-cone")
+            s.surface.iter().any(|s| s.kind == SurfaceKind::Hyperbolic)
+                && s.surface.iter().any(|s| s.kind == SurfaceKind::LightCone)
         );
         assert!(scene::build(&s).is_ok());
         // a bad edit is an error of the scene, which the viewer shows and survives
-        e.keys[1] = vec![1.0, 2.0];
-        assert!(scene::build(&e.to_scene(&f)).unwrap_err().contains("key 1"));
+        e.curve.keys[1] = vec![1.0, 2.0];
+        assert!(scene::build(&e.to_scene(&f))
+            .unwrap_err()
+            .to_string()
+            .contains("key 1"));
     }
 }

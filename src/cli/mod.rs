@@ -8,7 +8,7 @@ mod sample;
 mod signals;
 
 use clap::{Args, Parser, Subcommand};
-use slerpscope::{Method, Point, SamplePlan, Space, Variant};
+use slerpscope::{CurveRequest, Method, SamplePlan, Space, Variant};
 use std::process::ExitCode;
 
 /// Exit status of every error.
@@ -80,7 +80,7 @@ pub struct CurveArgs {
     #[arg(
         long,
         value_name = "N",
-        default_value_t = 64,
+        default_value_t = CurveRequest::DEFAULT_SAMPLES as u64,
         allow_hyphen_values = true
     )]
     pub samples: u64,
@@ -92,8 +92,8 @@ pub struct CurveArgs {
     pub normalize: bool,
 }
 
-/// A curve request, validated.
-pub struct CurveRequest {
+/// The curve of the flags, validated and built: its curve and sampling plan.
+pub struct Sampled {
     pub space: Space,
     pub method: Method,
     pub variant: Variant,
@@ -103,31 +103,39 @@ pub struct CurveRequest {
 }
 
 impl CurveArgs {
-    /// Parses and validates everything, builds the curve and its sampling plan.
-    pub fn build(&self) -> Result<CurveRequest, String> {
+    /// The curve request of the flags: the words parsed and the keys read as numbers (the
+    /// keys themselves are validated when the request is built).
+    ///
+    /// # Errors
+    /// An unknown space, method or variant; fewer than two keys; a key that is not numbers.
+    pub fn request(&self) -> Result<CurveRequest, String> {
         let e = |e: slerpscope::Error| cli_words(&e);
-        let space: Space = self.space.parse().map_err(e)?;
-        let method: Method = self.method.parse().map_err(e)?;
-        let variant: Variant = self.variant.parse().map_err(e)?;
-        let raw = parse_keys(&self.keys)?;
-        let keys = Point::parse_keys(space, &raw, self.normalize).map_err(e)?;
-        let curve = slerpscope::build_curve(method, &keys, variant).map_err(e)?;
-        let n = usize::try_from(self.samples).unwrap_or(usize::MAX);
-        let segments = keys.len() - 1;
-        let plan = if self.reparam {
-            let coords: Vec<_> = keys.iter().map(Point::coords).collect();
-            SamplePlan::reparametrised(&slerpscope::key_lengths(space, &coords), n)
-        } else {
-            SamplePlan::uniform(segments, n)
-        }
-        .map_err(e)?;
         Ok(CurveRequest {
-            space,
-            method,
-            variant,
+            space: self.space.parse().map_err(e)?,
+            method: self.method.parse().map_err(e)?,
+            variant: self.variant.parse().map_err(e)?,
+            keys: parse_keys(&self.keys)?,
+            samples: usize::try_from(self.samples).unwrap_or(usize::MAX),
             reparam: self.reparam,
-            curve,
-            plan,
+            normalize: self.normalize,
+        })
+    }
+
+    /// Parses and validates everything, builds the curve and its sampling plan.
+    ///
+    /// # Errors
+    /// Those of [`CurveArgs::request`] and of [`CurveRequest::build`], in the command
+    /// line's words.
+    pub fn build(&self) -> Result<Sampled, String> {
+        let req = self.request()?;
+        let built = req.build().map_err(|e| cli_words(&e))?;
+        Ok(Sampled {
+            space: req.space,
+            method: req.method,
+            variant: req.variant,
+            reparam: req.reparam,
+            curve: built.curve,
+            plan: built.plan,
         })
     }
 }

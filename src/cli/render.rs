@@ -5,7 +5,7 @@ use super::CurveArgs;
 use clap::Args;
 use slerpscope::render::figures;
 use slerpscope::render::plot::{Plot, Series};
-use slerpscope::render::scene::{self, CurveSpec, SceneFile, SurfaceSpec};
+use slerpscope::render::scene::{self, Backend, CurveSpec, SceneFile, SurfaceKind, SurfaceSpec};
 use slerpscope::render::{limits, picture, Painter};
 use slerpscope::velocity::{angular_velocity, Metric};
 use slerpscope::Space;
@@ -88,9 +88,14 @@ impl OptCurveArgs {
         Ok(CurveArgs {
             space,
             method,
-            variant: self.variant.clone().unwrap_or_else(|| "de-moivre".into()),
+            variant: self
+                .variant
+                .clone()
+                .unwrap_or_else(|| slerpscope::Variant::default().name().into()),
             keys: self.keys.clone(),
-            samples: self.samples.unwrap_or(128),
+            samples: self
+                .samples
+                .unwrap_or(slerpscope::CurveRequest::DEFAULT_SAMPLES as u64),
             reparam: self.reparam,
             normalize: self.normalize,
         })
@@ -265,33 +270,20 @@ fn painter() -> Result<Painter, String> {
 
 /// A scene for plain curve flags: the surface of the space and the curve with its keys.
 pub fn scene_for_curve(c: &CurveArgs) -> Result<SceneFile, String> {
-    let space: Space = c
-        .space
-        .parse()
-        .map_err(|e: slerpscope::Error| e.to_string())?;
-    let keys = super::parse_keys(&c.keys)?;
-    let surface = match space {
-        Space::Quaternion | Space::Sphere => "sphere",
-        Space::Split | Space::Hyperbolic => "hyperbolic",
-        Space::Lorentzian => "lorentzian",
+    let req = c.request()?;
+    let surface = match req.space {
+        Space::Quaternion | Space::Sphere => SurfaceKind::Sphere,
+        Space::Split | Space::Hyperbolic => SurfaceKind::Hyperbolic,
+        Space::Lorentzian => SurfaceKind::Lorentzian,
     };
+    let title = format!("{} on {} ({})", req.method, req.space, req.variant);
+    let squad = req.method == slerpscope::Method::Squad;
+    let mut curve = CurveSpec::new(req);
+    curve.show_inner = Some(squad);
     Ok(SceneFile {
-        title: Some(format!("{} on {} ({})", c.method, space, c.variant)),
-        surface: vec![SurfaceSpec {
-            kind: surface.into(),
-            ..Default::default()
-        }],
-        curve: vec![CurveSpec {
-            space: c.space.clone(),
-            method: c.method.clone(),
-            variant: Some(c.variant.clone()),
-            keys,
-            samples: Some(usize::try_from(c.samples).unwrap_or(usize::MAX)),
-            reparam: Some(c.reparam),
-            normalize: Some(c.normalize),
-            show_inner: Some(c.method == "squad"),
-            ..Default::default()
-        }],
+        title: Some(title),
+        surface: vec![SurfaceSpec::new(surface)],
+        curve: vec![curve],
         ..Default::default()
     })
 }
@@ -320,7 +312,7 @@ pub struct Given {
 impl Given {
     /// Builds the scene; errors name the file and the line of the key, or the flags.
     pub fn build(&self, file: &SceneFile) -> Result<scene::Built, String> {
-        scene::build(file).map_err(|e| self.explain(&e))
+        scene::build(file).map_err(|e| self.explain(&e.to_string()))
     }
 
     /// An error of the scene, placed: `scene.toml: curve[0].radius: … (line 7)`; for curve
@@ -352,6 +344,11 @@ fn flag_names(e: &str) -> String {
         }
     }
     e
+}
+
+/// The `--backend` of `render`/`animate`, if given.
+fn backend_flag(b: &Option<String>) -> Result<Option<Backend>, String> {
+    b.as_deref().map(str::parse).transpose()
 }
 
 /// Checks `--size` (the picture's pixels) before anything is allocated.
@@ -388,11 +385,9 @@ pub fn run_render(a: &RenderArgs) -> Result<(), String> {
         file.size = Some([w, h]);
     }
     // the GPU evaluates the curves unless the flag or the scene says otherwise
-    file.backend = a
-        .backend
-        .clone()
+    file.backend = backend_flag(&a.backend)?
         .or(file.backend.take())
-        .or(Some("gpu".into()));
+        .or(Some(Backend::Gpu));
     let built = given.build(&file)?;
     let painter = painter()?;
     let (w, h) = built.size;
@@ -484,11 +479,9 @@ pub fn run_animate(a: &AnimateArgs) -> Result<(), String> {
     let out = slerpscope::export::Output::from_path(&a.output)?;
     let (mut file, given) = scene_from(&a.scene, &a.curve)?;
     file.size = Some([w, h]);
-    file.backend = a
-        .backend
-        .clone()
+    file.backend = backend_flag(&a.backend)?
         .or(file.backend.take())
-        .or(Some("gpu".into()));
+        .or(Some(Backend::Gpu));
     let file = slerpscope::render::animation::animated_scene(file);
     let built = given.build(&file)?;
     let built = slerpscope::render::animation::one_model(built);

@@ -75,7 +75,7 @@ type Sink<'a> = dyn FnMut(&[f64], &[Coords]) -> Result<(), slerpscope::Error> + 
 /// Samples of a request in chunks of `(t, points)`, from the CPU (f64) or the GPU (f32
 /// values widened to f64, which round-trip when printed as f32).
 fn for_each_chunk(
-    req: &super::CurveRequest,
+    req: &super::Sampled,
     backend: &str,
     mut sink: impl FnMut(&[f64], &[Coords]) -> Result<(), slerpscope::Error>,
 ) -> Result<(), String> {
@@ -87,7 +87,7 @@ fn for_each_chunk(
 }
 
 #[cfg(feature = "render")]
-fn gpu_chunks(req: &super::CurveRequest, sink: &mut Sink) -> Result<(), String> {
+fn gpu_chunks(req: &super::Sampled, sink: &mut Sink) -> Result<(), String> {
     use slerpscope::render::eval::{EvalCurve, Evaluator};
     let gpu = slerpscope::env::gpu()?;
     let ev = Evaluator::new(&gpu);
@@ -119,7 +119,7 @@ fn gpu_chunks(req: &super::CurveRequest, sink: &mut Sink) -> Result<(), String> 
 }
 
 #[cfg(not(feature = "render"))]
-fn gpu_chunks(_req: &super::CurveRequest, _sink: &mut Sink) -> Result<(), String> {
+fn gpu_chunks(_req: &super::Sampled, _sink: &mut Sink) -> Result<(), String> {
     Err("--backend gpu needs slerpscope built with the render feature".into())
 }
 

@@ -121,7 +121,11 @@ mod tests {
 
     #[test]
     fn defaults_and_plans() {
-        let keys = vec![vec![1.0, 0.0, 0.0], vec![0.0, 1.0, 0.0], vec![0.0, 0.0, 1.0]];
+        let keys = vec![
+            vec![1.0, 0.0, 0.0],
+            vec![0.0, 1.0, 0.0],
+            vec![0.0, 0.0, 1.0],
+        ];
         let mut r = CurveRequest::new(Space::Sphere, Method::Slerp, keys);
         assert_eq!(r.variant, Variant::default());
         assert_eq!(r.build().unwrap().plan.counts(), &[64, 64]);

@@ -153,4 +153,3 @@ impl DrawList {
         any.then_some((lo, hi))
     }
 }
-

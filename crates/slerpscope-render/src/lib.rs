@@ -29,8 +29,8 @@ pub mod text;
 
 pub use camera::{Camera, Projection};
 pub use color::Color;
+pub use draw::{CurveSource, DrawList, GpuJob};
 pub use gpu::{Api, Gpu};
 pub use picture::Painter;
-pub use draw::{CurveSource, DrawList, GpuJob};
 pub use renderer::{GpuScene, Offscreen, Renderer};
 pub use scene::{Built, SceneError, SceneFile};

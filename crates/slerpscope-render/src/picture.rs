@@ -2,9 +2,9 @@
 //! the legend over it.
 
 use super::color::Color;
+use super::draw::{CurveSource, DrawList, GpuJob};
 use super::eval::{EvalCurve, Evaluator};
 use super::gpu::Gpu;
-use super::draw::{CurveSource, DrawList, GpuJob};
 use super::renderer::{Offscreen, Renderer, OFFSCREEN_FORMAT};
 use super::scene::Built;
 use super::text::{text_width, Canvas};

@@ -28,9 +28,7 @@ pub(super) fn add(
     let space = req.space;
     parts.minkowski |= space.is_minkowski();
     let (method, variant) = (req.method, req.variant);
-    let keys = req
-        .points()
-        .map_err(|e| SceneError::core(key("keys"), e))?;
+    let keys = req.points().map_err(|e| SceneError::core(key("keys"), e))?;
     let curve = req
         .curve(&keys)
         .map_err(|e| SceneError::core(whole.clone(), e))?;
@@ -53,12 +51,10 @@ pub(super) fn add(
     let stereo = match c.view.unwrap_or(View::Trace) {
         View::Trace => false,
         View::Stereographic if space == Space::Quaternion => true,
-        View::Stereographic => {
-            return Err(bad(
-                &key("view"),
-                "'stereographic' is not a view; expected trace, or stereographic for quaternion curves",
-            ))
-        }
+        View::Stereographic => return Err(bad(
+            &key("view"),
+            "'stereographic' is not a view; expected trace, or stereographic for quaternion curves",
+        )),
     };
     let positions: Vec<DVec3> = pts
         .iter()
@@ -329,4 +325,3 @@ fn default_radius(space: Space) -> f32 {
         0.016
     }
 }
-

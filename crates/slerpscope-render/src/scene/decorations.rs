@@ -100,10 +100,12 @@ pub(super) fn axes(parts: &mut Parts, ax: &AxesSpec) {
         ["x", "y", "z"]
     };
     for (k, axis) in [DVec3::X, DVec3::Y, DVec3::Z].into_iter().enumerate() {
-        parts
-            .list
-            .meshes
-            .push(mesh::arrow(DVec3::ZERO, axis * l, 0.008 * l, AXIS_COLORS[k]));
+        parts.list.meshes.push(mesh::arrow(
+            DVec3::ZERO,
+            axis * l,
+            0.008 * l,
+            AXIS_COLORS[k],
+        ));
         if ax.labels.unwrap_or(true) {
             parts.labels.push(Label {
                 at: axis * l * 1.06,

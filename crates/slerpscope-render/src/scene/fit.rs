@@ -141,4 +141,3 @@ pub(super) fn camera_for(
     }
     Ok(cam)
 }
-

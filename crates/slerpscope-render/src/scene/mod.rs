@@ -44,8 +44,7 @@ mod validate;
 
 pub use crate::draw::GpuJob;
 pub use curves::{
-    curve_points, default_reference, position_of, subscript, surface_curve_points,
-    transport_frames,
+    curve_points, default_reference, position_of, subscript, surface_curve_points, transport_frames,
 };
 pub use error::{in_scene_words, SceneError, SceneErrorKind};
 pub use fit::fit_distance;
@@ -61,9 +60,9 @@ pub use validate::{validate, MAX_COORD};
 use crate::color::Color;
 use crate::draw::DrawList;
 use glam::DVec3;
-use slerpscope_core::{sample, Bezier, Coords, Curve, Point, SamplePlan, Space, Variant};
 #[cfg(doc)]
 use slerpscope_core::CurveRequest;
+use slerpscope_core::{sample, Bezier, Coords, Curve, Point, SamplePlan, Space, Variant};
 use validate::bad;
 
 /// What the builders of each concern add to: the draw list, the labels and legend, the

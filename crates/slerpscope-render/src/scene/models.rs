@@ -111,7 +111,10 @@ pub(super) fn place(
         (0..5).map(|i| end * i as f64 / 4.0).collect()
     });
     for t in at {
-        parts.list.models.push((m.mesh.clone(), m.matrix_at(curve, t)));
+        parts
+            .list
+            .models
+            .push((m.mesh.clone(), m.matrix_at(curve, t)));
     }
     Ok(Some(m))
 }

@@ -275,4 +275,3 @@ pub fn validate(file: &SceneFile) -> Result<(), SceneError> {
     }
     Ok(())
 }
-
