@@ -1,1 +1,200 @@
+//! The scene model without a GPU: parsing into typed words, the errors users see, validation,
+//! curve building and camera fitting.
 
+use super::*;
+use crate::camera::Projection;
+use crate::mesh;
+use slerpscope_core::{CurveRequest, Method, Space, Variant};
+
+const ARC: &str =
+    "[[curve]]\nspace = \"sphere\"\nmethod = \"slerp\"\nkeys = [[1, 0, 0], [0, 1, 0]]\n";
+
+fn err(text: &str) -> String {
+    match parse(text) {
+        Ok(f) => build(&f)
+            .map(|_| ())
+            .expect_err("the scene should be refused")
+            .locate(text)
+            .to_string(),
+        Err(e) => e.to_string(),
+    }
+}
+
+#[test]
+fn words_parse_into_typed_enums() {
+    let f = parse(
+        "backend = \"gpu\"\n[camera]\nprojection = \"orthographic\"\n[[surface]]\nkind = \"light-cone\"\n[[curve]]\nspace = \"quaternion\"\nmethod = \"squad\"\nvariant = \"fast-de-moivre\"\nkeys = [[1,0,0,0],[0,1,0,0]]\ncolor_by = \"segment\"\nstyle = \"line\"\nview = \"stereographic\"\n[model]\nkind = \"triad\"\n[plot]\nmetric = \"intrinsic\"\n",
+    )
+    .unwrap();
+    assert_eq!(f.backend, Some(Backend::Gpu));
+    assert_eq!(
+        f.camera.unwrap().projection,
+        Some(ProjectionKind::Orthographic)
+    );
+    assert_eq!(f.surface[0].kind, SurfaceKind::LightCone);
+    let c = &f.curve[0];
+    assert_eq!((c.space, c.method), (Space::Quaternion, Method::Squad));
+    assert_eq!(c.variant, Some(Variant::FastDeMoivre));
+    assert_eq!(c.color_by, Some(ColorBy::Segment));
+    assert_eq!(c.style, Some(Style::Line));
+    assert_eq!(c.view, Some(View::Stereographic));
+    assert_eq!(f.model.unwrap().kind, Some(ModelKind::Triad));
+    assert_eq!(f.plot.unwrap().metric, Some(Metric::Intrinsic));
+    for k in SurfaceKind::ALL {
+        assert_eq!(k.name().parse::<SurfaceKind>(), Ok(*k));
+    }
+}
+
+#[test]
+fn unknown_words_are_refused_with_their_line_and_the_names_expected() {
+    assert_eq!(
+        err(&format!("{ARC}style = \"dotted\"\n")),
+        "line 5, column 9: 'dotted' is not a style; expected tube or line"
+    );
+    assert_eq!(
+        err("[[surface]]\nkind = \"torus\"\n"),
+        "line 2, column 8: 'torus' is not a surface; expected sphere, hyperbolic, lorentzian, light-cone or plane"
+    );
+    assert_eq!(
+        err("[[curve]]\nspace = \"sphere\"\nmethod = \"lerp\"\nkeys = [[1, 0, 0], [0, 1, 0]]\n"),
+        "line 3, column 10: unknown method 'lerp'; expected one of slerp, squad, bezier"
+    );
+}
+
+#[test]
+fn errors_name_the_key_the_value_and_the_line() {
+    assert_eq!(
+        err(&format!("{ARC}radius = -1.0\n")),
+        "curve[0].radius: -1 is not possible; expected a number above 0 and at most 1000000 (line 5)"
+    );
+    assert!(err("[[surface]]\nkind = \"sphere\"\ncolor = \"#zz\"\n")
+        .starts_with("surface[0].color: '#zz' is not a colour"));
+    assert_eq!(
+        err(&format!("{ARC}view = \"stereographic\"\n")),
+        "curve[0].view: 'stereographic' is not a view; expected trace, or stereographic for quaternion curves (line 5)"
+    );
+    let e =
+        err("[[curve]]\nspace = \"sphere\"\nmethod = \"slerp\"\nkeys = [[1, 0, 0], [0, 2, 0]]\n");
+    assert!(
+        e.starts_with("curve[0].keys: key 1 (0,2,0) is not a point of the unit sphere")
+            && e.contains("(set normalize = true to project keys onto the quadric)")
+            && e.ends_with("(line 4)"),
+        "{e}"
+    );
+    let e = build(&parse(&format!("{ARC}radius = -1.0\n")).unwrap()).unwrap_err();
+    assert_eq!(e.key(), Some("curve[0].radius"));
+    assert!(matches!(e.kind(), SceneErrorKind::Range { value, .. } if value == "-1"));
+}
+
+#[test]
+fn validate_rejects_non_finite_numbers() {
+    let mut f = parse(ARC).unwrap();
+    f.point.push(PointSpec {
+        at: [f64::NAN, 0.0, 0.0],
+        ..Default::default()
+    });
+    let e = validate(&f).unwrap_err();
+    assert_eq!(e.key(), Some("point[0].at"));
+    assert!(e.to_string().contains("expected finite coordinates"), "{e}");
+    let mut f = parse(ARC).unwrap();
+    f.curve[0].upto = Some(f64::NAN);
+    assert_eq!(validate(&f).unwrap_err().key(), Some("curve[0].upto"));
+    let mut f = parse(ARC).unwrap();
+    f.camera = Some(CameraSpec {
+        eye: Some([f64::INFINITY, 0.0, 0.0]),
+        ..Default::default()
+    });
+    assert_eq!(validate(&f).unwrap_err().key(), Some("camera.eye"));
+}
+
+#[test]
+fn curves_are_sampled_as_their_request_says() {
+    let b = build(&parse(ARC).unwrap()).unwrap();
+    let c = &b.curves[0];
+    assert_eq!(c.t.len(), CurveRequest::DEFAULT_SAMPLES + 1);
+    assert_eq!(c.space, Space::Sphere);
+    // a great circle from x to y: the middle sample is (1, 1, 0)/√2, drawn where it is
+    let mid = c.positions[CurveRequest::DEFAULT_SAMPLES / 2];
+    assert!((mid - DVec3::new(1.0, 1.0, 0.0).normalize()).length() < 1e-12);
+    assert_eq!(c.keys_drawn, vec![DVec3::X, DVec3::Y]);
+    let mut f = parse(&format!("{ARC}samples = 10\n")).unwrap();
+    assert_eq!(build(&f).unwrap().curves[0].t.len(), 11);
+    assert_eq!(f.curve[0].request().samples, 10);
+    f.curve[0].samples = None;
+    assert_eq!(f.curve[0].request(), {
+        let mut r = CurveRequest::new(
+            Space::Sphere,
+            Method::Slerp,
+            vec![vec![1.0, 0.0, 0.0], vec![0.0, 1.0, 0.0]],
+        );
+        r.samples = CurveRequest::DEFAULT_SAMPLES;
+        r
+    });
+    // one tube (CPU points) and two key balls
+    assert_eq!(b.list.tubes.len(), 1);
+    assert_eq!(b.list.tubes[0].0.len(), CurveRequest::DEFAULT_SAMPLES + 1);
+    assert_eq!(b.list.meshes.len(), 2);
+    assert_eq!(b.labels.len(), 2);
+}
+
+#[test]
+fn group_curves_are_drawn_as_the_trace_of_the_reference_point() {
+    let f = parse("[[curve]]\nspace = \"quaternion\"\nmethod = \"slerp\"\nkeys = [[1, 0, 0, 0], [0, 1, 0, 0]]\nsamples = 4\n").unwrap();
+    let c = &build(&f).unwrap().curves[0];
+    // q(t) = cos(πt/2) + sin(πt/2) i turns (0,0,1) about x by πt
+    let end = c.positions.last().unwrap();
+    assert!(
+        (*end - DVec3::new(0.0, 0.0, -1.0)).length() < 1e-12,
+        "{end}"
+    );
+    assert_eq!(c.reference, DVec3::Z);
+}
+
+#[test]
+fn a_fitted_camera_sees_the_whole_box() {
+    let mut list = crate::draw::DrawList::default();
+    // a unit cube's corners as balls of radius 0
+    let color = crate::color::Color::rgb(0.0, 0.0, 0.0);
+    for i in 0..8 {
+        let p = DVec3::new(
+            (i & 1) as f64 * 2.0 - 1.0,
+            (i >> 1 & 1) as f64 * 2.0 - 1.0,
+            (i >> 2 & 1) as f64 * 2.0 - 1.0,
+        );
+        list.meshes.push(mesh::ball(p, 1e-6, color));
+    }
+    let spec = CameraSpec {
+        direction: Some([1.0, 0.0, 0.0]),
+        ..Default::default()
+    };
+    let cam = fit::camera_for(
+        Some(&spec),
+        &list,
+        false,
+        (100, 100),
+        DVec3::ZERO,
+        DVec3::ZERO,
+    )
+    .unwrap();
+    assert!(cam.target.length() < 1e-6);
+    assert!(cam.eye.y.abs() < 1e-9 && cam.eye.z.abs() < 1e-9 && cam.eye.x > 1.0);
+    // the nearest face x = 1 spans ±1 at distance eye.x − 1: within the 30° field of view
+    // with the caption's margin (tan 15° / 1.16), and only just
+    let half = (15f64.to_radians().tan() / 1.16) * (cam.eye.x - 1.0);
+    assert!(half >= 1.0 && half < 1.1, "{half}");
+    assert!(matches!(cam.projection, Projection::Perspective { .. }));
+    let ortho = CameraSpec {
+        projection: Some(ProjectionKind::Orthographic),
+        ..spec
+    };
+    let cam = fit::camera_for(
+        Some(&ortho),
+        &list,
+        false,
+        (100, 100),
+        DVec3::ZERO,
+        DVec3::ZERO,
+    )
+    .unwrap();
+    assert!(matches!(cam.projection, Projection::Orthographic { height } if height > 3.0));
+}
