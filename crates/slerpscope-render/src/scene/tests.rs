@@ -181,7 +181,7 @@ fn a_fitted_camera_sees_the_whole_box() {
     // the nearest face x = 1 spans ±1 at distance eye.x − 1: within the 30° field of view
     // with the caption's margin (tan 15° / 1.16), and only just
     let half = (15f64.to_radians().tan() / 1.16) * (cam.eye.x - 1.0);
-    assert!(half >= 1.0 && half < 1.1, "{half}");
+    assert!((1.0..1.1).contains(&half), "{half}");
     assert!(matches!(cam.projection, Projection::Perspective { .. }));
     let ortho = CameraSpec {
         projection: Some(ProjectionKind::Orthographic),
