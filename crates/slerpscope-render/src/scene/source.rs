@@ -72,7 +72,7 @@ pub fn line_of(text: &str, key: &str) -> Option<usize> {
     Some(text[..start].matches('\n').count() + 1)
 }
 
-/// `msg` (an error of [`build`] that starts with a key path, `curve[2].radius: …`) with the
+/// `msg` (an error of [`build`](super::build) that starts with a key path, `curve[2].radius: …`) with the
 /// line of that key in the scene text at the end: `curve[2].radius: … (line 14)`.
 pub fn with_line(text: &str, msg: &str) -> String {
     let Some((key, _)) = msg.split_once(": ") else {
