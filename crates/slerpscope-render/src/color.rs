@@ -25,7 +25,10 @@ impl Color {
     }
 
     /// Parses `#rgb`, `#rrggbb`, `#rrggbbaa` or one of the names of [`Color::NAMES`].
-    pub fn parse(s: &str) -> Result<Color, String> {
+    ///
+    /// # Errors
+    /// A [`ColorError`] quoting the text and listing what a colour may be.
+    pub fn parse(s: &str) -> Result<Color, ColorError> {
         let t = s.trim();
         if let Some(hex) = t.strip_prefix('#') {
             let v = |i: usize, n: usize| u8::from_str_radix(&hex[i..i + n], 16).ok();
@@ -43,14 +46,9 @@ impl Color {
         } else if let Some((_, c)) = Color::NAMES.iter().find(|(n, _)| *n == t) {
             return Ok(*c);
         }
-        Err(format!(
-            "'{s}' is not a colour; expected #rrggbb, #rgb, #rrggbbaa or one of {}",
-            Color::NAMES
-                .iter()
-                .map(|(n, _)| *n)
-                .collect::<Vec<_>>()
-                .join(", ")
-        ))
+        Err(ColorError {
+            text: s.to_string(),
+        })
     }
 
     /// Named colours (a colour-blind-friendly palette first).
@@ -134,6 +132,31 @@ pub fn viridis(t: f32) -> Color {
     Color::rgb(m(0), m(1), m(2))
 }
 
+/// A text that is not a colour.
+#[derive(Clone, Debug, PartialEq, Eq, thiserror::Error)]
+#[error(
+    "'{text}' is not a colour; expected #rrggbb, #rgb, #rrggbbaa or one of {}",
+    color_names()
+)]
+pub struct ColorError {
+    text: String,
+}
+
+impl ColorError {
+    /// The text that was given.
+    pub fn text(&self) -> &str {
+        &self.text
+    }
+}
+
+fn color_names() -> String {
+    Color::NAMES
+        .iter()
+        .map(|(n, _)| *n)
+        .collect::<Vec<_>>()
+        .join(", ")
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;
@@ -147,7 +170,10 @@ mod tests {
             Color::parse("red").unwrap().to_u8(),
             [0xd6, 0x27, 0x28, 255]
         );
-        assert!(Color::parse("#12").unwrap_err().contains("not a colour"));
+        assert!(Color::parse("#12")
+            .unwrap_err()
+            .to_string()
+            .contains("not a colour"));
         assert!(Color::parse("reddish").is_err());
         assert!((srgb_to_linear(1.0) - 1.0).abs() < 1e-6);
         assert_eq!(viridis(0.0).to_u8()[..3], [68, 1, 84]);

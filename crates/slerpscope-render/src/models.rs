@@ -67,24 +67,46 @@ pub fn airplane() -> Mesh {
     m
 }
 
+/// An OBJ model that cannot be loaded; its text names the file.
+#[derive(Clone, Debug, PartialEq, Eq, thiserror::Error)]
+#[non_exhaustive]
+pub enum ObjError {
+    /// Not a regular file, too large, or unreadable (the input checks' own words).
+    #[error("{0}")]
+    Input(String),
+    /// Not a Wavefront OBJ file.
+    #[error("cannot read the OBJ file '{path}': {message}")]
+    Parse { path: String, message: String },
+    /// No faces.
+    #[error("the OBJ file '{0}' has no faces")]
+    NoFaces(String),
+    /// All its vertices at one point.
+    #[error("the OBJ file '{0}' has no extent")]
+    NoExtent(String),
+}
+
 /// Loads a Wavefront OBJ file (all its objects), centres it at the origin and scales it to
 /// radius 1; missing normals are computed from the faces. Its materials are not read (models
 /// have one colour).
 ///
 /// # Errors
-/// One line naming the file: it is not a regular file (a directory, `/dev/zero`), is larger
-/// than [`limits::MAX_MODEL_BYTES`], cannot be parsed, has no faces or no extent.
-pub fn load_obj(path: &Path) -> Result<Mesh, String> {
+/// An [`ObjError`] naming the file: it is not a regular file (a directory, `/dev/zero`), is
+/// larger than [`limits::MAX_MODEL_BYTES`], cannot be parsed, has no faces or no extent.
+pub fn load_obj(path: &Path) -> Result<Mesh, ObjError> {
     let opts = tobj::LoadOptions {
         triangulate: true,
         single_index: true,
         ..Default::default()
     };
-    let bytes = limits::read_input("OBJ file", path, limits::MAX_MODEL_BYTES, false)?;
+    let bytes = limits::read_input("OBJ file", path, limits::MAX_MODEL_BYTES, false)
+        .map_err(|e| ObjError::Input(e.to_string()))?;
     let (models, _) = tobj::load_obj_buf(&mut bytes.as_slice(), &opts, |_| {
         Ok((Vec::new(), Default::default()))
     })
-    .map_err(|e| format!("cannot read the OBJ file '{}': {e}", path.display()))?;
+    .map_err(|e| ObjError::Parse {
+        path: path.display().to_string(),
+        message: e.to_string(),
+    })?;
     let mut out = Mesh::default();
     let color = Color::from_u8(0xc8, 0xa0, 0x70).linear();
     for model in &models {
@@ -111,7 +133,7 @@ pub fn load_obj(path: &Path) -> Result<Mesh, String> {
         out.indices.extend(m.indices.iter().map(|i| i + base));
     }
     if out.indices.is_empty() {
-        return Err(format!("the OBJ file '{}' has no faces", path.display()));
+        return Err(ObjError::NoFaces(path.display().to_string()));
     }
     if out.vertices.iter().all(|v| v.normal == [0.0; 3]) {
         for t in out.indices.chunks(3) {
@@ -134,7 +156,7 @@ pub fn load_obj(path: &Path) -> Result<Mesh, String> {
         .map(|v| (Vec3::from(v.pos) - c).length())
         .fold(0.0f32, f32::max);
     if !(r > 0.0 && r.is_finite()) {
-        return Err(format!("the OBJ file '{}' has no extent", path.display()));
+        return Err(ObjError::NoExtent(path.display().to_string()));
     }
     for v in &mut out.vertices {
         v.pos = ((Vec3::from(v.pos) - c) / r).to_array();
