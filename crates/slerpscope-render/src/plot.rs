@@ -48,11 +48,11 @@ fn rgb(c: Color) -> RGBColor {
 fn draw<DB: DrawingBackend>(
     plot: &Plot,
     root: DrawingArea<DB, plotters::coord::Shift>,
-) -> Result<(), String>
+) -> Result<(), PlotError>
 where
     DB::ErrorType: 'static,
 {
-    let err = |e: DrawingAreaErrorKind<DB::ErrorType>| format!("cannot draw the plot: {e}");
+    let err = |e: DrawingAreaErrorKind<DB::ErrorType>| PlotError::Draw(e.to_string());
     root.fill(&WHITE).map_err(err)?;
     let (x0, x1) = plot
         .series
@@ -139,15 +139,34 @@ where
     Ok(())
 }
 
+/// A plot that cannot be drawn.
+#[derive(Clone, Debug, PartialEq, Eq, thiserror::Error)]
+#[non_exhaustive]
+pub enum PlotError {
+    /// The picture would be too large (the size checks' own words).
+    #[error("{0}")]
+    Size(String),
+    /// plotters failed.
+    #[error("cannot draw the plot: {0}")]
+    Draw(String),
+}
+
+impl From<PlotError> for String {
+    fn from(e: PlotError) -> String {
+        e.to_string()
+    }
+}
+
 impl Plot {
     /// The plot as RGBA8 pixels.
     ///
     /// # Errors
     /// A size beyond [`super::limits::MAX_PIXELS`], or plotters failed.
-    pub fn rgba(&self) -> Result<Vec<u8>, String> {
+    pub fn rgba(&self) -> Result<Vec<u8>, PlotError> {
         register_font();
         let (w, h) = self.size;
-        super::limits::check_picture(&format!("the plot of {w}x{h}"), w, h)?;
+        super::limits::check_picture(&format!("the plot of {w}x{h}"), w, h)
+            .map_err(|e| PlotError::Size(e.to_string()))?;
         let mut rgb = vec![255u8; w as usize * h as usize * 3];
         {
             let root = BitMapBackend::with_buffer(&mut rgb, (w, h)).into_drawing_area();
@@ -160,7 +179,10 @@ impl Plot {
     }
 
     /// The plot as an SVG document.
-    pub fn svg(&self) -> Result<String, String> {
+    ///
+    /// # Errors
+    /// plotters failed.
+    pub fn svg(&self) -> Result<String, PlotError> {
         register_font();
         let mut out = String::new();
         {
