@@ -5,7 +5,9 @@ use super::CurveArgs;
 use clap::Args;
 use slerpscope::render::figures;
 use slerpscope::render::plot::{Plot, Series};
-use slerpscope::render::scene::{self, Backend, CurveSpec, SceneFile, SurfaceKind, SurfaceSpec};
+use slerpscope::render::scene::{
+    self, Backend, CurveSpec, SceneError, SceneFile, SurfaceKind, SurfaceSpec,
+};
 use slerpscope::render::{limits, picture, Painter};
 use slerpscope::velocity::{angular_velocity, Metric};
 use slerpscope::Space;
@@ -312,15 +314,15 @@ pub struct Given {
 impl Given {
     /// Builds the scene; errors name the file and the line of the key, or the flags.
     pub fn build(&self, file: &SceneFile) -> Result<scene::Built, String> {
-        scene::build(file).map_err(|e| self.explain(&e.to_string()))
+        scene::build(file).map_err(|e| self.explain(e))
     }
 
     /// An error of the scene, placed: `scene.toml: curve[0].radius: … (line 7)`; for curve
     /// flags, the scene keys that the flags set are named as the flags.
-    pub fn explain(&self, e: &str) -> String {
+    pub fn explain(&self, e: SceneError) -> String {
         match &self.source {
-            Some((p, text)) => format!("{}: {}", p.display(), scene::with_line(text, e)),
-            None => flag_names(e),
+            Some((p, text)) => format!("{}: {}", p.display(), e.locate(text)),
+            None => flag_names(&e.to_string()),
         }
     }
 }
