@@ -21,6 +21,7 @@
 //! space = "sphere"
 //! method = "slerp"                  # slerp | squad | bezier
 //! keys = [[1, 0, 0], [0, 0.6, 0.8]]
+//! samples = 128                     # per segment; default 64, as --samples and the viewer
 //! color = "red"                     # or color_by = "velocity" | "segment"
 //! ```
 //!
