@@ -2,7 +2,6 @@
 //! renderer as `render`, an orbit camera, playback of the model along the curve, and an egui
 //! panel to edit the curve live.
 
-use crate::curve::Method;
 use crate::env::ensure_runtime_dir;
 use crate::render::camera::Camera;
 use crate::render::gpu::{Api, Gpu};
@@ -13,10 +12,7 @@ use crate::render::scene::{
     self, Backend, Built, CurveSpec, ModelSpec, SceneFile, SurfaceKind, SurfaceSpec,
 };
 use crate::render::{eval::Evaluator, text};
-use crate::slerp::Variant;
-use crate::space::Space;
-use crate::velocity::{angular_velocity, Metric};
-use crate::CurveRequest;
+use crate::{angular_velocity, CurveRequest, Method, Metric, Space, Variant};
 use std::path::PathBuf;
 use std::sync::Arc;
 use std::time::Instant;

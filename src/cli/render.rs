@@ -9,8 +9,8 @@ use slerpscope::render::scene::{
     self, Backend, CurveSpec, SceneError, SceneFile, SurfaceKind, SurfaceSpec,
 };
 use slerpscope::render::{limits, picture, Painter};
-use slerpscope::velocity::{angular_velocity, Metric};
 use slerpscope::Space;
+use slerpscope::{angular_velocity, Metric};
 use std::path::{Path, PathBuf};
 use std::time::Instant;
 

@@ -10,10 +10,8 @@ use super::scene::{
     SurfaceSpec, PALETTE,
 };
 use glam::DVec3;
-use slerpscope_core::arc::Arc;
-use slerpscope_core::slerp::{sample_arc, Variant};
-use slerpscope_core::velocity::{angular_velocity, Metric};
-use slerpscope_core::{Coords, CurveRequest, Point, Space};
+use slerpscope_core::slerp::sample_arc;
+use slerpscope_core::{angular_velocity, Arc, Coords, CurveRequest, Metric, Point, Space, Variant};
 
 /// What a panel is.
 pub enum PanelKind {

@@ -8,7 +8,7 @@ use super::gpu::Gpu;
 use super::renderer::{Offscreen, Renderer, OFFSCREEN_FORMAT};
 use super::scene::Built;
 use super::text::{text_width, Canvas};
-use slerpscope_core::curve::build_curve;
+use slerpscope_core::build_curve;
 
 /// A device with its offscreen renderer, reused for many pictures.
 pub struct Painter {
