@@ -1,7 +1,7 @@
 //! Hamilton quaternions H (thesis ch. 1.1): `i² = j² = k² = −1`, `ij = k = −ji`,
 //! `jk = i = −kj`, `ki = j = −ik` (Tanım 1.1.6 misprints `kj = −jk = i`).
 
-use crate::error::{Error, Result};
+use crate::error::{AlgebraError, Result};
 use crate::num::{cos_sq, sinc_sq};
 use glam::{DMat3, DQuat, DVec3, Quat};
 use std::ops::{Add, Mul, Neg, Sub};
@@ -79,24 +79,30 @@ impl Quaternion {
         self.norm_squared().sqrt()
     }
 
-    /// `q / |q|`; an error for the zero quaternion or a non-finite one.
+    /// `q / |q|`.
+    ///
+    /// # Errors
+    /// [`AlgebraError::NotNormalizable`] for the zero quaternion or a non-finite one.
     pub fn normalize(self) -> Result<Self> {
         let n = self.norm();
         if !(n > 0.0 && n.is_finite()) {
-            return Err(Error::Algebra(format!(
-                "cannot normalise the quaternion {self:?}: its norm is {n}"
-            )));
+            return Err(AlgebraError::NotNormalizable { q: self, norm: n }.into());
         }
         Ok(self * (1.0 / n))
     }
 
-    /// `q⁻¹ = q̄ / N(q)`; an error for `q = 0`.
+    /// `q⁻¹ = q̄ / N(q)`.
+    ///
+    /// # Errors
+    /// [`AlgebraError::NoInverse`] for `q = 0` (or a non-finite `q`).
     pub fn inverse(self) -> Result<Self> {
         let n = self.norm_squared();
         if n == 0.0 || !n.is_finite() {
-            return Err(Error::Algebra(format!(
-                "the quaternion {self:?} has no inverse (N = {n})"
-            )));
+            return Err(AlgebraError::NoInverse {
+                q: self,
+                norm_squared: n,
+            }
+            .into());
         }
         Ok(self.conjugate() * (1.0 / n))
     }
@@ -111,13 +117,13 @@ impl Quaternion {
 
     /// The principal logarithm `log q = ln|q| + V/|V| · atan2(|V|, S)`.
     ///
-    /// Errors: `q = 0` (no logarithm) and a negative real `q` (every axis is a logarithm).
+    /// # Errors
+    /// [`AlgebraError::NoLog`] for `q = 0` (no logarithm), [`AlgebraError::NegativeRealLog`]
+    /// for a negative real `q` (every axis is a logarithm).
     pub fn log(self) -> Result<Self> {
         let n = self.norm();
         if n == 0.0 || !n.is_finite() {
-            return Err(Error::Algebra(format!(
-                "log of the quaternion {self:?} is undefined (|q| = {n})"
-            )));
+            return Err(AlgebraError::NoLog { q: self, norm: n }.into());
         }
         let mut l = (self * (1.0 / n)).log_unit()?;
         l.w = n.ln();
@@ -125,16 +131,16 @@ impl Quaternion {
     }
 
     /// The logarithm of a quaternion taken to be of norm 1 (its norm is not recomputed):
-    /// `V/|V| · atan2(|V|, S)`, a pure quaternion. Errors for a negative real `q`.
+    /// `V/|V| · atan2(|V|, S)`, a pure quaternion.
+    ///
+    /// # Errors
+    /// [`AlgebraError::NegativeRealLog`] for a negative real `q`.
     pub fn log_unit(self) -> Result<Self> {
         let v = self.vector();
         let vn = v.length();
         if vn == 0.0 {
             if self.w < 0.0 {
-                return Err(Error::Algebra(format!(
-                    "log of the negative real quaternion {} has no unique axis",
-                    self.w
-                )));
+                return Err(AlgebraError::NegativeRealLog { w: self.w }.into());
             }
             return Ok(Self::ZERO);
         }
@@ -142,19 +148,23 @@ impl Quaternion {
         Ok(Self::pure(v * (angle / vn)))
     }
 
-    /// `q^h = exp(h log q)` (2.9); errors as [`Quaternion::log`].
+    /// `q^h = exp(h log q)` (2.9).
+    ///
+    /// # Errors
+    /// As [`Quaternion::log`].
     pub fn powf(self, h: f64) -> Result<Self> {
         Ok((self.log()? * h).exp())
     }
 
     /// The unit quaternion `[cos(angle/2), n sin(angle/2)]` that rotates R³ by `angle`
     /// (radians, right-handed) about `axis` (any non-zero length).
+    ///
+    /// # Errors
+    /// [`AlgebraError::RotationAxis`] for a zero or non-finite axis or a non-finite angle.
     pub fn from_axis_angle(axis: DVec3, angle: f64) -> Result<Self> {
         let l = axis.length();
         if !(l > 0.0 && l.is_finite() && angle.is_finite()) {
-            return Err(Error::Algebra(format!(
-                "rotation axis {axis:?} / angle {angle} is not usable: the axis must be finite and non-zero"
-            )));
+            return Err(AlgebraError::RotationAxis { axis, angle }.into());
         }
         let (s, c) = (0.5 * angle).sin_cos();
         Ok(Self::from_scalar_vector(c, axis * (s / l)))

@@ -12,7 +12,7 @@
 //! # Ok::<(), slerpscope_core::Error>(())
 //! ```
 
-use crate::curve::{build_curve, key_lengths, Curve, Method, SamplePlan};
+use crate::curve::{build_curve, key_lengths, AnyCurve, Method, SamplePlan};
 use crate::error::Result;
 use crate::slerp::Variant;
 use crate::space::{Point, Space};
@@ -45,7 +45,7 @@ pub struct BuiltRequest {
     /// The validated keys.
     pub keys: Vec<Point>,
     /// The curve through them.
-    pub curve: Box<dyn Curve>,
+    pub curve: AnyCurve,
     /// The samples of each segment.
     pub plan: SamplePlan,
 }
@@ -83,7 +83,7 @@ impl CurveRequest {
     /// # Errors
     /// Too few keys for the method, keys with no geodesic between them, or a method that
     /// does not exist on the space.
-    pub fn curve(&self, keys: &[Point]) -> Result<Box<dyn Curve>> {
+    pub fn curve(&self, keys: &[Point]) -> Result<AnyCurve> {
         build_curve(self.method, keys, self.variant)
     }
 
@@ -91,7 +91,7 @@ impl CurveRequest {
     /// (K−1)·N shared in proportion to the segments' lengths.
     ///
     /// # Errors
-    /// N = 0, or more than [`MAX_SAMPLES`](crate::curve::MAX_SAMPLES) samples in all.
+    /// N = 0, or more than [`MAX_SAMPLES`](crate::MAX_SAMPLES) samples in all.
     pub fn plan(&self, keys: &[Point]) -> Result<SamplePlan> {
         let segments = keys.len().saturating_sub(1);
         if self.reparam {

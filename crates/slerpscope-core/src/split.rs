@@ -6,11 +6,11 @@
 //! `k ↦ [[0,−1],[−1,0]]`; `N(q)` is the determinant. The unit timelike split quaternions
 //! (`N = 1`) form a group isomorphic to SL(2,R) that acts on E₁³ by Lorentz rotations.
 
-use crate::error::{Error, Result};
+use crate::error::{AlgebraError, Result};
 use crate::minkowski::{lorentz_cross, lorentz_dot, Character};
 use crate::num::{asinhc, cos_sq, sinc_sq};
 use glam::{DMat3, DVec3};
-use std::ops::{Add, Mul, Neg, Sub};
+use std::ops::{Add, AddAssign, Div, Mul, MulAssign, Neg, Sub, SubAssign};
 
 /// A split quaternion `w + x i + y j + z k` in f64; the vector part lives in E₁³ with the
 /// timelike first coordinate.
@@ -44,6 +44,14 @@ pub enum Polar {
 impl SplitQuaternion {
     /// The identity `1`.
     pub const IDENTITY: Self = Self::new(1.0, 0.0, 0.0, 0.0);
+    /// `0`.
+    pub const ZERO: Self = Self::new(0.0, 0.0, 0.0, 0.0);
+    /// The unit `i` (`i² = −1`, the timelike direction of E₁³).
+    pub const I: Self = Self::new(0.0, 1.0, 0.0, 0.0);
+    /// The unit `j` (`j² = +1`).
+    pub const J: Self = Self::new(0.0, 0.0, 1.0, 0.0);
+    /// The unit `k = ij` (`k² = +1`).
+    pub const K: Self = Self::new(0.0, 0.0, 0.0, 1.0);
 
     /// `w + x i + y j + z k`.
     pub const fn new(w: f64, x: f64, y: f64, z: f64) -> Self {
@@ -91,9 +99,36 @@ impl SplitQuaternion {
         self.w * o.w + self.x * o.x - self.y * o.y - self.z * o.z
     }
 
-    /// `N(q) = q q̄ = w² + x² − y² − z²` (the determinant of the matrix model).
+    /// `N(q) = q q̄ = w² + x² − y² − z²` (the determinant of the matrix model). A square,
+    /// of either sign: the same as [`SplitQuaternion::norm_squared`].
     pub fn norm(self) -> f64 {
         self.dot(self)
+    }
+
+    /// The split norm `N(q) = q q̄ = w² + x² − y² − z²`, named as glam names `length_squared`:
+    /// positive for timelike, negative for spacelike, zero for lightlike `q`;
+    /// `N(pq) = N(p) N(q)`.
+    pub fn norm_squared(self) -> f64 {
+        self.dot(self)
+    }
+
+    /// Whether every component is finite.
+    pub fn is_finite(self) -> bool {
+        self.to_array().iter().all(|v| v.is_finite())
+    }
+
+    /// Whether every component of `self − o` is at most `max_abs_diff` in absolute value.
+    pub fn abs_diff_eq(self, o: Self, max_abs_diff: f64) -> bool {
+        let d = (self - o).to_array();
+        d.iter().all(|v| v.abs() <= max_abs_diff)
+    }
+
+    /// The real 2×2 matrix of the faithful model (rows): `1 ↦ I`, `i ↦ [[0,1],[−1,0]]`,
+    /// `j ↦ [[1,0],[0,−1]]`, `k ↦ [[0,−1],[−1,0]]`; products map to products and `N(q)` is
+    /// the determinant.
+    pub fn to_matrix2(self) -> [[f64; 2]; 2] {
+        let (w, x, y, z) = (self.w, self.x, self.y, self.z);
+        [[w + y, x - z], [-x - z, w - y]]
     }
 
     /// Causal character by the sign of `N` (1.1.20): timelike `N > 0`, spacelike `N < 0`,
@@ -110,13 +145,14 @@ impl SplitQuaternion {
         }
     }
 
-    /// `q⁻¹ = q̄ / N(q)`; an error for a lightlike `q` (`N = 0`), which has no inverse.
+    /// `q⁻¹ = q̄ / N(q)`.
+    ///
+    /// # Errors
+    /// [`AlgebraError::SplitNoInverse`] for a lightlike `q` (`N = 0`), which has no inverse.
     pub fn inverse(self) -> Result<Self> {
         let n = self.norm();
         if n == 0.0 || !n.is_finite() {
-            return Err(Error::Algebra(format!(
-                "the split quaternion {self:?} is lightlike (N = w²+x²−y²−z² = {n}) and has no inverse"
-            )));
+            return Err(AlgebraError::SplitNoInverse { q: self, norm: n }.into());
         }
         Ok(self.conjugate() * (1.0 / n))
     }
@@ -133,15 +169,15 @@ impl SplitQuaternion {
     /// The logarithm of a timelike split quaternion, `log q = ½ ln N + log(q/√N)`, with
     /// `log(cos φ + ε sin φ) = φε`, `log(1 + ν) = ν`, `log(cosh φ + ε sinh φ) = φε`.
     ///
-    /// Errors: `N ≤ 0` (spacelike or lightlike), and unit `q` with no real logarithm: a
-    /// vector part that is spacelike or lightlike together with `w < 0` (then `−q` has one),
-    /// and `q = −1` (every timelike axis is a logarithm).
+    /// # Errors
+    /// [`AlgebraError::SplitNotTimelike`] for `N ≤ 0` (spacelike or lightlike), and
+    /// [`AlgebraError::SplitNoLog`] for unit `q` with no real logarithm: a vector part that is
+    /// spacelike or lightlike together with `w < 0` (then `−q` has one), and `q = −1` (every
+    /// timelike axis is a logarithm).
     pub fn log(self) -> Result<Self> {
         let n = self.norm();
         if !(n > 0.0 && n.is_finite()) {
-            return Err(Error::Algebra(format!(
-                "log of the split quaternion {self:?} is undefined: it is not timelike (N = {n})"
-            )));
+            return Err(AlgebraError::SplitNotTimelike { q: self, norm: n }.into());
         }
         let mut l = (self * (1.0 / n.sqrt())).log_unit()?;
         l.w = 0.5 * n.ln();
@@ -150,7 +186,10 @@ impl SplitQuaternion {
 
     /// The logarithm of a split quaternion taken to be unit timelike (`N = 1`; `N` is not
     /// recomputed: for a large boost `w² + x² − y² − z²` is all rounding). A pure split
-    /// quaternion; errors as [`SplitQuaternion::log`] for the unit case.
+    /// quaternion.
+    ///
+    /// # Errors
+    /// [`AlgebraError::SplitNoLog`], as [`SplitQuaternion::log`] for the unit case.
     pub fn log_unit(self) -> Result<Self> {
         let (w, v) = (self.w, self.vector());
         let s = lorentz_dot(v, v);
@@ -160,10 +199,11 @@ impl SplitQuaternion {
             m.atan2(w) / m
         } else {
             if w < 0.0 || (s == 0.0 && w <= 0.0) {
-                return Err(Error::Algebra(format!(
-                    "the split quaternion {self:?} has no logarithm (w < 0 with a {} vector part); −q has one",
-                    if s == 0.0 { "lightlike or zero" } else { "spacelike" }
-                )));
+                return Err(AlgebraError::SplitNoLog {
+                    q: self,
+                    lightlike: s == 0.0,
+                }
+                .into());
             }
             // hyperbolic: |V|_L = sinh φ; parabolic: ratio 1
             asinhc(s.sqrt())
@@ -171,19 +211,23 @@ impl SplitQuaternion {
         Ok(Self::pure(v * ratio))
     }
 
-    /// `q^h = exp(h log q)` (3.10); errors as [`SplitQuaternion::log`].
+    /// `q^h = exp(h log q)` (3.10).
+    ///
+    /// # Errors
+    /// As [`SplitQuaternion::log`].
     pub fn powf(self, h: f64) -> Result<Self> {
         Ok((self.log()? * h).exp())
     }
 
     /// The polar form of a unit timelike split quaternion (`q` is scaled to `N = 1` first).
-    /// `rel_tol` decides when the vector part counts as lightlike. Errors for `N ≤ 0`.
+    /// `rel_tol` decides when the vector part counts as lightlike.
+    ///
+    /// # Errors
+    /// [`AlgebraError::NoPolarForm`] for `N ≤ 0`.
     pub fn polar(self, rel_tol: f64) -> Result<Polar> {
         let n = self.norm();
         if !(n > 0.0 && n.is_finite()) {
-            return Err(Error::Algebra(format!(
-                "only timelike split quaternions have a polar form; {self:?} has N = {n}"
-            )));
+            return Err(AlgebraError::NoPolarForm { q: self, norm: n }.into());
         }
         let r = n.sqrt();
         let (w, v) = (self.w / r, self.vector() / r);
@@ -215,13 +259,14 @@ impl SplitQuaternion {
 
     /// The unit split quaternion `cosh(r/2) + ε sinh(r/2)` whose action is the boost
     /// (hyperbolic rotation) by rapidity `r` about the spacelike `axis` (Thm 3.1.1).
-    /// Errors unless `axis` is spacelike and finite.
+    ///
+    /// # Errors
+    /// [`AlgebraError::BoostAxis`] unless `axis` is spacelike and finite (and `rapidity`
+    /// finite).
     pub fn from_boost(axis: DVec3, rapidity: f64) -> Result<Self> {
         let l2 = lorentz_dot(axis, axis);
         if !(l2 > 0.0 && l2.is_finite() && rapidity.is_finite()) {
-            return Err(Error::Algebra(format!(
-                "boost axis {axis:?} must be spacelike (−x²+y²+z² > 0), got {l2}"
-            )));
+            return Err(AlgebraError::BoostAxis { axis, form: l2 }.into());
         }
         let e = axis / l2.sqrt();
         let h = 0.5 * rapidity;
@@ -229,14 +274,15 @@ impl SplitQuaternion {
     }
 
     /// The unit split quaternion `cos(a/2) + ε sin(a/2)` whose action is the rotation by
-    /// `angle` about the timelike `axis` (Thm 3.1.2). Errors unless `axis` is timelike.
+    /// `angle` about the timelike `axis` (Thm 3.1.2).
+    ///
+    /// # Errors
+    /// [`AlgebraError::TimelikeAxis`] unless `axis` is timelike and finite (and `angle`
+    /// finite).
     pub fn from_timelike_rotation(axis: DVec3, angle: f64) -> Result<Self> {
         let l2 = -lorentz_dot(axis, axis);
         if !(l2 > 0.0 && l2.is_finite() && angle.is_finite()) {
-            return Err(Error::Algebra(format!(
-                "rotation axis {axis:?} must be timelike (−x²+y²+z² < 0), got {}",
-                -l2
-            )));
+            return Err(AlgebraError::TimelikeAxis { axis, form: -l2 }.into());
         }
         let e = axis / l2.sqrt();
         let (s, c) = (0.5 * angle).sin_cos();
@@ -280,6 +326,58 @@ impl Mul<f64> for SplitQuaternion {
     }
 }
 
+impl Mul<SplitQuaternion> for f64 {
+    type Output = SplitQuaternion;
+    fn mul(self, q: SplitQuaternion) -> SplitQuaternion {
+        q * self
+    }
+}
+
+impl Div<f64> for SplitQuaternion {
+    type Output = Self;
+    fn div(self, s: f64) -> Self {
+        Self::new(self.w / s, self.x / s, self.y / s, self.z / s)
+    }
+}
+
+impl MulAssign for SplitQuaternion {
+    fn mul_assign(&mut self, o: Self) {
+        *self = *self * o;
+    }
+}
+
+impl MulAssign<f64> for SplitQuaternion {
+    fn mul_assign(&mut self, s: f64) {
+        *self = *self * s;
+    }
+}
+
+impl AddAssign for SplitQuaternion {
+    fn add_assign(&mut self, o: Self) {
+        *self = *self + o;
+    }
+}
+
+impl SubAssign for SplitQuaternion {
+    fn sub_assign(&mut self, o: Self) {
+        *self = *self - o;
+    }
+}
+
+impl From<[f64; 4]> for SplitQuaternion {
+    /// From `[w, x, y, z]`.
+    fn from(a: [f64; 4]) -> Self {
+        Self::from_array(a)
+    }
+}
+
+impl From<SplitQuaternion> for [f64; 4] {
+    /// As `[w, x, y, z]`.
+    fn from(q: SplitQuaternion) -> [f64; 4] {
+        q.to_array()
+    }
+}
+
 impl Add for SplitQuaternion {
     type Output = Self;
     fn add(self, o: Self) -> Self {
@@ -308,6 +406,40 @@ mod tests {
     fn close(a: SplitQuaternion, b: SplitQuaternion, tol: f64) -> bool {
         let d = a - b;
         d.w.abs().max(d.x.abs()).max(d.y.abs()).max(d.z.abs()) <= tol
+    }
+
+    #[test]
+    fn operations_follow_the_2x2_matrix_model() {
+        let m = |q: SplitQuaternion| q.to_matrix2();
+        let mm = |a: [[f64; 2]; 2], b: [[f64; 2]; 2]| {
+            [0, 1].map(|i| [0, 1].map(|j| a[i][0] * b[0][j] + a[i][1] * b[1][j]))
+        };
+        let a = SplitQuaternion::new(0.5, -1.25, 2.0, 0.75);
+        let b = SplitQuaternion::new(-1.5, 0.25, 0.5, -2.0);
+        assert_eq!(m(a * b), mm(m(a), m(b)));
+        let sum = m(a + b);
+        let (ma, mb) = (m(a), m(b));
+        assert_eq!(sum, [0, 1].map(|i| [0, 1].map(|j| ma[i][j] + mb[i][j])));
+        assert_eq!(m(-a), ma.map(|r| r.map(|v| -v)));
+        assert_eq!(m(2.0 * a), ma.map(|r| r.map(|v| 2.0 * v)));
+        let det = ma[0][0] * ma[1][1] - ma[0][1] * ma[1][0];
+        assert_eq!(a.norm_squared(), det);
+        // the inverse is the inverse matrix; a lightlike q has none
+        let p = mm(m(a), m(a.inverse().unwrap()));
+        assert!(p
+            .iter()
+            .flatten()
+            .zip([1.0, 0.0, 0.0, 1.0])
+            .all(|(x, y)| (x - y).abs() < 1e-15));
+        assert!((SplitQuaternion::I + SplitQuaternion::J).inverse().is_err());
+        assert_eq!(SplitQuaternion::I * SplitQuaternion::J, SplitQuaternion::K);
+        let mut c = a;
+        c *= b;
+        c += a;
+        c -= b;
+        assert_eq!(c, a * b + a - b);
+        assert_eq!(SplitQuaternion::from(a.to_array()), a);
+        assert!(((a * 4.0) / 4.0).abs_diff_eq(a, 0.0));
     }
 
     #[test]

@@ -37,6 +37,10 @@ pub struct Squad {
 }
 
 /// The inner quadrangle points `s_i` of sign-fixed keys (`s₀ = q₀`, `s_{K−1} = q_{K−1}`).
+///
+/// # Errors
+/// [`Error::KeyPair`] where the quotient of neighbouring keys has no logarithm (on
+/// `lorentzian`), [`Error::InnerPoint`] for an `s_i` that is not a valid point.
 pub fn inner_quadrangle_points(space: Space, keys: &[Coords]) -> Result<Vec<Coords>> {
     let k = keys.len();
     let mut s = keys.to_vec();
@@ -62,15 +66,19 @@ pub fn inner_quadrangle_points(space: Space, keys: &[Coords]) -> Result<Vec<Coor
         }
         space
             .check_sample(&p)
-            .map_err(|why| Error::Request(format!("the inner quadrangle point s_{i} {why}")))?;
+            .map_err(|reason| Error::InnerPoint { index: i, reason })?;
         s[i] = p;
     }
     Ok(s)
 }
 
 impl Squad {
-    /// Errors: fewer than two keys; consecutive keys no geodesic joins; on `lorentzian`, a
-    /// log that does not exist; inner quadrangle points no geodesic joins.
+    /// Squad / MSquad through `keys` with `variant`.
+    ///
+    /// # Errors
+    /// [`Error::TooFewKeys`], [`Error::MixedSpaces`]; [`Error::KeyPair`] for consecutive keys
+    /// no geodesic joins; those of [`inner_quadrangle_points`]; [`Error::InnerPair`] for inner
+    /// quadrangle points no geodesic joins.
     pub fn new(keys: &[Point], variant: Variant) -> Result<Self> {
         let space = check_keys(keys)?;
         let raw: Vec<Coords> = keys.iter().map(Point::coords).collect();
@@ -83,9 +91,11 @@ impl Squad {
                 second,
                 reason,
                 ..
-            } => Error::Request(format!(
-                "the inner quadrangle points s_{first} and s_{second} {reason}"
-            )),
+            } => Error::InnerPair {
+                first,
+                second,
+                reason,
+            },
             e => e,
         })?;
         Ok(Self {
@@ -115,16 +125,18 @@ impl Squad {
 
     /// The point of the curve joining the inner quadrangle points, `slerp(s_i, s_{i+1}, h)`
     /// (Fig. 2.8b, 3.6b).
+    ///
+    /// # Panics
+    /// If `segment` is not a segment of the curve (`segment ≥ K − 1`).
     pub fn inner_curve(&self, segment: usize, h: f64) -> Coords {
         eval_arc(&self.inner_arcs[segment], self.variant, h)
     }
 
     fn outer(&self, segment: usize, h: f64, a: &Coords, b: &Coords) -> Result<Coords> {
-        let arc = Arc::unflipped(self.space, *a, *b).map_err(|e| {
-            Error::Request(format!(
-                "squad segment {segment} at h = {h}: the points of slerp(q_i,q_i+1,h) and slerp(s_i,s_i+1,h) {}",
-                e.describe(self.space)
-            ))
+        let arc = Arc::unflipped(self.space, *a, *b).map_err(|e| Error::SquadOuter {
+            segment,
+            h,
+            reason: e.to_string(),
         })?;
         Ok(eval_arc(&arc, self.variant, 2.0 * h * (1.0 - h)))
     }
@@ -137,7 +149,7 @@ impl Curve for Squad {
     fn keys(&self) -> &[Coords] {
         &self.keys
     }
-    fn eval(&self, segment: usize, h: f64) -> Result<Coords> {
+    fn eval_segment(&self, segment: usize, h: f64) -> Result<Coords> {
         let a = eval_arc(&self.key_arcs[segment], self.variant, h);
         let b = eval_arc(&self.inner_arcs[segment], self.variant, h);
         self.outer(segment, h, &a, &b)

@@ -10,8 +10,9 @@ use super::scene::{
     SurfaceSpec, PALETTE,
 };
 use glam::DVec3;
-use slerpscope_core::slerp::sample_arc;
-use slerpscope_core::{angular_velocity, Arc, Coords, CurveRequest, Metric, Point, Space, Variant};
+use slerpscope_core::{
+    angular_velocity, sample_arc, Arc, Coords, CurveRequest, Metric, Point, Space, Variant,
+};
 
 /// What a panel is.
 pub enum PanelKind {

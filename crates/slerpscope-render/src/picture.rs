@@ -23,7 +23,7 @@ pub fn resolve_jobs(gpu: &Gpu, evaluator: &Evaluator, list: &DrawList) -> Result
     let run = |job: &GpuJob| -> Result<Vec<CurveSource>, String> {
         let curve = build_curve(job.method, &job.keys, job.variant).map_err(|e| e.to_string())?;
         let ec = EvalCurve {
-            curve: curve.as_ref(),
+            curve: &curve,
             plan: &job.plan,
             reference: job.reference,
             stereographic: job.stereographic,

@@ -143,7 +143,7 @@ impl From<SceneError> for String {
 /// A core error with its advice in the words of a scene file (`normalize = true`,
 /// `method = "bezier"`); the command line renames them for curves given as flags.
 pub fn in_scene_words(e: &slerpscope_core::Error) -> String {
-    use slerpscope_core::error::Advice;
+    use slerpscope_core::Advice;
     match e.advice() {
         Some(Advice::Normalize) => {
             format!("{e} (set normalize = true to project keys onto the quadric)")
