@@ -30,7 +30,9 @@ pub struct GpuJob {
 /// compute shader wrote (drawn with no read-back).
 #[derive(Clone, Debug)]
 pub enum CurveSource {
+    /// Points computed on the CPU, uploaded with the scene.
     Cpu(Vec<CurvePoint>),
+    /// `count` points at `offset` of a buffer the compute shader wrote.
     Gpu {
         buffer: Arc<wgpu::Buffer>,
         offset: u64,
@@ -41,6 +43,7 @@ pub enum CurveSource {
 }
 
 impl CurveSource {
+    /// The number of points of the curve (a job's: the samples of its plan).
     pub fn len(&self) -> usize {
         match self {
             CurveSource::Cpu(p) => p.len(),
@@ -49,6 +52,7 @@ impl CurveSource {
         }
     }
 
+    /// Whether the curve has no points.
     pub fn is_empty(&self) -> bool {
         self.len() == 0
     }
