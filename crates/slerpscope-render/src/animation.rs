@@ -122,7 +122,7 @@ pub fn render_frames<E>(
     let target = Offscreen::new(&painter.gpu, &painter.renderer, w, h)?;
     let list =
         resolve_jobs(&painter.gpu, painter.evaluator(), &built.list).map_err(FrameError::Scene)?;
-    list.check_fits(&painter.gpu)?;
+    list.check_fits(&painter.gpu).map_err(FrameError::Scene)?;
     let mut gs = painter
         .renderer
         .upload(&painter.gpu, &list, built.background);

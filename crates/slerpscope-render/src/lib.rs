@@ -12,6 +12,7 @@
 pub mod animation;
 pub mod camera;
 pub mod color;
+pub mod draw;
 pub mod eval;
 pub mod figures;
 pub mod gpu;
@@ -33,9 +34,10 @@ pub use shaders::scene as scene_shader;
 
 pub use camera::{Camera, Projection};
 pub use color::Color;
+pub use draw::{CurveSource, DrawList, GpuJob};
 pub use eval::EvalError;
 pub use gpu::{Api, Gpu, GpuError};
 pub use limits::{InputError, LimitError};
 pub use picture::Painter;
-pub use renderer::{CurveSource, DrawList, GpuScene, Offscreen, RenderError, Renderer};
-pub use scene::{Built, SceneFile};
+pub use renderer::{GpuScene, Offscreen, RenderError, Renderer};
+pub use scene::{Built, SceneError, SceneFile};

@@ -2,11 +2,11 @@
 //! the legend over it.
 
 use super::color::Color;
+use super::draw::{CurveSource, DrawList, GpuJob};
 use super::eval::{EvalCurve, Evaluator};
 use super::gpu::Gpu;
-use super::renderer::{CurveSource, DrawList};
 use super::renderer::{Offscreen, Renderer, OFFSCREEN_FORMAT};
-use super::scene::{Built, GpuJob};
+use super::scene::Built;
 use super::text::{text_width, Canvas};
 use slerpscope_core::build_curve;
 
