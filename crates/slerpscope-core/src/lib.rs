@@ -44,8 +44,8 @@ mod minkowski;
 mod num;
 // The polynomial coefficients of the dense kernels and the compute shader: a namespace of
 // tables, like `dense`.
-pub mod poly;
 mod points;
+pub mod poly;
 mod quaternion;
 mod request;
 mod rotation;

@@ -8,8 +8,7 @@
 
 use crate::eval::EvalError;
 use crate::shaders::eval::{
-    eval_sample, space_code, ArcGpu, BlockGpu, CurveGpu, SegmentGpu, SpanGpu, BLOCK,
-    MAX_DELTA,
+    eval_sample, space_code, ArcGpu, BlockGpu, CurveGpu, SegmentGpu, SpanGpu, BLOCK, MAX_DELTA,
 };
 use glam::DVec3;
 use slerpscope_core::{fmt_num, AnyCurve, Arc, Bezier, Chart, Coords, Regime, SamplePlan, Space};
