@@ -36,3 +36,8 @@ pub mod export;
 pub use slerpscope_render as render;
 #[cfg(feature = "window")]
 pub mod view;
+
+/// README's Rust example, compiled and run as a doctest so that it cannot go stale.
+#[cfg(doctest)]
+#[doc = include_str!("../README.md")]
+pub struct ReadmeDoctests;
