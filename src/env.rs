@@ -7,26 +7,48 @@
 
 use crate::render::gpu::{Api, Gpu, GpuError};
 
+/// What the environment asked for and could not get.
+#[derive(Clone, Debug, PartialEq, Eq, thiserror::Error)]
+pub enum EnvError {
+    /// `SLERPSCOPE_GPU` names no graphics API.
+    #[error("SLERPSCOPE_GPU: {0}")]
+    Api(#[source] GpuError),
+    /// No Vulkan adapter while `SLERPSCOPE_GPU` did not ask for GL: the advice names the
+    /// variable that picks GL.
+    #[error("{0}, or use SLERPSCOPE_GPU=gl")]
+    NoVulkan(#[source] GpuError),
+    /// Any other failure to open the GPU.
+    #[error(transparent)]
+    Gpu(#[from] GpuError),
+}
+
+/// The command line and the viewer report errors as one line.
+impl From<EnvError> for String {
+    fn from(e: EnvError) -> String {
+        e.to_string()
+    }
+}
+
 /// The graphics API named by `SLERPSCOPE_GPU`, else [`Api::Auto`].
 ///
 /// # Errors
-/// A value that names no API, in one line that names the variable.
-pub fn gpu_api() -> Result<Api, String> {
+/// [`EnvError::Api`]: a value that names no API.
+pub fn gpu_api() -> Result<Api, EnvError> {
     match std::env::var("SLERPSCOPE_GPU") {
         Err(_) => Ok(Api::Auto),
-        Ok(v) => Api::parse(&v).map_err(|e| format!("SLERPSCOPE_GPU: {e}")),
+        Ok(v) => Api::parse(&v).map_err(EnvError::Api),
     }
 }
 
 /// A [`Gpu`] as the environment asks for it (API and multisampling).
 ///
 /// # Errors
-/// As [`gpu_api`] and [`Gpu::request`]; without Vulkan the message also names the variable that
-/// picks GL.
-pub fn gpu() -> Result<Gpu, String> {
+/// As [`gpu_api`] and [`Gpu::request`]; without Vulkan ([`EnvError::NoVulkan`]) the message
+/// also names the variable that picks GL.
+pub fn gpu() -> Result<Gpu, EnvError> {
     let mut g = Gpu::request(gpu_api()?).map_err(|e| match e {
-        GpuError::NoVulkan { .. } => format!("{e}, or use SLERPSCOPE_GPU=gl"),
-        e => e.to_string(),
+        GpuError::NoVulkan { .. } => EnvError::NoVulkan(e),
+        e => EnvError::Gpu(e),
     })?;
     g.msaa = std::env::var("SLERPSCOPE_MSAA").as_deref() != Ok("1");
     Ok(g)
