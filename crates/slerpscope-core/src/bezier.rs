@@ -28,8 +28,9 @@
 //! is not convex, so the axis is chosen among 720 directions to keep the whole smoothed curve
 //! inside with the largest margin, and an error names the failure when none does.
 
-use crate::curve::{check_keys, Curve, PiecewiseSlerp};
+use crate::curve::{check_keys, Curve};
 use crate::error::{ChartError, Error, Result};
+use crate::piecewise::PiecewiseSlerp;
 use crate::slerp::Variant;
 use crate::space::{Coords, Point, Space};
 use glam::DVec3;

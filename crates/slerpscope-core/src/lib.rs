@@ -32,6 +32,7 @@
 //! ```
 
 mod algebra;
+mod any_curve;
 mod arc;
 mod bezier;
 mod curve;
@@ -42,31 +43,33 @@ pub mod dense;
 mod error;
 mod minkowski;
 mod num;
+mod piecewise;
+mod points;
 // The polynomial coefficients of the dense kernels and the compute shader: a namespace of
 // tables, like `dense`.
-mod points;
 pub mod poly;
 mod quaternion;
 mod request;
 mod rotation;
+mod sampling;
 mod slerp;
 mod space;
 mod split;
 mod squad;
 mod velocity;
 
+pub use any_curve::{build_curve, AnyCurve, Method};
 pub use arc::{Arc, ArcError, Power, Regime, ANTIPODAL_TOLERANCE};
 pub use bezier::{Bezier, Chart, Spline};
-pub use curve::{
-    build_curve, check_samples, key_lengths, sample, sample_chunked, AnyCurve, Curve, Method,
-    PiecewiseSlerp, SamplePlan, MAX_SAMPLES,
-};
+pub use curve::Curve;
 pub use error::{fmt_num, Advice, AlgebraError, ChartError, Error, Result};
 pub use minkowski::{lorentz_cross, lorentz_dot, Character};
+pub use piecewise::PiecewiseSlerp;
 pub use points::{DeSitterPoint, HyperbolicPoint, SpacePoint, SpherePoint, UnitSplitQuaternion};
 pub use quaternion::Quaternion;
 pub use request::{BuiltRequest, CurveRequest};
 pub use rotation::{slerp, slerp_f32, slerp_samples, slerp_variant, try_slerp, SquadCurve};
+pub use sampling::{check_samples, key_lengths, sample, sample_chunked, SamplePlan, MAX_SAMPLES};
 pub use slerp::{eval_arc, fix_signs, sample_arc, Variant, RESEED_BLOCK};
 pub use space::{format_coords, Coords, KeyProblem, Point, Space, KEY_TOLERANCE, MINKOWSKI_LIMIT};
 pub use split::{Polar, SplitQuaternion};

@@ -7,7 +7,7 @@
 //! quadric; [`SpacePoint`] is what they share: the typed slerp (2.10)/(3.11) and curves
 //! through typed keys. A [`Point`] (the space as a run-time value) is one `into()` away.
 
-use crate::curve::{build_curve, AnyCurve, Method};
+use crate::any_curve::{build_curve, AnyCurve, Method};
 use crate::error::{Error, Result};
 use crate::slerp::{arcs_between, eval_arc, Variant};
 use crate::space::{Coords, Point, Space};

@@ -12,8 +12,9 @@
 //! # Ok::<(), slerpscope_core::Error>(())
 //! ```
 
-use crate::curve::{build_curve, key_lengths, AnyCurve, Method, SamplePlan};
+use crate::any_curve::{build_curve, AnyCurve, Method};
 use crate::error::Result;
+use crate::sampling::{key_lengths, SamplePlan};
 use crate::slerp::Variant;
 use crate::space::{Point, Space};
 

@@ -1,0 +1,72 @@
+//! Piecewise slerp / MSlerp: one geodesic per pair of consecutive keys.
+
+use crate::arc::Arc;
+use crate::curve::{check_keys, split_parameter, Curve};
+use crate::error::Result;
+use crate::slerp::{arcs_between, fix_signs, sample_arc, Variant};
+use crate::space::{Coords, Point, Space};
+use std::ops::Range;
+
+/// Piecewise slerp / MSlerp through K ≥ 2 keys (Fig. 2.6, 3.5). Group keys are sign-fixed
+/// first (each key on the side of the previous one), which is the shortest-path rule (README,
+/// "Conventions") applied along the chain; the samples are then continuous in sign.
+#[derive(Clone, Debug)]
+pub struct PiecewiseSlerp {
+    space: Space,
+    keys: Vec<Coords>,
+    arcs: Vec<Arc>,
+    variant: Variant,
+}
+
+impl PiecewiseSlerp {
+    /// Piecewise slerp through `keys` with `variant`.
+    ///
+    /// # Errors
+    /// [`Error::TooFewKeys`], [`Error::MixedSpaces`], and [`Error::KeyPair`] for a pair of
+    /// keys that no geodesic joins (antipodal points of the sphere, de Sitter points with
+    /// `⟨p,q⟩_L ≤ −1`).
+    pub fn new(keys: &[Point], variant: Variant) -> Result<Self> {
+        let space = check_keys(keys)?;
+        let raw: Vec<Coords> = keys.iter().map(Point::coords).collect();
+        let keys = fix_signs(space, &raw);
+        let arcs = arcs_between(space, &keys, false)?;
+        Ok(Self {
+            space,
+            keys,
+            arcs,
+            variant,
+        })
+    }
+
+    /// The geodesic set-up of each segment.
+    pub fn arcs(&self) -> &[Arc] {
+        &self.arcs
+    }
+}
+
+impl Curve for PiecewiseSlerp {
+    fn space(&self) -> Space {
+        self.space
+    }
+    fn keys(&self) -> &[Coords] {
+        &self.keys
+    }
+    fn eval_segment(&self, segment: usize, h: f64) -> Result<Coords> {
+        Ok(crate::slerp::eval_arc(&self.arcs[segment], self.variant, h))
+    }
+    /// `dq/dt` of the segment's geodesic in closed form ([`Arc::derivative`]).
+    fn deriv(&self, t: f64) -> Option<Coords> {
+        let (i, h) = split_parameter(self.arcs.len(), t);
+        Some(self.arcs[i].derivative(h))
+    }
+    fn sample_range(
+        &self,
+        segment: usize,
+        n: usize,
+        range: Range<usize>,
+        out: &mut Vec<Coords>,
+    ) -> Result<()> {
+        sample_arc(&self.arcs[segment], self.variant, n, range, out);
+        Ok(())
+    }
+}
