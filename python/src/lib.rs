@@ -17,8 +17,8 @@ use pyo3::types::{PyBool, PyDict, PyFloat, PyInt, PyList, PyString, PyTuple};
 use slerpscope::render::{limits, picture, scene, Painter};
 use slerpscope::words::cli_words;
 use slerpscope::{
-    angular_velocity, build_curve, check_samples, dense, fmt_num, key_lengths, AnyCurve, Arc,
-    Coords, Error, Method, Metric, Point, SamplePlan, Space, Variant,
+    angular_velocity, check_samples, dense, fmt_num, AnyCurve, Arc, Coords, CurveRequest, Error,
+    Method, Metric, Point, SamplePlan, Space, Variant,
 };
 use std::path::PathBuf;
 use std::sync::Mutex;
@@ -102,19 +102,27 @@ fn type_name(obj: &Bound<'_, PyAny>) -> String {
         .map_or_else(|_| "this object".into(), |n| n.to_string())
 }
 
-/// The curve of the arguments and its keys, validated in the command line's order (names,
-/// then the number of keys, then each key, then the curve).
+/// The curve of the arguments: the core's request, its keys and its curve, validated in the
+/// command line's order (names, then the number of keys, then each key, then the curve).
 struct Request {
-    space: Space,
-    curve: AnyCurve,
+    req: CurveRequest,
+    /// `samples` as given (negative counts are refused when a plan is made).
+    samples: i64,
     keys: Vec<Point>,
+    curve: AnyCurve,
 }
 
+// the default of `samples` in the signatures below
+const _: () = assert!(CurveRequest::DEFAULT_SAMPLES == 64);
+
+#[allow(clippy::too_many_arguments)]
 fn request(
     space: &str,
     method: &str,
     variant: &str,
     keys: &Bound<'_, PyAny>,
+    samples: i64,
+    reparam: bool,
     normalize: bool,
 ) -> PyResult<Request> {
     let space: Space = space.parse().map_err(core_error)?;
@@ -124,30 +132,37 @@ fn request(
     if raw.len() < 2 {
         return Err(core_error(Error::TooFewKeys { got: raw.len() }));
     }
-    let keys = Point::parse_keys(space, &raw, normalize).map_err(core_error)?;
-    let curve = build_curve(method, &keys, variant).map_err(core_error)?;
-    Ok(Request { space, curve, keys })
+    let req = CurveRequest {
+        space,
+        method,
+        variant,
+        keys: raw,
+        samples: usize::try_from(samples).unwrap_or(usize::MAX),
+        reparam,
+        normalize,
+    };
+    let keys = req.points().map_err(core_error)?;
+    let curve = req.curve(&keys).map_err(core_error)?;
+    Ok(Request {
+        req,
+        samples,
+        keys,
+        curve,
+    })
 }
 
 /// The sampling plan: `samples` per segment, or shared by angle with `reparam`; refused
 /// beyond the core's limit or the memory this machine has, before anything is allocated.
-fn plan(req: &Request, samples: i64, reparam: bool) -> PyResult<SamplePlan> {
+fn plan(r: &Request) -> PyResult<SamplePlan> {
+    let samples = r.samples;
     if samples < 0 {
         return Err(value_error(format!(
             "--samples {samples} is negative; each segment needs at least one sample"
         )));
     }
-    let n = usize::try_from(samples).unwrap_or(usize::MAX);
-    let segments = req.keys.len() - 1;
-    let plan = if reparam {
-        let coords: Vec<Coords> = req.keys.iter().map(Point::coords).collect();
-        SamplePlan::reparametrised(&key_lengths(req.space, &coords), n)
-    } else {
-        SamplePlan::uniform(segments, n)
-    }
-    .map_err(core_error)?;
+    let plan = r.req.plan(&r.keys).map_err(core_error)?;
     check_memory(
-        &format!("--samples {samples} with {} keys", req.keys.len()),
+        &format!("--samples {samples} with {} keys", r.keys.len()),
         plan.total(),
     )?;
     Ok(plan)
@@ -332,7 +347,7 @@ fn sample<'py>(
     at: Option<PyArrayLikeDyn<'py, f64, AllowTypeChange>>,
     normalize: bool,
 ) -> PyResult<(Bound<'py, PyAny>, Bound<'py, PyAny>)> {
-    let req = request(space, method, variant, keys, normalize)?;
+    let req = request(space, method, variant, keys, samples, reparam, normalize)?;
     let times: Option<Vec<f64>> = times.map(|t| t.as_array().to_vec());
     if let Some(ts) = &times {
         if req.curve.method() != Method::Slerp {
@@ -343,7 +358,7 @@ fn sample<'py>(
         }
         check_times(ts, req.keys.len())?;
     }
-    let space = req.space;
+    let space = req.req.space;
     if let Some(at) = at {
         let shape = at.shape().to_vec();
         check_memory("at", at.len())?;
@@ -364,7 +379,7 @@ fn sample<'py>(
             ArrayD::from_shape_vec(IxDyn(&pshape), flat).map_err(|e| value_error(e.to_string()))?;
         return Ok((t.into_pyarray(py).into_any(), p.into_pyarray(py).into_any()));
     }
-    let plan = plan(&req, samples, reparam)?;
+    let plan = plan(&req)?;
     let (mut t, pts) = py
         .detach(|| slerpscope::sample(req.curve.as_ref(), &plan))
         .map_err(core_error)?;
@@ -413,10 +428,10 @@ fn velocity<'py>(
     metric: &str,
     normalize: bool,
 ) -> PyResult<Pair<'py>> {
-    let req = request(space, method, variant, keys, normalize)?;
+    let req = request(space, method, variant, keys, samples, reparam, normalize)?;
     let metric: Metric = metric.parse().map_err(core_error)?;
-    let plan = plan(&req, samples, reparam)?;
-    let space = req.space;
+    let plan = plan(&req)?;
+    let space = req.req.space;
     let (t, v) = py
         .detach(|| {
             slerpscope::sample(req.curve.as_ref(), &plan)
@@ -621,12 +636,12 @@ fn paint(
         file.size = Some([w, h]);
     }
     // the GPU evaluates the curves unless the scene says otherwise, as on the command line
-    file.backend = file.backend.take().or(Some("gpu".into()));
+    file.backend = file.backend.take().or(Some(scene::Backend::Gpu));
     let result = py.detach(move || -> Result<(Vec<u8>, u32, u32), String> {
         // placed as the command line places a scene file's errors, with "scene" for its path
         let built = scene::build(&file).map_err(|e| {
             if given {
-                format!("scene: {}", scene::with_line(&text, &e))
+                format!("scene: {}", e.locate(&text))
             } else {
                 format!("scene: {e}")
             }
@@ -635,7 +650,9 @@ fn paint(
         if slot.is_none() {
             // Mesa wants a private XDG_RUNTIME_DIR; give it one before the first device
             slerpscope::env::ensure_runtime_dir();
-            *slot = Some(Painter::new(slerpscope::env::gpu()?));
+            *slot = Some(Painter::new(
+                slerpscope::env::gpu().map_err(|e| e.to_string())?,
+            ));
         }
         let Some(painter) = slot.as_ref() else {
             return Err("no GPU device".into());

@@ -12,6 +12,7 @@
 pub mod animation;
 pub mod camera;
 pub mod color;
+pub mod draw;
 pub mod eval;
 pub mod figures;
 pub mod gpu;
@@ -23,12 +24,20 @@ pub mod picture;
 pub mod plot;
 pub mod renderer;
 pub mod scene;
-pub mod scene_shader;
+pub mod shaders;
+mod tables;
 pub mod text;
+
+/// [`shaders::scene`] under its former name.
+#[doc(hidden)]
+pub use shaders::scene as scene_shader;
 
 pub use camera::{Camera, Projection};
 pub use color::Color;
-pub use gpu::{Api, Gpu};
+pub use draw::{CurveSource, DrawList, GpuJob};
+pub use eval::EvalError;
+pub use gpu::{Api, Gpu, GpuError};
+pub use limits::{InputError, LimitError};
 pub use picture::Painter;
-pub use renderer::{CurveSource, DrawList, GpuScene, Offscreen, Renderer};
-pub use scene::{Built, SceneFile};
+pub use renderer::{GpuScene, Offscreen, RenderError, Renderer};
+pub use scene::{Built, SceneError, SceneFile};

@@ -8,144 +8,54 @@
 //! reads as behind, and a curve on a surface never z-fights with it (the surface does not
 //! write depth, and the tube stands out of it by its radius).
 
-use super::camera::Camera;
-use super::color::Color;
-use super::gpu::Gpu;
-use super::mesh::{Mesh, Vertex};
-use super::scene_shader::{self, CurvePoint, Draw, Globals, Light, FLAG_GRID, FLAG_VERTEX_COLOR};
+use crate::camera::Camera;
+use crate::color::Color;
+use crate::draw::{CurveSource, DrawList};
+use crate::gpu::{Gpu, GpuError};
+use crate::mesh::{Mesh, Vertex};
+use crate::shaders::scene::{self as shader, CurvePoint, Draw, Globals, Light};
+use crate::shaders::scene::{FLAG_GRID, FLAG_VERTEX_COLOR};
 use glam::{Mat4, Vec3};
-use std::sync::Arc;
 use wgpu::util::DeviceExt;
 
 /// The offscreen colour format (sRGB, so shading happens in linear light).
 pub const OFFSCREEN_FORMAT: wgpu::TextureFormat = wgpu::TextureFormat::Rgba8UnormSrgb;
 const DEPTH_FORMAT: wgpu::TextureFormat = wgpu::TextureFormat::Depth32Float;
 
-/// Where the points of a curve come from: the CPU, or a GPU buffer of [`CurvePoint`]s that a
-/// compute shader wrote (drawn with no read-back).
-#[derive(Clone, Debug)]
-pub enum CurveSource {
-    Cpu(Vec<CurvePoint>),
-    Gpu {
-        buffer: Arc<wgpu::Buffer>,
-        offset: u64,
-        count: u32,
+/// Why a picture could not be made.
+#[derive(Clone, Debug, PartialEq, Eq, thiserror::Error)]
+pub enum RenderError {
+    /// A curve drawn from the CPU with more `points` than the device binds (`max`).
+    #[error(
+        "a curve drawn from the CPU has {points} points; this GPU binds at most {max} points per curve (use fewer samples, or the gpu backend)"
+    )]
+    CurveTooLong { points: usize, max: u64 },
+    /// A picture side of 0 or beyond the adapter's texture limit `max`.
+    #[error(
+        "image size {width}x{height} is not possible: each side must be between 1 and {max} (the adapter's texture limit)"
+    )]
+    Size { width: u32, height: u32, max: u32 },
+    /// No memory for the pixels of a `width × height` picture.
+    #[error("not enough memory for a {width}x{height} picture")]
+    NoMemory { width: u32, height: u32 },
+    /// Reading the picture back failed (wgpu's words, or no answer).
+    #[error("cannot read the picture back from the GPU: {0}")]
+    ReadBack(String),
+    /// The read-back gave `bytes` bytes, not the picture's.
+    #[error("the GPU gave back {bytes} bytes for a {width}x{height} picture")]
+    ShortRead {
+        bytes: usize,
+        width: u32,
+        height: u32,
     },
-    /// A curve still to be evaluated by the compute shader when the scene is painted.
-    Job(Box<super::scene::GpuJob>),
+    /// The device reported an error.
+    #[error(transparent)]
+    Gpu(#[from] GpuError),
 }
 
-impl CurveSource {
-    pub fn len(&self) -> usize {
-        match self {
-            CurveSource::Cpu(p) => p.len(),
-            CurveSource::Gpu { count, .. } => *count as usize,
-            CurveSource::Job(j) => j.plan.total(),
-        }
-    }
-
-    pub fn is_empty(&self) -> bool {
-        self.len() == 0
-    }
-}
-
-/// Everything a picture contains, in world coordinates.
-#[derive(Clone, Debug, Default)]
-pub struct DrawList {
-    /// Opaque lit meshes with vertex colours.
-    pub meshes: Vec<Mesh>,
-    /// Surfaces: colour with opacity, optional grid colour (with its opacity).
-    pub surfaces: Vec<(Mesh, Color, Option<Color>)>,
-    /// Curves as lit tubes: points, radius, sides, a uniform colour (else per point).
-    pub tubes: Vec<(CurveSource, f32, u32, Option<Color>)>,
-    /// Curves as thin lines: points, uniform colour (else per point).
-    pub lines: Vec<(CurveSource, Option<Color>)>,
-    /// Meshes drawn with a model matrix that can change per frame (animated models).
-    pub models: Vec<(Mesh, Mat4)>,
-    /// Lights in world coordinates (direction towards the light, colour, intensity), at most
-    /// three; empty: the default rig fixed to the camera (key, fill and rim light).
-    pub lights: Vec<(Vec3, Color, f32)>,
-}
-
-impl DrawList {
-    /// A bounding sphere (centre of the bounds, largest distance from it) of everything drawn
-    /// from the CPU.
-    pub fn bounding_sphere(&self) -> Option<(glam::DVec3, f64)> {
-        let (lo, hi) = self.bounds()?;
-        let c = 0.5 * (lo + hi);
-        let mut r = 0.0f32;
-        self.for_each_point(|p| r = r.max((p - c).length()));
-        Some((c.as_dvec3(), r as f64))
-    }
-
-    /// Calls `f` with every point drawn from the CPU.
-    pub fn for_each_point(&self, mut f: impl FnMut(Vec3)) {
-        for m in self.meshes.iter().chain(self.surfaces.iter().map(|s| &s.0)) {
-            for v in &m.vertices {
-                f(Vec3::from(v.pos));
-            }
-        }
-        for (m, t) in &self.models {
-            for v in &m.vertices {
-                f(t.transform_point3(Vec3::from(v.pos)));
-            }
-        }
-        for src in self
-            .tubes
-            .iter()
-            .map(|t| &t.0)
-            .chain(self.lines.iter().map(|l| &l.0))
-        {
-            match src {
-                CurveSource::Cpu(p) => {
-                    for c in p {
-                        f(Vec3::from_slice(&c.pos[..3]));
-                    }
-                }
-                CurveSource::Job(j) => j.preview.iter().copied().for_each(&mut f),
-                CurveSource::Gpu { .. } => {}
-            }
-        }
-    }
-
-    /// Checks that every curve drawn from the CPU fits one storage binding of the device
-    /// (the renderer binds a curve's points whole).
-    ///
-    /// # Errors
-    /// A curve with more points than the device can bind, naming both numbers.
-    pub fn check_fits(&self, gpu: &Gpu) -> Result<(), String> {
-        let lim = gpu.device.limits();
-        let bind = lim.max_storage_buffer_binding_size.min(lim.max_buffer_size);
-        let max = bind / std::mem::size_of::<CurvePoint>() as u64;
-        for src in self
-            .tubes
-            .iter()
-            .map(|t| &t.0)
-            .chain(self.lines.iter().map(|l| &l.0))
-        {
-            if let CurveSource::Cpu(p) = src {
-                if p.len() as u64 > max {
-                    return Err(format!(
-                        "a curve drawn from the CPU has {} points; this GPU binds at most {max} points per curve (use fewer samples, or the gpu backend)",
-                        p.len()
-                    ));
-                }
-            }
-        }
-        Ok(())
-    }
-
-    /// Bounds of everything drawn from the CPU.
-    pub fn bounds(&self) -> Option<(Vec3, Vec3)> {
-        let mut lo = Vec3::splat(f32::INFINITY);
-        let mut hi = Vec3::splat(f32::NEG_INFINITY);
-        let mut any = false;
-        self.for_each_point(|p| {
-            lo = lo.min(p);
-            hi = hi.max(p);
-            any = true;
-        });
-        any.then_some((lo, hi))
+impl From<RenderError> for String {
+    fn from(e: RenderError) -> String {
+        e.to_string()
     }
 }
 
@@ -250,7 +160,7 @@ impl Renderer {
         let samples = gpu.msaa_for(format);
         let module = device.create_shader_module(wgpu::ShaderModuleDescriptor {
             label: Some("scene.wgsl"),
-            source: wgpu::ShaderSource::Wgsl(scene_shader::SOURCE.into()),
+            source: wgpu::ShaderSource::Wgsl(shader::SOURCE.into()),
         });
         let globals_layout = device.create_bind_group_layout(&wgpu::BindGroupLayoutDescriptor {
             label: Some("globals"),
@@ -743,7 +653,7 @@ impl Renderer {
                     Kind::Tube => {
                         let n = it.draw.params[2] as u32;
                         let sides = it.draw.params[1] as u32;
-                        pass.draw(0..scene_shader::tube_vertex_count(n, sides), 0..1);
+                        pass.draw(0..shader::tube_vertex_count(n, sides), 0..1);
                     }
                     Kind::Line => {
                         pass.draw(0..it.draw.params[2] as u32, 0..1);
@@ -797,19 +707,20 @@ pub struct Offscreen {
 }
 
 impl Offscreen {
-    /// Targets of `width × height` for `renderer`. Errors for a size of 0 or beyond the
-    /// device's texture limit.
+    /// Targets of `width × height` for `renderer`.
+    ///
+    /// # Errors
+    /// A size of 0 or beyond the device's texture limit ([`RenderError::Size`]), or the
+    /// device failed to make the targets.
     pub fn new(
         gpu: &Gpu,
         renderer: &Renderer,
         width: u32,
         height: u32,
-    ) -> Result<Offscreen, String> {
+    ) -> Result<Offscreen, RenderError> {
         let max = gpu.max_texture_side();
         if width == 0 || height == 0 || width > max || height > max {
-            return Err(format!(
-                "image size {width}x{height} is not possible: each side must be between 1 and {max} (the adapter's texture limit)"
-            ));
+            return Err(RenderError::Size { width, height, max });
         }
         let size = wgpu::Extent3d {
             width,
@@ -889,7 +800,7 @@ impl Offscreen {
         renderer: &Renderer,
         scene: &GpuScene,
         camera: &Camera,
-    ) -> Result<Vec<u8>, String> {
+    ) -> Result<Vec<u8>, RenderError> {
         gpu.check("rendering")?;
         let cv = self.color.create_view(&Default::default());
         let rv = self
@@ -942,11 +853,14 @@ impl Offscreen {
         let mut pixels = Vec::new();
         pixels
             .try_reserve_exact(row * h as usize)
-            .map_err(|_| format!("not enough memory for a {w}x{h} picture"))?;
+            .map_err(|_| RenderError::NoMemory {
+                width: w,
+                height: h,
+            })?;
         let mapped = match rx.recv() {
             Ok(Ok(())) => Ok(()),
-            Ok(Err(e)) => Err(format!("cannot read the picture back from the GPU: {e}")),
-            Err(_) => Err("cannot read the picture back from the GPU: no answer".to_string()),
+            Ok(Err(e)) => Err(RenderError::ReadBack(e.to_string())),
+            Err(_) => Err(RenderError::ReadBack("no answer".to_string())),
         };
         mapped?;
         match self.readback.slice(..).get_mapped_range() {
@@ -957,16 +871,17 @@ impl Offscreen {
             }
             Err(e) => {
                 self.readback.unmap();
-                return Err(format!("cannot read the picture back from the GPU: {e}"));
+                return Err(RenderError::ReadBack(e.to_string()));
             }
         }
         self.readback.unmap();
         gpu.check("rendering")?;
         if pixels.len() != row * h as usize {
-            return Err(format!(
-                "the GPU gave back {} bytes for a {w}x{h} picture",
-                pixels.len()
-            ));
+            return Err(RenderError::ShortRead {
+                bytes: pixels.len(),
+                width: w,
+                height: h,
+            });
         }
         Ok(pixels)
     }
