@@ -334,7 +334,6 @@ fn eval_at(
 #[pyfunction]
 #[pyo3(signature = (space, method, keys, samples=64, variant="de-moivre", reparam=false, times=None, at=None, normalize=false))]
 #[allow(clippy::too_many_arguments)]
-#[allow(clippy::type_complexity)]
 fn sample<'py>(
     py: Python<'py>,
     space: &str,
