@@ -4,7 +4,7 @@
 
 use crate::camera::Camera;
 use crate::orbit::OrbitCamera;
-use crate::picture::{annotate_with, resolve_jobs, Painter};
+use crate::picture::{annotate_with, resolve_jobs, PaintError, Painter};
 use crate::renderer::{Offscreen, RenderError};
 use crate::scene::{Built, ModelSpec, SceneFile};
 use glam::Mat4;
@@ -17,9 +17,9 @@ pub enum FrameError<E> {
     /// Making or reading back a picture failed.
     #[error(transparent)]
     Render(#[from] RenderError),
-    /// Preparing the scene's draw list failed (the scene's message).
-    #[error("{0}")]
-    Scene(String),
+    /// Preparing the scene's draw list failed (its GPU curves could not be evaluated).
+    #[error(transparent)]
+    Scene(PaintError),
     /// The sink refused a frame.
     #[error("{0}")]
     Sink(E),
@@ -28,7 +28,8 @@ pub enum FrameError<E> {
 impl From<FrameError<String>> for String {
     fn from(e: FrameError<String>) -> String {
         match e {
-            FrameError::Sink(s) | FrameError::Scene(s) => s,
+            FrameError::Sink(s) => s,
+            FrameError::Scene(e) => e.to_string(),
             FrameError::Render(e) => e.to_string(),
         }
     }
@@ -122,7 +123,7 @@ pub fn render_frames<E>(
     let target = Offscreen::new(&painter.gpu, &painter.renderer, w, h)?;
     let list =
         resolve_jobs(&painter.gpu, painter.evaluator(), &built.list).map_err(FrameError::Scene)?;
-    list.check_fits(&painter.gpu).map_err(FrameError::Scene)?;
+    list.check_fits(&painter.gpu)?;
     let mut gs = painter
         .renderer
         .upload(&painter.gpu, &list, built.background);

@@ -7,6 +7,7 @@
 use super::color::Color;
 use super::gpu::Gpu;
 use super::mesh::Mesh;
+use super::renderer::RenderError;
 use super::scene_shader::CurvePoint;
 use glam::{DVec3, Mat4, Vec3};
 use slerpscope_core::{Method, Point, SamplePlan, Variant};
@@ -121,8 +122,9 @@ impl DrawList {
     /// (the renderer binds a curve's points whole).
     ///
     /// # Errors
-    /// A curve with more points than the device can bind, naming both numbers.
-    pub fn check_fits(&self, gpu: &Gpu) -> Result<(), String> {
+    /// [`RenderError::CurveTooLong`]: a curve with more points than the device can bind,
+    /// carrying both numbers.
+    pub fn check_fits(&self, gpu: &Gpu) -> Result<(), RenderError> {
         let lim = gpu.device.limits();
         let bind = lim.max_storage_buffer_binding_size.min(lim.max_buffer_size);
         let max = bind / std::mem::size_of::<CurvePoint>() as u64;
@@ -134,10 +136,10 @@ impl DrawList {
         {
             if let CurveSource::Cpu(p) = src {
                 if p.len() as u64 > max {
-                    return Err(format!(
-                        "a curve drawn from the CPU has {} points; this GPU binds at most {max} points per curve (use fewer samples, or the gpu backend)",
-                        p.len()
-                    ));
+                    return Err(RenderError::CurveTooLong {
+                        points: p.len(),
+                        max,
+                    });
                 }
             }
         }

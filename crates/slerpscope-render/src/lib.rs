@@ -38,6 +38,6 @@ pub use draw::{CurveSource, DrawList, GpuJob};
 pub use eval::EvalError;
 pub use gpu::{Api, Gpu, GpuError};
 pub use limits::{InputError, LimitError};
-pub use picture::Painter;
+pub use picture::{PaintError, Painter};
 pub use renderer::{GpuScene, Offscreen, RenderError, Renderer};
 pub use scene::{Built, SceneError, SceneFile};

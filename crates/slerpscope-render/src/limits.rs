@@ -195,22 +195,6 @@ pub fn samples(n: u64) -> Result<(), LimitError> {
     check(Quantity::Samples(n), MAX_SAMPLES)
 }
 
-/// [`picture`], its message naming the request as `what` (e.g. `size = [12000, 12000]`).
-///
-/// # Errors
-/// As [`picture`].
-pub fn check_picture(what: &str, w: u32, h: u32) -> Result<(), String> {
-    picture(w, h).map_err(|e| e.message(what))
-}
-
-/// [`samples`], its message naming the request as `what` (e.g. `samples = 9 with 2 keys`).
-///
-/// # Errors
-/// As [`samples`].
-pub fn check_samples(what: &str, n: u64) -> Result<(), String> {
-    samples(n).map_err(|e| e.message(what))
-}
-
 /// Why an input file was not read; `what` names the kind of file (`scene`, `OBJ file`).
 #[derive(Debug, thiserror::Error)]
 pub enum InputError {
@@ -315,16 +299,18 @@ mod tests {
     fn limits_refuse_with_the_numbers() {
         assert_eq!(bytes(6_912_000_000), "6.9 GB");
         assert_eq!(bytes(512), "512 bytes");
-        assert!(check_picture("--size 64x64", 64, 64).is_ok());
-        let e = check_picture("--size 12000x12000", 12000, 12000).unwrap_err();
+        assert!(picture(64, 64).is_ok());
+        let e = picture(12000, 12000)
+            .unwrap_err()
+            .message("--size 12000x12000");
         assert!(
             e.contains("144000000 pixels") && e.contains("6.9 GB"),
             "{e}"
         );
-        assert!(check_picture("big", u32::MAX, u32::MAX).is_err());
-        assert!(check_samples("n", MAX_SAMPLES + 1).is_err());
-        assert!(check_samples("n", u64::MAX).is_err());
-        assert!(check_samples("n", 1000).is_ok());
+        assert!(picture(u32::MAX, u32::MAX).is_err());
+        assert!(samples(MAX_SAMPLES + 1).is_err());
+        assert!(samples(u64::MAX).is_err());
+        assert!(samples(1000).is_ok());
         let e = samples(MAX_SAMPLES + 1).unwrap_err();
         assert_eq!(e.quantity(), Quantity::Samples(MAX_SAMPLES + 1));
         assert_eq!(

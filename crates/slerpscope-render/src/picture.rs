@@ -3,12 +3,45 @@
 
 use super::color::Color;
 use super::draw::{CurveSource, DrawList, GpuJob};
-use super::eval::{EvalCurve, Evaluator};
-use super::gpu::Gpu;
-use super::renderer::{Offscreen, Renderer, OFFSCREEN_FORMAT};
+use super::eval::{EvalCurve, EvalError, Evaluator};
+use super::gpu::{Gpu, GpuError};
+use super::plot::PlotError;
+use super::renderer::{Offscreen, RenderError, Renderer, OFFSCREEN_FORMAT};
 use super::scene::Built;
 use super::text::{text_width, Canvas};
 use slerpscope_core::build_curve;
+
+/// Why a picture of a built scene was not painted (or its GPU curves not evaluated): each
+/// variant the error of the step that failed, as it is, with its own text.
+#[derive(Debug, thiserror::Error)]
+#[non_exhaustive]
+pub enum PaintError {
+    /// Making, filling or reading back the picture failed (a curve too long for the device,
+    /// a size beyond the adapter's limit, the device's own errors).
+    #[error(transparent)]
+    Render(#[from] RenderError),
+    /// A curve of the scene could not be evaluated by the compute shader.
+    #[error(transparent)]
+    Eval(#[from] EvalError),
+    /// A curve of the scene to be evaluated on the GPU could not be built from its keys.
+    #[error(transparent)]
+    Curve(#[from] slerpscope_core::Error),
+    /// The plot under the picture could not be drawn.
+    #[error(transparent)]
+    Plot(#[from] PlotError),
+}
+
+impl From<GpuError> for PaintError {
+    fn from(e: GpuError) -> PaintError {
+        PaintError::Render(RenderError::Gpu(e))
+    }
+}
+
+impl From<PaintError> for String {
+    fn from(e: PaintError) -> String {
+        e.to_string()
+    }
+}
 
 /// A device with its offscreen renderer, reused for many pictures.
 pub struct Painter {
@@ -19,9 +52,17 @@ pub struct Painter {
 
 /// Replaces every curve of `list` that is still to be evaluated by the compute shader with
 /// the GPU buffers the shader writes (no read-back).
-pub fn resolve_jobs(gpu: &Gpu, evaluator: &Evaluator, list: &DrawList) -> Result<DrawList, String> {
-    let run = |job: &GpuJob| -> Result<Vec<CurveSource>, String> {
-        let curve = build_curve(job.method, &job.keys, job.variant).map_err(|e| e.to_string())?;
+///
+/// # Errors
+/// [`PaintError::Curve`]: a job's curve cannot be built from its keys;
+/// [`PaintError::Eval`]: the compute shader cannot evaluate it (range, memory, device).
+pub fn resolve_jobs(
+    gpu: &Gpu,
+    evaluator: &Evaluator,
+    list: &DrawList,
+) -> Result<DrawList, PaintError> {
+    let run = |job: &GpuJob| -> Result<Vec<CurveSource>, PaintError> {
+        let curve = build_curve(job.method, &job.keys, job.variant)?;
         let ec = EvalCurve {
             curve: &curve,
             plan: &job.plan,
@@ -76,7 +117,12 @@ impl Painter {
 
     /// Renders a scene to RGBA8 with its text (and its plot under it), at
     /// [`Built::output_size`].
-    pub fn paint(&self, scene: &Built) -> Result<Vec<u8>, String> {
+    ///
+    /// # Errors
+    /// The first step that failed, as a [`PaintError`]: the picture cannot be made (size,
+    /// memory), a GPU curve cannot be evaluated, a CPU curve is too long for the device, the
+    /// device reported an error, or the plot cannot be drawn.
+    pub fn paint(&self, scene: &Built) -> Result<Vec<u8>, PaintError> {
         let (w, h) = scene.size;
         let target = Offscreen::new(&self.gpu, &self.renderer, w, h)?;
         let list = resolve_jobs(&self.gpu, self.evaluator(), &scene.list)?;

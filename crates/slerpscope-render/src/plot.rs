@@ -143,9 +143,14 @@ where
 #[derive(Clone, Debug, PartialEq, Eq, thiserror::Error)]
 #[non_exhaustive]
 pub enum PlotError {
-    /// The picture would be too large (the size checks' own words).
-    #[error("{0}")]
-    Size(String),
+    /// The picture would be too large: the plot of `width × height` pixels is beyond the
+    /// limit of [`super::limits::picture`].
+    #[error("{}", error.message(&format!("the plot of {width}x{height}")))]
+    Size {
+        width: u32,
+        height: u32,
+        error: super::limits::LimitError,
+    },
     /// plotters failed.
     #[error("cannot draw the plot: {0}")]
     Draw(String),
@@ -165,8 +170,11 @@ impl Plot {
     pub fn rgba(&self) -> Result<Vec<u8>, PlotError> {
         register_font();
         let (w, h) = self.size;
-        super::limits::check_picture(&format!("the plot of {w}x{h}"), w, h)
-            .map_err(|e| PlotError::Size(e.to_string()))?;
+        super::limits::picture(w, h).map_err(|error| PlotError::Size {
+            width: w,
+            height: h,
+            error,
+        })?;
         let mut rgb = vec![255u8; w as usize * h as usize * 3];
         {
             let root = BitMapBackend::with_buffer(&mut rgb, (w, h)).into_drawing_area();

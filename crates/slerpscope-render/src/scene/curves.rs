@@ -8,11 +8,9 @@ use crate::color::{viridis, Color};
 use crate::draw::{CurveSource, GpuJob};
 use crate::mesh;
 use crate::scene_shader::CurvePoint;
+use crate::shaders::eval::{position_of, surface_normal_of};
 use glam::{DVec3, Vec3};
-use slerpscope_core::{
-    angular_velocity, sample, Coords, Method, Metric, Quaternion, SamplePlan, Space,
-    SplitQuaternion, Squad,
-};
+use slerpscope_core::{angular_velocity, sample, Method, Metric, SamplePlan, Space, Squad};
 
 /// Adds curve `ci` of the scene (drawn by the compute shader when `gpu` and the f32 kernel
 /// can evaluate it within its bound).
@@ -118,7 +116,7 @@ pub(super) fn add(
         CurveSource::Cpu(curve_points(
             &positions[..shown],
             &colors,
-            surface_normal(space, positions[0]),
+            surface_normal_of(space, positions[0]),
         ))
     } else {
         CurveSource::Cpu(surface_curve_points(space, &positions[..shown], &colors))
@@ -226,15 +224,6 @@ pub fn subscript(i: usize) -> String {
         .collect()
 }
 
-/// Euclidean surface normal of the surface a point of `space` lies on (the tube frame's
-/// reference direction).
-pub(crate) fn surface_normal(space: Space, p: DVec3) -> DVec3 {
-    match space {
-        Space::Hyperbolic | Space::Lorentzian | Space::Split => DVec3::new(-p.x, p.y, p.z),
-        _ => p,
-    }
-}
-
 /// Parallel-transport frame normals along a polyline, seeded by `seed` at the first point.
 pub fn transport_frames(pos: &[Vec3], seed: Vec3) -> Vec<Vec3> {
     let n = pos.len();
@@ -271,7 +260,7 @@ pub fn surface_curve_points(space: Space, pos: &[DVec3], colors: &[Color]) -> Ve
         .zip(colors.iter().cycle())
         .map(|(p, c)| {
             let p = p.as_vec3();
-            let n = surface_normal(space, p.as_dvec3()).as_vec3();
+            let n = surface_normal_of(space, p.as_dvec3()).as_vec3();
             CurvePoint {
                 pos: [p.x, p.y, p.z, 1.0],
                 nref: [n.x, n.y, n.z, 0.0],
@@ -294,20 +283,6 @@ pub fn curve_points(pos: &[DVec3], colors: &[Color], seed: DVec3) -> Vec<CurvePo
             color: c.linear(),
         })
         .collect()
-}
-
-/// Where a point of a curve is drawn: points of the surfaces as they are; rotations as the
-/// trace `q v q⁻¹` of the reference point `v`, or stereographically (S³ → R³ from −1).
-pub fn position_of(space: Space, q: &Coords, reference: DVec3, stereographic: bool) -> DVec3 {
-    match space {
-        Space::Quaternion if stereographic => {
-            let d = 1.0 + q[0];
-            DVec3::new(q[1], q[2], q[3]) / d.max(1e-9)
-        }
-        Space::Quaternion => Quaternion::from_array(*q).rotate(reference),
-        Space::Split => SplitQuaternion::from_array(*q).transform(reference),
-        _ => DVec3::new(q[1], q[2], q[3]),
-    }
 }
 
 /// Default reference point of the group spaces.

@@ -29,6 +29,12 @@ pub enum SceneErrorKind {
     /// A value the core refused (a key off its quadric, a method on the wrong space), in the
     /// words of a scene file.
     Core(slerpscope_core::Error),
+    /// A request beyond the renderer's limits ([`crate::limits`]), named in the scene's words
+    /// by `subject` (`size = [12000, 12000]`) or, without one, by itself.
+    Limit {
+        subject: Option<String>,
+        error: crate::limits::LimitError,
+    },
     /// Anything else, as one sentence.
     Invalid(String),
 }
@@ -68,6 +74,21 @@ impl SceneError {
             SceneErrorKind::Range {
                 value: value.to_string(),
                 expected: expected.to_string(),
+            },
+        )
+    }
+
+    /// `key: ` a limit error, its request named `subject` ([`crate::limits::LimitError::message`]).
+    pub fn limit(
+        key: impl Into<String>,
+        subject: impl Into<String>,
+        error: crate::limits::LimitError,
+    ) -> Self {
+        Self::at(
+            key,
+            SceneErrorKind::Limit {
+                subject: Some(subject.into()),
+                error,
             },
         )
     }
@@ -114,6 +135,14 @@ impl fmt::Display for SceneErrorKind {
                 write!(f, "{value} is not possible; expected {expected}")
             }
             SceneErrorKind::Core(e) => f.write_str(&in_scene_words(e)),
+            SceneErrorKind::Limit {
+                subject: Some(s),
+                error,
+            } => f.write_str(&error.message(s)),
+            SceneErrorKind::Limit {
+                subject: None,
+                error,
+            } => write!(f, "{error}"),
             SceneErrorKind::Invalid(m) => f.write_str(m),
         }
     }

@@ -44,8 +44,9 @@ mod surfaces;
 mod validate;
 
 pub use crate::draw::GpuJob;
+pub use crate::shaders::eval::position_of;
 pub use curves::{
-    curve_points, default_reference, position_of, subscript, surface_curve_points, transport_frames,
+    curve_points, default_reference, subscript, surface_curve_points, transport_frames,
 };
 pub use error::{in_scene_words, SceneError, SceneErrorKind};
 pub use fit::fit_distance;

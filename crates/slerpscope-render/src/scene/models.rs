@@ -1,7 +1,7 @@
 //! `[model]`: a model turned by q(t) along a group curve, or carried along a surface curve by
 //! its moving frame.
 
-use super::curves::surface_normal;
+use crate::shaders::eval::surface_normal_of;
 use super::spec::{ModelKind, ModelSpec};
 use super::validate::bad;
 use super::{BuiltCurve, Parts, SceneError};
@@ -30,7 +30,7 @@ impl BuiltModel {
         }
         let p = &curve.positions;
         let (a, b) = (p[i.saturating_sub(1)], p[(i + 1).min(p.len() - 1)]);
-        let n = surface_normal(curve.space, curve.positions[i]).normalize_or(DVec3::Z);
+        let n = surface_normal_of(curve.space, curve.positions[i]).normalize_or(DVec3::Z);
         let x = (b - a).normalize_or(n.any_orthonormal_vector());
         let x = (x - x.dot(n) * n).normalize_or(n.any_orthonormal_vector());
         let y = n.cross(x);

@@ -78,7 +78,8 @@ fn check_len(key: &str, v: Option<f64>, max: f64) -> Result<(), SceneError> {
 pub fn validate(file: &SceneFile) -> Result<(), SceneError> {
     use crate::limits::{self, MAX_CURVES, MAX_KEYS, MAX_OBJECTS, MAX_POLYLINES};
     if let Some([w, h]) = file.size {
-        limits::check_picture(&format!("size = [{w}, {h}]"), w, h).map_err(|e| bad("size", e))?;
+        limits::picture(w, h)
+            .map_err(|e| SceneError::limit("size", format!("size = [{w}, {h}]"), e))?;
     }
     if let Some(c) = &file.camera {
         for (k, v, dir) in [
@@ -181,8 +182,13 @@ pub fn validate(file: &SceneFile) -> Result<(), SceneError> {
         let n = c.samples() as u64;
         let segments = c.keys.len().saturating_sub(1).max(1) as u64;
         let total = n.saturating_mul(segments).saturating_add(1);
-        limits::check_samples(&format!("samples = {n} with {} keys", c.keys.len()), total)
-            .map_err(|e| bad(&key("samples"), e))?;
+        limits::samples(total).map_err(|e| {
+            SceneError::limit(
+                key("samples"),
+                format!("samples = {n} with {} keys", c.keys.len()),
+                e,
+            )
+        })?;
         samples = samples.saturating_add(total);
         if c.show_keys.unwrap_or(true) {
             objects += c.keys.len() as u64;
@@ -199,8 +205,12 @@ pub fn validate(file: &SceneFile) -> Result<(), SceneError> {
         check_len(&key("radius"), p.radius.map(wide), MAX_COORD)?;
         samples = samples.saturating_add(p.points.len() as u64);
     }
-    limits::check_samples("the curves and polylines of the scene together", samples)
-        .map_err(|e| SceneError::whole(SceneErrorKind::Invalid(e.to_string())))?;
+    limits::samples(samples).map_err(|e| {
+        SceneError::whole(SceneErrorKind::Limit {
+            subject: Some("the curves and polylines of the scene together".into()),
+            error: e,
+        })
+    })?;
     if objects > MAX_OBJECTS {
         return Err(SceneError::whole(SceneErrorKind::Invalid(format!(
             "the scene draws {objects} balls and arrows (points, arrows, keys and samples shown); at most {MAX_OBJECTS}"
@@ -262,12 +272,9 @@ pub fn validate(file: &SceneFile) -> Result<(), SceneError> {
         }
         if let Some([w, h]) = file.size {
             let ph = ((h as f32 * p.height.unwrap_or(0.45)) as u32).max(64);
-            limits::check_picture(
-                &format!("size = [{w}, {h}] with its plot"),
-                w,
-                h.saturating_add(ph),
-            )
-            .map_err(|e| bad("plot.height", e))?;
+            limits::picture(w, h.saturating_add(ph)).map_err(|e| {
+                SceneError::limit("plot.height", format!("size = [{w}, {h}] with its plot"), e)
+            })?;
         }
     }
     if let Some(ax) = &file.axes {
