@@ -620,13 +620,15 @@ pub fn run_figures(a: &FiguresArgs) -> Result<(), String> {
         let t = Instant::now();
         let path = a.out.join(p.file_name());
         bar.set_message(p.id.to_string());
-        let done = figures::render_panel(&painter, p, a.size).and_then(|(px, w, h)| {
-            let png = picture::png_bytes(&px, w, h)?;
-            write_atomically(&Destination::File(path.clone()), |wr| {
-                wr.write_all(&png)
-                    .map_err(|e| format!("cannot write '{}': {e}", path.display()))
-            })
-        });
+        let done = figures::render_panel(&painter, p, a.size)
+            .map_err(String::from)
+            .and_then(|(px, w, h)| {
+                let png = picture::png_bytes(&px, w, h)?;
+                write_atomically(&Destination::File(path.clone()), |wr| {
+                    wr.write_all(&png)
+                        .map_err(|e| format!("cannot write '{}': {e}", path.display()))
+                })
+            });
         done.map_err(|e| {
             bar.finish_and_clear();
             format!(

@@ -6,8 +6,8 @@ use super::camera::Camera;
 use super::color::Color;
 use super::plot::{Plot, Series};
 use super::scene::{
-    self, ArrowSpec, Built, CameraSpec, CurveSpec, PointSpec, PolylineSpec, SceneFile, SurfaceKind,
-    SurfaceSpec, PALETTE,
+    self, ArrowSpec, Built, CameraSpec, CurveSpec, PointSpec, PolylineSpec, SceneError, SceneFile,
+    SurfaceKind, SurfaceSpec, PALETTE,
 };
 use glam::DVec3;
 use slerpscope_core::{
@@ -173,7 +173,7 @@ fn velocity_plot(
     title: &str,
     file: &SceneFile,
     metrics: &[(Metric, &str)],
-) -> Result<Plot, String> {
+) -> Result<Plot, FigureError> {
     let b = scene::build(file)?;
     let keys = (0..b.curves[0].keys_drawn.len())
         .map(|k| k as f64)
@@ -350,12 +350,16 @@ fn gram_schmidt_figure() -> SceneFile {
 
 /// Chapter 4, panel b: the projection plane with the projected piecewise curve, the control
 /// polygon and the Bézier curve in it.
-fn chapter4_plane(title: &str, space: Space, keys: Vec<Vec<f64>>) -> Result<SceneFile, String> {
+fn chapter4_plane(
+    title: &str,
+    space: Space,
+    keys: Vec<Vec<f64>>,
+) -> Result<SceneFile, FigureError> {
     let bz = scene::bezier_parts(space, &keys)?;
     let chart = bz.chart();
     let (b0, b1) = chart.plane_basis();
     let to3 = |v: [f64; 2]| (b0 * v[0] + b1 * v[1]).to_array();
-    let pw = bz.piecewise().map_err(|e| e.to_string())?;
+    let pw = bz.piecewise()?;
     let (_, pts) = scene::sampled(&pw, 64)?;
     let projected: Vec<[f64; 3]> = pts.iter().map(|p| to3(chart.project(p))).collect();
     let control: Vec<[f64; 3]> = bz.spline().control().iter().map(|v| to3(*v)).collect();
@@ -450,7 +454,7 @@ fn chapter4_panels(
     space: Space,
     keys: Vec<Vec<f64>>,
     name: &str,
-) -> Result<Vec<Panel>, String> {
+) -> Result<Vec<Panel>, FigureError> {
     let surf = match space {
         Space::Sphere => "sphere",
         Space::Hyperbolic => "hyperbolic",
@@ -505,7 +509,7 @@ fn squad_panels(
     space: &str,
     keys: Vec<Vec<f64>>,
     surf: &str,
-) -> Result<Vec<Panel>, String> {
+) -> Result<Vec<Panel>, FigureError> {
     let minkowski = space != "sphere";
     let cam = if minkowski { minkowski_camera() } else { None };
     let word = if minkowski { "MSquad" } else { "squad" };
@@ -616,8 +620,40 @@ fn squad_panels(
     Ok(out)
 }
 
+/// Why a figure could not be made: each variant the error of the step that failed, with its
+/// own text.
+#[derive(Debug, thiserror::Error)]
+#[non_exhaustive]
+pub enum FigureError {
+    /// The scene of a plot's panel does not build.
+    #[error(transparent)]
+    Scene(#[from] SceneError),
+    /// The scene of the 3-D panel `id` does not build: `figure {id}: {error}`.
+    #[error("figure {id}: {error}")]
+    Panel { id: &'static str, error: SceneError },
+    /// A curve of a figure could not be built or sampled (the chapter-4 projection planes).
+    #[error(transparent)]
+    Curve(#[from] slerpscope_core::Error),
+    /// A 3-D panel could not be painted.
+    #[error(transparent)]
+    Paint(#[from] super::PaintError),
+    /// A plot could not be drawn.
+    #[error(transparent)]
+    Plot(#[from] super::plot::PlotError),
+}
+
+impl From<FigureError> for String {
+    fn from(e: FigureError) -> String {
+        e.to_string()
+    }
+}
+
 /// All panels of the thesis's Figs. 2.1–4.3, in order.
-pub fn all() -> Result<Vec<Panel>, String> {
+///
+/// # Errors
+/// A figure's scene, curve or plot that cannot be built (none can: the figures are fixed; an
+/// error is a bug).
+pub fn all() -> Result<Vec<Panel>, FigureError> {
     let mut v = Vec::new();
     let scene_panel = |id: &'static str, slug: &'static str, s: SceneFile| Panel {
         id,
@@ -820,16 +856,23 @@ pub fn all() -> Result<Vec<Panel>, String> {
 }
 
 /// Renders a panel at `size` (the 3-D panels are square).
+///
+/// # Errors
+/// [`FigureError::Panel`]: the panel's scene does not build at `size`;
+/// [`FigureError::Paint`], [`FigureError::Plot`]: it cannot be painted or drawn.
 pub fn render_panel(
     painter: &super::Painter,
     panel: &Panel,
     size: u32,
-) -> Result<(Vec<u8>, u32, u32), String> {
+) -> Result<(Vec<u8>, u32, u32), FigureError> {
     match &panel.kind {
         PanelKind::Scene(s) => {
             let mut s = (**s).clone();
             s.size = Some([size, size]);
-            let b = scene::build(&s).map_err(|e| format!("figure {}: {e}", panel.id))?;
+            let b = scene::build(&s).map_err(|error| FigureError::Panel {
+                id: panel.id,
+                error,
+            })?;
             Ok((painter.paint(&b)?, size, size))
         }
         PanelKind::Plot(p) => {

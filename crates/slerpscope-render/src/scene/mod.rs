@@ -232,18 +232,21 @@ pub const PALETTE: [Color; 6] = [
 ///
 /// # Errors
 /// A key off the quadric that cannot be projected, or a space without the projection method.
-pub fn bezier_parts(space: Space, keys: &[Vec<f64>]) -> Result<Bezier, String> {
-    let pts = Point::parse_keys(space, keys, true).map_err(|e| e.to_string())?;
-    Bezier::new(&pts, Variant::default()).map_err(|e| e.to_string())
+pub fn bezier_parts(space: Space, keys: &[Vec<f64>]) -> Result<Bezier, slerpscope_core::Error> {
+    let pts = Point::parse_keys(space, keys, true)?;
+    Bezier::new(&pts, Variant::default())
 }
 
 /// Samples of any curve (a helper for figures).
 ///
 /// # Errors
 /// `n = 0` or too many samples, or a sample the space refuses.
-pub fn sampled(curve: &dyn Curve, n: usize) -> Result<(Vec<f64>, Vec<Coords>), String> {
-    let plan = SamplePlan::uniform(curve.segment_count(), n).map_err(|e| e.to_string())?;
-    sample(curve, &plan).map_err(|e| e.to_string())
+pub fn sampled(
+    curve: &dyn Curve,
+    n: usize,
+) -> Result<(Vec<f64>, Vec<Coords>), slerpscope_core::Error> {
+    let plan = SamplePlan::uniform(curve.segment_count(), n)?;
+    sample(curve, &plan)
 }
 
 #[cfg(test)]

@@ -1,11 +1,11 @@
 //! `[model]`: a model turned by q(t) along a group curve, or carried along a surface curve by
 //! its moving frame.
 
-use crate::shaders::eval::surface_normal_of;
 use super::spec::{ModelKind, ModelSpec};
 use super::validate::bad;
 use super::{BuiltCurve, Parts, SceneError};
 use crate::mesh::Mesh;
+use crate::shaders::eval::surface_normal_of;
 use glam::{DMat3, DMat4, DVec3, Mat4};
 use slerpscope_core::{Coords, Quaternion, Space, SplitQuaternion};
 
