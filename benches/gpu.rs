@@ -65,7 +65,7 @@ fn bench(c: &mut Criterion) {
             |b, _| {
                 b.iter(|| {
                     let bufs = ev.points(&gpu, &ec).unwrap();
-                    let _ = gpu.device.poll(wgpu::PollType::wait_indefinitely());
+                    let _ = gpu.device().poll(wgpu::PollType::wait_indefinitely());
                     bufs.len()
                 })
             },

@@ -200,7 +200,7 @@ fn targets(
         depth_or_array_layers: 1,
     };
     let tex = |format, samples| {
-        gpu.device.create_texture(&wgpu::TextureDescriptor {
+        gpu.device().create_texture(&wgpu::TextureDescriptor {
             label: Some("view"),
             size,
             mip_level_count: 1,
@@ -305,7 +305,7 @@ impl App {
             return;
         };
         if let (Some(m), Some(c)) = (&b.model, b.curves.first()) {
-            gs.set_model(&g.gpu.queue, 0, m.matrix_at(c, t));
+            gs.set_model(g.gpu.queue(), 0, m.matrix_at(c, t));
         }
     }
 
@@ -321,7 +321,7 @@ impl App {
         let list = resolve_jobs(&g.gpu, &g.evaluator, &b.list)?;
         let mut gs = r.upload(&g.gpu, &list, b.background);
         if let (Some(m), Some(c)) = (&b.model, b.curves.first()) {
-            gs.set_model(&g.gpu.queue, 0, m.matrix_at(c, self.play.t));
+            gs.set_model(g.gpu.queue(), 0, m.matrix_at(c, self.play.t));
         }
         let mut px = target.render(&g.gpu, &r, &gs, &cam);
         annotate_with(&mut px, b, &cam);
@@ -346,13 +346,13 @@ impl App {
             | wgpu::CurrentSurfaceTexture::Lost
             | wgpu::CurrentSurfaceTexture::Validation => {
                 // recover: reconfigure and try again next frame
-                g.surface.configure(&g.gpu.device, &g.config);
+                g.surface.configure(g.gpu.device(), &g.config);
                 g.window.request_redraw();
                 return;
             }
         };
         let view = frame.texture.create_view(&Default::default());
-        let mut enc = g.gpu.device.create_command_encoder(&Default::default());
+        let mut enc = g.gpu.device().create_command_encoder(&Default::default());
         // the panel first, to know how much of the window it takes
         let raw = g.egui_state.take_egui_input(&g.window);
         let mut edit = self.edit.clone();
@@ -435,7 +435,7 @@ impl App {
         for (id, deltas) in td.set.drain() {
             for d in &deltas {
                 g.egui_renderer
-                    .update_texture(&g.gpu.device, &g.gpu.queue, id, d);
+                    .update_texture(g.gpu.device(), g.gpu.queue(), id, d);
             }
         }
         let screen = egui_wgpu::ScreenDescriptor {
@@ -444,7 +444,7 @@ impl App {
         };
         let extra =
             g.egui_renderer
-                .update_buffers(&g.gpu.device, &g.gpu.queue, &mut enc, &jobs, &screen);
+                .update_buffers(g.gpu.device(), g.gpu.queue(), &mut enc, &jobs, &screen);
         {
             let mut pass = enc
                 .begin_render_pass(&wgpu::RenderPassDescriptor {
@@ -463,12 +463,14 @@ impl App {
                 .forget_lifetime();
             g.egui_renderer.render(&mut pass, &jobs, &screen);
         }
-        g.gpu.queue.submit(extra.into_iter().chain([enc.finish()]));
+        g.gpu
+            .queue()
+            .submit(extra.into_iter().chain([enc.finish()]));
         for id in td.free.drain() {
             g.egui_renderer.free_texture(&id);
         }
         g.window.pre_present_notify();
-        g.gpu.queue.present(frame);
+        g.gpu.queue().present(frame);
         self.play = play;
         if changed {
             self.edit = edit;
@@ -632,7 +634,7 @@ impl ApplicationHandler for App {
                     if s.width > 0 && s.height > 0 {
                         g.config.width = s.width;
                         g.config.height = s.height;
-                        g.surface.configure(&g.gpu.device, &g.config);
+                        g.surface.configure(g.gpu.device(), &g.config);
                         (g.color, g.depth) = targets(&g.gpu, &g.renderer, &g.config);
                     }
                 }
@@ -769,7 +771,7 @@ impl App {
                 alpha_mode: caps.alpha_modes[0],
                 view_formats: vec![],
             };
-            surface.configure(&gpu.device, &config);
+            surface.configure(gpu.device(), &config);
             let renderer = Renderer::new(&gpu, format);
             let evaluator = Evaluator::new(&gpu);
             let (color, depth) = targets(&gpu, &renderer, &config);
@@ -789,10 +791,10 @@ impl App {
                 &window,
                 Some(window.scale_factor() as f32),
                 window.theme(),
-                Some(gpu.device.limits().max_texture_dimension_2d as usize),
+                Some(gpu.device().limits().max_texture_dimension_2d as usize),
             );
             let egui_renderer = egui_wgpu::Renderer::new(
-                &gpu.device,
+                gpu.device(),
                 format,
                 egui_wgpu::RendererOptions::default(),
             );

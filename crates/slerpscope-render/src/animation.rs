@@ -134,9 +134,9 @@ pub fn render_frames<E>(
     for i in 0..timeline.frames {
         let st = timeline.frame(built, i);
         if let Some(m) = st.model {
-            gs.set_model(&painter.gpu.queue, 0, m);
+            gs.set_model(painter.gpu.queue(), 0, m);
         }
-        gs.set_curve_fraction(&painter.gpu.queue, st.fraction);
+        gs.set_curve_fraction(painter.gpu.queue(), st.fraction);
         let mut px = target.try_render(&painter.gpu, &painter.renderer, &gs, &st.camera)?;
         annotate_with(&mut px, built, &st.camera);
         sink(i, px).map_err(FrameError::Sink)?;

@@ -125,7 +125,7 @@ impl DrawList {
     /// [`RenderError::CurveTooLong`]: a curve with more points than the device can bind,
     /// carrying both numbers.
     pub fn check_fits(&self, gpu: &Gpu) -> Result<(), RenderError> {
-        let lim = gpu.device.limits();
+        let lim = gpu.device().limits();
         let bind = lim.max_storage_buffer_binding_size.min(lim.max_buffer_size);
         let max = bind / std::mem::size_of::<CurvePoint>() as u64;
         for src in self

@@ -87,13 +87,13 @@ impl Evaluator {
     /// Compiles the kernel's two entry points on `gpu`.
     pub fn new(gpu: &Gpu) -> Evaluator {
         let module = gpu
-            .device
+            .device()
             .create_shader_module(wgpu::ShaderModuleDescriptor {
                 label: Some("eval.wgsl"),
                 source: wgpu::ShaderSource::Wgsl(SOURCE.into()),
             });
         let make = |entry: &str| {
-            gpu.device
+            gpu.device()
                 .create_compute_pipeline(&wgpu::ComputePipelineDescriptor {
                     label: Some(entry),
                     layout: None,
@@ -111,7 +111,7 @@ impl Evaluator {
 
     /// Samples per dispatch for `out`, within the device's binding limit.
     pub fn chunk_samples(gpu: &Gpu, out: Output) -> u64 {
-        let lim = gpu.device.limits();
+        let lim = gpu.device().limits();
         let bind = lim.max_storage_buffer_binding_size.min(lim.max_buffer_size);
         // the block table of a chunk (32 bytes per block of ≥ 1 sample) must fit too
         (bind / out.size()).min(bind / 32).min(u32::MAX as u64 / 2)
@@ -129,7 +129,7 @@ impl Evaluator {
         target: &wgpu::Buffer,
         offset: u64,
     ) -> wgpu::CommandBuffer {
-        let device = &gpu.device;
+        let device = gpu.device();
         let blocks = t.blocks(g0, g1);
         let nb = blocks.len() as u32;
         let storage = |label: &str, bytes: &[u8]| {
@@ -227,13 +227,13 @@ impl Evaluator {
         let t = Tables::new(curves)?;
         let chunk = Self::chunk_samples(gpu, Output::Coords).max(1);
         let cap = chunk.min(t.total.max(1));
-        let out = gpu.device.create_buffer(&wgpu::BufferDescriptor {
+        let out = gpu.device().create_buffer(&wgpu::BufferDescriptor {
             label: Some("coords"),
             size: cap * 16,
             usage: wgpu::BufferUsages::STORAGE | wgpu::BufferUsages::COPY_SRC,
             mapped_at_creation: false,
         });
-        let staging = gpu.device.create_buffer(&wgpu::BufferDescriptor {
+        let staging = gpu.device().create_buffer(&wgpu::BufferDescriptor {
             label: Some("coords readback"),
             size: cap * 16,
             usage: wgpu::BufferUsages::MAP_READ | wgpu::BufferUsages::COPY_DST,
@@ -243,15 +243,15 @@ impl Evaluator {
         while g0 < t.total {
             let g1 = (g0 + chunk).min(t.total);
             let cmd = self.dispatch(gpu, &t, Output::Coords, g0, g1, &out, 0);
-            let mut enc = gpu.device.create_command_encoder(&Default::default());
+            let mut enc = gpu.device().create_command_encoder(&Default::default());
             enc.copy_buffer_to_buffer(&out, 0, &staging, 0, (g1 - g0) * 16);
-            let idx = gpu.queue.submit([cmd, enc.finish()]);
+            let idx = gpu.queue().submit([cmd, enc.finish()]);
             let slice = staging.slice(..(g1 - g0) * 16);
             let (tx, rx) = std::sync::mpsc::channel();
             slice.map_async(wgpu::MapMode::Read, move |r| {
                 let _ = tx.send(r);
             });
-            let _ = gpu.device.poll(wgpu::PollType::Wait {
+            let _ = gpu.device().poll(wgpu::PollType::Wait {
                 submission_index: Some(idx),
                 timeout: None,
             });
@@ -312,7 +312,7 @@ impl Evaluator {
         let mut g0 = 0;
         loop {
             let g1 = (g0 + chunk).min(t.total);
-            let buf = gpu.device.create_buffer(&wgpu::BufferDescriptor {
+            let buf = gpu.device().create_buffer(&wgpu::BufferDescriptor {
                 label: Some("curve points"),
                 size: (g1 - g0) * Output::Points.size(),
                 usage: wgpu::BufferUsages::STORAGE | wgpu::BufferUsages::COPY_SRC,
@@ -325,7 +325,7 @@ impl Evaluator {
             }
             g0 = g1 - 1;
         }
-        gpu.queue.submit(cmds);
+        gpu.queue().submit(cmds);
         gpu.check("evaluating the curves on the GPU")?;
         Ok(out)
     }

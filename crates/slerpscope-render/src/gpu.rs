@@ -67,17 +67,23 @@ impl From<GpuError> for String {
 }
 
 /// An adapter, its device and queue.
+///
+/// The instance, adapter, device, queue and adapter info belong together (the device was
+/// opened on the adapter, its error handler feeds [`Gpu::check`], the info is the adapter's),
+/// so they are read through accessors and never replaced one by one.
 pub struct Gpu {
-    pub instance: wgpu::Instance,
-    pub adapter: wgpu::Adapter,
-    pub device: wgpu::Device,
-    pub queue: wgpu::Queue,
-    pub info: wgpu::AdapterInfo,
+    instance: wgpu::Instance,
+    adapter: wgpu::Adapter,
+    device: wgpu::Device,
+    queue: wgpu::Queue,
+    info: wgpu::AdapterInfo,
     /// Errors the device reported outside any error scope (out of memory, validation), kept
     /// for [`Gpu::check`] instead of wgpu's default of panicking.
     errors: std::sync::Arc<std::sync::Mutex<Vec<String>>>,
     /// Whether pictures use 4× MSAA where the format supports it (the default); the
-    /// application may turn it off (`SLERPSCOPE_MSAA=1`).
+    /// application may turn it off (`SLERPSCOPE_MSAA=1`). A plain option: it is read when a
+    /// [`crate::Renderer`] is made ([`Gpu::msaa_for`]), and a renderer keeps the sample count
+    /// it was made with, so setting it later changes only renderers made after.
     pub msaa: bool,
 }
 
@@ -242,6 +248,31 @@ impl Gpu {
                 })
             }
         }
+    }
+
+    /// The instance the adapter was found on.
+    pub fn instance(&self) -> &wgpu::Instance {
+        &self.instance
+    }
+
+    /// The adapter the device was opened on.
+    pub fn adapter(&self) -> &wgpu::Adapter {
+        &self.adapter
+    }
+
+    /// The device (its uncaptured errors are kept for [`Gpu::check`]).
+    pub fn device(&self) -> &wgpu::Device {
+        &self.device
+    }
+
+    /// The device's queue.
+    pub fn queue(&self) -> &wgpu::Queue {
+        &self.queue
+    }
+
+    /// The adapter's name, backend and driver.
+    pub fn info(&self) -> &wgpu::AdapterInfo {
+        &self.info
     }
 
     /// `name (backend)`.

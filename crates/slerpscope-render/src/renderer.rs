@@ -156,7 +156,7 @@ struct PipelineSpec<'a> {
 impl Renderer {
     /// Builds the pipelines for `format` (the offscreen format, or a window surface's).
     pub fn new(gpu: &Gpu, format: wgpu::TextureFormat) -> Renderer {
-        let device = &gpu.device;
+        let device = gpu.device();
         let samples = gpu.msaa_for(format);
         let module = device.create_shader_module(wgpu::ShaderModuleDescriptor {
             label: Some("scene.wgsl"),
@@ -334,7 +334,7 @@ impl Renderer {
         mesh: Option<&Mesh>,
         points: Option<&CurveSource>,
     ) -> Option<Item> {
-        let device = &gpu.device;
+        let device = gpu.device();
         let uniform = device.create_buffer_init(&wgpu::util::BufferInitDescriptor {
             label: Some("draw"),
             contents: bytemuck::bytes_of(&draw),
@@ -418,13 +418,13 @@ impl Renderer {
 
     /// Uploads a draw list.
     pub fn upload(&self, gpu: &Gpu, list: &DrawList, background: Color) -> GpuScene {
-        let globals = gpu.device.create_buffer(&wgpu::BufferDescriptor {
+        let globals = gpu.device().create_buffer(&wgpu::BufferDescriptor {
             label: Some("globals"),
             size: std::mem::size_of::<Globals>() as u64,
             usage: wgpu::BufferUsages::UNIFORM | wgpu::BufferUsages::COPY_DST,
             mapped_at_creation: false,
         });
-        let globals_bind = gpu.device.create_bind_group(&wgpu::BindGroupDescriptor {
+        let globals_bind = gpu.device().create_bind_group(&wgpu::BindGroupDescriptor {
             label: Some("globals"),
             layout: &self.globals_layout,
             entries: &[wgpu::BindGroupEntry {
@@ -606,7 +606,7 @@ impl Renderer {
                 };
             }
         }
-        gpu.queue
+        gpu.queue()
             .write_buffer(&scene.globals, 0, bytemuck::bytes_of(&g));
         let bg = scene.background.linear();
         let mut pass = encoder.begin_render_pass(&wgpu::RenderPassDescriptor {
@@ -728,7 +728,7 @@ impl Offscreen {
             depth_or_array_layers: 1,
         };
         let tex = |samples: u32, format: wgpu::TextureFormat, usage: wgpu::TextureUsages| {
-            gpu.device.create_texture(&wgpu::TextureDescriptor {
+            gpu.device().create_texture(&wgpu::TextureDescriptor {
                 label: Some("offscreen"),
                 size,
                 mip_level_count: 1,
@@ -760,7 +760,7 @@ impl Offscreen {
         let depth = tex(s, DEPTH_FORMAT, wgpu::TextureUsages::RENDER_ATTACHMENT);
         let padded_row = (width * 4).div_ceil(wgpu::COPY_BYTES_PER_ROW_ALIGNMENT)
             * wgpu::COPY_BYTES_PER_ROW_ALIGNMENT;
-        let readback = gpu.device.create_buffer(&wgpu::BufferDescriptor {
+        let readback = gpu.device().create_buffer(&wgpu::BufferDescriptor {
             label: Some("readback"),
             size: padded_row as u64 * height as u64,
             usage: wgpu::BufferUsages::MAP_READ | wgpu::BufferUsages::COPY_DST,
@@ -808,7 +808,7 @@ impl Offscreen {
             .as_ref()
             .map(|t| t.create_view(&Default::default()));
         let dv = self.depth.create_view(&Default::default());
-        let mut enc = gpu.device.create_command_encoder(&Default::default());
+        let mut enc = gpu.device().create_command_encoder(&Default::default());
         renderer.encode(
             gpu,
             &mut enc,
@@ -837,14 +837,14 @@ impl Offscreen {
                 depth_or_array_layers: 1,
             },
         );
-        let idx = gpu.queue.submit(Some(enc.finish()));
+        let idx = gpu.queue().submit(Some(enc.finish()));
         let (tx, rx) = std::sync::mpsc::channel();
         self.readback
             .slice(..)
             .map_async(wgpu::MapMode::Read, move |r| {
                 let _ = tx.send(r);
             });
-        let _ = gpu.device.poll(wgpu::PollType::Wait {
+        let _ = gpu.device().poll(wgpu::PollType::Wait {
             submission_index: Some(idx),
             timeout: None,
         });
