@@ -29,6 +29,9 @@ pub enum PaintError {
     /// The plot under the picture could not be drawn.
     #[error(transparent)]
     Plot(#[from] PlotError),
+    /// The pixels could not be encoded as PNG ([`png_bytes`]).
+    #[error("cannot encode the PNG: {0}")]
+    Png(image::ImageError),
 }
 
 impl From<GpuError> for PaintError {
@@ -230,11 +233,14 @@ pub fn wrap(text: &str, size: f32, max: f32) -> Vec<String> {
 }
 
 /// Encodes RGBA8 pixels as PNG.
-pub fn png_bytes(px: &[u8], w: u32, h: u32) -> Result<Vec<u8>, String> {
+///
+/// # Errors
+/// [`PaintError::Png`]: the encoder refused the pixels (fewer than `w × h × 4` bytes).
+pub fn png_bytes(px: &[u8], w: u32, h: u32) -> Result<Vec<u8>, PaintError> {
     let mut out = Vec::new();
     image::codecs::png::PngEncoder::new(&mut out)
         .write_image_rgba(px, w, h)
-        .map_err(|e| format!("cannot encode the PNG: {e}"))?;
+        .map_err(PaintError::Png)?;
     Ok(out)
 }
 
