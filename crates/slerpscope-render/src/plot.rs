@@ -200,3 +200,31 @@ impl Plot {
         Ok(out)
     }
 }
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn a_plot_too_large_is_refused_with_its_size() {
+        let p = Plot {
+            title: String::new(),
+            x_label: String::new(),
+            y_label: String::new(),
+            series: Vec::new(),
+            keys: Vec::new(),
+            size: (9000, 9000),
+        };
+        let e = p.rgba().unwrap_err();
+        let want = crate::limits::picture(9000, 9000).unwrap_err();
+        assert_eq!(
+            e,
+            PlotError::Size {
+                width: 9000,
+                height: 9000,
+                error: want,
+            }
+        );
+        assert_eq!(e.to_string(), want.message("the plot of 9000x9000"));
+    }
+}

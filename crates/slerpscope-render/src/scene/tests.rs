@@ -198,3 +198,48 @@ fn a_fitted_camera_sees_the_whole_box() {
     .unwrap();
     assert!(matches!(cam.projection, Projection::Orthographic { height } if height > 3.0));
 }
+
+#[test]
+fn limits_are_refused_with_the_typed_error_in_the_scene_s_words() {
+    use crate::limits;
+    let e = validate(&parse(&format!("size = [12000, 12000]\n{ARC}")).unwrap()).unwrap_err();
+    let want = limits::picture(12000, 12000).unwrap_err();
+    assert_eq!(e.key(), Some("size"));
+    assert_eq!(
+        e.kind(),
+        &SceneErrorKind::Limit {
+            subject: Some("size = [12000, 12000]".into()),
+            error: want,
+        }
+    );
+    assert_eq!(
+        e.to_string(),
+        format!("size: {}", want.message("size = [12000, 12000]"))
+    );
+    let e = validate(&parse("size = [8000, 8000]\n[plot]\n").unwrap()).unwrap_err();
+    let want = limits::picture(8000, 8000 + 3600).unwrap_err();
+    assert_eq!(
+        e.to_string(),
+        format!(
+            "plot.height: {}",
+            want.message("size = [8000, 8000] with its plot")
+        )
+    );
+    let e = validate(&parse(&format!("{ARC}samples = 5000000\n")).unwrap()).unwrap_err();
+    let want = limits::samples(5_000_001).unwrap_err();
+    assert_eq!(
+        e.to_string(),
+        format!(
+            "curve[0].samples: {}",
+            want.message("samples = 5000000 with 2 keys")
+        )
+    );
+    let two = format!("{ARC}samples = 3000000\n{ARC}samples = 3000000\n");
+    let e = validate(&parse(&two).unwrap()).unwrap_err();
+    let want = limits::samples(6_000_002).unwrap_err();
+    assert_eq!(e.key(), None);
+    assert_eq!(
+        e.to_string(),
+        want.message("the curves and polylines of the scene together")
+    );
+}
