@@ -625,12 +625,15 @@ fn squad_panels(
 #[derive(Debug, thiserror::Error)]
 #[non_exhaustive]
 pub enum FigureError {
-    /// The scene of a plot's panel does not build.
+    /// The scene of a plot's panel does not build (boxed: a scene error is large).
     #[error(transparent)]
-    Scene(#[from] SceneError),
+    Scene(Box<SceneError>),
     /// The scene of the 3-D panel `id` does not build: `figure {id}: {error}`.
     #[error("figure {id}: {error}")]
-    Panel { id: &'static str, error: SceneError },
+    Panel {
+        id: &'static str,
+        error: Box<SceneError>,
+    },
     /// A curve of a figure could not be built or sampled (the chapter-4 projection planes).
     #[error(transparent)]
     Curve(#[from] slerpscope_core::Error),
@@ -640,6 +643,12 @@ pub enum FigureError {
     /// A plot could not be drawn.
     #[error(transparent)]
     Plot(#[from] super::plot::PlotError),
+}
+
+impl From<SceneError> for FigureError {
+    fn from(e: SceneError) -> FigureError {
+        FigureError::Scene(Box::new(e))
+    }
 }
 
 impl From<FigureError> for String {
@@ -869,9 +878,9 @@ pub fn render_panel(
         PanelKind::Scene(s) => {
             let mut s = (**s).clone();
             s.size = Some([size, size]);
-            let b = scene::build(&s).map_err(|error| FigureError::Panel {
+            let b = scene::build(&s).map_err(|e| FigureError::Panel {
                 id: panel.id,
-                error,
+                error: Box::new(e),
             })?;
             Ok((painter.paint(&b)?, size, size))
         }
