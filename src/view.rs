@@ -211,8 +211,8 @@ fn targets(
             view_formats: &[],
         })
     };
-    let color = (r.samples > 1).then(|| tex(config.format, r.samples));
-    (color, tex(wgpu::TextureFormat::Depth32Float, r.samples))
+    let color = (r.samples() > 1).then(|| tex(config.format, r.samples()));
+    (color, tex(wgpu::TextureFormat::Depth32Float, r.samples()))
 }
 
 /// The viewer.

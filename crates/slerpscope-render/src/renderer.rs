@@ -118,10 +118,12 @@ impl GpuScene {
     }
 }
 
-/// Pipelines for one colour format and sample count.
+/// Pipelines for one colour format and sample count (fixed when it is made: the pipelines
+/// are built for them, so they are read through [`Renderer::format`] and
+/// [`Renderer::samples`]).
 pub struct Renderer {
-    pub format: wgpu::TextureFormat,
-    pub samples: u32,
+    format: wgpu::TextureFormat,
+    samples: u32,
     globals_layout: wgpu::BindGroupLayout,
     draw_layout: wgpu::BindGroupLayout,
     mesh: wgpu::RenderPipeline,
@@ -154,6 +156,16 @@ struct PipelineSpec<'a> {
 }
 
 impl Renderer {
+    /// The colour format the pipelines draw into.
+    pub fn format(&self) -> wgpu::TextureFormat {
+        self.format
+    }
+
+    /// The MSAA sample count the pipelines were built for (1 or 4, see [`Gpu::msaa_for`]).
+    pub fn samples(&self) -> u32 {
+        self.samples
+    }
+
     /// Builds the pipelines for `format` (the offscreen format, or a window surface's).
     pub fn new(gpu: &Gpu, format: wgpu::TextureFormat) -> Renderer {
         let device = gpu.device();
