@@ -631,7 +631,7 @@ fn paint(
         };
         let w = u32::try_from(w).ok().filter(|&w| w > 0).ok_or_else(bad)?;
         let h = u32::try_from(h).ok().filter(|&h| h > 0).ok_or_else(bad)?;
-        limits::check_picture(&format!("size {w}x{h}"), w, h).map_err(value_error)?;
+        limits::picture(w, h).map_err(|e| value_error(e.message(&format!("size {w}x{h}"))))?;
         file.size = Some([w, h]);
     }
     // the GPU evaluates the curves unless the scene says otherwise, as on the command line
