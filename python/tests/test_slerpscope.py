@@ -439,3 +439,18 @@ def test_the_same_numbers_as_the_command_line(space, method, variant, keys, extr
         space, method, keys, samples=7, variant=variant, reparam="--reparam" in extra, normalize="--normalize" in extra
     )
     assert np.array_equal(rows[:, 0], t) and np.array_equal(rows[:, 1:], pts)
+
+
+@pytest.mark.parametrize("metric", ["euclidean", "intrinsic"])
+def test_the_same_velocity_as_the_command_line(metric):
+    exe = cli_binary()
+    if exe is None:
+        pytest.skip("no slerpscope binary built (cargo build)")
+    keys = [[1, 0, 0], [1.5, 1.1, 0.2], [2, 0, 1.7]]
+    args = ["velocity", "--space", "hyperbolic", "--method", "squad", "--metric", metric, "--samples", "9", "--normalize"]
+    for k in keys:
+        args += ["--key", ",".join(repr(float(c)) for c in k)]
+    r = subprocess.run([exe, *args], capture_output=True, text=True, timeout=60, check=True)
+    rows = np.array([[float(v) for v in line.split(",")] for line in r.stdout.splitlines()[1:]])
+    t, v = slerpscope.velocity("hyperbolic", "squad", keys, samples=9, metric=metric, normalize=True)
+    assert np.array_equal(rows[:, 0], t) and np.array_equal(rows[:, 1], v)
