@@ -19,18 +19,17 @@ pub use crate::shaders::eval::{
     space_code, ArcGpu, BlockGpu, CurveGpu, SegmentGpu, SpanGpu, BLOCK, MAX_DELTA, SOURCE,
 };
 pub use crate::tables::{
-    gpu_range_error, EvalCurve, RangeError, Tables, GPU_MINKOWSKI_LIMIT, GPU_MINKOWSKI_SQUAD_LIMIT,
+    gpu_range_error, EvalCurve, RangeError, TableError, Tables, GPU_MINKOWSKI_LIMIT,
+    GPU_MINKOWSKI_SQUAD_LIMIT,
 };
 
 /// Why the GPU could not evaluate curves.
 #[derive(Debug, thiserror::Error)]
 pub enum EvalError {
-    /// A curve beyond the range of the f32 error bound.
+    /// The curves' tables could not be built: a curve beyond the range of the f32 error
+    /// bound, or a plan that does not fit its curve.
     #[error(transparent)]
-    Range(#[from] RangeError),
-    /// A sample plan with `plan` segments for a curve of `curve` segments.
-    #[error("the plan has {plan} segments but the curve {curve}")]
-    PlanMismatch { plan: usize, curve: usize },
+    Table(#[from] TableError),
     /// Drawing `samples` points would hold `need` bytes of GPU memory, more than
     /// [`MAX_POINT_BYTES`].
     #[error(
@@ -224,7 +223,7 @@ impl Evaluator {
         curves: &[EvalCurve],
         mut sink: impl FnMut(u64, &[[f32; 4]]) -> Result<(), E>,
     ) -> Result<(), E> {
-        let t = Tables::new(curves)?;
+        let t = Tables::new(curves).map_err(EvalError::from)?;
         let chunk = Self::chunk_samples(gpu, Output::Coords).max(1);
         let cap = chunk.min(t.total.max(1));
         let out = gpu.device().create_buffer(&wgpu::BufferDescriptor {

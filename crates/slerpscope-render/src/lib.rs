@@ -22,6 +22,7 @@ pub mod models;
 pub mod orbit;
 pub mod picture;
 pub mod plot;
+mod render_error;
 pub mod renderer;
 pub mod scene;
 pub mod shaders;

@@ -6,7 +6,6 @@
 //! Per segment the arc's `q₀`, `u`, step angle `θ/n` and `1/sin θ` are rounded to f32 once; a
 //! block is shortened so that its last sample lies within [`MAX_DELTA`] of its seed.
 
-use crate::eval::EvalError;
 use crate::shaders::eval::{
     eval_sample, space_code, ArcGpu, BlockGpu, CurveGpu, SegmentGpu, SpanGpu, BLOCK, MAX_DELTA,
 };
@@ -73,6 +72,17 @@ pub const GPU_MINKOWSKI_LIMIT: f64 = 10.5;
 /// and inner quadrangle points: cosh 1.5 ≈ 2.35. (Measured for MSquad on H₀² with keys up to
 /// distance d: 5e-7 at d = 1, 3e-5 at 2, 0.1 at 4 — the error grows like e^{4d}.)
 pub const GPU_MINKOWSKI_SQUAD_LIMIT: f64 = 2.4;
+
+/// Why the tables of a set of curves could not be built.
+#[derive(Debug, thiserror::Error)]
+pub enum TableError {
+    /// A curve beyond the range of the f32 error bound.
+    #[error(transparent)]
+    Range(#[from] RangeError),
+    /// A sample plan with `plan` segments for a curve of `curve` segments.
+    #[error("the plan has {plan} segments but the curve {curve}")]
+    PlanMismatch { plan: usize, curve: usize },
+}
 
 /// A curve beyond the range where the GPU keeps its f32 error bound: its space, the limit on
 /// the coordinates of its points ([`GPU_MINKOWSKI_LIMIT`] or [`GPU_MINKOWSKI_SQUAD_LIMIT`])
@@ -192,14 +202,14 @@ impl Tables {
     /// Builds the tables for `curves`.
     ///
     /// # Errors
-    /// A curve beyond the GPU's range ([`EvalError::Range`], see [`gpu_range_error`]), or a
-    /// plan whose segments are not the curve's ([`EvalError::PlanMismatch`]).
-    pub fn new(curves: &[EvalCurve]) -> Result<Tables, EvalError> {
+    /// A curve beyond the GPU's range ([`TableError::Range`], see [`gpu_range_error`]), or a
+    /// plan whose segments are not the curve's ([`TableError::PlanMismatch`]).
+    pub fn new(curves: &[EvalCurve]) -> Result<Tables, TableError> {
         let mut t = Tables::default();
         for (ci, ec) in curves.iter().enumerate() {
             let space = ec.curve.space();
             if let Some(why) = gpu_range_error(ec.curve) {
-                return Err(EvalError::Range(why));
+                return Err(TableError::Range(why));
             }
             let p = parts(ec.curve);
             let method = match p {
@@ -234,7 +244,7 @@ impl Tables {
             let start = t.total;
             let m = ec.plan.counts().len();
             if m != ec.curve.segment_count() {
-                return Err(EvalError::PlanMismatch {
+                return Err(TableError::PlanMismatch {
                     plan: m,
                     curve: ec.curve.segment_count(),
                 });

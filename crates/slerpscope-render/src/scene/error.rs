@@ -117,7 +117,7 @@ impl SceneError {
     /// The same error with the line of its key in the scene `text`, if the key is there.
     pub fn locate(mut self, text: &str) -> Self {
         if let Some(k) = &self.key {
-            self.line = super::source::line_of(text, k);
+            self.line = super::lines::line_of(text, k);
         }
         self
     }

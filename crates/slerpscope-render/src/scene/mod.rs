@@ -36,6 +36,7 @@ mod curves;
 mod decorations;
 mod error;
 mod fit;
+mod lines;
 mod models;
 mod plots;
 mod source;
@@ -50,8 +51,9 @@ pub use curves::{
 };
 pub use error::{in_scene_words, SceneError, SceneErrorKind};
 pub use fit::fit_distance;
+pub use lines::{line_of, with_line};
 pub use models::{build_model, model_matrix, BuiltModel};
-pub use source::{line_of, parse, with_line};
+pub use source::parse;
 pub use spec::{
     ArrowSpec, AxesSpec, Backend, CameraSpec, ColorBy, CurveSpec, LightSpec, Metric, ModelKind,
     ModelSpec, PlotSpec, PointSpec, PolylineSpec, ProjectionKind, SceneFile, Style, SurfaceKind,
