@@ -350,7 +350,10 @@ fn flag_names(e: &str) -> String {
 
 /// The `--backend` of `render`/`animate`, if given.
 fn backend_flag(b: &Option<String>) -> Result<Option<Backend>, String> {
-    b.as_deref().map(str::parse).transpose()
+    b.as_deref()
+        .map(str::parse::<Backend>)
+        .transpose()
+        .map_err(|e| e.to_string())
 }
 
 /// Checks `--size` (the picture's pixels) before anything is allocated.

@@ -91,12 +91,15 @@ pub enum Error {
         t: f64,
         space: crate::Space,
         point: crate::Coords,
-        reason: String,
+        reason: crate::SampleProblem,
     },
     /// Squad's inner quadrangle point `s_index` is not a valid point; `reason` continues the
     /// sentence.
     #[error("the inner quadrangle point s_{index} {reason}")]
-    InnerPoint { index: usize, reason: String },
+    InnerPoint {
+        index: usize,
+        reason: crate::SampleProblem,
+    },
     /// No geodesic joins the inner quadrangle points `s_first` and `s_second`.
     #[error("the inner quadrangle points s_{first} and s_{second} {reason}")]
     InnerPair {

@@ -71,7 +71,9 @@ pub use request::{BuiltRequest, CurveRequest};
 pub use rotation::{slerp, slerp_f32, slerp_samples, slerp_variant, try_slerp, SquadCurve};
 pub use sampling::{check_samples, key_lengths, sample, sample_chunked, SamplePlan, MAX_SAMPLES};
 pub use slerp::{eval_arc, fix_signs, sample_arc, Variant, RESEED_BLOCK};
-pub use space::{format_coords, Coords, KeyProblem, Point, Space, KEY_TOLERANCE, MINKOWSKI_LIMIT};
+pub use space::{
+    format_coords, Coords, KeyProblem, Point, SampleProblem, Space, KEY_TOLERANCE, MINKOWSKI_LIMIT,
+};
 pub use split::{Polar, SplitQuaternion};
 pub use squad::{inner_quadrangle_points, Squad};
 pub use velocity::{angular_velocity, Metric};

@@ -336,19 +336,18 @@ impl Space {
     /// spaces within [`MINKOWSKI_LIMIT`].
     ///
     /// # Errors
-    /// The reason when it is not, continuing the sentence "its point (…) …".
-    pub fn check_sample(self, p: &Coords) -> std::result::Result<(), String> {
+    /// A [`SampleProblem`] naming the value that fails; its text continues the sentence
+    /// "its point (…) …".
+    pub fn check_sample(self, p: &Coords) -> std::result::Result<(), SampleProblem> {
         if let Some(v) = p.iter().find(|v| !v.is_finite()) {
-            return Err(format!("has a non-finite coordinate ({})", fmt_num(*v)));
+            return Err(SampleProblem::NotFinite { value: *v });
         }
         let big = p.iter().fold(0.0f64, |m, v| m.max(v.abs()));
         if self.is_minkowski() && big > MINKOWSKI_LIMIT {
-            return Err(format!(
-                "has a coordinate of {}, beyond the supported {} ({})",
-                fmt_num(big),
-                fmt_num(MINKOWSKI_LIMIT),
-                self.limit_meaning()
-            ));
+            return Err(SampleProblem::TooFar {
+                space: self,
+                coordinate: big,
+            });
         }
         let h = |a: f64, b: f64| (a * a + b * b).sqrt();
         let ok = match self {
@@ -360,12 +359,10 @@ impl Space {
         if ok {
             Ok(())
         } else {
-            Err(format!(
-                "is not {} to f64 precision ({} = {})",
-                self.describe(),
-                self.quadric_lhs(),
-                fmt_num(self.form(p, p))
-            ))
+            Err(SampleProblem::WrongSide {
+                space: self,
+                form: self.form(p, p),
+            })
         }
     }
 
@@ -626,6 +623,21 @@ impl Point {
     pub fn components(&self) -> &[f64] {
         &self.coords[4 - self.space.dim()..]
     }
+}
+
+/// Why a computed point is not a valid point of its space ([`Space::check_sample`]); the text
+/// continues the sentence "its point (…) …".
+#[derive(Clone, Copy, Debug, PartialEq, thiserror::Error)]
+pub enum SampleProblem {
+    /// A coordinate is NaN or infinite.
+    #[error("has a non-finite coordinate ({})", fmt_num(*.value))]
+    NotFinite { value: f64 },
+    /// A coordinate beyond [`MINKOWSKI_LIMIT`] on a Minkowski space.
+    #[error("has a coordinate of {}, beyond the supported {} ({})", fmt_num(*.coordinate), fmt_num(MINKOWSKI_LIMIT), .space.limit_meaning())]
+    TooFar { space: Space, coordinate: f64 },
+    /// On the wrong side of the light cone (or zero), as f64 sees it; `form` is ⟨p,p⟩.
+    #[error("is not {} to f64 precision ({} = {})", .space.describe(), .space.quadric_lhs(), fmt_num(*.form))]
+    WrongSide { space: Space, form: f64 },
 }
 
 #[cfg(test)]

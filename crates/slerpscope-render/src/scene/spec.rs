@@ -10,6 +10,18 @@ use slerpscope_core::{CurveRequest, Method, Space, Variant};
 use std::fmt;
 use std::str::FromStr;
 
+/// A word of the scene file that is not one of its enum's names.
+#[derive(Clone, Debug, PartialEq, Eq, thiserror::Error)]
+#[error("'{value}' is not a {what}; expected {expected}")]
+pub struct UnknownWord {
+    /// The word as written.
+    pub value: String,
+    /// What the word names (`style`, `surface`, …).
+    pub what: &'static str,
+    /// The names it may take, in words.
+    pub expected: &'static str,
+}
+
 /// An enum of the scene file's words, each variant with its one name; deserialised from its
 /// name (`'{value}' is not a {what}; expected {names}` otherwise).
 macro_rules! words {
@@ -41,21 +53,25 @@ macro_rules! words {
         }
 
         impl FromStr for $name {
-            type Err = String;
+            type Err = UnknownWord;
 
-            fn from_str(s: &str) -> Result<Self, String> {
+            fn from_str(s: &str) -> Result<Self, UnknownWord> {
                 Self::ALL
                     .iter()
                     .copied()
                     .find(|v| v.name() == s)
-                    .ok_or_else(|| format!("'{s}' is not a {}; expected {}", $what, $expected))
+                    .ok_or_else(|| UnknownWord {
+                        value: s.to_string(),
+                        what: $what,
+                        expected: $expected,
+                    })
             }
         }
 
         impl TryFrom<String> for $name {
-            type Error = String;
+            type Error = UnknownWord;
 
-            fn try_from(s: String) -> Result<Self, String> {
+            fn try_from(s: String) -> Result<Self, UnknownWord> {
                 s.parse()
             }
         }
