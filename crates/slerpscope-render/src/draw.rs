@@ -59,6 +59,29 @@ impl CurveSource {
     }
 }
 
+/// The exact shape of a surface of a [`DrawList`]: the quadric (or plane) its mesh samples,
+/// with the patch drawn.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub enum SurfaceShape {
+    /// The unit sphere S², `x² + y² + z² = 1`.
+    Sphere,
+    /// H₀², `−x² + y² + z² = −1`, the upper sheet `1 ≤ x ≤ height` (and the lower one with
+    /// `lower`).
+    Hyperbolic { height: f64, lower: bool },
+    /// S₁², `−x² + y² + z² = 1`, `|x| ≤ height`.
+    Lorentzian { height: f64 },
+    /// The light cone `−x² + y² + z² = 0`, `|x| ≤ height`.
+    LightCone { height: f64 },
+    /// The square `center + u·s + v·t`, `|s|, |t| ≤ half`, grid lines every `step`.
+    Plane {
+        center: DVec3,
+        u: DVec3,
+        v: DVec3,
+        half: f64,
+        step: f64,
+    },
+}
+
 /// Everything a picture contains, in world coordinates.
 #[derive(Clone, Debug, Default)]
 pub struct DrawList {
@@ -66,6 +89,9 @@ pub struct DrawList {
     pub meshes: Vec<Mesh>,
     /// Surfaces: colour with opacity, optional grid colour (with its opacity).
     pub surfaces: Vec<(Mesh, Color, Option<Color>)>,
+    /// The analytic shape of each surface, in the order of `surfaces` (what the vector
+    /// renderer, `svg.rs`, computes visibility and outlines from; the GPU draws the meshes).
+    pub shapes: Vec<SurfaceShape>,
     /// Curves as lit tubes: points, radius, sides, a uniform colour (else per point).
     pub tubes: Vec<(CurveSource, f32, u32, Option<Color>)>,
     /// Curves as thin lines: points, uniform colour (else per point).

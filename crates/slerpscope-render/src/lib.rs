@@ -26,6 +26,7 @@ mod render_error;
 pub mod renderer;
 pub mod scene;
 pub mod shaders;
+pub mod svg;
 mod tables;
 pub mod text;
 
@@ -35,7 +36,7 @@ pub use shaders::scene as scene_shader;
 
 pub use camera::{Camera, Projection};
 pub use color::Color;
-pub use draw::{CurveSource, DrawList, GpuJob};
+pub use draw::{CurveSource, DrawList, GpuJob, SurfaceShape};
 pub use eval::EvalError;
 pub use gpu::{Api, Gpu, GpuError};
 pub use limits::{InputError, LimitError};

@@ -5,6 +5,7 @@ use super::spec::{SurfaceKind, SurfaceSpec};
 use super::validate::{bad, fmt32};
 use super::{color_or, Parts, SceneError};
 use crate::color::Color;
+use crate::draw::SurfaceShape;
 use crate::mesh;
 use glam::DVec3;
 
@@ -65,6 +66,14 @@ pub(super) fn add(parts: &mut Parts, i: usize, s: &SurfaceSpec) -> Result<(), Sc
         ));
     }
     parts.minkowski |= s.kind.is_minkowski();
+    let lower = s.lower_sheet.unwrap_or(false);
+    let mut shape = match s.kind {
+        SurfaceKind::Sphere => SurfaceShape::Sphere,
+        SurfaceKind::Hyperbolic => SurfaceShape::Hyperbolic { height, lower },
+        SurfaceKind::Lorentzian => SurfaceShape::Lorentzian { height },
+        SurfaceKind::LightCone => SurfaceShape::LightCone { height },
+        SurfaceKind::Plane => SurfaceShape::Sphere, // set below, with its checked directions
+    };
     let mesh = match s.kind {
         SurfaceKind::Sphere => mesh::sphere_surface(color),
         SurfaceKind::Hyperbolic => {
@@ -78,7 +87,7 @@ pub(super) fn add(parts: &mut Parts, i: usize, s: &SurfaceSpec) -> Result<(), Sc
                 ));
             }
             let mut m = mesh::hyperbolic_surface(height, false, color);
-            if s.lower_sheet.unwrap_or(false) {
+            if lower {
                 m.append(&mesh::hyperbolic_surface(height, true, color));
             }
             m
@@ -92,7 +101,15 @@ pub(super) fn add(parts: &mut Parts, i: usize, s: &SurfaceSpec) -> Result<(), Sc
             if u == DVec3::ZERO || v == DVec3::ZERO || u.cross(v).length() < 1e-9 {
                 return Err(bad(&key("u"), "u and v must be two independent directions"));
             }
-            mesh::plane(c, u, v, s.half.unwrap_or(1.5), s.step.unwrap_or(0.5), color)
+            let (half, step) = (s.half.unwrap_or(1.5), s.step.unwrap_or(0.5));
+            shape = SurfaceShape::Plane {
+                center: c,
+                u,
+                v,
+                half,
+                step,
+            };
+            mesh::plane(c, u, v, half, step, color)
         }
     };
     let grid = if s.grid.unwrap_or(true) {
@@ -104,6 +121,7 @@ pub(super) fn add(parts: &mut Parts, i: usize, s: &SurfaceSpec) -> Result<(), Sc
     } else {
         None
     };
+    parts.list.shapes.push(shape);
     parts
         .list
         .surfaces
