@@ -111,8 +111,8 @@ pub struct RenderArgs {
     pub scene: Option<PathBuf>,
     #[command(flatten)]
     pub curve: OptCurveArgs,
-    /// The PNG to write (default: the scene's name with .png, or curve.png)
-    #[arg(long, short = 'o', value_name = "FILE.png")]
+    /// The picture to write: .png, or .svg for a vector figure (default: the scene's name with .png, or curve.png)
+    #[arg(long, short = 'o', value_name = "FILE.png|FILE.svg")]
     pub output: Option<PathBuf>,
     /// Picture size, WIDTHxHEIGHT (default: the scene's, or 1024x1024)
     #[arg(long, value_name = "WxH")]
@@ -250,6 +250,9 @@ pub struct FiguresArgs {
     /// Render only these panels (e.g. 2.8c); repeatable
     #[arg(long, value_name = "ID")]
     pub only: Vec<String>,
+    /// png (rendered on the GPU) or svg (vector figures drawn on the CPU)
+    #[arg(long, value_name = "FORMAT", default_value = "png", value_parser = ["png", "svg"])]
+    pub format: String,
 }
 
 /// Parses `WxH`.
@@ -383,11 +386,27 @@ pub fn run_render(a: &RenderArgs) -> Result<(), String> {
         )),
         None => PathBuf::from("curve.png"),
     });
-    check_extension(&out, &["png"])?;
+    let ext = check_extension(&out, &["png", "svg"])?;
     slerpscope::outfile::target(&out)?;
     let (mut file, given) = scene_from(&a.scene, &a.curve)?;
     if let Some((w, h)) = size {
         file.size = Some([w, h]);
+    }
+    if ext == "svg" {
+        // a vector figure is drawn on the CPU from curves sampled on the CPU
+        if backend_flag(&a.backend)? == Some(Backend::Gpu) {
+            return Err(format!(
+                "--backend gpu: the SVG '{}' is drawn from curves sampled on the CPU; leave --backend out",
+                out.display()
+            ));
+        }
+        file.backend = Some(Backend::Cpu);
+        let built = given.build(&file)?;
+        let svg = slerpscope::render::svg::scene_svg(&built)?;
+        return write_atomically(&Destination::File(out.clone()), |wr| {
+            wr.write_all(svg.as_bytes())
+                .map_err(|e| format!("cannot write '{}': {e}", out.display()))
+        });
     }
     // the GPU evaluates the curves unless the flag or the scene says otherwise
     file.backend = backend_flag(&a.backend)?
@@ -580,13 +599,16 @@ pub fn run_figures(a: &FiguresArgs) -> Result<(), String> {
         }
     }
     check_size_flag(&a.size.to_string(), (a.size, a.size))?;
-    let painter = painter()?;
-    let max = painter.gpu.max_texture_side();
-    if a.size > max {
-        return Err(format!(
-            "--size {} exceeds the adapter's texture limit of {max}",
-            a.size
-        ));
+    let svg = a.format == "svg";
+    let painter = if svg { None } else { Some(painter()?) };
+    if let Some(painter) = &painter {
+        let max = painter.gpu.max_texture_side();
+        if a.size > max {
+            return Err(format!(
+                "--size {} exceeds the adapter's texture limit of {max}",
+                a.size
+            ));
+        }
     }
     std::fs::create_dir_all(&a.out)
         .map_err(|e| format!("cannot create the directory '{}': {e}", a.out.display()))?;
@@ -610,7 +632,10 @@ pub fn run_figures(a: &FiguresArgs) -> Result<(), String> {
     };
     let mut notes = Vec::new();
     let mut note = |line: String| notes.push(line);
-    note(format!("rendering on {}", painter.gpu.describe()));
+    match &painter {
+        Some(painter) => note(format!("rendering on {}", painter.gpu.describe())),
+        None => note("drawing SVG figures on the CPU".to_string()),
+    }
     let start = Instant::now();
     let mut count = 0;
     for p in panels
@@ -618,17 +643,25 @@ pub fn run_figures(a: &FiguresArgs) -> Result<(), String> {
         .filter(|p| a.only.is_empty() || a.only.iter().any(|o| o == p.id))
     {
         let t = Instant::now();
-        let path = a.out.join(p.file_name());
+        let mut path = a.out.join(p.file_name());
+        if svg {
+            path.set_extension("svg");
+        }
         bar.set_message(p.id.to_string());
-        let done = figures::render_panel(&painter, p, a.size)
-            .map_err(String::from)
-            .and_then(|(px, w, h)| {
-                let png = picture::png_bytes(&px, w, h)?;
-                write_atomically(&Destination::File(path.clone()), |wr| {
-                    wr.write_all(&png)
-                        .map_err(|e| format!("cannot write '{}': {e}", path.display()))
-                })
-            });
+        let bytes = match &painter {
+            Some(painter) => figures::render_panel(painter, p, a.size)
+                .map_err(String::from)
+                .and_then(|(px, w, h)| Ok(picture::png_bytes(&px, w, h)?)),
+            None => figures::panel_svg(p, a.size)
+                .map(String::into_bytes)
+                .map_err(String::from),
+        };
+        let done = bytes.and_then(|bytes| {
+            write_atomically(&Destination::File(path.clone()), |wr| {
+                wr.write_all(&bytes)
+                    .map_err(|e| format!("cannot write '{}': {e}", path.display()))
+            })
+        });
         done.map_err(|e| {
             bar.finish_and_clear();
             format!(

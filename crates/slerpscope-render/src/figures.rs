@@ -643,6 +643,9 @@ pub enum FigureError {
     /// A plot could not be drawn.
     #[error(transparent)]
     Plot(#[from] super::plot::PlotError),
+    /// A 3-D panel could not be drawn as SVG.
+    #[error(transparent)]
+    Svg(#[from] super::svg::SvgError),
 }
 
 impl From<SceneError> for FigureError {
@@ -888,6 +891,32 @@ pub fn render_panel(
             let mut p = p.clone();
             p.size = (size, size * 7 / 10);
             Ok((p.rgba()?, p.size.0, p.size.1))
+        }
+    }
+}
+
+/// A panel at `size` as an SVG document: a 3-D panel drawn by [`super::svg::scene_svg`]
+/// from curves sampled on the CPU, a plot by plotters.
+///
+/// # Errors
+/// [`FigureError::Panel`]: the panel's scene does not build at `size`;
+/// [`FigureError::Svg`], [`FigureError::Plot`]: it cannot be drawn.
+pub fn panel_svg(panel: &Panel, size: u32) -> Result<String, FigureError> {
+    match &panel.kind {
+        PanelKind::Scene(s) => {
+            let mut s = (**s).clone();
+            s.size = Some([size, size]);
+            s.backend = Some(scene::Backend::Cpu);
+            let b = scene::build(&s).map_err(|e| FigureError::Panel {
+                id: panel.id,
+                error: Box::new(e),
+            })?;
+            Ok(super::svg::scene_svg(&b)?)
+        }
+        PanelKind::Plot(p) => {
+            let mut p = p.clone();
+            p.size = (size, size * 7 / 10);
+            Ok(p.svg()?)
         }
     }
 }

@@ -527,7 +527,13 @@ pub fn scene_svg(b: &Built) -> Result<String, SvgError> {
             let rp = doc.px_radius(c, r).max(1.0);
             let col = m.vertices[0].color;
             let dark = hex_linear(col.map(|v| v * 0.55));
-            let hid = is_hidden(c);
+            // hidden when its point nearest the eye is
+            let to_eye = if cam.is_orthographic() {
+                cam.eye - cam.target
+            } else {
+                cam.eye - c
+            };
+            let hid = is_hidden(c + to_eye.normalize_or_zero() * r);
             let layer = if hid { &mut doc.back } else { &mut doc.front };
             let _ = writeln!(
                 layer,
