@@ -41,18 +41,22 @@ impl From<SvgError> for String {
     }
 }
 
-/// Linear RGB (the draw list's vertex and curve colours) to 8-bit sRGB hex.
-fn hex_linear(c: [f32; 4]) -> String {
+/// Linear RGB (the draw list's vertex and curve colours) to sRGB.
+fn srgb(c: [f32; 4]) -> Color {
     let f = |v: f32| {
         let v = v.clamp(0.0, 1.0);
-        let s = if v <= 0.003_130_8 {
+        if v <= 0.003_130_8 {
             12.92 * v
         } else {
             1.055 * v.powf(1.0 / 2.4) - 0.055
-        };
-        (s * 255.0 + 0.5) as u8
+        }
     };
-    format!("#{:02x}{:02x}{:02x}", f(c[0]), f(c[1]), f(c[2]))
+    Color::rgb(f(c[0]), f(c[1]), f(c[2]))
+}
+
+/// Linear RGB to 8-bit sRGB hex.
+fn hex_linear(c: [f32; 4]) -> String {
+    hex(srgb(c))
 }
 
 /// An sRGB colour as hex.
@@ -416,6 +420,15 @@ pub fn scene_svg(b: &Built) -> Result<String, SvgError> {
     let cam = &b.camera;
     let shapes = &b.list.shapes;
     let is_hidden = |p: DVec3| hidden(shapes, cam, p);
+    // a tube or ball of radius r is hidden where its point nearest the eye is
+    let front_hidden = |p: DVec3, r: f64| {
+        let to_eye = if cam.is_orthographic() {
+            cam.eye - cam.target
+        } else {
+            cam.eye - p
+        };
+        hidden(shapes, cam, p + to_eye.normalize_or_zero() * r)
+    };
     let mut doc = Doc {
         camera: cam,
         w,
@@ -495,13 +508,20 @@ pub fn scene_svg(b: &Built) -> Result<String, SvgError> {
         let mut i = 0;
         while i + 1 < pos.len() {
             let j = (i + step).min(pos.len() - 1);
-            let stroke = match uniform {
-                Some(c) => hex(c),
-                None => hex_linear(pts[(i + j) / 2].color),
+            let color = match uniform {
+                Some(c) => c,
+                None => srgb(pts[(i + j) / 2].color),
             };
-            for r in split_runs(&pos[i..=j], &is_hidden) {
-                let op = if r.hidden { 0.55 } else { 1.0 };
-                doc.polyline(&r.points, r.hidden, &stroke, px, op);
+            let lift = width.unwrap_or(0.0);
+            for r in split_runs(&pos[i..=j], &|p| front_hidden(p, lift)) {
+                // hidden: faded towards the background (opaque, so that pieces do not overlap
+                // into beads)
+                let stroke = if r.hidden {
+                    hex(mix(color, b.background, 0.5))
+                } else {
+                    hex(color)
+                };
+                doc.polyline(&r.points, r.hidden, &stroke, px, 1.0);
             }
             i = j;
         }
@@ -525,21 +545,16 @@ pub fn scene_svg(b: &Built) -> Result<String, SvgError> {
                 continue;
             }
             let rp = doc.px_radius(c, r).max(1.0);
+            let sw = (0.18 * rp).clamp(0.5, 2.0);
             let col = m.vertices[0].color;
             let dark = hex_linear(col.map(|v| v * 0.55));
-            // hidden when its point nearest the eye is
-            let to_eye = if cam.is_orthographic() {
-                cam.eye - cam.target
-            } else {
-                cam.eye - c
-            };
-            let hid = is_hidden(c + to_eye.normalize_or_zero() * r);
+            let hid = front_hidden(c, r);
             let layer = if hid { &mut doc.back } else { &mut doc.front };
             let _ = writeln!(
                 layer,
-                "<circle cx=\"{x:.1}\" cy=\"{y:.1}\" r=\"{rp:.1}\" fill=\"{}\" stroke=\"{dark}\" stroke-width=\"{:.2}\"{}/>",
+                "<circle cx=\"{x:.1}\" cy=\"{y:.1}\" r=\"{:.1}\" fill=\"{}\" stroke=\"{dark}\" stroke-width=\"{sw:.2}\"{}/>",
+                (rp - 0.5 * sw).max(0.5),
                 hex_linear(col),
-                (0.18 * rp).clamp(0.5, 2.0),
                 if hid { " fill-opacity=\"0.6\"" } else { "" }
             );
         } else {
@@ -634,44 +649,54 @@ fn outline(doc: &Doc, s: &SurfaceShape) -> String {
         SurfaceShape::LightCone { .. } => (4, 96),
         _ => (16, 96),
     };
+    let at = |sheet: usize, i: usize, j: usize| {
+        doc.proj(shape_point(
+            s,
+            sheet,
+            i as f64 / na as f64,
+            j as f64 / nb as f64,
+        ))
+        .map(|(x, y, _)| (x, y))
+    };
     for sheet in 0..sheets(s) {
-        for i in 0..na {
-            for j in 0..nb {
-                let q = [(i, j), (i + 1, j), (i + 1, j + 1), (i, j + 1)].map(|(a, b)| {
-                    doc.proj(shape_point(
-                        s,
-                        sheet,
-                        a as f64 / na as f64,
-                        b as f64 / nb as f64,
-                    ))
-                });
-                let Some(q) = q.into_iter().collect::<Option<Vec<_>>>() else {
-                    continue;
-                };
+        for j in 0..nb {
+            // each column as strips of quads wound the same way on screen: a strip's
+            // boundary winds round each of its quads once (the shared edges cancel)
+            let sign = |i: usize| -> Option<f32> {
+                let q =
+                    [(i, j), (i + 1, j), (i + 1, j + 1), (i, j + 1)].map(|(a, b)| at(sheet, a, b));
+                let q: Vec<(f32, f32)> = q.into_iter().collect::<Option<_>>()?;
                 let area: f32 = (0..4)
                     .map(|k| {
                         let (a, b) = (q[k], q[(k + 1) % 4]);
                         a.0 * b.1 - b.0 * a.1
                     })
                     .sum();
-                if area.abs() < 1e-3 {
+                (area.abs() >= 1e-3).then_some(area.signum())
+            };
+            let signs: Vec<Option<f32>> = (0..na).map(sign).collect();
+            let mut i0 = 0;
+            while i0 < na {
+                let Some(sg) = signs[i0] else {
+                    i0 += 1;
                     continue;
-                }
-                let order: [usize; 4] = if area > 0.0 {
-                    [0, 1, 2, 3]
-                } else {
-                    [0, 3, 2, 1]
                 };
-                for (k, &o) in order.iter().enumerate() {
-                    let _ = write!(
-                        d,
-                        "{}{:.1},{:.1}",
-                        if k == 0 { "M" } else { "L" },
-                        q[o].0,
-                        q[o].1
-                    );
+                let mut i1 = i0 + 1;
+                while i1 < na && signs[i1] == Some(sg) {
+                    i1 += 1;
+                }
+                let mut ring: Vec<(usize, usize)> = (i0..=i1).map(|i| (i, j)).collect();
+                ring.extend((i0..=i1).rev().map(|i| (i, j + 1)));
+                if sg < 0.0 {
+                    ring.reverse();
+                }
+                for (k, &(a, b)) in ring.iter().enumerate() {
+                    if let Some((x, y)) = at(sheet, a, b) {
+                        let _ = write!(d, "{}{x:.1},{y:.1}", if k == 0 { "M" } else { "L" });
+                    }
                 }
                 d.push('Z');
+                i0 = i1;
             }
         }
     }
