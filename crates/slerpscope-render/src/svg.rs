@@ -452,11 +452,11 @@ pub fn scene_svg(b: &Built) -> Result<String, SvgError> {
     let mut defs = String::new();
     for (i, ((_, color, grid), shape)) in b.list.surfaces.iter().zip(shapes).enumerate() {
         let d = outline(&doc, shape);
-        let _ = write!(
+        let _ = writeln!(
             defs,
             "<radialGradient id=\"s{i}\" cx=\"0.42\" cy=\"0.38\" r=\"0.7\">\
 <stop offset=\"0\" stop-color=\"{}\"/><stop offset=\"0.75\" stop-color=\"{}\"/>\
-<stop offset=\"1\" stop-color=\"{}\"/></radialGradient>\n",
+<stop offset=\"1\" stop-color=\"{}\"/></radialGradient>",
             hex(mix(*color, Color::rgb(1.0, 1.0, 1.0), 0.45)),
             hex(*color),
             hex(mix(*color, Color::rgb(0.0, 0.0, 0.0), 0.25)),
@@ -788,6 +788,13 @@ fn triangles(
 fn text(out: &mut String, b: &Built) {
     let (w, h) = b.size;
     let size = (w.min(h) as f32 / 40.0).clamp(10.0, 30.0);
+    // the pictures' text is laid out at a pixel height (ascent − descent, ab_glyph's
+    // `PxScale`); SVG's font-size is the em
+    let em = {
+        use ab_glyph::Font;
+        let f = crate::text::font();
+        f.units_per_em().unwrap_or(2048.0) / f.height_unscaled()
+    };
     let ink = "#1a1a1f";
     let bg = hex(b.background);
     let font = "font-family=\"DejaVu Sans, Verdana, sans-serif\"";
@@ -800,9 +807,10 @@ fn text(out: &mut String, b: &Built) {
             if (0.0..=1.0).contains(&z) {
                 let _ = writeln!(
                     out,
-                    "<text x=\"{:.1}\" y=\"{:.1}\" font-size=\"{size:.1}\" {font} fill=\"{}\" {halo}>{}</text>",
+                    "<text x=\"{:.1}\" y=\"{:.1}\" font-size=\"{:.1}\" {font} fill=\"{}\" {halo}>{}</text>",
                     x + 0.5 * size,
                     y - 0.35 * size,
+                    size * em,
                     hex(l.color),
                     esc(&l.text)
                 );
@@ -827,13 +835,14 @@ fn text(out: &mut String, b: &Built) {
             let y = 8.0 + pad + (i as f32 + 0.75) * line;
             let _ = writeln!(
                 out,
-                "<rect x=\"{:.1}\" y=\"{:.1}\" width=\"{:.1}\" height=\"{:.1}\" fill=\"{}\"/>\n<text x=\"{:.1}\" y=\"{y:.1}\" font-size=\"{size:.1}\" {font} fill=\"{ink}\">{}</text>",
+                "<rect x=\"{:.1}\" y=\"{:.1}\" width=\"{:.1}\" height=\"{:.1}\" fill=\"{}\"/>\n<text x=\"{:.1}\" y=\"{y:.1}\" font-size=\"{:.1}\" {font} fill=\"{ink}\">{}</text>",
                 8.0 + pad,
                 y - 0.45 * size,
                 2.0 * size,
                 (0.3 * size).max(3.0),
                 hex(*c),
                 8.0 + pad + 2.6 * size,
+                size * em,
                 esc(t)
             );
         }
@@ -847,7 +856,7 @@ fn text(out: &mut String, b: &Built) {
                 out,
                 "<text x=\"{:.1}\" y=\"{y:.1}\" font-size=\"{:.1}\" {font} text-anchor=\"middle\" fill=\"{ink}\" {halo}>{}</text>",
                 0.5 * w as f32,
-                size * 1.05,
+                size * 1.05 * em,
                 esc(l)
             );
         }
