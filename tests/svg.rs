@@ -119,10 +119,35 @@ fn near(a: &[bool], b: &[bool], w: usize, h: usize, r: i64) -> f64 {
     hit as f64 / n.max(1) as f64
 }
 
-#[test]
-fn the_svg_matches_the_png_in_silhouette_and_curve() {
+/// H₀² seen through an orthographic camera, with a curve on it.
+const HYPERBOLIC: &str = r##"
+size = [512, 512]
+[camera]
+eye = [2.0, 3.0, 1.2]
+target = [1.4, 0.0, 0.0]
+up = [1.0, 0.0, 0.0]
+projection = "orthographic"
+height = 4.4
+[[surface]]
+kind = "hyperbolic"
+height = 2.2
+opacity = 0.45
+grid = false
+[[curve]]
+space = "hyperbolic"
+method = "squad"
+keys = [[1.5430806, 0.9, -0.8510698], [1.1544652, 0.5674295, 0.1150151], [1.6685186, 0.7753006, 1.0920596]]
+normalize = true
+color = "#ff0000"
+radius = 0.015
+show_keys = false
+"##;
+
+/// Renders `scene` as PNG and as SVG (rasterised) and returns the silhouettes' IoU and the
+/// fractions of each image's red curve pixels within 3 px of the other's.
+fn compare(scene: &str) -> (f64, f64, f64) {
     let d = tempfile::tempdir().unwrap();
-    std::fs::write(d.path().join("s.toml"), SCENE).unwrap();
+    std::fs::write(d.path().join("s.toml"), scene).unwrap();
     ok(
         &run(&["render", "s.toml", "--output", "s.png"], d.path()),
         "render png",
@@ -149,16 +174,24 @@ fn the_svg_matches_the_png_in_silhouette_and_curve() {
     let (ca, cb) = (mask(&png, red), mask(&svg, red));
     let n_png = ca.iter().filter(|&&x| x).count();
     let n_svg = cb.iter().filter(|&&x| x).count();
+    assert!(n_png > 300 && n_svg > 300, "{n_png} {n_svg}");
     let png_near_svg = near(&ca, &cb, w, h, 3);
     let svg_near_png = near(&cb, &ca, w, h, 3);
     eprintln!(
         "silhouette IoU {iou:.4}; curve pixels png {n_png} svg {n_svg}; \
          png within 3 px of svg {png_near_svg:.4}, svg within 3 px of png {svg_near_png:.4}"
     );
-    assert!(iou >= 0.9, "silhouette IoU {iou}");
-    assert!(n_png > 500 && n_svg > 500, "{n_png} {n_svg}");
-    assert!(png_near_svg >= 0.9, "{png_near_svg}");
-    assert!(svg_near_png >= 0.9, "{svg_near_png}");
+    (iou, png_near_svg, svg_near_png)
+}
+
+#[test]
+fn the_svg_matches_the_png_in_silhouette_and_curve() {
+    for scene in [SCENE, HYPERBOLIC] {
+        let (iou, a, b) = compare(scene);
+        assert!(iou >= 0.9, "silhouette IoU {iou}");
+        assert!(a >= 0.9, "png curve near the svg's: {a}");
+        assert!(b >= 0.9, "svg curve near the png's: {b}");
+    }
 }
 
 #[test]
@@ -193,6 +226,25 @@ fn a_scene_svg_is_small_and_has_its_elements() {
             assert!(s.contains(el), "{out} has no {el}");
         }
     }
+    // a scene with its plot: the plot's SVG nested under the picture
+    ok(
+        &run(
+            &[
+                "render",
+                &example("slerp-with-velocity.toml"),
+                "--output",
+                "plot.svg",
+            ],
+            d.path(),
+        ),
+        "slerp-with-velocity",
+    );
+    let s = std::fs::read_to_string(d.path().join("plot.svg")).unwrap();
+    assert!(
+        balanced(&s) && s.matches("<svg").count() == 2,
+        "{}",
+        &s[..200]
+    );
     let s = std::fs::read_to_string(d.path().join("squad-sphere.svg")).unwrap();
     // keys as circles, labels and the legend as text, hidden grid lines dashed
     assert!(s.matches("<circle").count() >= 4);

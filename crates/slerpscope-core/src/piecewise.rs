@@ -22,7 +22,8 @@ impl PiecewiseSlerp {
     /// Piecewise slerp through `keys` with `variant`.
     ///
     /// # Errors
-    /// [`Error::TooFewKeys`], [`Error::MixedSpaces`], and [`Error::KeyPair`] for a pair of
+    /// [`Error::TooFewKeys`](crate::Error::TooFewKeys), [`Error::MixedSpaces`](crate::Error::MixedSpaces), and
+    /// [`Error::KeyPair`](crate::Error::KeyPair) for a pair of
     /// keys that no geodesic joins (antipodal points of the sphere, de Sitter points with
     /// `⟨p,q⟩_L ≤ −1`).
     pub fn new(keys: &[Point], variant: Variant) -> Result<Self> {
