@@ -19,6 +19,8 @@ pub const RENDER_EXAMPLES: &str = "Examples:
   slerpscope render examples/squad-sphere.toml --output squad.png
   # straight from curve flags: MSquad on the hyperbolic sphere, 800×600
   slerpscope render --space hyperbolic --method squad --key 1,0,0 --key 1.5,1,0.5 --key 2,0,1.7320508075688772 --normalize --size 800x600 --output msquad.png
+  # a vector figure (SVG, drawn on the CPU)
+  slerpscope render examples/squad-sphere.toml --output squad.svg
   # the GL backend instead of Vulkan
   SLERPSCOPE_GPU=gl slerpscope render examples/squad-sphere.toml";
 
@@ -44,7 +46,8 @@ space to play/pause the model, arrow keys to step, +/- for speed, S for a screen
 
 pub const FIGURES_EXAMPLES: &str = "Examples:
   slerpscope figures                       # every panel of the thesis into screenshots/
-  slerpscope figures --out /tmp/figs --size 512 --only 2.8c --only 3.6f";
+  slerpscope figures --out /tmp/figs --size 512 --only 2.8c --only 3.6f
+  slerpscope figures --format svg --out /tmp/figs    # vector figures, drawn on the CPU";
 
 /// The curve flags, optional (a scene file can be given instead).
 #[derive(Args, Debug, Clone, Default)]
@@ -241,7 +244,7 @@ pub struct PlotArgs {
 
 #[derive(Args, Debug)]
 pub struct FiguresArgs {
-    /// The directory for the PNGs (created if missing)
+    /// The directory for the figures (created if missing)
     #[arg(long, value_name = "DIR", default_value = "screenshots")]
     pub out: PathBuf,
     /// Side of the square 3-D panels in pixels (plots are 10:7)
