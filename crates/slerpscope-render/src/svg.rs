@@ -5,7 +5,8 @@
 //! and the PNG of a scene agree in silhouette and curve positions. The surfaces are drawn
 //! from their analytic shapes ([`SurfaceShape`]): the outline as one filled path (the sphere
 //! from its circle of contact with the cone of sight, the other patches as the union of a
-//! coarse parametric grid of quads), their grid lines, and every curve split at the points
+//! coarse parametric grid: strips of quads wound the same way on screen, filled non-zero),
+//! their grid lines, and every curve split at the points
 //! where it passes behind a surface. Whether a point is hidden is decided exactly
 //! ([`hidden`]: the segment from the point to the eye is intersected with each quadric and
 //! the intersections kept inside the drawn patch). Hidden parts are drawn first, dashed and
