@@ -944,6 +944,23 @@ mod tests {
     }
 
     #[test]
+    fn a_curve_left_to_the_gpu_is_refused_and_a_cpu_one_drawn() {
+        let text = "[[surface]]\nkind = \"sphere\"\n[[curve]]\nspace = \"sphere\"\n\
+                    method = \"slerp\"\nkeys = [[1, 0, 0], [0, 1, 0]]\n";
+        let mut file = crate::scene::parse(text).unwrap();
+        file.backend = Some(crate::scene::Backend::Gpu);
+        let b = crate::scene::build(&file).unwrap();
+        assert!(matches!(
+            scene_svg(&b),
+            Err(SvgError::GpuCurve { index: 0 })
+        ));
+        file.backend = Some(crate::scene::Backend::Cpu);
+        let s = scene_svg(&crate::scene::build(&file).unwrap()).unwrap();
+        assert!(s.starts_with("<svg") && s.ends_with("</svg>\n"));
+        assert!(s.contains("<polyline") && s.contains("<circle") && s.contains("url(#s0)"));
+    }
+
+    #[test]
     fn a_point_on_the_sphere_is_hidden_exactly_on_its_far_side() {
         let eye = DVec3::new(4.0, 0.0, 0.0);
         let cam = Camera::perspective(eye, DVec3::ZERO, DVec3::Z, 30.0);
