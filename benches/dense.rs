@@ -19,6 +19,7 @@ fn bench(c: &mut Criterion) {
     let s3 = Arc::new(Space::Quaternion, qa, qb).unwrap();
     let h = |r: f64, a: f64| [0.0, r.cosh(), r.sinh() * a.cos(), r.sinh() * a.sin()];
     let h2 = Arc::new(Space::Hyperbolic, h(0.3, 0.0), h(2.0, 0.9)).unwrap();
+    slerpscope::env::apply_isa_cap().expect("SLERPSCOPE_ISA");
     let isa = Isa::detect();
     eprintln!("isa: {isa:?}");
     let fa = glam::Quat::from_xyzw(qa[1] as f32, qa[2] as f32, qa[3] as f32, qa[0] as f32);

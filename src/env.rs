@@ -3,10 +3,33 @@
 //!
 //! - `SLERPSCOPE_GPU=vulkan|gl|auto` picks the graphics API ([`gpu_api`]);
 //! - `SLERPSCOPE_MSAA=1` turns multisampling off ([`gpu`]);
-//! - `XDG_RUNTIME_DIR` is given a private directory when it has none ([`ensure_runtime_dir`]).
+//! - `XDG_RUNTIME_DIR` is given a private directory when it has none ([`ensure_runtime_dir`]);
+//! - `SLERPSCOPE_ISA=baseline|avx2|avx512` caps the instruction set of the dense kernels
+//!   ([`apply_isa_cap`]).
 
+#[cfg(feature = "render")]
 use crate::render::gpu::{Api, Gpu, GpuError};
 
+/// `SLERPSCOPE_ISA`, if set, caps the dense kernels' instruction set for this process
+/// ([`crate::dense::Isa::set_cap`]). Call once, at start-up.
+///
+/// # Errors
+/// A value that names no instruction set, in one line that names the variable.
+pub fn apply_isa_cap() -> Result<(), String> {
+    use crate::dense::Isa;
+    match std::env::var("SLERPSCOPE_ISA") {
+        Err(_) => Ok(()),
+        Ok(v) => {
+            let isa = Isa::from_name(&v).ok_or_else(|| {
+                format!("SLERPSCOPE_ISA: '{v}' is not an instruction set; expected baseline, avx2 or avx512")
+            })?;
+            Isa::set_cap(isa);
+            Ok(())
+        }
+    }
+}
+
+#[cfg(feature = "render")]
 /// What the environment asked for and could not get.
 #[derive(Clone, Debug, PartialEq, Eq, thiserror::Error)]
 pub enum EnvError {
@@ -22,6 +45,7 @@ pub enum EnvError {
     Gpu(#[from] GpuError),
 }
 
+#[cfg(feature = "render")]
 /// The command line and the viewer report errors as one line.
 impl From<EnvError> for String {
     fn from(e: EnvError) -> String {
@@ -29,6 +53,7 @@ impl From<EnvError> for String {
     }
 }
 
+#[cfg(feature = "render")]
 /// The graphics API named by `SLERPSCOPE_GPU`, else [`Api::Auto`].
 ///
 /// # Errors
@@ -40,6 +65,7 @@ pub fn gpu_api() -> Result<Api, EnvError> {
     }
 }
 
+#[cfg(feature = "render")]
 /// A [`Gpu`] as the environment asks for it (API and multisampling).
 ///
 /// # Errors

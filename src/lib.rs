@@ -27,7 +27,6 @@ pub use slerpscope_core::*;
 
 pub mod outfile;
 
-#[cfg(feature = "render")]
 pub mod env;
 #[cfg(feature = "render")]
 pub mod export;

@@ -235,6 +235,10 @@ pub fn run() -> ExitCode {
     #[cfg(feature = "render")]
     slerpscope::env::ensure_runtime_dir();
     signals::install();
+    if let Err(e) = slerpscope::env::apply_isa_cap() {
+        eprintln!("error: {e}");
+        return ExitCode::from(EXIT_ERROR);
+    }
     let cli = match Cli::try_parse() {
         Ok(c) => c,
         Err(e) => {

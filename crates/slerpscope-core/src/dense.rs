@@ -124,33 +124,67 @@ impl Component for f64 {
     }
 }
 
-/// The implementation picked at run time.
-#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+/// The implementation picked at run time, from the narrowest to the widest.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, PartialOrd, Ord)]
 pub enum Isa {
     Baseline,
     Avx2,
     Avx512,
 }
 
+/// The widest [`Isa`] the kernels may use, as set by [`Isa::set_cap`] (`u8::MAX`: no cap).
+static CAP: std::sync::atomic::AtomicU8 = std::sync::atomic::AtomicU8::new(u8::MAX);
+
 impl Isa {
-    /// The best the CPU supports (`SLERPSCOPE_ISA=baseline|avx2|avx512` caps it).
-    pub fn detect() -> Isa {
-        let cap = std::env::var("SLERPSCOPE_ISA").ok();
-        #[cfg(target_arch = "x86_64")]
-        {
-            let want = |n: &str| {
-                cap.as_deref()
-                    .is_none_or(|c| c == n || (n == "avx2" && c == "avx512"))
-            };
-            if want("avx512") && std::arch::is_x86_feature_detected!("avx512f") {
-                return Isa::Avx512;
-            }
-            if want("avx2") && std::arch::is_x86_feature_detected!("avx2") {
-                return Isa::Avx2;
-            }
+    /// Every implementation, narrowest first.
+    pub const ALL: [Isa; 3] = [Isa::Baseline, Isa::Avx2, Isa::Avx512];
+
+    /// Its name (`baseline`, `avx2`, `avx512`).
+    pub fn name(self) -> &'static str {
+        match self {
+            Isa::Baseline => "baseline",
+            Isa::Avx2 => "avx2",
+            Isa::Avx512 => "avx512",
         }
-        let _ = cap;
-        Isa::Baseline
+    }
+
+    /// The implementation called `name`, if there is one.
+    pub fn from_name(name: &str) -> Option<Isa> {
+        Isa::ALL.into_iter().find(|i| i.name() == name)
+    }
+
+    /// The widest the CPU supports (detected once).
+    pub fn supported() -> Isa {
+        static BEST: std::sync::OnceLock<Isa> = std::sync::OnceLock::new();
+        *BEST.get_or_init(|| {
+            #[cfg(target_arch = "x86_64")]
+            {
+                if std::arch::is_x86_feature_detected!("avx512f") {
+                    return Isa::Avx512;
+                }
+                if std::arch::is_x86_feature_detected!("avx2") {
+                    return Isa::Avx2;
+                }
+            }
+            Isa::Baseline
+        })
+    }
+
+    /// Caps, for the whole process, the implementation [`Isa::detect`] picks (to measure or
+    /// test the narrower kernels on a wide CPU). The application sets it from its environment;
+    /// this crate reads none.
+    pub fn set_cap(cap: Isa) {
+        CAP.store(cap as u8, std::sync::atomic::Ordering::Relaxed);
+    }
+
+    /// The implementation the kernels use: the widest the CPU supports, within the cap.
+    pub fn detect() -> Isa {
+        let cap = CAP.load(std::sync::atomic::Ordering::Relaxed);
+        Isa::ALL
+            .into_iter()
+            .rev()
+            .find(|&i| i <= Isa::supported() && (i as u8) <= cap)
+            .unwrap_or(Isa::Baseline)
     }
 }
 
