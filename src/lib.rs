@@ -29,7 +29,6 @@ pub use slerpscope_core::*;
 pub mod outfile;
 pub mod words;
 
-#[cfg(feature = "render")]
 pub mod env;
 #[cfg(feature = "render")]
 pub mod export;

@@ -738,6 +738,9 @@ fn render_png(
 /// The extension module.
 #[pymodule]
 fn _slerpscope(m: &Bound<'_, PyModule>) -> PyResult<()> {
+    // SLERPSCOPE_ISA caps the dense kernels as for the command line (a bad value fails the
+    // import with the command line's line)
+    slerpscope::env::apply_isa_cap().map_err(value_error)?;
     m.add_function(wrap_pyfunction!(sample, m)?)?;
     m.add_function(wrap_pyfunction!(velocity, m)?)?;
     m.add_function(wrap_pyfunction!(slerp, m)?)?;
