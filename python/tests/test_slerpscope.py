@@ -454,3 +454,27 @@ def test_the_same_velocity_as_the_command_line(metric):
     rows = np.array([[float(v) for v in line.split(",")] for line in r.stdout.splitlines()[1:]])
     t, v = slerpscope.velocity("hyperbolic", "squad", keys, samples=9, metric=metric, normalize=True)
     assert np.array_equal(rows[:, 0], t) and np.array_equal(rows[:, 1], v)
+
+
+def test_the_isa_cap_of_the_environment():
+    """SLERPSCOPE_ISA caps the dense kernels as for the CLI: the same numbers (they are
+    bit-identical on every ISA), and a bad value fails the import with the CLI's line."""
+    import sys
+
+    code = (
+        "import hashlib, numpy as np, slerpscope; "
+        "print(hashlib.sha256(slerpscope.slerp([1,0,0,0],[0.6,0,0.8,0],np.linspace(0,1,50001)).tobytes()).hexdigest())"
+    )
+    outs = []
+    for isa in ("baseline", "avx512"):
+        r = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True, timeout=60,
+                           env={**os.environ, "SLERPSCOPE_ISA": isa})
+        assert r.returncode == 0, r.stderr
+        outs.append(r.stdout)
+    assert outs[0] == outs[1]
+    r = subprocess.run([sys.executable, "-c", "import slerpscope"], capture_output=True, text=True, timeout=60,
+                       env={**os.environ, "SLERPSCOPE_ISA": "bogus"})
+    assert r.returncode != 0
+    assert r.stderr.strip().splitlines()[-1] == (
+        "ValueError: SLERPSCOPE_ISA: 'bogus' is not an instruction set; expected baseline, avx2 or avx512"
+    )
