@@ -17,8 +17,8 @@ use pyo3::types::{PyBool, PyDict, PyFloat, PyInt, PyList, PyString, PyTuple};
 use slerpscope::render::{limits, picture, scene, Painter};
 use slerpscope::words::cli_words;
 use slerpscope::{
-    angular_velocity, check_samples, dense, fmt_num, AnyCurve, Arc, Coords, CurveRequest, Error,
-    Method, Metric, Point, SamplePlan, Space, Variant,
+    angular_velocity, check_samples, dense, fmt_num, AnyCurve, Arc, Coords, Curve, CurveRequest,
+    Error, Method, Metric, Point, SamplePlan, Space, Variant,
 };
 use std::path::PathBuf;
 use std::sync::Mutex;

@@ -34,50 +34,6 @@ impl AnyCurve {
         }
     }
 
-    // The trait's methods, callable without importing [`Curve`] (as on a `Box<dyn Curve>`).
-
-    /// [`Curve::space`].
-    pub fn space(&self) -> Space {
-        self.inner().space()
-    }
-    /// [`Curve::keys`].
-    pub fn keys(&self) -> &[Coords] {
-        self.inner().keys()
-    }
-    /// [`Curve::segment_count`].
-    pub fn segment_count(&self) -> usize {
-        self.inner().segment_count()
-    }
-    /// [`Curve::eval_segment`].
-    ///
-    /// # Errors
-    /// As [`Curve::eval_segment`].
-    ///
-    /// # Panics
-    /// If `segment ≥ segment_count()`.
-    pub fn eval_segment(&self, segment: usize, h: f64) -> Result<Coords> {
-        self.inner().eval_segment(segment, h)
-    }
-    /// [`Curve::eval`].
-    ///
-    /// # Errors
-    /// As [`Curve::eval_segment`].
-    pub fn eval(&self, t: f64) -> Result<Coords> {
-        self.inner().eval(t)
-    }
-    /// [`Curve::start`].
-    pub fn start(&self) -> Coords {
-        self.inner().start()
-    }
-    /// [`Curve::end`].
-    pub fn end(&self) -> Coords {
-        self.inner().end()
-    }
-    /// [`Curve::deriv`].
-    pub fn deriv(&self, t: f64) -> Option<Coords> {
-        self.inner().deriv(t)
-    }
-
     fn inner(&self) -> &dyn Curve {
         match self {
             AnyCurve::Slerp(c) => c,

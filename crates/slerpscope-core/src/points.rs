@@ -24,7 +24,7 @@ mod sealed {
 ///
 /// ```
 /// use glam::DVec3;
-/// use slerpscope_core::{HyperbolicPoint, Method, Point, SpacePoint, Variant};
+/// use slerpscope_core::{Curve, HyperbolicPoint, Method, Point, SpacePoint, Variant};
 /// let a = HyperbolicPoint::try_new(DVec3::new(1.0, 0.0, 0.0))?;
 /// let r = 0.5f64;
 /// let b = HyperbolicPoint::try_new(DVec3::new(r.cosh(), r.sinh(), 0.0))?;

@@ -15,7 +15,9 @@
 //! Anything else is counted as WRONG, printed with its input, and fails the test. The table of
 //! counts per space and category is printed (`cargo test --test census -- --nocapture`).
 
-use slerpscope_core::{build_curve, sample, Coords, Method, Point, SamplePlan, Space, Variant};
+use slerpscope_core::{
+    build_curve, sample, Coords, Curve, Method, Point, SamplePlan, Space, Variant,
+};
 use std::collections::BTreeMap;
 
 /// The supported range of the Minkowski spaces (README, "Supported ranges"): 2²⁴.

@@ -10,7 +10,9 @@ use crate::shaders::eval::{
     eval_sample, space_code, ArcGpu, BlockGpu, CurveGpu, SegmentGpu, SpanGpu, BLOCK, MAX_DELTA,
 };
 use glam::DVec3;
-use slerpscope_core::{fmt_num, AnyCurve, Arc, Bezier, Chart, Coords, Regime, SamplePlan, Space};
+use slerpscope_core::{
+    fmt_num, AnyCurve, Arc, Bezier, Chart, Coords, Curve, Regime, SamplePlan, Space,
+};
 
 fn f4(c: &Coords) -> [f32; 4] {
     c.map(|v| v as f32)

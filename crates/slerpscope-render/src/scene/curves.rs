@@ -10,7 +10,7 @@ use crate::mesh;
 use crate::scene_shader::CurvePoint;
 use crate::shaders::eval::{position_of, surface_normal_of};
 use glam::{DVec3, Vec3};
-use slerpscope_core::{angular_velocity, sample, Method, Metric, SamplePlan, Space, Squad};
+use slerpscope_core::{angular_velocity, sample, Curve, Method, Metric, SamplePlan, Space, Squad};
 
 /// Adds curve `ci` of the scene (drawn by the compute shader when `gpu` and the f32 kernel
 /// can evaluate it within its bound).
