@@ -28,7 +28,7 @@
 //! is not convex, so the axis is chosen among 720 directions to keep the whole smoothed curve
 //! inside with the largest margin, and an error names the failure when none does.
 
-use crate::curve::{check_keys, Curve};
+use crate::curve::{curve_keys, Curve};
 use crate::error::{ChartError, Error, Result};
 use crate::piecewise::PiecewiseSlerp;
 use crate::slerp::Variant;
@@ -309,8 +309,7 @@ impl Bezier {
     /// # Errors
     /// [`Error::TooFewKeys`], [`Error::MixedSpaces`]; those of [`Chart::choose`].
     pub fn new(keys: &[Point], variant: Variant) -> Result<Self> {
-        let space = check_keys(keys)?;
-        let keys: Vec<Coords> = keys.iter().map(Point::coords).collect();
+        let (space, keys) = curve_keys(keys)?;
         let chart = Chart::choose(space, &keys)?;
         let spline = Spline::new(keys.iter().map(|p| chart.project(p)).collect());
         Ok(Self {

@@ -99,8 +99,9 @@ pub(crate) fn split_parameter(m: usize, t: f64) -> (usize, f64) {
     (i, t - i as f64)
 }
 
-/// Checks that there are at least two keys, all of one space.
-pub(crate) fn check_keys(keys: &[Point]) -> Result<Space> {
+/// The keys as a curve uses them: checked (at least two, all of one space) and, on the group
+/// spaces, sign-fixed along the chain ([`crate::fix_signs`]; point spaces unchanged).
+pub(crate) fn curve_keys(keys: &[Point]) -> Result<(Space, Vec<Coords>)> {
     if keys.len() < 2 {
         return Err(Error::TooFewKeys { got: keys.len() });
     }
@@ -112,5 +113,6 @@ pub(crate) fn check_keys(keys: &[Point]) -> Result<Space> {
             first: space,
         });
     }
-    Ok(space)
+    let raw: Vec<Coords> = keys.iter().map(Point::coords).collect();
+    Ok((space, crate::slerp::fix_signs(space, &raw)))
 }

@@ -1,9 +1,9 @@
 //! Piecewise slerp / MSlerp: one geodesic per pair of consecutive keys.
 
 use crate::arc::Arc;
-use crate::curve::{check_keys, split_parameter, Curve};
+use crate::curve::{curve_keys, split_parameter, Curve};
 use crate::error::Result;
-use crate::slerp::{arcs_between, fix_signs, sample_arc, Variant};
+use crate::slerp::{arcs_between, sample_arc, Variant};
 use crate::space::{Coords, Point, Space};
 use std::ops::Range;
 
@@ -27,9 +27,7 @@ impl PiecewiseSlerp {
     /// keys that no geodesic joins (antipodal points of the sphere, de Sitter points with
     /// `⟨p,q⟩_L ≤ −1`).
     pub fn new(keys: &[Point], variant: Variant) -> Result<Self> {
-        let space = check_keys(keys)?;
-        let raw: Vec<Coords> = keys.iter().map(Point::coords).collect();
-        let keys = fix_signs(space, &raw);
+        let (space, keys) = curve_keys(keys)?;
         let arcs = arcs_between(space, &keys, false)?;
         Ok(Self {
             space,

@@ -19,9 +19,9 @@
 
 use crate::algebra;
 use crate::arc::Arc;
-use crate::curve::{check_keys, Curve};
+use crate::curve::{curve_keys, Curve};
 use crate::error::{Error, Result};
-use crate::slerp::{arcs_between, eval_arc, fix_signs, sample_arc, Variant};
+use crate::slerp::{arcs_between, eval_arc, sample_arc, Variant};
 use crate::space::{Coords, Point, Space};
 use std::ops::Range;
 
@@ -80,9 +80,7 @@ impl Squad {
     /// no geodesic joins; those of [`inner_quadrangle_points`]; [`Error::InnerPair`] for inner
     /// quadrangle points no geodesic joins.
     pub fn new(keys: &[Point], variant: Variant) -> Result<Self> {
-        let space = check_keys(keys)?;
-        let raw: Vec<Coords> = keys.iter().map(Point::coords).collect();
-        let keys = fix_signs(space, &raw);
+        let (space, keys) = curve_keys(keys)?;
         let key_arcs = arcs_between(space, &keys, false)?;
         let inner = inner_quadrangle_points(space, &keys)?;
         let inner_arcs = arcs_between(space, &inner, false).map_err(|e| match e {
