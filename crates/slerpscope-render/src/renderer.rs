@@ -23,6 +23,24 @@ use wgpu::util::DeviceExt;
 pub const OFFSCREEN_FORMAT: wgpu::TextureFormat = wgpu::TextureFormat::Rgba8UnormSrgb;
 const DEPTH_FORMAT: wgpu::TextureFormat = wgpu::TextureFormat::Depth32Float;
 
+/// The draw (model matrix `id`) of a tube or line of `points` points: one colour, or (without one) the colours
+/// of its points; the point count in `params[2]`, and the full count in `grid[3]` for
+/// `set_curve_fraction`.
+fn curve_draw(id: Mat4, color: Option<Color>, points: usize) -> Draw {
+    let mut d = Draw::new(
+        id,
+        color.map_or([1.0; 4], |c| c.linear()),
+        if color.is_none() {
+            FLAG_VERTEX_COLOR
+        } else {
+            0
+        },
+    );
+    d.params[2] = points as f32;
+    d.grid[3] = points as f32;
+    d
+}
+
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
 enum Kind {
     Mesh,
@@ -448,36 +466,16 @@ impl Renderer {
             if src.len() < 2 {
                 continue;
             }
-            let mut d = Draw::new(
-                id,
-                color.map_or([1.0; 4], |c| c.linear()),
-                if color.is_none() {
-                    FLAG_VERTEX_COLOR
-                } else {
-                    0
-                },
-            );
+            let mut d = curve_draw(id, *color, src.len());
             d.params[0] = *radius;
             d.params[1] = (*sides).max(3) as f32;
-            d.params[2] = src.len() as f32;
-            d.grid[3] = src.len() as f32; // the full count, for set_curve_fraction
             items.extend(self.item(gpu, Kind::Tube, d, None, Some(src)));
         }
         for (src, color) in &list.lines {
             if src.len() < 2 {
                 continue;
             }
-            let mut d = Draw::new(
-                id,
-                color.map_or([1.0; 4], |c| c.linear()),
-                if color.is_none() {
-                    FLAG_VERTEX_COLOR
-                } else {
-                    0
-                },
-            );
-            d.params[2] = src.len() as f32;
-            d.grid[3] = src.len() as f32;
+            let d = curve_draw(id, *color, src.len());
             items.extend(self.item(gpu, Kind::Line, d, None, Some(src)));
         }
         GpuScene {
