@@ -33,7 +33,7 @@ fn bench(c: &mut Criterion) {
         g.bench_with_input(BenchmarkId::new("cpu-f64", n), &n, |b, _| {
             b.iter(|| {
                 let mut count = 0;
-                sample_chunked(curve.as_ref(), &plan, 1 << 16, |_, p| {
+                sample_chunked(&curve, &plan, 1 << 16, |_, p| {
                     count += p.len();
                     Ok(())
                 })
@@ -100,7 +100,7 @@ fn bench(c: &mut Criterion) {
                 .iter()
                 .map(|(c, p)| {
                     let mut n = 0;
-                    sample_chunked(c.as_ref(), p, 1 << 16, |_, x| {
+                    sample_chunked(c, p, 1 << 16, |_, x| {
                         n += x.len();
                         Ok(())
                     })

@@ -252,7 +252,7 @@ fn gpu_agrees_with_the_cpu_in_every_space_method_and_regime() {
         let pts = Point::parse_keys(space, &keys, true).unwrap();
         let curve = build_curve(method, &pts, Variant::Sine).unwrap();
         let plan = SamplePlan::uniform(pts.len() - 1, n).unwrap();
-        let (_, cpu) = sample(curve.as_ref(), &plan).unwrap();
+        let (_, cpu) = sample(&curve, &plan).unwrap();
         let ec = EvalCurve {
             curve: &curve,
             plan: &plan,
@@ -310,7 +310,7 @@ fn many_curves_in_one_dispatch() {
     let gpu = ev.coords(&p.gpu, &ecs).unwrap();
     let mut off = 0;
     for (c, plan) in &built {
-        let (_, cpu) = sample(c.as_ref(), plan).unwrap();
+        let (_, cpu) = sample(c, plan).unwrap();
         for (i, q) in cpu.iter().enumerate() {
             let e = rel_err(&gpu[off + i], q);
             assert!(e <= BOUND, "curve at {off}, sample {i}: {e:e}");

@@ -380,7 +380,7 @@ fn sample<'py>(
     }
     let plan = plan(&req)?;
     let (mut t, pts) = py
-        .detach(|| slerpscope::sample(req.curve.as_ref(), &plan))
+        .detach(|| slerpscope::sample(&req.curve, &plan))
         .map_err(core_error)?;
     if let Some(ts) = &times {
         let m = ts.len() - 1;
@@ -433,7 +433,7 @@ fn velocity<'py>(
     let space = req.req.space;
     let (t, v) = py
         .detach(|| {
-            slerpscope::sample(req.curve.as_ref(), &plan)
+            slerpscope::sample(&req.curve, &plan)
                 .map(|(t, pts)| (t, angular_velocity(space, &pts, metric)))
         })
         .map_err(core_error)?;

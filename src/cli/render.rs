@@ -555,7 +555,7 @@ pub fn run_plot(a: &PlotArgs) -> Result<(), String> {
         .parse()
         .map_err(|e: slerpscope::Error| e.to_string())?;
     let req = a.curve.build()?;
-    let (t, pts) = slerpscope::sample(req.curve.as_ref(), &req.plan).map_err(|e| e.to_string())?;
+    let (t, pts) = slerpscope::sample(&req.curve, &req.plan).map_err(|e| e.to_string())?;
     let v = angular_velocity(req.space, &pts, metric);
     let plot = Plot {
         title: format!(

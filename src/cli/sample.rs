@@ -80,8 +80,7 @@ fn for_each_chunk(
     mut sink: impl FnMut(&[f64], &[Coords]) -> Result<(), slerpscope::Error>,
 ) -> Result<(), String> {
     if backend == "cpu" {
-        return sample_chunked(req.curve.as_ref(), &req.plan, CHUNK, sink)
-            .map_err(|e| e.to_string());
+        return sample_chunked(&req.curve, &req.plan, CHUNK, sink).map_err(|e| e.to_string());
     }
     gpu_chunks(req, &mut sink)
 }

@@ -61,14 +61,6 @@ impl From<Bezier> for AnyCurve {
     }
 }
 
-/// `curve.as_ref()` gives the curve as a trait object, as it did when [`build_curve`]
-/// returned a box.
-impl AsRef<dyn Curve> for AnyCurve {
-    fn as_ref(&self) -> &(dyn Curve + 'static) {
-        self
-    }
-}
-
 impl Curve for AnyCurve {
     fn space(&self) -> Space {
         self.inner().space()
@@ -244,7 +236,7 @@ mod tests {
                     let i = (t.floor() as usize).min(c.segment_count() - 1);
                     let want = c.eval_segment(i, t - i as f64).unwrap();
                     assert_eq!(c.eval(t).unwrap(), want, "{space} {m} t={t}");
-                    let dynamic: &dyn Curve = c.as_ref();
+                    let dynamic: &dyn Curve = &c;
                     assert_eq!(dynamic.eval(t).unwrap(), want);
                 }
             }

@@ -24,7 +24,7 @@
 //! use slerpscope_core::{build_curve, sample, Method, Point, SamplePlan, Space, Variant};
 //! let keys = Point::parse_keys(Space::Sphere, &[vec![1.0, 0.0, 0.0], vec![0.0, 1.0, 0.0]], false)?;
 //! let curve = build_curve(Method::Slerp, &keys, Variant::default())?;
-//! let (t, points) = sample(curve.as_ref(), &SamplePlan::uniform(1, 4)?)?;
+//! let (t, points) = sample(&curve, &SamplePlan::uniform(1, 4)?)?;
 //! assert_eq!(t, [0.0, 0.25, 0.5, 0.75, 1.0]);
 //! let mid = points[2];
 //! assert!((mid[1] - mid[2]).abs() < 1e-15 && (mid[1] - 0.5f64.sqrt()).abs() < 1e-15);

@@ -447,7 +447,7 @@ fn run(case: &Case, g: &mut Rng) -> Result<bool, String> {
             Err(e) => return refused(case, &e.to_string()),
         };
         let plan = SamplePlan::uniform(keys.len() - 1, n).unwrap();
-        let (_, pts) = match sample(curve.as_ref(), &plan) {
+        let (_, pts) = match sample(&curve, &plan) {
             Ok(s) => s,
             Err(e) => return refused(case, &e.to_string()),
         };

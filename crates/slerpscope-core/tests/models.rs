@@ -193,7 +193,7 @@ fn hamilton_product_and_exp_match_matrices_and_glam() {
 fn curve_points(space: Space, keys: &[Vec<f64>], variant: Variant, n: usize) -> Vec<[f64; 4]> {
     let keys = Point::parse_keys(space, keys, true).unwrap();
     let c = build_curve(Method::Slerp, &keys, variant).unwrap();
-    sample(c.as_ref(), &SamplePlan::uniform(keys.len() - 1, n).unwrap())
+    sample(&c, &SamplePlan::uniform(keys.len() - 1, n).unwrap())
         .unwrap()
         .1
 }

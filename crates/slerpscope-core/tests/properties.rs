@@ -462,10 +462,10 @@ fn the_c1_check_sees_the_corners_of_piecewise_slerp() {
     )
     .unwrap();
     let slerp = build_curve(Method::Slerp, &keys, Variant::DeMoivre).unwrap();
-    let (l, r) = one_sided_derivatives(slerp.as_ref(), 1).unwrap();
+    let (l, r) = one_sided_derivatives(&slerp, 1).unwrap();
     assert!((0..4).map(|c| (l[c] - r[c]).abs()).fold(0.0, f64::max) > 0.1);
     let squad = build_curve(Method::Squad, &keys, Variant::DeMoivre).unwrap();
-    let (l, r) = one_sided_derivatives(squad.as_ref(), 1).unwrap();
+    let (l, r) = one_sided_derivatives(&squad, 1).unwrap();
     assert!((0..4).map(|c| (l[c] - r[c]).abs()).fold(0.0, f64::max) < 1e-6);
 }
 
@@ -491,8 +491,7 @@ fn every_method_samples_every_space() {
                 continue;
             }
             let c = c.unwrap_or_else(|e| panic!("{space} {m}: {e}"));
-            let (t, p) =
-                slerpscope_core::sample(c.as_ref(), &SamplePlan::uniform(3, 10).unwrap()).unwrap();
+            let (t, p) = slerpscope_core::sample(&c, &SamplePlan::uniform(3, 10).unwrap()).unwrap();
             assert_eq!(t.len(), 31);
             assert!(p.iter().all(|q| on_quadric(space, q)), "{space} {m}");
         }
@@ -582,7 +581,7 @@ proptest! {
         let t1 = if space == Space::Quaternion && t1.cos() < 0.0 { t1 - std::f64::consts::PI } else { t1 };
         for v in Variant::ALL {
             let curve = build_curve(Method::Slerp, &keys, v).unwrap();
-            let (ts, pts) = slerpscope_core::sample(curve.as_ref(), &SamplePlan::uniform(1, n).unwrap()).unwrap();
+            let (ts, pts) = slerpscope_core::sample(&curve, &SamplePlan::uniform(1, n).unwrap()).unwrap();
             for (t, p) in ts.iter().zip(&pts) {
                 let exact = geodesic(space, t0 + t * (t1 - t0), axis);
                 let tol = if v == Variant::Definition {

@@ -41,7 +41,7 @@ pub(super) fn add(
     } else {
         plan.clone()
     };
-    let (t, pts) = sample(curve.as_ref(), &cpu_plan).map_err(|e| bad(&whole, e))?;
+    let (t, pts) = sample(&curve, &cpu_plan).map_err(|e| bad(&whole, e))?;
     let reference = match c.reference {
         Some(r) => DVec3::from(r),
         None => default_reference(space),
@@ -62,7 +62,7 @@ pub(super) fn add(
     // to it, so that CPU- and GPU-drawn pictures of a scene are framed alike.
     let coarse: Vec<DVec3> = {
         let cp = SamplePlan::uniform(keys.len() - 1, 32).map_err(|e| bad(&key("samples"), e))?;
-        let (_, q) = sample(curve.as_ref(), &cp).map_err(|e| bad(&whole, e))?;
+        let (_, q) = sample(&curve, &cp).map_err(|e| bad(&whole, e))?;
         q.iter()
             .map(|q| position_of(space, q, reference, stereo))
             .collect()
