@@ -7,7 +7,7 @@
 use super::color::Color;
 use super::gpu::Gpu;
 use super::mesh::Mesh;
-use super::scene_shader::CurvePoint;
+use crate::shaders::scene::CurvePoint;
 use crate::render_error::RenderError;
 use glam::{DVec3, Mat4, Vec3};
 use slerpscope_core::{Method, Point, SamplePlan, Variant};

@@ -30,10 +30,6 @@ pub mod svg;
 mod tables;
 pub mod text;
 
-/// [`shaders::scene`] under its former name.
-#[doc(hidden)]
-pub use shaders::scene as scene_shader;
-
 pub use camera::{Camera, Projection};
 pub use color::Color;
 pub use draw::{CurveSource, DrawList, GpuJob, SurfaceShape};
