@@ -7,8 +7,8 @@
 use super::color::Color;
 use super::gpu::Gpu;
 use super::mesh::Mesh;
-use crate::shaders::scene::CurvePoint;
 use crate::render_error::RenderError;
+use crate::shaders::scene::CurvePoint;
 use glam::{DVec3, Mat4, Vec3};
 use slerpscope_core::{Method, Point, SamplePlan, Variant};
 use std::sync::Arc;

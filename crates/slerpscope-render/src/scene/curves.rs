@@ -7,8 +7,8 @@ use super::{color_or, BuiltCurve, Label, Parts, SceneError, PALETTE};
 use crate::color::{viridis, Color};
 use crate::draw::{CurveSource, GpuJob};
 use crate::mesh;
-use crate::shaders::scene::CurvePoint;
 use crate::shaders::eval::{position_of, surface_normal_of};
+use crate::shaders::scene::CurvePoint;
 use glam::{DVec3, Vec3};
 use slerpscope_core::{angular_velocity, sample, Curve, Method, Metric, SamplePlan, Space, Squad};
 
