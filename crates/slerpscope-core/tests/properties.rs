@@ -279,6 +279,11 @@ proptest! {
                 let k_norm = norm_e(&arc.q0()).max(norm_e(&arc.q1())).max(1.0);
                 let d = max_diff(p, &all[0][k]);
                 prop_assert!(d <= 1e-12 * scale(&arc, h).max(k_norm * k_norm), "{} vs definition: {} at k={} ({:?} {:?}, scale {})", v, d, k, space, mode, scale(&arc, h));
+                // the sums of key-sized terms agree with `sine` within the sums' own bound
+                if v != Variant::Definition {
+                    let d = max_diff(p, &all[1][k]);
+                    prop_assert!(d <= 1e-12 * scale(&arc, h), "{} vs sine: {} at k={} ({:?} {:?}, scale {})", v, d, k, space, mode, scale(&arc, h));
+                }
             }
         }
     }
