@@ -140,6 +140,7 @@ fn request(
         samples: usize::try_from(samples).unwrap_or(usize::MAX),
         reparam,
         normalize,
+        times: None,
     };
     let keys = req.points().map_err(core_error)?;
     let curve = req.curve(&keys).map_err(core_error)?;

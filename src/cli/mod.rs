@@ -8,7 +8,7 @@ mod sample;
 mod signals;
 
 use clap::{Args, Parser, Subcommand};
-use slerpscope::{CurveRequest, Method, SamplePlan, Space, Variant};
+use slerpscope::{CurveRequest, KeyTimes, Method, SamplePlan, Space, Variant};
 use std::process::ExitCode;
 
 /// Exit status of every error.
@@ -66,8 +66,8 @@ pub struct CurveArgs {
     /// The space the keys live in
     #[arg(long, value_name = "SPACE", value_parser = ["quaternion", "sphere", "split", "hyperbolic", "lorentzian"])]
     pub space: String,
-    /// The interpolation method: piecewise slerp/MSlerp, squad/MSquad, or the chapter-4 projection + cubic Bézier
-    #[arg(long, value_name = "METHOD", value_parser = ["slerp", "squad", "bezier"])]
+    /// The interpolation method: piecewise slerp/MSlerp, squad/MSquad, the chapter-4 projection + cubic Bézier, or the C² spline through the keys at their times (scipy's RotationSpline on quaternions)
+    #[arg(long, value_name = "METHOD", value_parser = ["slerp", "squad", "bezier", "spline"])]
     pub method: String,
     /// How every slerp of the method is evaluated (thesis Tables 2.1/3.1)
     #[arg(long, value_name = "VARIANT", default_value = "de-moivre",
@@ -90,6 +90,9 @@ pub struct CurveArgs {
     /// Project keys onto the quadric by scaling instead of refusing keys that are off it
     #[arg(long)]
     pub normalize: bool,
+    /// Key times, one per key, strictly increasing (default 0,1,…,K−1): segment i runs from Ti to Ti+1 and t is printed in key time; squad and spline are smooth in time
+    #[arg(long, value_name = "T0,T1,…", allow_hyphen_values = true)]
+    pub times: Option<String>,
 }
 
 /// The curve of the flags, validated and built: its curve and sampling plan.
@@ -118,6 +121,13 @@ impl CurveArgs {
             samples: usize::try_from(self.samples).unwrap_or(usize::MAX),
             reparam: self.reparam,
             normalize: self.normalize,
+            times: match &self.times {
+                Some(t) => Some(
+                    KeyTimes::new(parse_numbers("--times", t)?)
+                        .map_err(|e| format!("--times: {e}"))?,
+                ),
+                None => None,
+            },
         })
     }
 
@@ -128,7 +138,10 @@ impl CurveArgs {
     /// line's words.
     pub fn build(&self) -> Result<Sampled, String> {
         let req = self.request()?;
-        let built = req.build().map_err(|e| cli_words(&e))?;
+        let built = req.build().map_err(|e| match e {
+            slerpscope::Error::Times(t) => format!("--times: {t}"),
+            e => cli_words(&e),
+        })?;
         Ok(Sampled {
             space: req.space,
             method: req.method,
@@ -163,6 +176,20 @@ pub fn parse_keys(keys: &[String]) -> Result<Vec<Vec<f64>>, String> {
                     })
                 })
                 .collect()
+        })
+        .collect()
+}
+
+/// Parses a flag's comma-separated numbers (`--times`, `--at`); whether they are finite is
+/// the caller's check.
+pub fn parse_numbers(flag: &str, text: &str) -> Result<Vec<f64>, String> {
+    text.split(',')
+        .enumerate()
+        .map(|(i, c)| {
+            let c = c.trim();
+            c.parse::<f64>().map_err(|_| {
+                format!("{flag} value {i} '{c}' is not a number; give comma-separated numbers like 0,0.5,2")
+            })
         })
         .collect()
 }

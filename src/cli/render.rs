@@ -56,7 +56,7 @@ pub struct OptCurveArgs {
     #[arg(long, value_name = "SPACE", value_parser = ["quaternion", "sphere", "split", "hyperbolic", "lorentzian"])]
     pub space: Option<String>,
     /// The interpolation method
-    #[arg(long, value_name = "METHOD", value_parser = ["slerp", "squad", "bezier"])]
+    #[arg(long, value_name = "METHOD", value_parser = ["slerp", "squad", "bezier", "spline"])]
     pub method: Option<String>,
     /// How every slerp of the method is evaluated
     #[arg(long, value_name = "VARIANT", value_parser = ["definition", "sine", "gram-schmidt", "de-moivre", "fast-de-moivre"])]
@@ -73,6 +73,9 @@ pub struct OptCurveArgs {
     /// Project keys onto the quadric by scaling
     #[arg(long)]
     pub normalize: bool,
+    /// Key times, one per key, strictly increasing (default 0,1,…,K−1)
+    #[arg(long, value_name = "T0,T1,…", allow_hyphen_values = true)]
+    pub times: Option<String>,
 }
 
 impl OptCurveArgs {
@@ -82,6 +85,7 @@ impl OptCurveArgs {
             || !self.keys.is_empty()
             || self.variant.is_some()
             || self.samples.is_some()
+            || self.times.is_some()
     }
 
     fn required(&self) -> Result<CurveArgs, String> {
@@ -89,7 +93,7 @@ impl OptCurveArgs {
         let method = self
             .method
             .clone()
-            .ok_or("--method is required (slerp, squad or bezier)")?;
+            .ok_or("--method is required (slerp, squad, bezier or spline)")?;
         Ok(CurveArgs {
             space,
             method,
@@ -103,6 +107,7 @@ impl OptCurveArgs {
                 .unwrap_or(slerpscope::CurveRequest::DEFAULT_SAMPLES as u64),
             reparam: self.reparam,
             normalize: self.normalize,
+            times: self.times.clone(),
         })
     }
 }

@@ -4,7 +4,7 @@ use super::output::{write_atomically, Destination};
 use super::CurveArgs;
 use clap::Args;
 use slerpscope::sample_chunked;
-use slerpscope::{Coords, Metric};
+use slerpscope::{Coords, Curve, Metric};
 use std::io::Write;
 use std::path::PathBuf;
 
@@ -40,6 +40,9 @@ pub struct SampleArgs {
     /// Write to FILE (atomically: a failed run leaves no file and never clobbers one) instead of standard output
     #[arg(long, short = 'o', value_name = "FILE")]
     pub output: Option<PathBuf>,
+    /// Evaluate at these key times (any order, each within [T0, T_{K−1}]; 0..K−1 without --times) instead of N per segment
+    #[arg(long, value_name = "T,T,…", allow_hyphen_values = true)]
+    pub at: Option<String>,
 }
 
 #[derive(Args, Debug)]
@@ -97,7 +100,7 @@ fn gpu_chunks(req: &super::Sampled, sink: &mut Sink) -> Result<(), String> {
         stereographic: false,
         color: [1.0; 4],
     };
-    let mut ts = req.plan.parameters();
+    let mut ts = req.plan.times(&req.curve);
     let mut bad = None;
     ev.coords_chunked(&gpu, &[curve], |_, data| {
         let t: Vec<f64> = ts.by_ref().take(data.len()).collect();
@@ -217,8 +220,33 @@ fn write_speed(
 /// Samples streamed per call to the writer.
 const CHUNK: usize = 1 << 16;
 
+/// The points of the curve at `--at`'s times, in the command line's words.
+fn points_at(req: &super::Sampled, at: &[f64], backend: &str) -> Result<Vec<Coords>, String> {
+    if backend == "gpu" {
+        return Err("--at evaluates on the CPU; drop --backend gpu".into());
+    }
+    for &t in at {
+        // The time at fault named as the flag's value.
+        if let Err(e) = req.curve.locate(t) {
+            return Err(format!(
+                "--at {}: {}",
+                slerpscope::fmt_num(t),
+                super::cli_words(&e)
+            ));
+        }
+    }
+    slerpscope::sample_at(&req.curve, at).map_err(|e| super::cli_words(&e))
+}
+
 pub fn run_sample(a: &SampleArgs) -> Result<(), String> {
     let req = a.curve.build()?;
+    let at = match &a.at {
+        Some(text) => {
+            let at = super::parse_numbers("--at", text)?;
+            Some((points_at(&req, &at, &a.backend)?, at))
+        }
+        None => None,
+    };
     let dim = req.space.dim();
     let json = a.format == "json";
     let dest = Destination::from_option(a.output.as_deref());
@@ -237,6 +265,16 @@ pub fn run_sample(a: &SampleArgs) -> Result<(), String> {
         }
         let mut first = true;
         let single = a.backend == "gpu";
+        if let Some((pts, ts)) = &at {
+            for (t, p) in ts.iter().zip(pts) {
+                write_sample(w, &mut buf, json, first, *t, &p[4 - dim..]).map_err(io_err)?;
+                first = false;
+            }
+            if json {
+                w.write_all(b"]}\n").map_err(io_err)?;
+            }
+            return Ok(());
+        }
         for_each_chunk(&req, &a.backend, |ts, pts| {
             for (t, p) in ts.iter().zip(pts) {
                 let c = &p[4 - dim..];

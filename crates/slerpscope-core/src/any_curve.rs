@@ -7,7 +7,9 @@ use crate::error::{Error, Result};
 use crate::piecewise::PiecewiseSlerp;
 use crate::slerp::Variant;
 use crate::space::{Coords, Point, Space};
+use crate::spline::KeySpline;
 use crate::squad::Squad;
+use crate::times::KeyTimes;
 use std::fmt;
 use std::ops::Range;
 use std::str::FromStr;
@@ -22,6 +24,8 @@ pub enum AnyCurve {
     Squad(Squad),
     /// [`Method::Bezier`].
     Bezier(Bezier),
+    /// [`Method::Spline`].
+    Spline(KeySpline),
 }
 
 impl AnyCurve {
@@ -31,6 +35,7 @@ impl AnyCurve {
             AnyCurve::Slerp(_) => Method::Slerp,
             AnyCurve::Squad(_) => Method::Squad,
             AnyCurve::Bezier(_) => Method::Bezier,
+            AnyCurve::Spline(_) => Method::Spline,
         }
     }
 
@@ -39,6 +44,7 @@ impl AnyCurve {
             AnyCurve::Slerp(c) => c,
             AnyCurve::Squad(c) => c,
             AnyCurve::Bezier(c) => c,
+            AnyCurve::Spline(c) => c,
         }
     }
 }
@@ -58,6 +64,12 @@ impl From<Squad> for AnyCurve {
 impl From<Bezier> for AnyCurve {
     fn from(c: Bezier) -> Self {
         AnyCurve::Bezier(c)
+    }
+}
+
+impl From<KeySpline> for AnyCurve {
+    fn from(c: KeySpline) -> Self {
+        AnyCurve::Spline(c)
     }
 }
 
@@ -95,6 +107,9 @@ impl Curve for AnyCurve {
     fn deriv(&self, t: f64) -> Option<Coords> {
         self.inner().deriv(t)
     }
+    fn key_times(&self) -> Option<&KeyTimes> {
+        self.inner().key_times()
+    }
 }
 
 /// The interpolation method (`--method`).
@@ -106,11 +121,14 @@ pub enum Method {
     Squad,
     /// The projection + cubic Bézier method of thesis ch. 4 (Fig. 4.1–4.3).
     Bezier,
+    /// The C² interpolating spline through the keys at their times ([`KeySpline`]; scipy's
+    /// `RotationSpline` on the quaternions).
+    Spline,
 }
 
 impl Method {
-    /// All three.
-    pub const ALL: [Method; 3] = [Method::Slerp, Method::Squad, Method::Bezier];
+    /// All four.
+    pub const ALL: [Method; 4] = [Method::Slerp, Method::Squad, Method::Bezier, Method::Spline];
 
     /// The CLI name.
     pub fn name(self) -> &'static str {
@@ -118,6 +136,7 @@ impl Method {
             Method::Slerp => "slerp",
             Method::Squad => "squad",
             Method::Bezier => "bezier",
+            Method::Spline => "spline",
         }
     }
 }
@@ -137,20 +156,41 @@ impl FromStr for Method {
             .ok_or_else(|| Error::UnknownName {
                 what: "method",
                 value: s.into(),
-                expected: &["slerp", "squad", "bezier"],
+                expected: &["slerp", "squad", "bezier", "spline"],
             })
     }
 }
 
-/// Builds the curve of `method` through `keys`.
+/// Builds the curve of `method` through `keys` at the times `0, 1, …, K−1`.
 ///
 /// # Errors
-/// Those of [`PiecewiseSlerp::new`], [`Squad::new`] and [`Bezier::new`].
+/// Those of [`PiecewiseSlerp::new`], [`Squad::new`], [`Bezier::new`] and [`KeySpline::new`].
 pub fn build_curve(method: Method, keys: &[Point], variant: Variant) -> Result<AnyCurve> {
+    build_curve_timed(method, keys, variant, None)
+}
+
+/// Builds the curve of `method` through `keys` at key `times` (`None`: `0, 1, …, K−1`,
+/// the same curve as [`build_curve`]). Slerp and the projection method map each segment
+/// linearly onto its interval; squad ([`Squad::with_times`]) and the spline take the
+/// intervals into their shape.
+///
+/// # Errors
+/// As [`build_curve`]; [`Error::Times`] for times that are not one per key.
+pub fn build_curve_timed(
+    method: Method,
+    keys: &[Point],
+    variant: Variant,
+    times: Option<&KeyTimes>,
+) -> Result<AnyCurve> {
+    if let Some(t) = times {
+        t.check_keys(keys.len())?;
+    }
+    let times = times.filter(|t| !t.is_uniform()).cloned();
     Ok(match method {
-        Method::Slerp => AnyCurve::Slerp(PiecewiseSlerp::new(keys, variant)?),
-        Method::Squad => AnyCurve::Squad(Squad::new(keys, variant)?),
-        Method::Bezier => AnyCurve::Bezier(Bezier::new(keys, variant)?),
+        Method::Slerp => AnyCurve::Slerp(PiecewiseSlerp::new(keys, variant)?.with_times(times)),
+        Method::Squad => AnyCurve::Squad(Squad::with_times(keys, variant, times)?),
+        Method::Bezier => AnyCurve::Bezier(Bezier::new(keys, variant)?.with_times(times)),
+        Method::Spline => AnyCurve::Spline(KeySpline::new(keys, times)?),
     })
 }
 

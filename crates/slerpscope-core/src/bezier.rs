@@ -301,6 +301,7 @@ pub struct Bezier {
     chart: Chart,
     spline: Spline,
     variant: Variant,
+    times: Option<crate::KeyTimes>,
 }
 
 impl Bezier {
@@ -318,7 +319,15 @@ impl Bezier {
             chart,
             spline,
             variant,
+            times: None,
         })
+    }
+
+    /// The same curve at key `times` (one per key): segment `i` of the global parameter is
+    /// mapped linearly onto `[T_i, T_{i+1}]`.
+    pub fn with_times(mut self, times: Option<crate::KeyTimes>) -> Self {
+        self.times = times;
+        self
     }
 
     /// The chart in use.
@@ -354,6 +363,9 @@ impl Bezier {
 impl Curve for Bezier {
     fn space(&self) -> Space {
         self.space
+    }
+    fn key_times(&self) -> Option<&crate::KeyTimes> {
+        self.times.as_ref()
     }
     fn keys(&self) -> &[Coords] {
         &self.keys

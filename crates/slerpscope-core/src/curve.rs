@@ -8,6 +8,7 @@
 
 use crate::error::{Error, Result};
 use crate::space::{Coords, Point, Space};
+use crate::times::KeyTimes;
 use std::ops::Range;
 
 /// A curve through keys of one space, in the manner of kurbo's `ParamCurve`: a point for
@@ -88,6 +89,56 @@ pub trait Curve {
     fn deriv(&self, t: f64) -> Option<Coords> {
         let _ = t;
         None
+    }
+    /// The key times, where the curve was given any; `None` means `0, 1, …, K−1`, the global
+    /// parameter. The default has none.
+    fn key_times(&self) -> Option<&KeyTimes> {
+        None
+    }
+    /// The key time of local parameter `h` of `segment` ([`KeyTimes::time`]; `segment + h`
+    /// without key times).
+    ///
+    /// # Panics
+    /// If `segment ≥ segment_count()`.
+    fn time_at(&self, segment: usize, h: f64) -> f64 {
+        match self.key_times() {
+            Some(t) => t.time(segment, h),
+            None if h == 1.0 => (segment + 1) as f64,
+            None => segment as f64 + h,
+        }
+    }
+    /// `(segment, h)` of a key time `τ ∈ [T₀, T_{K−1}]` ([`KeyTimes::locate`]; without key
+    /// times `τ ∈ [0, K−1]` is the global parameter).
+    ///
+    /// # Errors
+    /// [`Error::Times`] for a time that is not finite or outside the key times.
+    fn locate(&self, tau: f64) -> Result<(usize, f64)> {
+        match self.key_times() {
+            Some(t) => Ok(t.locate(tau)?),
+            None => {
+                let m = self.segment_count();
+                if !tau.is_finite() {
+                    return Err(crate::TimesError::TimeNotFinite { time: tau }.into());
+                }
+                if !(0.0..=m as f64).contains(&tau) {
+                    return Err(crate::TimesError::Outside {
+                        time: tau,
+                        first: 0.0,
+                        last: m as f64,
+                    }
+                    .into());
+                }
+                Ok(split_parameter(m, tau))
+            }
+        }
+    }
+    /// The point at key time `τ` ([`Curve::locate`], then [`Curve::eval_segment`]).
+    ///
+    /// # Errors
+    /// Those of [`Curve::locate`] and [`Curve::eval_segment`].
+    fn eval_time(&self, tau: f64) -> Result<Coords> {
+        let (i, h) = self.locate(tau)?;
+        self.eval_segment(i, h)
     }
 }
 

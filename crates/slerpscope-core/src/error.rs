@@ -114,6 +114,12 @@ pub enum Error {
         h: f64,
         reason: String,
     },
+    /// Key times that are not usable, or a time outside them.
+    #[error("{0}")]
+    Times(#[from] crate::TimesError),
+    /// The interpolating spline's angular rates did not converge (see [`crate::KeySpline`]).
+    #[error("the spline's rates at the keys did not converge after {iterations} iterations (last change {}); the keys turn too fast for their times", fmt_num(*.change))]
+    SplineRates { iterations: usize, change: f64 },
     /// An error of a caller's sink (see [`crate::sample_chunked`]), passed through as its text.
     #[error("{0}")]
     Sink(String),

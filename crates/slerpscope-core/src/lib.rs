@@ -54,11 +54,13 @@ mod rotation;
 mod sampling;
 mod slerp;
 mod space;
+mod spline;
 mod split;
 mod squad;
+mod times;
 mod velocity;
 
-pub use any_curve::{build_curve, AnyCurve, Method};
+pub use any_curve::{build_curve, build_curve_timed, AnyCurve, Method};
 pub use arc::{Arc, ArcError, Power, Regime, ANTIPODAL_TOLERANCE};
 pub use bezier::{Bezier, Chart, Spline};
 pub use curve::Curve;
@@ -69,11 +71,15 @@ pub use points::{DeSitterPoint, HyperbolicPoint, SpacePoint, SpherePoint, UnitSp
 pub use quaternion::Quaternion;
 pub use request::{BuiltRequest, CurveRequest};
 pub use rotation::{slerp, slerp_f32, slerp_samples, slerp_variant, try_slerp, SquadCurve};
-pub use sampling::{check_samples, key_lengths, sample, sample_chunked, SamplePlan, MAX_SAMPLES};
+pub use sampling::{
+    check_samples, key_lengths, sample, sample_at, sample_chunked, SamplePlan, MAX_SAMPLES,
+};
 pub use slerp::{eval_arc, fix_signs, sample_arc, Variant, RESEED_BLOCK};
 pub use space::{
     format_coords, Coords, KeyProblem, Point, SampleProblem, Space, KEY_TOLERANCE, MINKOWSKI_LIMIT,
 };
+pub use spline::KeySpline;
 pub use split::{Polar, SplitQuaternion};
-pub use squad::{inner_quadrangle_points, Squad};
+pub use squad::{inner_quadrangle_points, inner_quadrangle_points_timed, Squad};
+pub use times::{KeyTimes, TimesError};
 pub use velocity::{angular_velocity, Metric};

@@ -5,6 +5,7 @@ use crate::curve::{curve_keys, split_parameter, Curve};
 use crate::error::Result;
 use crate::slerp::{arcs_between, sample_arc, Variant};
 use crate::space::{Coords, Point, Space};
+use crate::times::KeyTimes;
 use std::ops::Range;
 
 /// Piecewise slerp / MSlerp through K ≥ 2 keys (Fig. 2.6, 3.5). Group keys are sign-fixed
@@ -16,6 +17,7 @@ pub struct PiecewiseSlerp {
     keys: Vec<Coords>,
     arcs: Vec<Arc>,
     variant: Variant,
+    times: Option<KeyTimes>,
 }
 
 impl PiecewiseSlerp {
@@ -34,7 +36,16 @@ impl PiecewiseSlerp {
             keys,
             arcs,
             variant,
+            times: None,
         })
+    }
+
+    /// The same curve at key `times` (one per key, as [`crate::build_curve_timed`] checks):
+    /// segment `i` runs from `T_i` to `T_{i+1}` at constant speed (scipy's
+    /// `Slerp(times, rotations)`).
+    pub fn with_times(mut self, times: Option<KeyTimes>) -> Self {
+        self.times = times;
+        self
     }
 
     /// The geodesic set-up of each segment.
@@ -53,7 +64,11 @@ impl Curve for PiecewiseSlerp {
     fn eval_segment(&self, segment: usize, h: f64) -> Result<Coords> {
         Ok(crate::slerp::eval_arc(&self.arcs[segment], self.variant, h))
     }
-    /// `dq/dt` of the segment's geodesic in closed form ([`Arc::derivative`]).
+    fn key_times(&self) -> Option<&KeyTimes> {
+        self.times.as_ref()
+    }
+    /// `dq/dt` of the segment's geodesic in closed form ([`Arc::derivative`]), in the global
+    /// parameter `t` (divide by `Δ_i` for the rate in key time).
     fn deriv(&self, t: f64) -> Option<Coords> {
         let (i, h) = split_parameter(self.arcs.len(), t);
         Some(self.arcs[i].derivative(h))

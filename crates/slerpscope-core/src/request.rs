@@ -12,11 +12,12 @@
 //! # Ok::<(), slerpscope_core::Error>(())
 //! ```
 
-use crate::any_curve::{build_curve, AnyCurve, Method};
+use crate::any_curve::{build_curve_timed, AnyCurve, Method};
 use crate::error::Result;
 use crate::sampling::{key_lengths, SamplePlan};
 use crate::slerp::Variant;
 use crate::space::{Point, Space};
+use crate::times::KeyTimes;
 
 /// What defines a sampled curve, before anything is validated.
 ///
@@ -39,6 +40,9 @@ pub struct CurveRequest {
     pub reparam: bool,
     /// Project keys onto the quadric by scaling instead of refusing keys that are off it.
     pub normalize: bool,
+    /// The key times (one per key, checked by [`curve`](Self::curve)); `None`: `0, 1, …, K−1`.
+    /// The samples' `t` are then key times.
+    pub times: Option<KeyTimes>,
 }
 
 /// A request built: its keys, its curve and how it is sampled.
@@ -67,6 +71,7 @@ impl CurveRequest {
             samples: Self::DEFAULT_SAMPLES,
             reparam: false,
             normalize: false,
+            times: None,
         }
     }
 
@@ -82,10 +87,10 @@ impl CurveRequest {
     /// The curve of the method through `keys` (the request's [`points`](Self::points)).
     ///
     /// # Errors
-    /// Too few keys for the method, keys with no geodesic between them, or a method that
-    /// does not exist on the space.
+    /// Too few keys for the method, keys with no geodesic between them, a method that
+    /// does not exist on the space, or key times that are not one per key.
     pub fn curve(&self, keys: &[Point]) -> Result<AnyCurve> {
-        build_curve(self.method, keys, self.variant)
+        build_curve_timed(self.method, keys, self.variant, self.times.as_ref())
     }
 
     /// The sampling plan over the segments between `keys`: N to each, or with `reparam` the

@@ -97,6 +97,20 @@ impl SamplePlan {
     }
 }
 
+impl SamplePlan {
+    /// The key times of the samples of `curve` by this plan, in order: [`Curve::time_at`]
+    /// of `(i, k/n_i)` and the last key's time ([`SamplePlan::parameters`] for a curve
+    /// without key times), as [`sample_chunked`] hands them on.
+    pub fn times<'a>(&'a self, curve: &'a dyn Curve) -> impl Iterator<Item = f64> + 'a {
+        let m = self.counts.len();
+        self.counts
+            .iter()
+            .enumerate()
+            .flat_map(move |(i, &n)| (0..n).map(move |k| curve.time_at(i, k as f64 / n as f64)))
+            .chain(std::iter::once(curve.time_at(m - 1, 1.0)))
+    }
+}
+
 /// Segment lengths used by reparametrisation: the arc length between consecutive
 /// (sign-fixed) keys, `θ` with `cos θ = q_i·q_{i+1}` or `φ` with `cosh φ = −⟨q_i,q_{i+1}⟩_L`
 /// (thesis 2.1 and 3.2); 0 for null pairs and for pairs no geodesic joins.
@@ -112,7 +126,9 @@ pub fn key_lengths(space: Space, keys: &[Coords]) -> Vec<f64> {
 }
 
 /// Samples a curve by a plan, calling `sink` with chunks of `(t, point)` in order (at most
-/// `chunk` points at a time), so that arbitrarily long outputs need bounded memory.
+/// `chunk` points at a time), so that arbitrarily long outputs need bounded memory. `t` is
+/// the key time ([`Curve::time_at`]): the global parameter `i + k/n_i` for a curve without
+/// key times.
 ///
 /// # Errors
 /// Those of [`Curve::sample_range`] and [`check_samples`], and the first error of `sink`.
@@ -135,11 +151,12 @@ pub fn sample_chunked(
             pts.clear();
             ts.clear();
             curve.sample_range(i, n, k..k1, &mut pts)?;
+            // In key time (the global parameter `i + k/n` without key times).
             ts.extend((k..k1).map(|k| {
                 if k == n {
-                    (i + 1) as f64
+                    curve.time_at(i, 1.0)
                 } else {
-                    i as f64 + k as f64 / n as f64
+                    curve.time_at(i, k as f64 / n as f64)
                 }
             }));
             check_samples(space, &ts, &pts)?;
@@ -166,6 +183,23 @@ pub fn check_samples(space: Space, ts: &[f64], pts: &[Coords]) -> Result<()> {
         })?;
     }
     Ok(())
+}
+
+/// The points of `curve` at the key times `at` (any order), each checked as a sample: what
+/// `--at` prints.
+///
+/// # Errors
+/// [`Error::Times`] for the first time that is not finite or outside the key times; those of
+/// [`Curve::eval_segment`] and [`check_samples`].
+pub fn sample_at(curve: &dyn Curve, at: &[f64]) -> Result<Vec<Coords>> {
+    let space = curve.space();
+    let mut out = Vec::with_capacity(at.len());
+    for &tau in at {
+        let p = curve.eval_time(tau)?;
+        check_samples(space, &[tau], &[p])?;
+        out.push(p);
+    }
+    Ok(out)
 }
 
 /// All samples of a curve by a plan: `(t, point)` pairs.

@@ -6,6 +6,18 @@
 //! logs garbled)
 //! `s_i = q_i exp(−(log(q_i⁻¹ q_{i−1}) + log(q_i⁻¹ q_{i+1}))/4)`.
 //!
+//! With key times `T_i` (durations `Δ_i = T_{i+1} − T_i`) the same construction is C¹ in
+//! time when the inner points weigh the two neighbouring logarithms by the intervals:
+//! `s_i = q_i exp(−(Δ_i L⁻ + Δ_{i−1} L⁺) / (2(Δ_{i−1} + Δ_i)))` with
+//! `L⁻ = log(q_i⁻¹ q_{i−1})`, `L⁺ = log(q_i⁻¹ q_{i+1})`. Derivation: with `s_i = q_i exp(a_i)`
+//! squad leaves `q_i` with `dq/dh = q_i (L⁺ + 2a_i)` and arrives there with
+//! `dq/dh = −q_i (L⁻ + 2a_i)` (the outer weight `2h(1−h)` has slope ±2 at the ends, the
+//! inner slerps do not move at weight 0), and `dq/dτ = (dq/dh)/Δ`; equating the two rates
+//! in time gives the formula above, under which both equal `q_i (L⁺ − L⁻)/(T_{i+1} − T_{i−1})`:
+//! the central difference of the logarithms (the tangent of a non-uniform Catmull–Rom
+//! spline). With equal intervals it is the uniform `s_i` above, bit for bit (the weights are
+//! scaled by the larger interval, so equal ones are exactly 1).
+//!
 //! Conventions of this implementation:
 //! - End points: `s₀ = q₀` and `s_{K−1} = q_{K−1}`; with two keys squad is the slerp.
 //! - Group keys are sign-fixed once (each `q_{i+1}` on the side of `q_i`); the `s_i` are
@@ -23,6 +35,7 @@ use crate::curve::{curve_keys, Curve};
 use crate::error::{Error, Result};
 use crate::slerp::{arcs_between, eval_arc, sample_arc, Variant};
 use crate::space::{Coords, Point, Space};
+use crate::times::KeyTimes;
 use std::ops::Range;
 
 /// Squad / MSquad through K ≥ 2 keys.
@@ -34,6 +47,7 @@ pub struct Squad {
     key_arcs: Vec<Arc>,
     inner_arcs: Vec<Arc>,
     variant: Variant,
+    times: Option<KeyTimes>,
 }
 
 /// The inner quadrangle points `s_i` of sign-fixed keys (`s₀ = q₀`, `s_{K−1} = q_{K−1}`).
@@ -42,6 +56,23 @@ pub struct Squad {
 /// [`Error::KeyPair`] where the quotient of neighbouring keys has no logarithm (on
 /// `lorentzian`), [`Error::InnerPoint`] for an `s_i` that is not a valid point.
 pub fn inner_quadrangle_points(space: Space, keys: &[Coords]) -> Result<Vec<Coords>> {
+    inner_quadrangle_points_timed(space, keys, None)
+}
+
+/// The inner quadrangle points `s_i` of sign-fixed keys at key `times` (module docs: the
+/// logarithms weighed by the neighbouring intervals, so that squad is C¹ in time); `None`
+/// gives [`inner_quadrangle_points`].
+///
+/// # Errors
+/// As [`inner_quadrangle_points`].
+///
+/// # Panics
+/// If `times` has fewer times than there are keys.
+pub fn inner_quadrangle_points_timed(
+    space: Space,
+    keys: &[Coords],
+    times: Option<&KeyTimes>,
+) -> Result<Vec<Coords>> {
     let k = keys.len();
     let mut s = keys.to_vec();
     for i in 1..k.saturating_sub(1) {
@@ -55,7 +86,16 @@ pub fn inner_quadrangle_points(space: Space, keys: &[Coords]) -> Result<Vec<Coor
         };
         let a = lq(i - 1)?;
         let b = lq(i + 1)?;
-        let m = [0, 1, 2, 3].map(|c| -(a[c] + b[c]) / 4.0);
+        let m = match times {
+            None => [0, 1, 2, 3].map(|c| -(a[c] + b[c]) / 4.0),
+            Some(t) => {
+                // Scaled by the larger interval: no overflow, and equal intervals weigh 1.
+                let (d0, d1) = (t.duration(i - 1), t.duration(i));
+                let big = d0.max(d1);
+                let (w0, w1) = (d0 / big, d1 / big);
+                [0, 1, 2, 3].map(|c| -(w1 * a[c] + w0 * b[c]) / (2.0 * (w0 + w1)))
+            }
+        };
         let mut p = algebra::mul(space, &keys[i], &algebra::exp(space, &m));
         if !space.is_group() {
             p[0] = 0.0;
@@ -80,9 +120,21 @@ impl Squad {
     /// no geodesic joins; those of [`inner_quadrangle_points`]; [`Error::InnerPair`] for inner
     /// quadrangle points no geodesic joins.
     pub fn new(keys: &[Point], variant: Variant) -> Result<Self> {
+        Self::with_times(keys, variant, None)
+    }
+
+    /// Squad / MSquad through `keys` at key `times` (one per key; `None`: `0, 1, …, K−1`),
+    /// C¹ in time (module docs).
+    ///
+    /// # Errors
+    /// As [`Squad::new`]; [`Error::Times`] for times that are not one per key.
+    pub fn with_times(keys: &[Point], variant: Variant, times: Option<KeyTimes>) -> Result<Self> {
+        if let Some(t) = &times {
+            t.check_keys(keys.len())?;
+        }
         let (space, keys) = curve_keys(keys)?;
         let key_arcs = arcs_between(space, &keys, false)?;
-        let inner = inner_quadrangle_points(space, &keys)?;
+        let inner = inner_quadrangle_points_timed(space, &keys, times.as_ref())?;
         let inner_arcs = arcs_between(space, &inner, false).map_err(|e| match e {
             Error::KeyPair {
                 first,
@@ -103,6 +155,7 @@ impl Squad {
             key_arcs,
             inner_arcs,
             variant,
+            times,
         })
     }
 
@@ -146,6 +199,9 @@ impl Curve for Squad {
     }
     fn keys(&self) -> &[Coords] {
         &self.keys
+    }
+    fn key_times(&self) -> Option<&KeyTimes> {
+        self.times.as_ref()
     }
     fn eval_segment(&self, segment: usize, h: f64) -> Result<Coords> {
         let a = eval_arc(&self.key_arcs[segment], self.variant, h);

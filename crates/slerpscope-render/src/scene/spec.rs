@@ -377,6 +377,7 @@ impl CurveSpec {
             samples: self.samples(),
             reparam: self.reparam.unwrap_or(false),
             normalize: self.normalize.unwrap_or(false),
+            times: None,
         }
     }
 }
