@@ -12,7 +12,7 @@ use crate::render::scene::{
     self, Backend, Built, CurveSpec, ModelSpec, SceneFile, SurfaceKind, SurfaceSpec,
 };
 use crate::render::{eval::Evaluator, text};
-use crate::{angular_velocity, CurveRequest, Method, Metric, Space, Variant};
+use crate::{angular_velocity, CurveRequest, KeyTimes, Method, Metric, Space, Variant};
 use std::path::PathBuf;
 use std::sync::Arc;
 use std::time::Instant;
@@ -45,6 +45,8 @@ pub struct Edit {
     pub show_cone: bool,
     pub show_inner: bool,
     pub show_model: bool,
+    /// The key times as edited (`None`: `0, 1, …, K−1`); checked when the scene is rebuilt.
+    pub times: Option<Vec<f64>>,
     /// The message of the last edit that could not be drawn (the last good curve stays).
     pub error: Option<String>,
 }
@@ -105,6 +107,7 @@ impl Edit {
             show_cone: f.surface.iter().any(|s| s.kind == SurfaceKind::LightCone),
             show_inner: c.show_inner.unwrap_or(false),
             show_model: f.model.is_some() || curve.space.is_group(),
+            times: curve.times.as_ref().map(|t| t.as_slice().to_vec()),
             curve,
             error: None,
         }
@@ -126,6 +129,8 @@ impl Edit {
         c.reparam = Some(r.reparam);
         c.normalize = Some(r.normalize);
         c.keys = r.keys.clone();
+        // Invalid times never reach a scene: `App::rebuild` refuses the edit first.
+        c.times = self.times.clone().and_then(|t| KeyTimes::new(t).ok());
         c.show_inner = Some(self.show_inner && r.method == Method::Squad);
         if f.curve.is_empty() {
             f.curve.push(c);
@@ -236,6 +241,10 @@ impl App {
     /// (Re)builds the scene from the edit; on error keeps the last good one.
     fn rebuild(&mut self) {
         let Some(g) = self.gfx.as_mut() else { return };
+        if let Some(Err(e)) = self.edit.times.clone().map(KeyTimes::new) {
+            self.edit.error = Some(format!("key times: {e}"));
+            return;
+        }
         let mut f = self.edit.to_scene(&self.base);
         f.size = Some([g.config.width, g.config.height]);
         f.backend = Some(Backend::Gpu);
@@ -541,11 +550,22 @@ fn panel(ui: &mut egui::Ui, e: &mut Edit, play: &mut Playback, info: &str) -> (b
         ui.checkbox(&mut e.curve.reparam, "reparametrise by angle");
         ui.checkbox(&mut e.curve.normalize, "normalize keys");
         ui.separator();
-        ui.label(format!("keys ({})", e.curve.space.coordinate_names().join(", ")));
+        let mut timed = e.times.is_some();
+        if ui.checkbox(&mut timed, "key times (else 0, 1, …)").changed() {
+            e.times = timed.then(|| (0..e.curve.keys.len()).map(|i| i as f64).collect());
+        }
+        ui.label(format!(
+            "keys ({}{})",
+            if timed { "time; " } else { "" },
+            e.curve.space.coordinate_names().join(", ")
+        ));
         let mut remove = None;
         for (i, k) in e.curve.keys.iter_mut().enumerate() {
             ui.horizontal(|ui| {
                 ui.label(format!("q{}", scene::subscript(i)));
+                if let Some(t) = e.times.as_mut().and_then(|t| t.get_mut(i)) {
+                    ui.add(egui::DragValue::new(t).speed(0.01).max_decimals(4).prefix("t "));
+                }
                 for v in k.iter_mut() {
                     ui.add(egui::DragValue::new(v).speed(0.01).max_decimals(4));
                 }
@@ -556,6 +576,9 @@ fn panel(ui: &mut egui::Ui, e: &mut Edit, play: &mut Playback, info: &str) -> (b
         }
         if let Some(i) = remove {
             e.curve.keys.remove(i);
+            if let Some(t) = e.times.as_mut().filter(|t| i < t.len()) {
+                t.remove(i);
+            }
         }
         ui.horizontal(|ui| {
             if ui.button("add key").clicked() {
@@ -565,10 +588,16 @@ fn panel(ui: &mut egui::Ui, e: &mut Edit, play: &mut Playback, info: &str) -> (b
                 }
                 e.curve.keys.push(k);
                 e.curve.normalize = true;
+                if let Some(t) = e.times.as_mut() {
+                    t.push(t.last().map_or(0.0, |l| l + 1.0));
+                }
             }
             if ui.button("example keys").clicked() {
                 e.curve.keys = example_keys(e.curve.space);
                 e.curve.normalize = true;
+                if let Some(t) = e.times.as_mut() {
+                    *t = (0..e.curve.keys.len()).map(|i| i as f64).collect();
+                }
             }
         });
         ui.separator();
@@ -878,6 +907,16 @@ mod tests {
                 && s.surface.iter().any(|s| s.kind == SurfaceKind::LightCone)
         );
         assert!(scene::build(&s).is_ok());
+        // key times travel into the scene and out of it
+        e.times = Some(vec![0.0, 0.25, 1.0, 3.0]);
+        let s = e.to_scene(&f);
+        assert_eq!(
+            s.curve[0].times.as_ref().map(|t| t.as_slice().to_vec()),
+            e.times
+        );
+        assert_eq!(Edit::from_scene(&s).times, e.times);
+        assert!(scene::build(&s).is_ok());
+        e.times = None;
         // a bad edit is an error of the scene, which the viewer shows and survives
         e.curve.keys[1] = vec![1.0, 2.0];
         assert!(scene::build(&e.to_scene(&f))

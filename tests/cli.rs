@@ -649,3 +649,151 @@ fn bench_json_has_the_documented_shape() {
         assert!(dense["max_error"].as_f64().unwrap() < 1e-13);
     }
 }
+
+/// `--times`: the default times change nothing (byte for byte, every space and method),
+/// uneven times put `t` in key time, and `--at` evaluates at given times in any order.
+#[test]
+fn key_times_and_at() {
+    let cases: [(&str, &[&str]); 5] = [
+        ("quaternion", &["1,0,0,0", "0.5,0.5,0.5,0.5", "0,0.6,0.8,0"]),
+        ("sphere", &["1,0,0", "0,0.6,0.8", "0,1,0"]),
+        (
+            "split",
+            &[
+                "1,0,0,0",
+                "1.1276259652063807,0,0.5210953054937474,0",
+                "1,0.3,0,0.2",
+            ],
+        ),
+        (
+            "hyperbolic",
+            &[
+                "1,0,0",
+                "1.5430806348152437,1.1752011936438014,0",
+                "1.2,0.3,0.5",
+            ],
+        ),
+        ("lorentzian", &["0,1,0", "0.5,0.6,1", "-0.3,-0.2,1.1"]),
+    ];
+    for (space, keys) in cases {
+        for method in ["slerp", "squad", "bezier", "spline"] {
+            let mut a = vec![
+                "sample",
+                "--space",
+                space,
+                "--method",
+                method,
+                "--normalize",
+                "--samples",
+                "5",
+            ];
+            for k in keys {
+                a.extend(["--key", k]);
+            }
+            let plain = run(&a);
+            if !plain.status.success() {
+                // bezier on the groups; the message says so
+                assert!(
+                    method == "bezier" && stderr(&plain).contains("not on"),
+                    "{space} {method}: {}",
+                    stderr(&plain)
+                );
+                continue;
+            }
+            let mut b = a.clone();
+            b.extend(["--times", "0,1,2"]);
+            assert_eq!(run(&b).stdout, plain.stdout, "{space} {method}");
+            let mut c = a.clone();
+            c.extend(["--times", "-1,-0.5,3"]);
+            let o = run(&c);
+            assert!(o.status.success(), "{space} {method}: {}", stderr(&o));
+            let out = stdout(&o);
+            let t: Vec<f64> = out
+                .lines()
+                .skip(1)
+                .map(|l| l.split(',').next().unwrap().parse().unwrap())
+                .collect();
+            assert_eq!(t.len(), 11);
+            assert_eq!((t[0], t[5], t[10]), (-1.0, -0.5, 3.0), "{space} {method}");
+            assert!(t.windows(2).all(|w| w[0] < w[1]));
+            // --at gives the rows of the same times, in the order asked
+            let rows: Vec<&str> = out.lines().skip(1).collect();
+            let mut d = c.clone();
+            d.extend(["--at", "3,-1,-0.5"]);
+            let o = run(&d);
+            assert!(o.status.success(), "{space} {method}: {}", stderr(&o));
+            let at: Vec<String> = stdout(&o).lines().skip(1).map(String::from).collect();
+            assert_eq!(
+                at,
+                vec![
+                    rows[10].to_string(),
+                    rows[0].to_string(),
+                    rows[5].to_string()
+                ],
+                "{space} {method}"
+            );
+        }
+    }
+}
+
+#[test]
+fn bad_times_and_at_are_refused_cleanly() {
+    let base = [
+        "sample",
+        "--space",
+        "sphere",
+        "--method",
+        "squad",
+        "--key",
+        "1,0,0",
+        "--key",
+        "0,1,0",
+        "--key",
+        "0,0.6,0.8",
+    ];
+    let cases: [(&[&str], &str); 9] = [
+        (&["--times", "0,1"], "error: --times: 2 key times for 3 keys; give one time per key\n"),
+        (&["--times", "0,1,1"], "error: --times: key time 2 = 1 is not after key time 1 = 1; key times must be strictly increasing\n"),
+        (&["--times", "0,nan,2"], "error: --times: key time 1 = NaN is not finite\n"),
+        (&["--times", "0,1,inf"], "error: --times: key time 2 = inf is not finite\n"),
+        (&["--times", "0,x,2"], "error: --times value 1 'x' is not a number; give comma-separated numbers like 0,0.5,2\n"),
+        (&["--times", "-1e308,1e308,1.5e308"], "error: --times: key time 1 − key time 0 = 1e308 − -1e308 overflows\n"),
+        (&["--at", "0.5,2.5"], "error: --at 2.5: the time 2.5 is outside the key times [0, 2]\n"),
+        (&["--times", "1,2,4", "--at", "0.5"], "error: --at 0.5: the time 0.5 is outside the key times [1, 4]\n"),
+        (&["--at", "1", "--backend", "gpu"], "error: --at evaluates on the CPU; drop --backend gpu\n"),
+    ];
+    for (extra, want) in cases {
+        let mut a = base.to_vec();
+        a.extend_from_slice(extra);
+        let o = run(&a);
+        assert_eq!(o.status.code(), Some(2), "{extra:?}");
+        assert!(o.stdout.is_empty(), "{extra:?}");
+        assert_eq!(stderr(&o), want, "{extra:?}");
+    }
+    // the spline where a logarithm does not exist, and on the GPU backend
+    let o = run(&[
+        "sample", "--space", "sphere", "--method", "spline", "--key", "1,0,0", "--key", "-1,0,0",
+    ]);
+    assert_eq!(o.status.code(), Some(2));
+    assert!(
+        stderr(&o).starts_with("error: keys 0 and 1 have no logarithm of their quotient"),
+        "{}",
+        stderr(&o)
+    );
+    let o = run(&[
+        "sample",
+        "--space",
+        "sphere",
+        "--method",
+        "spline",
+        "--key",
+        "1,0,0",
+        "--key",
+        "0,1,0",
+        "--backend",
+        "gpu",
+    ]);
+    assert_eq!(o.status.code(), Some(2));
+    assert!(o.stdout.is_empty());
+    assert_eq!(stderr(&o).lines().count(), 1, "{}", stderr(&o));
+}

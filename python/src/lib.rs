@@ -18,7 +18,7 @@ use slerpscope::render::{limits, picture, scene, Painter};
 use slerpscope::words::cli_words;
 use slerpscope::{
     angular_velocity, check_samples, dense, fmt_num, AnyCurve, Arc, Coords, Curve, CurveRequest,
-    Error, Method, Metric, Point, SamplePlan, Space, Variant,
+    Error, KeyTimes, Method, Metric, Point, SamplePlan, Space, TimesError, Variant,
 };
 use std::path::PathBuf;
 use std::sync::Mutex;
@@ -124,6 +124,7 @@ fn request(
     samples: i64,
     reparam: bool,
     normalize: bool,
+    times: Option<Vec<f64>>,
 ) -> PyResult<Request> {
     let space: Space = space.parse().map_err(core_error)?;
     let method: Method = method.parse().map_err(core_error)?;
@@ -132,6 +133,7 @@ fn request(
     if raw.len() < 2 {
         return Err(core_error(Error::TooFewKeys { got: raw.len() }));
     }
+    let times = times.map(|t| key_times(t, raw.len())).transpose()?;
     let req = CurveRequest {
         space,
         method,
@@ -140,7 +142,7 @@ fn request(
         samples: usize::try_from(samples).unwrap_or(usize::MAX),
         reparam,
         normalize,
-        times: None,
+        times,
     };
     let keys = req.points().map_err(core_error)?;
     let curve = req.curve(&keys).map_err(core_error)?;
@@ -204,43 +206,47 @@ fn points_array<'py>(py: Python<'py>, space: Space, pts: Vec<Coords>) -> Bound<'
     }
 }
 
-/// Key times: one per key, finite, strictly increasing, with finite differences.
-fn check_times(times: &[f64], keys: usize) -> PyResult<()> {
-    if times.len() != keys {
-        return Err(value_error(format!(
-            "times has {} value{} for {keys} keys; give one time per key",
-            times.len(),
-            if times.len() == 1 { "" } else { "s" }
-        )));
-    }
-    for (i, &t) in times.iter().enumerate() {
-        if !t.is_finite() {
-            return Err(value_error(format!(
-                "times[{i}] = {} is not finite",
-                fmt_num(t)
-            )));
+/// The core's key-times error in Python's words: `times[i]` for key time i.
+fn times_words(e: &TimesError) -> String {
+    match e {
+        TimesError::Empty => "times is empty; give one time per key".into(),
+        TimesError::Count { times, keys } => format!(
+            "times has {times} value{} for {keys} keys; give one time per key",
+            if *times == 1 { "" } else { "s" }
+        ),
+        TimesError::NotFinite { index, value } => {
+            format!("times[{index}] = {} is not finite", fmt_num(*value))
         }
-        if i > 0 {
-            let p = times[i - 1];
-            if t <= p {
-                return Err(value_error(format!(
-                    "times[{i}] = {} is not after times[{}] = {}; key times must be strictly increasing",
-                    fmt_num(t),
-                    i - 1,
-                    fmt_num(p)
-                )));
-            }
-            if !(t - p).is_finite() {
-                return Err(value_error(format!(
-                    "times[{i}] − times[{}] = {} − {} overflows",
-                    i - 1,
-                    fmt_num(t),
-                    fmt_num(p)
-                )));
-            }
-        }
+        TimesError::NotIncreasing {
+            index,
+            value,
+            previous,
+        } => format!(
+            "times[{index}] = {} is not after times[{}] = {}; key times must be strictly increasing",
+            fmt_num(*value),
+            index - 1,
+            fmt_num(*previous)
+        ),
+        TimesError::Overflow {
+            index,
+            value,
+            previous,
+        } => format!(
+            "times[{index}] − times[{}] = {} − {} overflows",
+            index - 1,
+            fmt_num(*value),
+            fmt_num(*previous)
+        ),
+        e => e.to_string(),
     }
-    Ok(())
+}
+
+/// `times` as the core's [`KeyTimes`], one per key.
+fn key_times(times: Vec<f64>, keys: usize) -> PyResult<KeyTimes> {
+    let t = KeyTimes::new(times).map_err(|e| value_error(times_words(&e)))?;
+    t.check_keys(keys)
+        .map_err(|e| value_error(times_words(&e)))?;
+    Ok(t)
 }
 
 /// The index of the `k`-th value (C order) of an array of `shape`, as Python writes it:
@@ -260,54 +266,35 @@ fn index_text(k: usize, shape: &[usize]) -> String {
     format!("[{}]", parts.join(", "))
 }
 
-/// `(segment, h)` of a time `tau ∈ [T₀, T_{K−1}]`: the segment whose key times hold it (the
-/// last one at `T_{K−1}`), `h = (τ − T_i)/(T_{i+1} − T_i)`.
-fn locate(times: &[f64], tau: f64) -> (usize, f64) {
-    let m = times.len() - 1;
-    let i = times.partition_point(|&t| t <= tau).clamp(1, m) - 1;
-    let h = ((tau - times[i]) / (times[i + 1] - times[i])).clamp(0.0, 1.0);
-    (i, h)
-}
-
-/// The points of `curve` at `at` (global parameters, or times when `times` is given), each
-/// checked to lie in the curve's range and then as a sample.
-fn eval_at(
-    curve: &AnyCurve,
-    at: &[f64],
-    shape: &[usize],
-    times: Option<&[f64]>,
-) -> Result<Vec<Coords>, String> {
-    let m = curve.segment_count();
-    let (lo, hi, what) = match times {
-        Some(t) => (t[0], t[m], "the key times"),
-        None => (0.0, m as f64, "the curve's parameters"),
+/// The points of `curve` at `at` (key times: the global parameters without `times`), each
+/// checked to lie within the curve's key times ([`Curve::locate`]) and then as a sample.
+fn eval_at(curve: &AnyCurve, at: &[f64], shape: &[usize]) -> Result<Vec<Coords>, String> {
+    let what = if curve.key_times().is_some() {
+        "the key times"
+    } else {
+        "the curve's parameters"
     };
     let mut pts = Vec::with_capacity(at.len());
     for (k, &t) in at.iter().enumerate() {
-        if !t.is_finite() {
-            return Err(format!(
-                "at{} = {} is not finite",
-                index_text(k, shape),
-                fmt_num(t)
-            ));
-        }
-        if !(lo..=hi).contains(&t) {
-            return Err(format!(
-                "at{} = {} is outside {what} [{}, {}]",
-                index_text(k, shape),
-                fmt_num(t),
-                fmt_num(lo),
-                fmt_num(hi)
-            ));
-        }
-        let p = match times {
-            Some(ts) => {
-                let (i, h) = locate(ts, t);
-                curve.eval_segment(i, h)
+        let p = match curve.locate(t) {
+            Ok((i, h)) => curve.eval_segment(i, h).map_err(|e| cli_words(&e))?,
+            Err(Error::Times(TimesError::Outside { first, last, .. })) => {
+                return Err(format!(
+                    "at{} = {} is outside {what} [{}, {}]",
+                    index_text(k, shape),
+                    fmt_num(t),
+                    fmt_num(first),
+                    fmt_num(last)
+                ))
             }
-            None => curve.eval(t),
-        }
-        .map_err(|e| cli_words(&e))?;
+            Err(_) => {
+                return Err(format!(
+                    "at{} = {} is not finite",
+                    index_text(k, shape),
+                    fmt_num(t)
+                ))
+            }
+        };
         check_samples(curve.space(), &[t], &[p]).map_err(|e| cli_words(&e))?;
         pts.push(p);
     }
@@ -322,9 +309,11 @@ fn eval_at(
 /// timelike). Without `at`, M = (K−1)·samples + 1 at t = i + k/samples (with `reparam`, the
 /// samples shared among the segments by angle).
 ///
-/// `times` (one per key, finite, strictly increasing; method "slerp" only) gives the keys
-/// times: segment i then runs from times[i] to times[i+1] at constant speed (scipy's
-/// `Slerp`), and `t` is returned in time units. `at` (any shape) evaluates the curve at those
+/// `times` (one per key, finite, strictly increasing) gives the keys times, and `t` is
+/// returned in time units: segment i runs from times[i] to times[i+1] — at constant speed for
+/// "slerp" (scipy's `Slerp`); "squad" weighs its inner points by the intervals so that it is
+/// C¹ in time; "spline" is the C² spline through the keys at their times (scipy's
+/// `RotationSpline` on quaternions). `at` (any shape) evaluates the curve at those
 /// parameters instead of sampling it: global parameters in [0, K−1], or times in
 /// [times[0], times[-1]] when `times` is given; `points` then has shape at.shape + (dim,), and
 /// `samples`/`reparam` are not used. `normalize` projects keys onto the quadric by scaling.
@@ -347,24 +336,17 @@ fn sample<'py>(
     at: Option<PyArrayLikeDyn<'py, f64, AllowTypeChange>>,
     normalize: bool,
 ) -> PyResult<(Bound<'py, PyAny>, Bound<'py, PyAny>)> {
-    let req = request(space, method, variant, keys, samples, reparam, normalize)?;
     let times: Option<Vec<f64>> = times.map(|t| t.as_array().to_vec());
-    if let Some(ts) = &times {
-        if req.curve.method() != Method::Slerp {
-            return Err(value_error(format!(
-                "times works with method slerp only: {} through timed keys is not C¹ in time yet",
-                req.curve.method()
-            )));
-        }
-        check_times(ts, req.keys.len())?;
-    }
+    let req = request(
+        space, method, variant, keys, samples, reparam, normalize, times,
+    )?;
     let space = req.req.space;
     if let Some(at) = at {
         let shape = at.shape().to_vec();
         check_memory("at", at.len())?;
         let values: Vec<f64> = at.as_array().iter().copied().collect();
         let pts = py
-            .detach(|| eval_at(&req.curve, &values, &shape, times.as_deref()))
+            .detach(|| eval_at(&req.curve, &values, &shape))
             .map_err(value_error)?;
         let dim = space.dim();
         let flat: Vec<f64> = pts
@@ -380,23 +362,10 @@ fn sample<'py>(
         return Ok((t.into_pyarray(py).into_any(), p.into_pyarray(py).into_any()));
     }
     let plan = plan(&req)?;
-    let (mut t, pts) = py
+    // t in key time (the core's sampler gives it so).
+    let (t, pts) = py
         .detach(|| slerpscope::sample(&req.curve, &plan))
         .map_err(core_error)?;
-    if let Some(ts) = &times {
-        let m = ts.len() - 1;
-        for v in &mut t {
-            let i = (v.floor() as usize).min(m - 1);
-            let h = *v - i as f64;
-            *v = if h == 0.0 {
-                ts[i]
-            } else if i + 1 == m && h == 1.0 {
-                ts[m]
-            } else {
-                ts[i] + h * (ts[i + 1] - ts[i])
-            };
-        }
-    }
     Ok((
         PyArray1::from_vec(py, t).into_any(),
         points_array(py, space, pts).into_any(),
@@ -412,10 +381,10 @@ type Pair<'py> = (Bound<'py, PyArray1<f64>>, Bound<'py, PyArray1<f64>>);
 /// keys and the reparametrised curve is flat.
 ///
 /// Returns `(t, speed)`, both of shape (M,). `metric` is "euclidean" (the coordinate norm, as
-/// the thesis) or "intrinsic" (the geodesic angle or rapidity). The other arguments and the
-/// errors are those of `sample`.
+/// the thesis) or "intrinsic" (the geodesic angle or rapidity); `t` is in key time with
+/// `times`. The other arguments and the errors are those of `sample`.
 #[pyfunction]
-#[pyo3(signature = (space, method, keys, samples=64, variant="de-moivre", reparam=false, metric="euclidean", normalize=false))]
+#[pyo3(signature = (space, method, keys, samples=64, variant="de-moivre", reparam=false, metric="euclidean", normalize=false, times=None))]
 #[allow(clippy::too_many_arguments)]
 fn velocity<'py>(
     py: Python<'py>,
@@ -427,8 +396,12 @@ fn velocity<'py>(
     reparam: bool,
     metric: &str,
     normalize: bool,
+    times: Option<PyArrayLike1<'py, f64, AllowTypeChange>>,
 ) -> PyResult<Pair<'py>> {
-    let req = request(space, method, variant, keys, samples, reparam, normalize)?;
+    let times: Option<Vec<f64>> = times.map(|t| t.as_array().to_vec());
+    let req = request(
+        space, method, variant, keys, samples, reparam, normalize, times,
+    )?;
     let metric: Metric = metric.parse().map_err(core_error)?;
     let plan = plan(&req)?;
     let space = req.req.space;

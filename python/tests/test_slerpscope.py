@@ -10,7 +10,7 @@ from pathlib import Path
 
 import numpy as np
 import pytest
-from scipy.spatial.transform import Rotation, Slerp
+from scipy.spatial.transform import Rotation, RotationSpline, Slerp
 
 import slerpscope
 
@@ -68,6 +68,33 @@ def test_sample_with_uneven_times_matches_scipy():
     assert np.array_equal(t2, at)
     want = spline(at.ravel()).as_quat()[:, [3, 0, 1, 2]].reshape(3, 5, 4)
     assert same_rotation(p2, want) < 1e-12
+
+
+def test_spline_with_uneven_times_matches_scipy_rotation_spline():
+    keys = random_rotations(6)
+    times = np.array([0.0, 0.3, 1.7, 2.0, 3.5, 3.6])
+    spline = RotationSpline(times, Rotation.from_quat(wxyz_to_xyzw(keys)))
+    t, pts = slerpscope.sample("quaternion", "spline", keys, samples=12, times=times)
+    assert np.array_equal(t[::12], times)
+    assert same_rotation(pts, spline(t).as_quat()[:, [3, 0, 1, 2]]) < 1e-9
+    at = RNG.uniform(0.0, 3.6, size=7)
+    t2, p2 = slerpscope.sample("quaternion", "spline", keys, times=times, at=at)
+    assert np.array_equal(t2, at)
+    assert same_rotation(p2, spline(at).as_quat()[:, [3, 0, 1, 2]]) < 1e-9
+
+
+def test_times_work_with_every_method():
+    for space, keys in CASES.items():
+        times = np.cumsum(np.linspace(0.2, 1.0, len(keys))) - 0.2
+        for method in ("slerp", "squad", "bezier", "spline"):
+            try:
+                t, pts = slerpscope.sample(space, method, keys, samples=4, times=times)
+            except ValueError as e:  # bezier is not defined on the groups
+                assert method == "bezier" and "not on" in str(e), (space, method, e)
+                continue
+            assert np.array_equal(t[::4], times), (space, method)
+            t2, _ = slerpscope.velocity(space, method, keys, samples=4, times=times)
+            assert np.array_equal(t2, t)
 
 
 def test_slerp_of_any_shape_matches_scipy():
@@ -287,8 +314,6 @@ def test_errors_of_the_python_arguments():
         slerpscope.sample("sphere", "slerp", sphere, at=[np.nan])
     with pytest.raises(ValueError, match=r"^at\[1, 0\] = -0.5 is outside the curve's parameters \[0, 1\]$"):
         slerpscope.sample("sphere", "slerp", sphere, at=[[0, 1], [-0.5, 0]])
-    with pytest.raises(ValueError, match=r"^times works with method slerp only: squad"):
-        slerpscope.sample("sphere", "squad", CASES["sphere"], times=[0, 1, 2, 3])
     with pytest.raises(ValueError, match=r"^times has 3 values for 2 keys"):
         slerpscope.sample("sphere", "slerp", sphere, times=[0, 1, 2])
     with pytest.raises(ValueError, match=r"^times\[1\] = 0 is not after times\[0\] = 0"):

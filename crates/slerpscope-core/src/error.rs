@@ -118,7 +118,7 @@ pub enum Error {
     #[error("{0}")]
     Times(#[from] crate::TimesError),
     /// The interpolating spline's angular rates did not converge (see [`crate::KeySpline`]).
-    #[error("the spline's rates at the keys did not converge after {iterations} iterations (last change {}); the keys turn too fast for their times", fmt_num(*.change))]
+    #[error("the spline's rates at the keys did not converge in f64 after {iterations} iteration{} (last change {}): the key times' intervals are too uneven, or the keys turn too far for them", if *.iterations == 1 { "" } else { "s" }, fmt_num(*.change))]
     SplineRates { iterations: usize, change: f64 },
     /// An error of a caller's sink (see [`crate::sample_chunked`]), passed through as its text.
     #[error("{0}")]

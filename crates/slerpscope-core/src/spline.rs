@@ -47,7 +47,10 @@ use crate::times::KeyTimes;
 type V3 = [f64; 3];
 type M3 = [[f64; 3]; 3];
 
-/// scipy's tolerance on the change of the rates between iterations.
+/// scipy's tolerance on the change of the rates between iterations: it stops when every
+/// change is below `TOL·(1 + |ω|)` in the key times' unit. This spline asks that in its internal
+/// unit too (the same test where the longest interval is at most 2; stricter, so a few more
+/// iterations than scipy's, where it is longer).
 const TOL: f64 = 1e-9;
 /// scipy stops after 10 iterations whether converged or not; this spline goes on to 64 and
 /// refuses the keys if the rates have not converged by then.
@@ -65,6 +68,8 @@ pub struct KeySpline {
     /// Per segment the coefficients of `s³`, `s²`, `s` of `r(s)`.
     coeffs: Vec<[V3; 3]>,
     iterations: usize,
+    /// The unit of time of `durations` and `coeffs` (a power of two).
+    unit: f64,
 }
 
 fn v(a: &Coords) -> V3 {
@@ -304,8 +309,15 @@ impl KeySpline {
             g
         };
         let m = keys.len() - 1;
-        let durations: Vec<f64> = (0..m)
+        // The rates are solved in units of `unit`, the power of two at or below the longest
+        // interval (1 without times): exact scaling, so the numbers are those of the
+        // unscaled construction, but 1/Δ² cannot overflow for long intervals.
+        let longest = (0..m)
             .map(|i| times.as_ref().map_or(1.0, |t| t.duration(i)))
+            .fold(0.0f64, f64::max);
+        let unit = 2f64.powi(longest.log2().floor() as i32);
+        let durations: Vec<f64> = (0..m)
+            .map(|i| times.as_ref().map_or(1.0, |t| t.duration(i)) / unit)
             .collect();
         let mut rho: Vec<V3> = Vec::with_capacity(m);
         for i in 0..m {
@@ -321,7 +333,7 @@ impl KeySpline {
             }
             rho.push(r);
         }
-        let (rates, rd_end, iterations) = solve_rates(group, &durations, &rho)?;
+        let (rates, rd_end, iterations) = solve_rates(group, &durations, &rho, unit)?;
         let coeffs = (0..m)
             .map(|j| {
                 let dt = durations[j];
@@ -340,6 +352,7 @@ impl KeySpline {
             lifts,
             coeffs,
             iterations,
+            unit,
         })
     }
 
@@ -354,11 +367,12 @@ impl KeySpline {
     }
 
     /// The rotation vector `r(s)` of `segment` at local time `s ∈ [0, Δ_i]` and its first
-    /// two derivatives in `s`.
+    /// two derivatives in `s`, with time measured in the spline's internal unit (a power of
+    /// two at or below the longest interval; 1 without key times).
     ///
     /// # Panics
     /// If `segment ≥ K − 1`.
-    pub fn rotation_vector(&self, segment: usize, s: f64) -> [[f64; 3]; 3] {
+    fn rotation_vector(&self, segment: usize, s: f64) -> [[f64; 3]; 3] {
         let [c3, c2, c1] = self.coeffs[segment];
         let r = [0, 1, 2].map(|c| ((c3[c] * s + c2[c]) * s + c1[c]) * s);
         let rd = [0, 1, 2].map(|c| (3.0 * c3[c] * s + 2.0 * c2[c]) * s + c1[c]);
@@ -378,7 +392,11 @@ impl KeySpline {
         let j = rate_matrix(self.group, &r);
         let w = mat_vec(&j, &rd);
         let acc = add(mat_vec(&j, &rdd), nonlinear_term(self.group, &r, &rd));
-        [w, acc]
+        // from the internal unit of time to that of the key times (exact: a power of two)
+        [
+            scale(1.0 / self.unit, w),
+            scale(1.0 / (self.unit * self.unit), acc),
+        ]
     }
 }
 
@@ -386,7 +404,7 @@ impl KeySpline {
 /// rotation-vector derivatives at their ends.
 type Rates = (Vec<V3>, Vec<V3>, usize);
 
-fn solve_rates(group: Space, dt: &[f64], rho: &[V3]) -> Result<Rates> {
+fn solve_rates(group: Space, dt: &[f64], rho: &[V3], unit: f64) -> Result<Rates> {
     let m = rho.len();
     let first = scale(1.0 / dt[0], rho[0]);
     if m == 1 {
@@ -437,8 +455,17 @@ fn solve_rates(group: Space, dt: &[f64], rho: &[V3]) -> Result<Rates> {
         for j in 0..n {
             for c in 0..3 {
                 let delta = (new[j][c] - rates[j][c]).abs();
+                if delta.is_nan() {
+                    return Err(Error::SplineRates {
+                        iterations,
+                        change: f64::NAN,
+                    });
+                }
                 change = change.max(delta);
-                if !(delta < TOL * (1.0 + new[j][c].abs())) {
+                // scipy's test in the key times' unit (rates there are these / unit), and the
+                // same test in the internal unit, so that long intervals (whose rates are
+                // small in the key times' unit) converge as well as short ones
+                if !(delta < TOL * (unit.min(1.0) + new[j][c].abs())) {
                     done = false;
                 }
             }

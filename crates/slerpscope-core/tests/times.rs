@@ -320,3 +320,168 @@ fn every_method_takes_times_and_evaluates_in_them() {
         }
     }
 }
+
+/// Keys of every space over a wide range: rotations of any angle, split quaternions with
+/// boosts up to rapidity 3, H₀² points to distance 4, de Sitter points to height 3.
+fn far_point(space: Space, a: f64, b: f64, c: f64, d: f64) -> Vec<f64> {
+    let n = |p: &[f64]| p.iter().map(|v| v * v).sum::<f64>().sqrt().max(1e-3);
+    match space {
+        Space::Quaternion => {
+            let p = [a + 0.31, b - 0.17, c + 0.05, d + 0.11];
+            p.iter().map(|v| v / n(&p)).collect()
+        }
+        Space::Sphere => {
+            let p = [a + 0.31, b - 0.17, c + 0.05];
+            p.iter().map(|v| v / n(&p)).collect()
+        }
+        Space::Split => {
+            // exp of a pure split quaternion (x timelike part, y, z spacelike)
+            let v = [1.5 * a, 1.5 * b, 1.5 * c];
+            let s = v[0] * v[0] - v[1] * v[1] - v[2] * v[2];
+            let (w, k) = if s > 0.0 {
+                (s.sqrt().cos(), s.sqrt().sin() / s.sqrt())
+            } else if s < 0.0 {
+                ((-s).sqrt().cosh(), (-s).sqrt().sinh() / (-s).sqrt())
+            } else {
+                (1.0, 1.0)
+            };
+            vec![w, k * v[0], k * v[1], k * v[2]]
+        }
+        Space::Hyperbolic => {
+            let (r, al) = (2.0 * (a + 1.0), 3.2 * b);
+            vec![r.cosh(), r.sinh() * al.cos(), r.sinh() * al.sin()]
+        }
+        Space::Lorentzian => {
+            let (x, al) = (1.5 * (a + d), 3.2 * b);
+            let r = (1.0 + x * x).sqrt();
+            vec![x, r * al.cos(), r * al.sin()]
+        }
+    }
+}
+
+fn spaces() -> impl Strategy<Value = Space> {
+    prop_oneof![
+        Just(Space::Quaternion),
+        Just(Space::Sphere),
+        Just(Space::Split),
+        Just(Space::Hyperbolic),
+        Just(Space::Lorentzian)
+    ]
+}
+
+use proptest::prelude::*;
+
+proptest! {
+    #![proptest_config(ProptestConfig::with_cases(300))]
+
+    /// Any keys at any times: the spline (and timed squad) is sampled to valid points that
+    /// pass through the keys, or refused with a named reason; never a panic or a bad point.
+    #[test]
+    fn timed_curves_are_right_or_refused(
+        space in spaces(),
+        raw in prop::collection::vec(prop::array::uniform4(-1.0f64..1.0), 3..7),
+        gaps in prop::collection::vec(-8.0f64..8.0, 6),
+        offset in -1e6f64..1e6,
+    ) {
+        let keys: Vec<Vec<f64>> = raw.iter().map(|r| far_point(space, r[0], r[1], r[2], r[3])).collect();
+        let Ok(pts) = Point::parse_keys(space, &keys, true) else { return Ok(()) };
+        let mut t = vec![offset];
+        for g in gaps.iter().take(pts.len() - 1) {
+            let last = *t.last().unwrap();
+            t.push(last + g.exp());
+        }
+        let Ok(times) = KeyTimes::new(t.clone()) else { return Ok(()) };
+        for m in [Method::Squad, Method::Spline] {
+            let c = match build_curve_timed(m, &pts, Variant::default(), Some(&times)) {
+                Ok(c) => c,
+                Err(e) => {
+                    prop_assert!(
+                        matches!(e, Error::KeyPair { .. } | Error::InnerPoint { .. } | Error::InnerPair { .. } | Error::SplineRates { .. }),
+                        "{space} {m}: {e}"
+                    );
+                    continue;
+                }
+            };
+            let plan = slerpscope_core::SamplePlan::uniform(pts.len() - 1, 8).unwrap();
+            match slerpscope_core::sample(&c, &plan) {
+                Ok((ts, ps)) => {
+                    for (k, p) in ps.iter().enumerate() {
+                        let big = p.iter().fold(1.0f64, |a, v| a.max(v.abs()));
+                        prop_assert!(
+                            (space.form(p, p) - space.kappa()).abs() <= 1e-9 * big * big,
+                            "{space} {m} t={}: {p:?}", ts[k]
+                        );
+                    }
+                    for i in 0..pts.len() {
+                        prop_assert_eq!(ts[8 * i], t[i]);
+                        prop_assert_eq!(ps[8 * i], c.keys()[i]);
+                    }
+                }
+                Err(e) => prop_assert!(matches!(e, Error::Sample { .. } | Error::SquadOuter { .. }), "{space} {m}: {e}"),
+            }
+        }
+    }
+
+    /// The spline does not depend on the unit of time: times scaled by 2^k (up to 2^±40) or
+    /// by 3 give the same points within 1e-8 (the construction is scaled exactly; only
+    /// scipy's stopping test, `1e-9·(1 + |ω|)` in the key times' unit, sees the unit).
+    #[test]
+    fn the_spline_does_not_depend_on_the_unit_of_time(
+        space in spaces(),
+        raw in prop::collection::vec(prop::array::uniform4(-1.0f64..1.0), 3..6),
+        gaps in prop::collection::vec(-2.0f64..2.0, 5),
+        k in -40i32..40,
+    ) {
+        let keys: Vec<Vec<f64>> = raw.iter().map(|r| far_point(space, r[0], r[1], r[2], r[3])).collect();
+        let Ok(pts) = Point::parse_keys(space, &keys, true) else { return Ok(()) };
+        let mut t = vec![0.0];
+        for g in gaps.iter().take(pts.len() - 1) {
+            let last = *t.last().unwrap();
+            t.push(last + g.exp());
+        }
+        let base = KeySpline::new(&pts, Some(KeyTimes::new(t.clone()).unwrap()));
+        let Ok(base) = base else { return Ok(()) };
+        let two = KeySpline::new(&pts, Some(KeyTimes::new(t.iter().map(|x| x * 2f64.powi(k)).collect()).unwrap())).unwrap();
+        let three = KeySpline::new(&pts, Some(KeyTimes::new(t.iter().map(|x| x * 3.0).collect()).unwrap())).unwrap();
+        for i in 0..pts.len() - 1 {
+            for j in 0..=10 {
+                let h = j as f64 / 10.0;
+                let (Ok(a), Ok(b), Ok(c)) = (base.eval_segment(i, h), two.eval_segment(i, h), three.eval_segment(i, h)) else { continue };
+                let big = a.iter().fold(1.0f64, |m, v| m.max(v.abs()));
+                prop_assert!(sup([0, 1, 2, 3].map(|j| a[j] - b[j])) <= 1e-8 * big, "{space} 2^{k}: {a:?} {b:?}");
+                prop_assert!(sup([0, 1, 2, 3].map(|j| a[j] - c[j])) <= 1e-8 * big, "{space} ×3: {a:?} {c:?}");
+            }
+        }
+    }
+}
+
+#[test]
+fn near_antipodal_neighbours_and_tiny_steps_are_splined() {
+    // rotations by π − 1e-6 between neighbours, and by 1e-9
+    for angle in [std::f64::consts::PI - 1e-6, 1e-9] {
+        let (s, c) = (0.5 * angle).sin_cos();
+        let q = [
+            vec![1.0, 0.0, 0.0, 0.0],
+            vec![c, s, 0.0, 0.0],
+            vec![c * c, s * c, s * c, s * s],
+            vec![
+                c * c * c - s * s * s,
+                s * c * c + s * s * c,
+                s * c * c - s * s * c,
+                s * s * c + s * c * c,
+            ],
+        ];
+        let keys = points(Space::Quaternion, &q);
+        let t = KeyTimes::new(vec![0.0, 0.7, 1.0, 2.5]).unwrap();
+        let sp = KeySpline::new(&keys, Some(t)).unwrap();
+        for i in 0..3 {
+            for j in 0..=16 {
+                let p = sp.eval_segment(i, j as f64 / 16.0).unwrap();
+                Space::Quaternion.check_sample(&p).unwrap();
+                assert!((Space::Quaternion.form(&p, &p) - 1.0).abs() < 1e-14);
+            }
+            let (jump, bound) = c2_jump(&sp, &[0.0, 0.7, 1.0, 2.5], i.max(1));
+            assert!(jump <= bound, "{angle}: {jump:e} > {bound:e}");
+        }
+    }
+}

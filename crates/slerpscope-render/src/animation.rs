@@ -80,8 +80,10 @@ impl Timeline {
         let (t, model, fraction) = match (&built.model, built.curves.first()) {
             (Some(m), _) => {
                 let c = &built.curves[m.curve];
+                // Uniform in key time: with uneven key times the model slows and speeds.
+                let start = c.t.first().copied().unwrap_or(0.0);
                 let end = c.t.last().copied().unwrap_or(0.0);
-                let t = f * end;
+                let t = start + f * (end - start);
                 let idx = c.t.partition_point(|&x| x < t - 1e-12).min(c.t.len() - 1);
                 (
                     t,
@@ -89,7 +91,11 @@ impl Timeline {
                     idx as f32 / (c.t.len() - 1).max(1) as f32,
                 )
             }
-            (None, Some(c)) => (f * c.t.last().copied().unwrap_or(0.0), None, f as f32),
+            (None, Some(c)) => {
+                let start = c.t.first().copied().unwrap_or(0.0);
+                let end = c.t.last().copied().unwrap_or(0.0);
+                (start + f * (end - start), None, f as f32)
+            }
             (None, None) => (0.0, None, 1.0),
         };
         let mut orbit = OrbitCamera::from_camera(&built.camera);

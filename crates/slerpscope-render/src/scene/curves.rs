@@ -213,6 +213,10 @@ pub(super) fn add(
         points: pts,
         positions,
         keys_drawn: key_pos,
+        key_times: match &req.times {
+            Some(t) => t.as_slice().to_vec(),
+            None => (0..keys.len()).map(|i| i as f64).collect(),
+        },
         color,
         label: c.label.clone(),
         reference,

@@ -214,6 +214,8 @@ pub struct BuiltCurve {
     /// Where each sample is drawn (the trace for group spaces).
     pub positions: Vec<DVec3>,
     pub keys_drawn: Vec<DVec3>,
+    /// The time of each key (`0, 1, …, K−1` without `times`).
+    pub key_times: Vec<f64>,
     pub color: Color,
     pub label: Option<String>,
     pub reference: DVec3,

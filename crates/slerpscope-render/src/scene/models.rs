@@ -107,8 +107,12 @@ pub(super) fn place(
     let m = build_model(spec, &parts.curves)?;
     let curve = &parts.curves[m.curve];
     let at = spec.at.clone().unwrap_or_else(|| {
+        // From the first key's time to the last (0 to K−1 without key times).
+        let start = curve.t.first().copied().unwrap_or(0.0);
         let end = curve.t.last().copied().unwrap_or(1.0);
-        (0..5).map(|i| end * i as f64 / 4.0).collect()
+        (0..5)
+            .map(|i| start + (end - start) * i as f64 / 4.0)
+            .collect()
     });
     for t in at {
         parts

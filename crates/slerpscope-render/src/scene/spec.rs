@@ -6,7 +6,7 @@
 //! `line 7, column 9: 'dotted' is not a style; expected tube or line`.
 
 use serde::{Deserialize, Deserializer};
-use slerpscope_core::{CurveRequest, Method, Space, Variant};
+use slerpscope_core::{CurveRequest, KeyTimes, Method, Space, Variant};
 use std::fmt;
 use std::str::FromStr;
 
@@ -198,6 +198,16 @@ where
     core_word(d).map(Some)
 }
 
+/// `times = [T0, T1, …]`: the core's [`KeyTimes`], checked as they are read (finite,
+/// strictly increasing); one per key is checked when the curve is built.
+fn key_times_opt<'de, D>(d: D) -> Result<Option<KeyTimes>, D::Error>
+where
+    D: Deserializer<'de>,
+{
+    let v = Vec::<f64>::deserialize(d)?;
+    KeyTimes::new(v).map(Some).map_err(serde::de::Error::custom)
+}
+
 /// A scene as written in TOML.
 #[derive(Clone, Debug, Default, Deserialize)]
 #[serde(deny_unknown_fields)]
@@ -300,6 +310,9 @@ pub struct CurveSpec {
     #[serde(default, deserialize_with = "core_word_opt")]
     pub variant: Option<Variant>,
     pub keys: Vec<Vec<f64>>,
+    /// Key times, one per key (default `0, 1, …, K−1`).
+    #[serde(default, deserialize_with = "key_times_opt")]
+    pub times: Option<KeyTimes>,
     /// Samples per segment (default [`CurveRequest::DEFAULT_SAMPLES`]).
     pub samples: Option<usize>,
     pub reparam: Option<bool>,
@@ -340,6 +353,7 @@ impl CurveSpec {
             method: req.method,
             variant: Some(req.variant),
             keys: req.keys,
+            times: req.times,
             samples: Some(req.samples),
             reparam: Some(req.reparam),
             normalize: Some(req.normalize),
@@ -377,7 +391,7 @@ impl CurveSpec {
             samples: self.samples(),
             reparam: self.reparam.unwrap_or(false),
             normalize: self.normalize.unwrap_or(false),
-            times: None,
+            times: self.times.clone(),
         }
     }
 }
@@ -447,6 +461,12 @@ pub struct LightSpec {
 pub struct PlotSpec {
     /// Which curve (default 0).
     pub curve: Option<usize>,
+    /// Several curves in one plot, one series each (instead of `curve`).
+    pub curves: Option<Vec<usize>>,
+    /// Plot the angular speed per unit of t, `(d_{i−1} + d_i)/(t_{i+1} − t_{i−1})`, instead of
+    /// the thesis's V(q_i) per sample (default false): the rate in key time for curves with
+    /// `times`.
+    pub rate: Option<bool>,
     /// `euclidean` (default, as the thesis) or `intrinsic`.
     pub metric: Option<Metric>,
     /// Height of the plot as a fraction of the picture's height (default 0.45).

@@ -57,7 +57,7 @@ fn unknown_words_are_refused_with_their_line_and_the_names_expected() {
     );
     assert_eq!(
         err("[[curve]]\nspace = \"sphere\"\nmethod = \"lerp\"\nkeys = [[1, 0, 0], [0, 1, 0]]\n"),
-        "line 3, column 10: unknown method 'lerp'; expected one of slerp, squad, bezier"
+        "line 3, column 10: unknown method 'lerp'; expected one of slerp, squad, bezier, spline"
     );
 }
 
@@ -242,4 +242,42 @@ fn limits_are_refused_with_the_typed_error_in_the_scene_s_words() {
         e.to_string(),
         want.message("the curves and polylines of the scene together")
     );
+}
+
+#[test]
+fn curves_take_key_times() {
+    let f = parse(&format!("{ARC}times = [1, 3.5]\nsamples = 4\n")).unwrap();
+    let b = build(&f).unwrap();
+    assert_eq!(b.curves[0].t, vec![1.0, 1.625, 2.25, 2.875, 3.5]);
+    assert_eq!(b.curves[0].key_times, vec![1.0, 3.5]);
+    // checked as they are read, and one per key when the curve is built
+    let e = err(&format!("{ARC}times = [0, 0]\n"));
+    assert!(
+        e.contains("times") && e.contains("key time 1 = 0 is not after key time 0 = 0"),
+        "{e}"
+    );
+    let e = err(&format!("{ARC}times = [0, 1, 2]\n"));
+    assert!(
+        e.contains("curve[0]") && e.contains("3 key times for 2 keys"),
+        "{e}"
+    );
+}
+
+#[test]
+fn the_key_times_example_plots_both_curves_in_key_time() {
+    let f = parse(include_str!("../../../../examples/times-squad-spline.toml")).unwrap();
+    let mut f2 = f.clone();
+    f2.backend = Some(Backend::Cpu);
+    let b = build(&f2).unwrap();
+    assert_eq!(b.curves.len(), 2);
+    let times = [0.0, 0.4, 2.0, 2.5, 4.0];
+    for c in &b.curves {
+        assert_eq!(c.key_times, times);
+        for (i, &t) in times.iter().enumerate() {
+            assert_eq!(c.t[96 * i], t);
+        }
+    }
+    let p = b.plot.as_ref().expect("the example has a plot");
+    assert_eq!(p.series.len(), 2);
+    assert_eq!(p.keys, times);
 }
