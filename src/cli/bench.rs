@@ -77,6 +77,37 @@ fn max_err<T: Copy + Into<f64>>(arc: &Arc, n: usize, got: &[[T; 4]]) -> f64 {
         .fold(0.0, f64::max)
 }
 
+/// Dense squad through the four keys of `squad`, `per` samples in each of its segments (set-up
+/// included); the error against the scalar squad, relative to max(1, |q|∞).
+fn squad_row<T: dense::Component + Into<f64>>(squad: &Squad, per: usize, name: &str) -> Row {
+    use slerpscope::Curve;
+    let isa = Isa::detect();
+    let segs = squad.segment_count();
+    let mut o = vec![[T::default(); 4]; per + 1];
+    let ns = time(segs * per, || {
+        for i in 0..segs {
+            dense::squad_with(isa, black_box(squad), i, per, &mut o[..per]).unwrap();
+        }
+    });
+    let mut err = 0.0f64;
+    for i in 0..segs {
+        dense::squad_with(isa, squad, i, per, &mut o).unwrap();
+        for k in (0..=per).step_by((per / 2000).max(1)).chain([per]) {
+            let r = squad.eval_segment(i, k as f64 / per as f64).unwrap();
+            let s = r.iter().fold(1.0f64, |m, v| m.max(v.abs()));
+            let e = (0..4)
+                .map(|c| (o[k][c].into() - r[c]).abs())
+                .fold(0.0, f64::max);
+            err = err.max(e / s);
+        }
+    }
+    Row {
+        method: name.into(),
+        ns,
+        err,
+    }
+}
+
 fn table(space: Space, n: usize) -> Vec<Row> {
     let (a, b) = keys(space);
     let arc = Arc::new(space, a, b).unwrap();
@@ -128,30 +159,9 @@ fn table(space: Space, n: usize) -> Vec<Row> {
     let pts = Point::parse_keys(space, &sq_keys, true).unwrap();
     let squad = Squad::new(&pts, Variant::DeMoivre).unwrap();
     let per = n.div_ceil(3).max(1);
-    if space == Space::Quaternion {
-        let mut o = vec![[0.0f32; 4]; per];
-        let ns = time(3 * per, || {
-            for i in 0..3 {
-                dense::squad_with(isa, black_box(&squad), i, per, &mut o);
-            }
-        });
-        dense::squad_with(isa, &squad, 1, per, &mut o);
-        let err = (0..per)
-            .step_by((per / 2000).max(1))
-            .map(|k| {
-                use slerpscope::Curve;
-                let r = squad.eval_segment(1, k as f64 / per as f64).unwrap();
-                (0..4)
-                    .map(|i| (o[k][i] as f64 - r[i]).abs())
-                    .fold(0.0, f64::max)
-            })
-            .fold(0.0, f64::max);
-        rows.push(Row {
-            method: "dense-f32-squad".into(),
-            ns,
-            err,
-        });
-    } else {
+    rows.push(squad_row::<f64>(&squad, per, "dense-f64-squad"));
+    rows.push(squad_row::<f32>(&squad, per, "dense-f32-squad"));
+    if space != Space::Quaternion {
         use slerpscope::Curve;
         let c = build_curve(Method::Squad, &pts, Variant::DeMoivre).unwrap();
         let mut o = Vec::with_capacity(per);

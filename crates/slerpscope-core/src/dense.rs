@@ -1,5 +1,6 @@
-//! Dense evaluation at memory speed: the samples `q(k/N)` of a slerp / MSlerp (and of squad)
-//! written straight into an output slice of f32 or f64 quaternions.
+//! Dense evaluation at memory speed: the samples `q(k/N)` of a slerp / MSlerp (and of squad /
+//! MSquad: [`DenseSquad`], see its module's docs) written straight into an output slice of f32
+//! or f64 quaternions.
 //!
 //! **Method.** `q(h) = a(h) q₀ + b(h) u` ((2.10)/(3.11) rearranged) with `(a, b·sin θ) = Zᵏ`, the powers of the
 //! unit complex, dual or split-complex number `Z = (cos δ, sin δ)` (`δ = θ/N`). The powers are
@@ -26,7 +27,10 @@ use crate::arc::{Arc, Regime};
 use crate::poly;
 use crate::slerp::Variant;
 use crate::space::Coords;
-use crate::squad::Squad;
+
+pub use crate::dense_squad::{
+    squad_with, DenseSquad, Precision, FAR, KERNEL_DEGREES, MAX_DEPTH, SAMPLE_RANGE_FROM,
+};
 
 /// Independent recurrences (vector lanes).
 pub const LANES: usize = 8;
@@ -37,6 +41,9 @@ const BLOCK: usize = 256;
 
 /// An output component type.
 pub trait Component: Copy + Default + Send + Sync + 'static {
+    /// The precision dense squad fits its pieces for ([`DenseSquad`]).
+    const PRECISION: Precision = Precision::F64;
+
     fn from_f64(v: f64) -> Self;
 
     /// `combine` (the module's plain kernel) with non-temporal (streaming) stores where the
@@ -70,6 +77,8 @@ pub fn streamed_samples() -> usize {
 }
 
 impl Component for f32 {
+    const PRECISION: Precision = Precision::F32;
+
     #[inline(always)]
     fn from_f64(v: f64) -> Self {
         v as f32
@@ -348,7 +357,8 @@ pub fn slerp_into<T: Component>(arc: &Arc, n: usize, out: &mut [[T; 4]]) {
 }
 
 // ---------------------------------------------------------------------------------------
-// Squad: the two inner slerps densely, the outer slerp by branch-free polynomials
+// Branch-free polynomial atan / cos / sin in f64 (tables in `poly`), kept for users of the
+// dense kernels; squad is in `dense_squad` (re-exported at the top)
 
 /// `atan t` for `t ∈ [0, 1]` in f64: `t > tan π/8` is reduced by `π/4 + atan((t−1)/(t+1))`,
 /// then halved by `atan w = 2 atan(w / (1 + √(1 + w²)))` to `|w| ≤ 0.2`, and the Taylor series
@@ -417,216 +427,6 @@ pub fn cos_sin(x: f64) -> (f64, f64) {
     } else {
         (c, s)
     }
-}
-
-/// The outer slerp of squad, `slerp(a, b, τ)` on S³ or S² (definite form, no sign flip),
-/// branch-free in f64: the elliptic case of [`Arc`]'s closed form in its tangent basis,
-/// `cos(τθ) a + sin(τθ)/sin θ · u` with `c = a·b`, `u = b − c a`, `θ = atan2(‖u‖, c)`,
-/// specialised to polynomial `atan`/`cos`/`sin` so that a run of samples vectorises.
-#[inline(always)]
-fn outer(a: &[f64; 4], b: &[f64; 4], tau: f64) -> [f64; 4] {
-    let c = a[0] * b[0] + a[1] * b[1] + a[2] * b[2] + a[3] * b[3];
-    let u = [
-        b[0] - c * a[0],
-        b[1] - c * a[1],
-        b[2] - c * a[2],
-        b[3] - c * a[3],
-    ];
-    let n = (u[0] * u[0] + u[1] * u[1] + u[2] * u[2] + u[3] * u[3]).sqrt();
-    let th = atan2_pos(n, c);
-    let (ct, st) = cos_sin(tau * th);
-    // sin(τθ)/sin θ with sin θ = n/√(c² + n²); → τ as θ → 0
-    let s1 = n / (c * c + n * n).sqrt();
-    let k = if n > 1e-300 { st / s1 } else { tau };
-    [
-        ct * a[0] + k * u[0],
-        ct * a[1] + k * u[1],
-        ct * a[2] + k * u[2],
-        ct * a[3] + k * u[3],
-    ]
-}
-
-// The same functions on four lanes at once (`wide::f64x4`, exact IEEE operations per lane,
-// no fused multiply-add): the very operations of the scalar versions above, so both give
-// the same answers.
-use wide::f64x4;
-
-#[inline(always)]
-fn atan_unit_x4(t: f64x4) -> f64x4 {
-    let one = f64x4::splat(1.0);
-    let big = t.simd_gt(f64x4::splat(0.414_213_562_373_095_1));
-    let w = big.bitselect((t - one) / (t + one), t);
-    let base = big.bitselect(f64x4::splat(std::f64::consts::FRAC_PI_4), f64x4::splat(0.0));
-    let w = w / (one + (one + w * w).sqrt());
-    let z = w * w;
-    const C: [f64; 12] = poly::ATAN;
-    let mut h = f64x4::splat(C[11]);
-    for &c in C[..11].iter().rev() {
-        h = f64x4::splat(c) + z * h;
-    }
-    base + f64x4::splat(2.0) * w * h
-}
-
-#[inline(always)]
-fn atan2_pos_x4(y: f64x4, x: f64x4) -> f64x4 {
-    let ax = x.abs();
-    let le = y.simd_le(ax);
-    let (num, den) = (le.bitselect(y, ax), le.bitselect(ax, y));
-    let pos = den.simd_gt(f64x4::splat(0.0));
-    let r = pos.bitselect(
-        atan_unit_x4(num / pos.bitselect(den, f64x4::splat(1.0))),
-        f64x4::splat(0.0),
-    );
-    let a = le.bitselect(r, f64x4::splat(std::f64::consts::FRAC_PI_2) - r);
-    x.simd_lt(f64x4::splat(0.0))
-        .bitselect(f64x4::splat(std::f64::consts::PI) - a, a)
-}
-
-#[inline(always)]
-fn cos_sin_x4(x: f64x4) -> (f64x4, f64x4) {
-    let q = x.simd_gt(f64x4::splat(std::f64::consts::FRAC_PI_4));
-    let r = q.bitselect(f64x4::splat(std::f64::consts::FRAC_PI_2) - x, x);
-    let z = r * r;
-    const CC: [f64; 10] = poly::COS;
-    const SS: [f64; 10] = poly::SIN;
-    let mut hc = f64x4::splat(CC[9]);
-    let mut hs = f64x4::splat(SS[9]);
-    for k in (0..9).rev() {
-        hc = f64x4::splat(CC[k]) + z * hc;
-        hs = f64x4::splat(SS[k]) + z * hs;
-    }
-    let (c, s) = (hc, r * hs);
-    (q.bitselect(s, c), q.bitselect(c, s))
-}
-
-/// [`outer`] on four samples.
-#[inline(always)]
-fn outer_x4(a: [f64x4; 4], b: [f64x4; 4], tau: f64x4) -> [f64x4; 4] {
-    let c = a[0] * b[0] + a[1] * b[1] + a[2] * b[2] + a[3] * b[3];
-    let u = [
-        b[0] - c * a[0],
-        b[1] - c * a[1],
-        b[2] - c * a[2],
-        b[3] - c * a[3],
-    ];
-    let n = (u[0] * u[0] + u[1] * u[1] + u[2] * u[2] + u[3] * u[3]).sqrt();
-    let th = atan2_pos_x4(n, c);
-    let (ct, st) = cos_sin_x4(tau * th);
-    let s1 = n / (c * c + n * n).sqrt();
-    let tiny = n.simd_gt(f64x4::splat(1e-300));
-    let k = tiny.bitselect(st / tiny.bitselect(s1, f64x4::splat(1.0)), tau);
-    [
-        ct * a[0] + k * u[0],
-        ct * a[1] + k * u[1],
-        ct * a[2] + k * u[2],
-        ct * a[3] + k * u[3],
-    ]
-}
-
-/// Squad's outer slerp over a run of samples (`a[i]`, `b[i]`, parameter `tau[i]`), four at a
-/// time; the result replaces `a`.
-#[inline(always)]
-fn outer_run(a: &mut [[f64; 4]], b: &[[f64; 4]], tau: &[f64]) {
-    let len = tau.len();
-    let full = len / 4 * 4;
-    for i in (0..full).step_by(4) {
-        let lane = |v: &[[f64; 4]], c: usize| {
-            f64x4::from([v[i][c], v[i + 1][c], v[i + 2][c], v[i + 3][c]])
-        };
-        let av = [lane(a, 0), lane(a, 1), lane(a, 2), lane(a, 3)];
-        let bv = [lane(b, 0), lane(b, 1), lane(b, 2), lane(b, 3)];
-        let r = outer_x4(
-            av,
-            bv,
-            f64x4::from([tau[i], tau[i + 1], tau[i + 2], tau[i + 3]]),
-        );
-        let r = r.map(|x| x.to_array());
-        for j in 0..4 {
-            a[i + j] = [r[0][j], r[1][j], r[2][j], r[3][j]];
-        }
-    }
-    for i in full..len {
-        a[i] = outer(&a[i], &b[i], tau[i]);
-    }
-}
-
-#[inline(always)]
-fn squad_generic<T: Component>(key: &DenseArc, inner: &DenseArc, out: &mut [[T; 4]]) {
-    let n = key.n;
-    // the two inner slerps, RESEED samples at a time (one exact seed per run), then the
-    // outer slerp as one straight-line vector loop over the samples
-    let chunk = RESEED.min(out.len().max(1));
-    let mut qa = vec![[0.0f64; 4]; chunk];
-    let mut qb = vec![[0.0f64; 4]; chunk];
-    let mut tau = vec![0.0; chunk];
-    let inv_n = 1.0 / n as f64;
-    let mut k = 0;
-    while k < out.len() {
-        let len = (out.len() - k).min(chunk);
-        slerp_generic(key, k, &mut qa[..len]);
-        slerp_generic(inner, k, &mut qb[..len]);
-        for (i, t) in tau[..len].iter_mut().enumerate() {
-            let h = (k + i) as f64 * inv_n;
-            *t = 2.0 * h * (1.0 - h);
-        }
-        outer_run(&mut qa[..len], &qb[..len], &tau[..len]);
-        for (o, q) in out[k..k + len].iter_mut().zip(&qa) {
-            *o = q.map(T::from_f64);
-        }
-        k += len;
-    }
-    if out.len() == n + 1 {
-        if let Some(last) = out.last_mut() {
-            *last = key.end.map(T::from_f64);
-        }
-    }
-}
-
-#[cfg(target_arch = "x86_64")]
-#[target_feature(enable = "avx2")]
-unsafe fn squad_avx2<T: Component>(key: &DenseArc, inner: &DenseArc, out: &mut [[T; 4]]) {
-    squad_generic(key, inner, out)
-}
-
-#[cfg(target_arch = "x86_64")]
-#[target_feature(enable = "avx512f")]
-unsafe fn squad_avx512<T: Component>(key: &DenseArc, inner: &DenseArc, out: &mut [[T; 4]]) {
-    squad_generic(key, inner, out)
-}
-
-/// Samples `k = 0 .. out.len()` of segment `i` of a squad on `quaternion` or `sphere`
-/// (sampled `n` times) with `isa`. `None` for the Minkowski spaces, whose outer slerp can
-/// change regime from sample to sample (use [`crate::Curve::sample_range`] there).
-///
-/// # Panics
-/// If `i` is not a segment of `squad`.
-pub fn squad_with<T: Component>(
-    isa: Isa,
-    squad: &Squad,
-    i: usize,
-    n: usize,
-    out: &mut [[T; 4]],
-) -> Option<()> {
-    use crate::curve::Curve;
-    if squad.space().is_minkowski() {
-        return None;
-    }
-    let key = DenseArc::new(&squad.key_arcs()[i], n);
-    let inner = DenseArc::new(&squad.inner_arcs()[i], n);
-    match isa {
-        #[cfg(target_arch = "x86_64")]
-        // SAFETY: checked at run time.
-        Isa::Avx2 if std::arch::is_x86_feature_detected!("avx2") => unsafe {
-            squad_avx2(&key, &inner, out)
-        },
-        #[cfg(target_arch = "x86_64")]
-        // SAFETY: checked at run time.
-        Isa::Avx512 if std::arch::is_x86_feature_detected!("avx512f") => unsafe {
-            squad_avx512(&key, &inner, out)
-        },
-        _ => squad_generic(&key, &inner, out),
-    }
-    Some(())
 }
 
 /// Many arcs at once on `threads` threads (std threads, each taking a contiguous share of the

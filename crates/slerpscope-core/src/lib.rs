@@ -40,6 +40,8 @@ mod curve;
 // `reference`, `slerp_into`, …) only make sense next to each other.
 #[cfg(feature = "simd")]
 pub mod dense;
+#[cfg(feature = "simd")]
+mod dense_squad;
 mod error;
 mod minkowski;
 mod num;

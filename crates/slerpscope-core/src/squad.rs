@@ -159,6 +159,13 @@ impl Curve for Squad {
         range: Range<usize>,
         out: &mut Vec<Coords>,
     ) -> Result<()> {
+        // long runs of the recurrence variants: the dense kernel (`dense::DenseSquad`)
+        #[cfg(feature = "simd")]
+        if matches!(self.variant, Variant::DeMoivre | Variant::FastDeMoivre) {
+            if let Some(r) = crate::dense_squad::sample_range(self, segment, n, &range, out) {
+                return r;
+            }
+        }
         let mut a = Vec::with_capacity(range.len());
         let mut b = Vec::with_capacity(range.len());
         sample_arc(

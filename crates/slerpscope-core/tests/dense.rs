@@ -278,21 +278,6 @@ fn dense_squad_matches_squad() {
                 }
             }
         }
-        // the Minkowski spaces are not handled by the dense squad
-        let h = Point::parse_keys(
-            Space::Hyperbolic,
-            &[
-                vec![1.0, 0.0, 0.0],
-                vec![1.5, 1.0, 0.5],
-                vec![2.0, 0.0, 1.7320508075688772],
-            ],
-            true,
-        )
-        .unwrap();
-        let hs = Squad::new(&h, Variant::DeMoivre).unwrap();
-        assert!(
-            dense::squad_with::<f64>(Isa::detect(), &hs, 0, 10, &mut vec![[0.0; 4]; 11]).is_none()
-        );
     }
 }
 
