@@ -246,7 +246,8 @@ impl<'a> DenseSquad<'a> {
     /// The point at `h` for the fit's nodes: the two inner slerps by the arcs' closed forms
     /// ([`crate::Arc::eval`]) and the outer slerp in its chord form
     /// `q = S((1−τ)θ)/S(θ)·a + S(τθ)/S(θ)·b` (`S` = sin, sinh, or `τ ↦ τ` at `c = 1`), with
-    /// `c = ⟨a,b⟩/κ` in twice the working precision and `θ = acos c` / `acosh c`. The
+    /// `c = ⟨a,b⟩/κ` (in twice the working precision on the Minkowski spaces) and
+    /// `θ = acos c` / `acosh c`. The
     /// coefficients depend on `θ` only at second order (`S(τθ)/S(θ) = τ(1 + (1−τ²)θ²/6 + …)`),
     /// so the rounding of `c` near 1 does not matter; `None` where `c ≤ −1/2` (the outer slerp
     /// is near its singularity at `c = −1`, or does not exist).
@@ -254,27 +255,33 @@ impl<'a> DenseSquad<'a> {
         let space = self.squad.space();
         let a = self.squad.key_arcs()[self.segment].eval(h);
         let b = self.squad.inner_arcs()[self.segment].eval(h);
-        let (hi, lo) = space.form2(&a, &b);
-        let c = (hi + lo) / space.kappa();
+        // on the definite spaces |a| = |b| = 1 and the plain form is exact enough
+        let c = if space.is_minkowski() {
+            let (hi, lo) = space.form2(&a, &b);
+            (hi + lo) / space.kappa()
+        } else {
+            space.form(&a, &b)
+        };
         if c.is_nan() || c <= -0.5 {
             return None;
         }
         let tau = 2.0 * h * (1.0 - h);
+        // β = S(τθ)/S(θ) and α = S((1−τ)θ)/S(θ), the latter as C(τθ) − c·β where that does
+        // not cancel (elliptic with c > −1/2: α ≳ 0.2; hyperbolic up to φ = 1)
         let (alpha, beta) = if c < 1.0 {
             let th = c.acos();
-            let s = th.sin();
-            if s > 0.0 {
-                (((1.0 - tau) * th).sin() / s, (tau * th).sin() / s)
-            } else {
-                (1.0 - tau, tau)
-            }
+            let (st, ct) = (tau * th).sin_cos();
+            let s1 = th.sin();
+            let beta = if s1 > 0.0 { st / s1 } else { tau };
+            (ct - c * beta, beta)
         } else if c > 1.0 {
             let ph = c.acosh();
-            let s = ph.sinh();
-            if s > 0.0 {
-                (((1.0 - tau) * ph).sinh() / s, (tau * ph).sinh() / s)
+            let s1 = ph.sinh();
+            let beta = (tau * ph).sinh() / s1;
+            if ph > 1.0 {
+                (((1.0 - tau) * ph).sinh() / s1, beta)
             } else {
-                (1.0 - tau, tau)
+                ((tau * ph).cosh() - c * beta, beta)
             }
         } else {
             (1.0 - tau, tau)
