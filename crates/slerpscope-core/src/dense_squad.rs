@@ -75,7 +75,7 @@ impl Precision {
 }
 
 /// The degrees of the per-sample kernels (one compiled loop each).
-pub const KERNEL_DEGREES: [usize; 5] = [8, 12, 16, 20, 24];
+pub const KERNEL_DEGREES: [usize; 9] = [8, 10, 12, 14, 16, 18, 20, 22, 24];
 
 /// At most this many bisections (64 pieces) before a segment is evaluated exactly.
 pub const MAX_DEPTH: u32 = 6;
@@ -83,16 +83,15 @@ pub const MAX_DEPTH: u32 = 6;
 /// On a Minkowski space, segments with a node beyond this `|q|∞` are evaluated exactly.
 pub const FAR: f64 = 1e5;
 
-/// One piece `h ∈ [j/2ᴸ, (j+1)/2ᴸ]`: the monomial coefficients in `x = k·alpha − beta`,
-/// each duplicated for the two samples of a lane pair.
+/// One piece `h ∈ [j/2ᴸ, (j+1)/2ᴸ]`: the monomial coefficients in `x = k·alpha − beta`.
 #[derive(Clone, Debug)]
 struct Piece {
     level: u32,
     index: u64,
     alpha: f64,
     beta: f64,
-    /// `D + 1` rows of `[a_m (sample k), a_m (sample k+1)]`.
-    coef: Vec<[f64; 8]>,
+    /// The monomial coefficients `a_0 … a_deg` (four coordinates each).
+    coef: Vec<[f64; 4]>,
 }
 
 /// The set-up of one squad segment sampled `n` times: its pieces, or the exact fallback.
@@ -362,16 +361,12 @@ impl<'a> DenseSquad<'a> {
         // x = (k/n − mid)/half = k·alpha − beta
         let alpha = 1.0 / (self.n as f64 * half);
         let beta = mid / half;
-        let coef = a_m
-            .iter()
-            .map(|m| [m[0], m[1], m[2], m[3], m[0], m[1], m[2], m[3]])
-            .collect();
         Some(Piece {
             level,
             index,
             alpha,
             beta,
-            coef,
+            coef: a_m,
         })
     }
 
@@ -436,7 +431,7 @@ const STEP: usize = 16;
 /// one-at-a-time loop that finishes the run, and both give the same bits).
 #[inline(always)]
 fn horner_run<T: Component, const M: usize>(
-    coef: &[[f64; 8]; M],
+    coef: &[[f64; 4]; M],
     alpha: f64,
     beta: f64,
     k0: usize,
@@ -495,15 +490,19 @@ fn horner_run<T: Component, const M: usize>(
 fn run_generic<T: Component>(p: &Piece, k0: usize, out: &mut [[T; 4]]) {
     macro_rules! run {
         ($m:literal) => {{
-            let c: &[[f64; 8]; $m] = p.coef.as_slice().try_into().expect("kernel degree");
+            let c: &[[f64; 4]; $m] = p.coef.as_slice().try_into().expect("kernel degree");
             horner_run(c, p.alpha, p.beta, k0, out)
         }};
     }
     match p.coef.len() {
         9 => run!(9),
+        11 => run!(11),
         13 => run!(13),
+        15 => run!(15),
         17 => run!(17),
+        19 => run!(19),
         21 => run!(21),
+        23 => run!(23),
         25 => run!(25),
         m => unreachable!("no kernel for {m} coefficients"),
     }

@@ -15,7 +15,9 @@
 //!   on S₁²); it stays on the surface. On `lorentzian` every log must exist, else an error.
 //! - The variant applies to the two inner slerps, which are sampled densely; the outer slerp
 //!   changes its end points at every sample and is evaluated pointwise (see
-//!   [`crate::slerp::eval_arc`]).
+//!   [`crate::slerp::eval_arc`]). With the recurrence variants (`de-moivre`,
+//!   `fast-de-moivre`) and the feature `simd`, runs of `dense::SAMPLE_RANGE_FROM` samples or
+//!   more are the dense kernel's instead (`dense::DenseSquad`: within `1e-13·max(1, |q|∞)`).
 
 use crate::algebra;
 use crate::arc::Arc;
