@@ -7,32 +7,37 @@
 //! the generalised cosine `c` on `c > −1`, through the elliptic, parabolic and hyperbolic
 //! regimes alike). The segment `[0, 1]` is cut into `P` dyadic pieces (`P = 1, 2, 4, …, 64`,
 //! bisected where needed); on each piece the four coordinates are interpolated at the
-//! `D + 1` Chebyshev–Lobatto points `x_j = cos(πj/D)` of the piece from the values of the
-//! core's own scalar squad ([`Curve::eval_segment`], the definition), converted to a
+//! `D + 1` Chebyshev–Lobatto points `x_j = cos(πj/D)` of the piece (`D = 24` for f64 output,
+//! `16` for f32) from the closed forms (the inner slerps by [`crate::Arc::eval`], the outer one
+//! in its chord form, see `DenseSquad::node`), truncated to the least degree of
+//! [`KERNEL_DEGREES`] whose dropped Chebyshev coefficients are negligible, converted to a
 //! polynomial in the local variable `x ∈ [−1, 1]` and evaluated per sample by Horner's scheme
-//! with fused multiply-adds, two samples (eight lanes) at a time. `D = 20` for f64 output,
-//! `D = 12` for f32.
+//! with fused multiply-adds, sixteen samples (one vector of lanes per coordinate) at a time.
 //!
 //! **Error bound.** With `s = max(1, |q|∞)` (the least over the piece's nodes) and the tolerance
 //! `τ_fit` of the output type (`2e-14` for f64, `2e-8` for f32), a piece is accepted only when
 //! 1. its last two Chebyshev coefficients are below `τ_fit·s/8` (for coefficients decaying at
-//!    least geometrically, as those of an analytic function do, the interpolation error is below
-//!    twice the neglected tail: the estimate),
+//!    least geometrically, as those of an analytic function do, the interpolation error is
+//!    about the neglected tail: the estimate), and the coefficients dropped by the truncation
+//!    sum below `τ_fit·s/4`,
 //! 2. at three check points between the nodes (next to both ends, where the interpolation error
-//!    of Lobatto points is largest, and in the middle) the polynomial is within `τ_fit·s/2` of
-//!    the exact value (the run-time validation),
-//! 3. Horner's rounding bound `2(D+1)ε·Σ|a_m|` of its monomial coefficients is below
-//!    `τ_fit·s/4`, and the outer slerp's `c` stays above `−1/2` at all nodes and check points,
+//!    of Lobatto points is largest, and in the middle) the truncated polynomial is within
+//!    `τ_fit·s` of the closed form (the run-time validation),
+//! 3. Horner's rounding bound `(deg+1)·u·Σ|a_m|` (`u = 2⁻⁵³`, one rounding per fused step) of
+//!    its monomial coefficients is below `τ_fit·s/4`, and the outer slerp's `c` stays above
+//!    `−1/2` at all nodes and check points,
 //!
 //! else it is bisected; a segment that still fails at 64 pieces (or is sampled fewer times than
 //! the fit would cost, or lies farther out than `|q|∞ = 10⁵` on a Minkowski space) is
-//! evaluated exactly, sample by sample. So an f64 sample is within about
-//! `(τ_fit + τ_fit/4 + 1e-15)·s ≤ 1e-13·s` of the definition, and an f32 sample within
-//! `τ_fit·s` plus its rounding (`2⁻²⁴|q|∞`): `≤ 1e-7·s`. The samples are not projected onto the
-//! quadric: they are within that distance of the exact point, which lies on it (a projection
-//! would cost a square root and a division per sample). The end samples `k = 0` and `k = N`
-//! are the keys themselves. `tests/dense_squad.rs` measures the bound for N from 2 to 10⁶
-//! on every space, in hard regimes (near-antipodal keys, tiny segments, keys at distance 6).
+//! evaluated exactly, sample by sample ([`Curve::eval_segment`], which also reports an outer
+//! slerp that does not exist). So an f64 sample is within about `2τ_fit·s` plus the closed
+//! forms' own rounding of the scalar squad — the bound stated and tested is `1e-13·s` — and an
+//! f32 sample within `τ_fit·s` plus its rounding (`2⁻²⁴|q|∞`): `≤ 2e-7·s`. The samples are not
+//! projected onto the quadric: they are within that distance of the exact point, which lies on
+//! it (a projection would cost a square root and a division per sample). The end samples
+//! `k = 0` and `k = N` are the keys themselves. `tests/dense_squad.rs` measures the bound for N
+//! from 2 to 10⁶ on every space, and in hard regimes (near-antipodal keys, tiny segments, keys
+//! at distance 6, huge and tiny boosts).
 //!
 //! **Portability.** The same plain Rust loop is compiled three times like the slerp kernels
 //! (baseline, AVX2+FMA, AVX-512) and picked by [`Isa`]; the fused multiply-add
@@ -48,9 +53,9 @@ use crate::squad::Squad;
 /// The output precision a fit is made for.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
 pub enum Precision {
-    /// f64 output: degree 20, tolerance `2e-14·max(1, |q|∞)`.
+    /// f64 output: fit degree 24, tolerance `2e-14·max(1, |q|∞)`.
     F64,
-    /// f32 output: degree 12, tolerance `2e-8·max(1, |q|∞)`.
+    /// f32 output: fit degree 16, tolerance `2e-8·max(1, |q|∞)`.
     F32,
 }
 
