@@ -625,6 +625,8 @@ fn bench_json_has_the_documented_shape() {
             "fast-de-moivre",
             "dense-f64",
             "dense-f32",
+            "dense-f64-squad",
+            "dense-f32-squad",
             "glam-slerp",
             "glam-dslerp",
         ] {
@@ -647,5 +649,9 @@ fn bench_json_has_the_documented_shape() {
         assert_eq!(def["ratio_to_definition"].as_f64(), Some(1.0));
         let dense = rows.iter().find(|r| r["method"] == "dense-f64").unwrap();
         assert!(dense["max_error"].as_f64().unwrap() < 1e-13);
+        for (m, bound) in [("dense-f64-squad", 1e-13), ("dense-f32-squad", 2e-7)] {
+            let r = rows.iter().find(|r| r["method"] == m).unwrap();
+            assert!(r["max_error"].as_f64().unwrap() <= bound, "{table} {m}: {r}");
+        }
     }
 }
