@@ -70,7 +70,10 @@ def test_sample_with_uneven_times_matches_scipy():
     assert same_rotation(p2, want) < 1e-12
 
 
-def test_spline_with_uneven_times_matches_scipy_rotation_spline():
+def test_spline_with_uneven_times_matches_scipy_rotation_spline(monkeypatch):
+    # scipy stops its rate iteration after 10 steps, converged or not (random keys often are
+    # not); slerpscope iterates to convergence, so scipy is let converge too
+    monkeypatch.setattr(RotationSpline, "MAX_ITER", 200)
     keys = random_rotations(6)
     times = np.array([0.0, 0.3, 1.7, 2.0, 3.5, 3.6])
     spline = RotationSpline(times, Rotation.from_quat(wxyz_to_xyzw(keys)))
