@@ -214,8 +214,9 @@ fn solve3(m: &M3, b: &V3) -> Option<V3> {
         a.swap(c, p);
         for r in c + 1..3 {
             let f = a[r][c] / a[c][c];
-            for k in c..4 {
-                a[r][k] -= f * a[c][k];
+            let pivot = a[c];
+            for (x, p) in a[r].iter_mut().zip(pivot).skip(c) {
+                *x -= f * p;
             }
         }
     }
@@ -465,7 +466,8 @@ fn solve_rates(group: Space, dt: &[f64], rho: &[V3], unit: f64) -> Result<Rates>
                 // scipy's test in the key times' unit (rates there are these / unit), and the
                 // same test in the internal unit, so that long intervals (whose rates are
                 // small in the key times' unit) converge as well as short ones
-                if !(delta < TOL * (unit.min(1.0) + new[j][c].abs())) {
+                // (delta is not NaN here)
+                if delta >= TOL * (unit.min(1.0) + new[j][c].abs()) {
                     done = false;
                 }
             }
