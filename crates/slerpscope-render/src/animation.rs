@@ -149,3 +149,32 @@ pub fn render_frames<E>(
     }
     Ok(())
 }
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::scene;
+
+    /// With key times the frames are uniform in key time, from the first key's time to the
+    /// last's, so the model reaches each key at the frame of its time.
+    #[test]
+    fn frames_are_uniform_in_key_time() {
+        let f = scene::parse(
+            "backend = \"cpu\"\n[[curve]]\nspace = \"quaternion\"\nmethod = \"spline\"\nkeys = [[1,0,0,0],[0,1,0,0],[0.5,0.5,0.5,0.5]]\ntimes = [1, 1.5, 5]\nsamples = 140\n",
+        )
+        .unwrap();
+        let built = one_model(scene::build(&animated_scene(f)).unwrap());
+        let tl = Timeline {
+            frames: 9,
+            orbit_deg: 0.0,
+        };
+        let ts: Vec<f64> = (0..9).map(|i| tl.frame(&built, i).t).collect();
+        assert_eq!(ts, vec![1.0, 1.5, 2.0, 2.5, 3.0, 3.5, 4.0, 4.5, 5.0]);
+        // frame 1 is the time of key 1: the model is turned as key 1 says
+        let c = &built.curves[0];
+        let m = built.model.as_ref().unwrap();
+        let k1 = c.t.iter().position(|&t| t == 1.5).unwrap();
+        assert_eq!(c.points[k1], c.points[140]);
+        assert_eq!(tl.frame(&built, 1).model, Some(m.matrix_at(c, c.t[140])));
+    }
+}
