@@ -3,19 +3,23 @@
 //
 // CPU mirror: crates/slerpscope-render/src/shaders/eval.rs (same names, same structure, the
 // buffer layouts); the f64 set-up is tables.rs and the dispatch eval.rs. The CPU computes, in
-// f64, everything per segment (the arc set-up q0, u, the step angle, 1/sin θ) and per block of at
-// most 64 samples (the power Z^k0 of the De Moivre recurrence at the block's first sample);
-// a thread only multiplies the seed by Z^(k−k0), evaluated by a polynomial on |δ| ≤ 1/2.
+// f64, everything per segment (the regime and step angle θ/n of each arc) and per block of at
+// most 64 samples: the point P = q(k0) of each arc at the block's first sample and the unit
+// tangent T there, rounded to f32 once, so that a thread forms q(k) = C(δ) P + S(δ) T with
+// δ = (k − k0)·θ/n, |δ| ≤ 1/2, and (C, S) the generalised cosine and sine of the regime — a
+// sum of two terms no larger than the sample itself, however far from the origin (the
+// segment's q0, u basis would cancel by e^{2r} at distance r). For squad on the Minkowski
+// spaces the block also carries the Gram matrix of (P, T) against (P', T') of the inner arc
+// (in twice f64 precision), so that the outer slerp's cosine ⟨q, s⟩/κ comes from it with an
+// error of a few ulps rather than from the f32 samples (an error of ε·|q|²).
 // No WGSL built-in with a loose error bound (sin, cos, exp, log, atan2) is used: the
 // elementary functions below are polynomials in +, −, ×, ÷, sqrt, ldexp and frexp, whose
 // coefficients are the tables of slerpscope_core::poly (named in a comment before each; the
 // mirror's tests check every literal against them).
 
 struct ArcGpu {
-    q0: vec4<f32>,
-    u: vec4<f32>,
-    // x: regime (0 elliptic, 1 parabolic, 2 hyperbolic), y: step angle θ/n, z: 1/sin θ
-    // (1/sinh φ, 1 parabolic), w: unused
+    // x: regime (0 elliptic, 1 parabolic, 2 hyperbolic), y: step angle θ/n (1/n parabolic),
+    // z, w: unused
     p: vec4<f32>,
 };
 
@@ -50,8 +54,15 @@ struct Block {
     count: u32,
     // index of the block's first sample in the output
     out: u32,
-    seed_key: vec2<f32>,
-    seed_inner: vec2<f32>,
+    // the key arc's point at k0 and its unit tangent there (dq/dx)
+    key_p: vec4<f32>,
+    key_t: vec4<f32>,
+    // squad: the same for the arc of the inner quadrangle points
+    inner_p: vec4<f32>,
+    inner_t: vec4<f32>,
+    // squad on the Minkowski spaces: ⟨P,P'⟩/κ, ⟨P,T'⟩/κ, ⟨T,P'⟩/κ, ⟨T,T'⟩/κ of the key
+    // arc's (P, T) and the inner arc's (P', T')
+    gram: vec4<f32>,
 };
 
 struct Span {
@@ -136,12 +147,6 @@ fn gtrig(regime: f32, x: f32) -> vec2<f32> {
     return cosh_sinh(x);
 }
 
-// (a + ιb)(c + ιd) with ι² = −1, 0, +1.
-fn gmul(regime: f32, a: vec2<f32>, b: vec2<f32>) -> vec2<f32> {
-    let sq = regime - 1.0;
-    return vec2<f32>(a.x * b.x + sq * a.y * b.y, a.x * b.y + a.y * b.x);
-}
-
 // atan t for t ∈ [0, 1]: reduced to |w| ≤ tan(π/8) by atan t = π/4 + atan((t−1)/(t+1)),
 // Taylor to w¹⁹ (truncation < 3e-9).
 fn atan_unit(t: f32) -> f32 {
@@ -224,11 +229,14 @@ fn kappa(space: u32) -> f32 {
     return 1.0;
 }
 
-// Sample k of a segment's arc from the block seed Z^k0: q = a q0 + b u with
-// (a, b·sin θ) = Z^k0 · Z^(k−k0).
-fn arc_sample(arc: ArcGpu, seed: vec2<f32>, dk: u32) -> vec4<f32> {
-    let z = gmul(arc.p.x, seed, gtrig(arc.p.x, f32(dk) * arc.p.y));
-    return z.x * arc.q0 + (z.y * arc.p.z) * arc.u;
+// (C(δ), S(δ)) of an arc at δ = dk·θ/n from the block's first sample.
+fn arc_trig(arc: ArcGpu, dk: u32) -> vec2<f32> {
+    return gtrig(arc.p.x, f32(dk) * arc.p.y);
+}
+
+// The sample C(δ) P + S(δ) T of an arc from its block's point P and unit tangent T.
+fn arc_point(z: vec2<f32>, p: vec4<f32>, t: vec4<f32>) -> vec4<f32> {
+    return z.x * p + z.y * t;
 }
 
 // The outer slerp of squad, slerp(a, b, τ) without sign flips, evaluated pointwise.
@@ -259,6 +267,34 @@ fn outer_slerp(space: u32, a: vec4<f32>, b: vec4<f32>, tau: f32) -> vec4<f32> {
     return co.x * a + (co.y / s1) * u;
 }
 
+// The outer slerp of squad on the Minkowski spaces, from its cosine c = ⟨a, b⟩/κ computed
+// elsewhere (accurately): (S((1−τ)α) a + S(τα) b)/S(α) with α = acosh c (c > 1, hyperbolic),
+// acos c (c < 1, elliptic), and the limit (1−τ) a + τ b at c = 1 (parabolic). With x = c − 1
+// exact near c = 1, S(α) = √|x(x + 2)| and α come without cancellation; the weights depend on
+// x smoothly, so an error Δc moves the result by about |q|·Δc/4.
+fn outer_slerp_far(a: vec4<f32>, b: vec4<f32>, c: f32, tau: f32) -> vec4<f32> {
+    let x = c - 1.0;
+    let nu = sqrt(abs(x * (x + 2.0)));
+    var wa = 1.0 - tau;
+    var wb = tau;
+    if x > 0.0 {
+        // c − 1 + sinh α = e^α − 1
+        let ph = log1p_pos(x + nu);
+        wa = cosh_sinh((1.0 - tau) * ph).y / nu;
+        wb = cosh_sinh(tau * ph).y / nu;
+    } else if x < 0.0 && x > -2.0 {
+        let th = atan2_pos(nu, c);
+        // sin y = sin(π − y), so that the argument is within [0, π/2]
+        var y = (1.0 - tau) * th;
+        if y > HALF_PI {
+            y = PI - y;
+        }
+        wa = cos_sin_poly(y).y / nu;
+        wb = cos_sin_poly(tau * th).y / nu;
+    }
+    return wa * a + wb * b;
+}
+
 fn bezier_sample(curve: CurveGpu, seg: SegmentGpu, k: u32) -> vec4<f32> {
     let n = f32(seg.info.x);
     let t = f32(seg.info.y) + f32(k) / n;
@@ -283,11 +319,21 @@ fn eval_sample(b: Block, k: u32) -> vec4<f32> {
     if method == 2u {
         return bezier_sample(curve, seg, k);
     }
-    var q = arc_sample(seg.key, b.seed_key, dk);
+    let zk = arc_trig(seg.key, dk);
+    var q = arc_point(zk, b.key_p, b.key_t);
     if method == 1u {
-        let s = arc_sample(seg.inner, b.seed_inner, dk);
+        let zi = arc_trig(seg.inner, dk);
+        let s = arc_point(zi, b.inner_p, b.inner_t);
         let h = f32(k) / f32(seg.info.x);
-        q = outer_slerp(curve.kind.x, q, s, 2.0 * h * (1.0 - h));
+        let tau = 2.0 * h * (1.0 - h);
+        if curve.kind.x <= 1u {
+            q = outer_slerp(curve.kind.x, q, s, tau);
+        } else {
+            // ⟨q, s⟩/κ from the block's Gram matrix
+            let g = b.gram;
+            let c = zk.x * (zi.x * g.x + zi.y * g.y) + zk.y * (zi.x * g.z + zi.y * g.w);
+            q = outer_slerp_far(q, s, c, tau);
+        }
     }
     if curve.kind.x == 1u || curve.kind.x >= 3u {
         q.x = 0.0;

@@ -5,7 +5,7 @@
 
 mod common;
 
-use slerpscope::render::eval::{EvalCurve, Tables};
+use slerpscope::render::eval::{gpu_estimate, EvalCurve, Tables, GPU_BOUND};
 use slerpscope::{build_curve, sample, Method, Point, SamplePlan, Space, Variant};
 
 const BOUND: f64 = 2e-6;
@@ -335,4 +335,218 @@ fn a_gpu_drawn_curve_looks_like_the_cpu_drawn_one() {
         eprintln!("{space} {method}: GPU-drawn vs CPU-drawn mean FLIP {m}");
         assert!(m < common::FLIP_THRESHOLD, "{space} {method}: GPU-drawn vs CPU-drawn mean FLIP {m}");
     }
+}
+
+// ---------------------------------------------------------------------------------------
+// Far from the origin: the bound on a grid of distances × N × space × method
+
+/// Four keys of `space` at up to distance `d` from the origin (H₀²: from (1,0,0); S₁²:
+/// timelike distance from the waist; split: rapidity; S³ and S²: the rotation angle, which
+/// wraps). `lorentzian-space` is four keys at distance `d` joined by spacelike arcs.
+fn far_keys(space: &str, d: f64) -> Vec<Vec<f64>> {
+    let s = [0.55f64, 1.0, 0.85, 1.0];
+    let a = [-0.75f64, 0.2, 0.95, 1.9];
+    let b = [0.0f64, 0.3, 0.5, 0.8];
+    (0..4)
+        .map(|i| {
+            let r = d * s[i];
+            match space {
+                "quaternion" => {
+                    let (ax, w) = (lonlat(a[i].to_degrees(), b[i].to_degrees()), 0.5 * r);
+                    vec![w.cos(), w.sin() * ax[0], w.sin() * ax[1], w.sin() * ax[2]]
+                }
+                "sphere" => lonlat((r * 40.0) + a[i] * 10.0, b[i] * 30.0),
+                "split" => vec![
+                    r.cosh() * b[i].cos(),
+                    r.cosh() * b[i].sin(),
+                    r.sinh() * a[i].cos(),
+                    r.sinh() * a[i].sin(),
+                ],
+                "hyperbolic" => hyp(r, a[i]),
+                // timelike distance r from the waist, angles close enough (∝ e^{−d}) that
+                // every pair is joined by a geodesic
+                "lorentzian" => {
+                    let bb = i as f64 * 0.5 * (-d).exp();
+                    vec![r.sinh(), r.cosh() * bb.cos(), r.cosh() * bb.sin()]
+                }
+                "lorentzian-space" => {
+                    let bb = i as f64 * 0.6 / d.cosh();
+                    vec![d.sinh(), d.cosh() * bb.cos(), d.cosh() * bb.sin()]
+                }
+                _ => unreachable!(),
+            }
+        })
+        .collect()
+}
+
+const FAR_SPACES: [(&str, Space); 6] = [
+    ("quaternion", Space::Quaternion),
+    ("sphere", Space::Sphere),
+    ("split", Space::Split),
+    ("hyperbolic", Space::Hyperbolic),
+    ("lorentzian", Space::Lorentzian),
+    ("lorentzian-space", Space::Lorentzian),
+];
+
+/// What the GPU did with a curve: its worst error against the CPU, or why it did not answer
+/// (the refusal's message), with the a-priori estimate of its error.
+enum Far {
+    Err(f64, f64),
+    Refused(String, f64),
+    NoCurve,
+}
+
+/// The GPU against the CPU on the far keys of `space` at distance `d`, `n` samples per
+/// segment.
+fn far_case(
+    ev: &slerpscope::render::eval::Evaluator,
+    gpu: &slerpscope::render::Gpu,
+    (name, space): (&str, Space),
+    method: Method,
+    d: f64,
+    n: usize,
+) -> Far {
+    let Ok(pts) = Point::parse_keys(space, &far_keys(name, d), true) else {
+        return Far::NoCurve;
+    };
+    let Ok(curve) = build_curve(method, &pts, Variant::Sine) else {
+        return Far::NoCurve;
+    };
+    let plan = SamplePlan::uniform(pts.len() - 1, n).unwrap();
+    let Ok((_, cpu)) = sample(&curve, &plan) else {
+        return Far::NoCurve;
+    };
+    let ec = EvalCurve {
+        curve: &curve,
+        plan: &plan,
+        reference: glam::DVec3::Z,
+        stereographic: false,
+        color: [1.0; 4],
+    };
+    let estimate = gpu_estimate(&curve).error;
+    match ev.coords(gpu, std::slice::from_ref(&ec)) {
+        Ok(g) => Far::Err(
+            g.iter()
+                .zip(&cpu)
+                .map(|(g, c)| rel_err(g, c))
+                .fold(0.0, f64::max),
+            estimate,
+        ),
+        Err(e) => Far::Refused(e.to_string(), estimate),
+    }
+}
+
+const FAR_D: [f64; 8] = [0.1, 1.0, 2.0, 3.0, 4.0, 5.0, 6.0, 8.0];
+const FAR_N: [usize; 6] = [3, 33, 333, 3_333, 33_333, 333_333];
+
+/// The measurement table of the README's "Supported ranges and accuracy": every space and
+/// method, distances 0.1 … 8, N = 10 … 10⁶ (samples per segment × 3 + 1), the worst error over
+/// N. `cargo test --test gpu far_table -- --ignored --nocapture`
+#[test]
+#[ignore = "a measurement (about a minute): prints the table"]
+fn far_table() {
+    let p = common::default_painter().lock().unwrap();
+    let ev = p.evaluator();
+    println!(
+        "| space | method | {} |",
+        FAR_D.map(|d| format!("d={d}")).join(" | ")
+    );
+    for sp in FAR_SPACES {
+        for method in Method::ALL {
+            let mut row = Vec::new();
+            for d in FAR_D {
+                let mut worst: Option<f64> = None;
+                let mut cell = String::new();
+                for n in FAR_N {
+                    match far_case(ev, &p.gpu, sp, method, d, n) {
+                        Far::Err(e, _) => worst = Some(worst.map_or(e, |w| w.max(e))),
+                        Far::Refused(..) => cell = "refused".into(),
+                        Far::NoCurve => cell = "–".into(),
+                    }
+                }
+                row.push(worst.map_or(cell, |w| format!("{w:.1e}")));
+            }
+            println!("| {} | {method:?} | {} |", sp.0, row.join(" | "));
+        }
+    }
+}
+
+/// The bound wherever the GPU answers, on the grid of distances 0.1 … 8 × every space and
+/// method × N = 10 … 10⁶ (large N sparsely), and refusal exactly where the a-priori estimate
+/// exceeds the bound — never for keys up to distance 4; the estimate is never below the
+/// measured error.
+#[test]
+fn far_from_the_origin_the_gpu_keeps_its_bound_or_refuses() {
+    assert_eq!(GPU_BOUND, BOUND);
+    let p = common::default_painter().lock().unwrap();
+    let ev = p.evaluator();
+    let (mut answered, mut refused) = (0, 0);
+    for sp in FAR_SPACES {
+        for method in Method::ALL {
+            for d in FAR_D {
+                let ns: &[usize] = match d {
+                    4.0 => &FAR_N,
+                    2.0 | 6.0 => &FAR_N[..5],
+                    _ => &FAR_N[..4],
+                };
+                for &n in ns {
+                    let at = format!("{} {method:?} d={d} n={n}", sp.0);
+                    match far_case(ev, &p.gpu, sp, method, d, n) {
+                        Far::Err(e, est) => {
+                            answered += 1;
+                            assert!(e <= BOUND, "{at}: GPU error {e:e} > {BOUND:e}");
+                            assert!(e <= est, "{at}: GPU error {e:e} above its estimate {est:e}");
+                            assert!(est <= GPU_BOUND, "{at}: answered with estimate {est:e}");
+                        }
+                        Far::Refused(why, est) => {
+                            refused += 1;
+                            assert!(d > 4.0, "{at}: refused within distance 4: {why}");
+                            assert!(
+                                est > GPU_BOUND,
+                                "{at}: refused with estimate {est:e}: {why}"
+                            );
+                            assert!(why.contains("evaluate it on the CPU"), "{at}: {why}");
+                        }
+                        Far::NoCurve => {}
+                    }
+                }
+            }
+        }
+    }
+    eprintln!("{answered} answered, {refused} refused");
+    assert!(
+        answered > 300 && refused > 0,
+        "{answered} answered, {refused} refused"
+    );
+}
+
+/// The refusals name what is too far or too close to antipodal, with the numbers.
+#[test]
+fn the_refusals_say_why() {
+    let p = common::default_painter().lock().unwrap();
+    let ev = p.evaluator();
+    let far =
+        |name: &str, space, method, d| match far_case(ev, &p.gpu, (name, space), method, d, 33) {
+            Far::Refused(why, _) => why,
+            Far::Err(e, est) => {
+                panic!("{name} {method:?} d={d}: answered, error {e:e}, estimate {est:e}")
+            }
+            Far::NoCurve => panic!("{name} {method:?} d={d}: no curve"),
+        };
+    // spacelike arcs at distance 14 on S₁²: the f64 set-ups differ by ε₆₄·K² ≈ 7e-5
+    let why = far("lorentzian-space", Space::Lorentzian, Method::Slerp, 14.0);
+    assert!(
+        why.contains("key 0 has a coordinate of 601302.1 (distance 14 from the origin)")
+            && why.contains("the limit is"),
+        "{why}"
+    );
+    // squad's inner quadrangle points lie farther out than its keys
+    let why = far("hyperbolic", Space::Hyperbolic, Method::Squad, 8.0);
+    assert!(why.contains("the inner quadrangle point s"), "{why}");
+    // an outer slerp next to antipodal ends on S²
+    let why = far("sphere", Space::Sphere, Method::Squad, 8.0);
+    assert!(
+        why.contains("outer slerp of squad between keys 0 and 1 comes within"),
+        "{why}"
+    );
 }

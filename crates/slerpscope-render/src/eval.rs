@@ -19,8 +19,8 @@ pub use crate::shaders::eval::{
     space_code, ArcGpu, BlockGpu, CurveGpu, SegmentGpu, SpanGpu, BLOCK, MAX_DELTA, SOURCE,
 };
 pub use crate::tables::{
-    gpu_range_error, EvalCurve, RangeError, TableError, Tables, GPU_MINKOWSKI_LIMIT,
-    GPU_MINKOWSKI_SQUAD_LIMIT,
+    coordinate_limit, gpu_estimate, gpu_range_error, Estimate, EvalCurve, FarPoint, RangeError,
+    TableError, Tables, GPU_BOUND,
 };
 
 /// Why the GPU could not evaluate curves.
@@ -112,8 +112,11 @@ impl Evaluator {
     pub fn chunk_samples(gpu: &Gpu, out: Output) -> u64 {
         let lim = gpu.device().limits();
         let bind = lim.max_storage_buffer_binding_size.min(lim.max_buffer_size);
-        // the block table of a chunk (32 bytes per block of ≥ 1 sample) must fit too
-        (bind / out.size()).min(bind / 32).min(u32::MAX as u64 / 2)
+        // the block table of a chunk (one BlockGpu per block of ≥ 1 sample) must fit too
+        let block = std::mem::size_of::<BlockGpu>() as u64;
+        (bind / out.size())
+            .min(bind / block)
+            .min(u32::MAX as u64 / 2)
     }
 
     /// Encodes the evaluation of samples `[g0, g1)` into `target` (at byte `offset`).

@@ -19,22 +19,53 @@ fn f4(c: &Coords) -> [f32; 4] {
 }
 
 fn pack_arc(arc: &Arc, n: usize) -> ArcGpu {
-    let s1 = arc.sin_angle();
     ArcGpu {
-        q0: f4(&arc.q0()),
-        u: f4(&arc.u()),
         p: [
             arc.regime().code() as f32,
             (arc.angle() / n as f64) as f32,
-            (1.0 / s1) as f32,
+            0.0,
             0.0,
         ],
     }
 }
 
-fn seed(arc: &Arc, n: usize, k0: u32) -> [f32; 2] {
-    let (c, s) = arc.regime().trig(k0 as f64 * arc.angle() / n as f64);
-    [c as f32, s as f32]
+fn axpy(a: f64, x: &Coords, b: f64, y: &Coords) -> Coords {
+    std::array::from_fn(|i| a * x[i] + b * y[i])
+}
+
+/// The point `P = q(x)` of `arc` at its sample `k` of `n` (`x = kθ/n`) and the unit tangent
+/// `T = dq/dx` there, in f64 and in the bases of the core that do not cancel: elliptic
+/// `P = cos x q₀ + sin x e₁`, `T = −sin x q₀ + cos x e₁` (`e₁ = u/‖u‖`); parabolic
+/// `P = q₀ + x u`, `T = u`; hyperbolic `P = (sinh(φ−x) q₀ + sinh x q₁)/sinh φ`,
+/// `T = (−cosh(φ−x) q₀ + cosh x q₁)/sinh φ`, whose coefficients are at most `coth φ` — where
+/// `cosh x q₀ + sinh x u/‖u‖` would cancel by `e^{2r}` at distance `r` from the origin. Then
+/// `q(x + δ) = C(δ) P + S(δ) T` exactly.
+fn frame(arc: &Arc, n: usize, k: u32) -> (Coords, Coords) {
+    let x = k as f64 * arc.angle() / n as f64;
+    let p = if k as usize == n {
+        arc.q1()
+    } else {
+        arc.point(arc.power(x))
+    };
+    let (q0, q1) = (arc.q0(), arc.q1());
+    let t = match arc.regime() {
+        Regime::Elliptic => {
+            let (s, c) = x.sin_cos();
+            let e1 = arc.u().map(|v| v / arc.norm_u());
+            axpy(-s, &q0, c, &e1)
+        }
+        Regime::Parabolic => arc.u(),
+        Regime::Hyperbolic => {
+            let s1 = arc.sin_angle();
+            axpy(-(arc.angle() - x).cosh() / s1, &q0, x.cosh() / s1, &q1)
+        }
+    };
+    (p, t)
+}
+
+/// `⟨a, b⟩/κ` in twice the working precision, rounded to f32.
+fn cosine(space: Space, a: &Coords, b: &Coords) -> f32 {
+    (space.form_accurate(a, b) / space.kappa()) as f32
 }
 
 /// How many samples a block of `arc` sampled `n` times may hold.
@@ -65,15 +96,144 @@ fn parts(curve: &AnyCurve) -> Parts<'_> {
     }
 }
 
-/// The largest coordinate, in absolute value, of the keys of a Minkowski slerp or chapter-4
-/// curve that the GPU evaluates: cosh 3 ≈ 10.07 is distance 3 from the origin of H₀², as far as
-/// `tests/gpu.rs` checks the f32 bound `2e-6·max(1, |q|)`.
-pub const GPU_MINKOWSKI_LIMIT: f64 = 10.5;
+/// The bound the GPU keeps wherever it answers: `|q_gpu − q_cpu|∞ ≤ GPU_BOUND·max(1, |q_cpu|∞)`.
+pub const GPU_BOUND: f64 = 2e-6;
 
-/// The same for squad, whose outer slerp amplifies the error of its inner ones, over its keys
-/// and inner quadrangle points: cosh 1.5 ≈ 2.35. (Measured for MSquad on H₀² with keys up to
-/// distance d: 5e-7 at d = 1, 3e-5 at 2, 0.1 at 4 — the error grows like e^{4d}.)
-pub const GPU_MINKOWSKI_SQUAD_LIMIT: f64 = 2.4;
+/// The f32 unit the estimate counts in (`f32::EPSILON`, 2⁻²³).
+const EPS32: f64 = f32::EPSILON as f64;
+/// The f64 unit (`f64::EPSILON`, 2⁻⁵²).
+const EPS64: f64 = f64::EPSILON;
+
+/// Points of the grid on which the outer slerp of squad is checked, per segment.
+const OUTER_GRID: usize = 64;
+
+/// The a-priori estimate of the GPU's error for a curve, relative to `max(1, |q|)`, and what
+/// dominates it. The shader forms every sample as a sum of two terms no larger than the
+/// sample (`C(δ) P + S(δ) T`, and for squad `w_a q + w_b s`), so its f32 rounding is a few
+/// units of `ε₃₂` (the constants below are at least the largest error measured by
+/// `tests/gpu.rs` over its grid, in those units); what it cannot make up for is
+/// - the outer slerp of squad next to antipodal ends (`c = cos θ → −1`), whose weights
+///   `sin((1−τ)θ)/sin θ`, `sin τθ/sin θ` amplify the f32 errors of its ends by
+///   `A = 1/√(2(1 + c))` (`≈ 1/(π − θ)`): `2A·ε₃₂`;
+/// - far out on the Minkowski spaces, the f64 set-up itself: the CPU and the GPU's f64 tables
+///   round the arcs through points of size `K` (the largest coordinate of the keys and, for
+///   squad, the inner quadrangle points) differently by up to `ε₆₄·K²` (keys at distance 12
+///   joined by a spacelike arc on S₁², `K ≈ 8·10⁴`, differ by 1.4e-6).
+///
+/// So `E = ε₃₂·(b + 2A) + ε₆₄·K²`, with `b` = 4 (slerp), 8 (Bézier), 2 (squad on S³, S²),
+/// 8 (squad on the Minkowski spaces). The GPU evaluates a curve only where `E ≤`
+/// [`GPU_BOUND`]; keys up to distance 4 from the origin (`K ≈ 27`, and up to `K ≈ 340` for
+/// squad's inner points) are far inside: there `E ≈ b·ε₃₂`.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct Estimate {
+    /// `E`.
+    pub error: f64,
+    /// `b`, the f32 part away from antipodal ends in units of `ε₃₂`.
+    pub base: f64,
+    /// The largest coordinate `K` and where it is.
+    pub far: (FarPoint, f64),
+    /// Squad: the segment whose outer slerp comes closest to antipodal ends and `A` there.
+    pub antipodal: Option<(usize, f64)>,
+}
+
+/// A point whose size enters [`Estimate`]: key `i`, or the inner quadrangle point `s_i` of
+/// squad at key `i`.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum FarPoint {
+    Key(usize),
+    Inner(usize),
+}
+
+impl std::fmt::Display for FarPoint {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        match self {
+            FarPoint::Key(i) => write!(f, "key {i}"),
+            FarPoint::Inner(i) => write!(f, "the inner quadrangle point s{i} of squad at key {i}"),
+        }
+    }
+}
+
+/// The largest coordinate `K` up to which [`Estimate`] stays within [`GPU_BOUND`] for a curve
+/// whose f32 part is `b·ε₃₂` (for `b` = 8, about 6.5·10⁴, distance 11.8 on H₀²).
+pub fn coordinate_limit(b: f64) -> f64 {
+    ((GPU_BOUND - b * EPS32) / EPS64).sqrt()
+}
+
+/// `acosh` of a coordinate: the distance from the origin of H₀² of a point with that
+/// `x`, the scale in which the limits are stated.
+fn distance_of(k: f64) -> f64 {
+    k.max(1.0).acosh()
+}
+
+/// The smallest `1 + c` of squad's outer slerp over segment `i` (`c = ⟨q(h), s(h)⟩/κ`), on
+/// a grid of [`OUTER_GRID`] + 1 values of `h`, less what `c` can move between two of them
+/// (`|dc/dh| ≤ ‖q′‖‖s‖ + ‖q‖‖s′‖`, which on the spheres is at most `θ_key + θ_inner`); only
+/// where the outer slerp is elliptic somewhere (`c < 1`).
+fn outer_min(key: &Arc, inner: &Arc) -> Option<f64> {
+    let space = key.space();
+    let mut lo = f64::INFINITY;
+    for j in 0..=OUTER_GRID {
+        let h = j as f64 / OUTER_GRID as f64;
+        let c = space.form_accurate(&key.eval(h), &inner.eval(h)) / space.kappa();
+        lo = lo.min(c);
+    }
+    let slack = if space.is_minkowski() {
+        0.0
+    } else {
+        (key.angle() + inner.angle()) / (2 * OUTER_GRID) as f64
+    };
+    (lo < 1.0).then_some((1.0 + lo - slack).max(0.0))
+}
+
+/// The a-priori estimate of the GPU's error for `curve` ([`Estimate`]).
+pub fn gpu_estimate(curve: &AnyCurve) -> Estimate {
+    let space = curve.space();
+    let big = |c: &Coords| c.iter().fold(1.0f64, |m, v| m.max(v.abs()));
+    let mut far = (FarPoint::Key(0), 1.0);
+    if space.is_minkowski() {
+        for (i, k) in curve.keys().iter().enumerate() {
+            if big(k) > far.1 {
+                far = (FarPoint::Key(i), big(k));
+            }
+        }
+    }
+    let mut antipodal = None;
+    let b = match parts(curve) {
+        Parts::Slerp(_) => 4.0,
+        Parts::Bezier(_) => 8.0,
+        Parts::Squad(keys, inner) => {
+            if space.is_minkowski() {
+                if let AnyCurve::Squad(c) = curve {
+                    for (i, s) in c.inner_points().iter().enumerate() {
+                        if big(s) > far.1 {
+                            far = (FarPoint::Inner(i), big(s));
+                        }
+                    }
+                }
+            }
+            for (i, (k, s)) in keys.iter().zip(inner).enumerate() {
+                if let Some(m) = outer_min(k, s) {
+                    let a = 1.0 / (2.0 * m).sqrt();
+                    if antipodal.is_none_or(|(_, b)| a > b) {
+                        antipodal = Some((i, a));
+                    }
+                }
+            }
+            if space.is_minkowski() {
+                8.0
+            } else {
+                2.0
+            }
+        }
+    };
+    let amp = antipodal.map_or(0.0, |(_, a)| a);
+    Estimate {
+        error: EPS32 * (b + 2.0 * amp) + EPS64 * far.1 * far.1,
+        base: b,
+        far,
+        antipodal,
+    }
+}
 
 /// Why the tables of a set of curves could not be built.
 #[derive(Debug, thiserror::Error)]
@@ -86,51 +246,52 @@ pub enum TableError {
     PlanMismatch { plan: usize, curve: usize },
 }
 
-/// A curve beyond the range where the GPU keeps its f32 error bound: its space, the limit on
-/// the coordinates of its points ([`GPU_MINKOWSKI_LIMIT`] or [`GPU_MINKOWSKI_SQUAD_LIMIT`])
-/// and the largest coordinate it reaches.
+/// A curve for which the GPU cannot promise its bound [`GPU_BOUND`]: its space and the
+/// [`Estimate`] of its error, which names what makes it large.
 #[derive(Clone, Copy, Debug, PartialEq, thiserror::Error)]
-#[error(
-    "the GPU evaluates in f32 and keeps its error bound only for {space} curves of this kind whose points have coordinates up to {}; this curve reaches {}: evaluate it on the CPU backend",
-    fmt_num(*.limit),
-    fmt_num(*.reached)
-)]
+#[error("{}", range_message(self))]
 pub struct RangeError {
     pub space: Space,
-    pub limit: f64,
-    pub reached: f64,
+    pub estimate: Estimate,
 }
 
-/// Why the GPU cannot evaluate `curve` within its stated bound, or `None` when it can: a curve
-/// on `split`, `hyperbolic` or `lorentzian` whose keys (for squad also its inner quadrangle
-/// points) lie beyond [`GPU_MINKOWSKI_LIMIT`] ([`GPU_MINKOWSKI_SQUAD_LIMIT`]). The renderer
-/// draws such curves from the CPU; `sample --backend gpu` refuses them.
-pub fn gpu_range_error(curve: &AnyCurve) -> Option<RangeError> {
-    let space = curve.space();
-    if !space.is_minkowski() {
-        return None;
-    }
-    let mut big = curve
-        .keys()
-        .iter()
-        .flat_map(|k| k.iter())
-        .fold(0.0f64, |m, v| m.max(v.abs()));
-    let limit = if let Parts::Squad(_, inner) = parts(curve) {
-        for a in inner {
-            big = a
-                .q0()
-                .iter()
-                .chain(&a.q1())
-                .fold(big, |m, v| m.max(v.abs()));
-        }
-        GPU_MINKOWSKI_SQUAD_LIMIT
+fn range_message(e: &RangeError) -> String {
+    let est = &e.estimate;
+    let amp = est.antipodal.map_or(0.0, |(_, a)| a);
+    let (what, k) = est.far;
+    let cause = if EPS64 * k * k >= 2.0 * EPS32 * amp {
+        let lim = coordinate_limit(est.base + 2.0 * amp);
+        format!(
+            "{what} has a coordinate of {} (distance {} from the origin); the limit is {} (distance {})",
+            fmt_num((k * 10.0).round() / 10.0),
+            fmt_num((distance_of(k) * 100.0).round() / 100.0),
+            fmt_num(lim.floor()),
+            fmt_num((distance_of(lim) * 100.0).round() / 100.0),
+        )
     } else {
-        GPU_MINKOWSKI_LIMIT
+        let (i, a) = est.antipodal.unwrap_or((0, 0.0));
+        format!(
+            "the outer slerp of squad between keys {i} and {} comes within {} rad of antipodal ends",
+            i + 1,
+            fmt_num(((1.0 / a) * 1e4).round() / 1e4)
+        )
     };
-    (big > limit).then_some(RangeError {
-        space,
-        limit,
-        reached: big,
+    format!(
+        "the GPU evaluates in f32 and keeps its error bound {}·max(1,|q|) only where its estimate of the error stays below it: on this {} curve {cause}, so the estimate is {:.1e}; evaluate it on the CPU",
+        fmt_num(GPU_BOUND),
+        e.space.name(),
+        est.error
+    )
+}
+
+/// Why the GPU cannot evaluate `curve` within [`GPU_BOUND`], or `None` when it can: where
+/// [`gpu_estimate`] exceeds the bound. The renderer draws such curves from the CPU;
+/// `sample --backend gpu` refuses them.
+pub fn gpu_range_error(curve: &AnyCurve) -> Option<RangeError> {
+    let estimate = gpu_estimate(curve);
+    (estimate.error > GPU_BOUND).then_some(RangeError {
+        space: curve.space(),
+        estimate,
     })
 }
 
@@ -155,6 +316,8 @@ pub struct Tables {
     /// segment), block limit and the arcs (for seeds).
     seg_out: Vec<(u64, u32, u32)>,
     seg_arcs: Vec<(Option<Arc>, Option<Arc>, usize)>,
+    /// Per segment: whether its blocks carry the Gram matrix (squad on a Minkowski space).
+    seg_gram: Vec<bool>,
     /// Total samples.
     pub total: u64,
     /// Per curve: first output index and sample count.
@@ -268,6 +431,7 @@ impl Tables {
                 });
                 t.seg_out.push((t.total, written as u32, limit));
                 t.seg_arcs.push((key, inner, n));
+                t.seg_gram.push(inner.is_some() && space.is_minkowski());
                 t.total += written as u64;
             }
             t.curve_ranges.push((start, t.total - start));
@@ -308,14 +472,33 @@ impl Tables {
             let kend = (hi - first) as u32;
             while k < kend {
                 let count = limit.min(kend - k);
-                out.push(BlockGpu {
+                let mut b = BlockGpu {
                     seg: si as u32,
                     k0: k,
                     count,
                     out: (first + k as u64) as u32,
-                    seed_key: key.as_ref().map_or([1.0, 0.0], |a| seed(a, *n, k)),
-                    seed_inner: inner.as_ref().map_or([1.0, 0.0], |a| seed(a, *n, k)),
-                });
+                    ..Default::default()
+                };
+                let kf = key.as_ref().map(|a| frame(a, *n, k));
+                let inf = inner.as_ref().map(|a| frame(a, *n, k));
+                if let Some((p, t)) = kf {
+                    (b.key_p, b.key_t) = (f4(&p), f4(&t));
+                }
+                if let Some((p, t)) = inf {
+                    (b.inner_p, b.inner_t) = (f4(&p), f4(&t));
+                }
+                if let (true, Some(a), Some((p, t)), Some((pi, ti))) =
+                    (self.seg_gram[si], key, kf, inf)
+                {
+                    let sp = a.space();
+                    b.gram = [
+                        cosine(sp, &p, &pi),
+                        cosine(sp, &p, &ti),
+                        cosine(sp, &t, &pi),
+                        cosine(sp, &t, &ti),
+                    ];
+                }
+                out.push(b);
                 k += count;
             }
         }

@@ -34,15 +34,12 @@ pub const MAX_DELTA: f64 = 0.5;
 // ---------------------------------------------------------------------------------------
 // Buffer layouts (the WGSL structs)
 
-/// `struct ArcGpu`: an arc set up in f64 and rounded once, `q = a q₀ + (b / sin θ) u` with
-/// `(a, b) = Zᵏ`.
+/// `struct ArcGpu`: what a segment's arc shares over its blocks, its regime and step.
 #[repr(C)]
 #[derive(Clone, Copy, Debug, Default, PartialEq, Pod, Zeroable)]
 pub struct ArcGpu {
-    pub q0: [f32; 4],
-    pub u: [f32; 4],
     /// x: regime ([`Regime::code`](slerpscope_core::Regime::code): 0 elliptic, 1 parabolic,
-    /// 2 hyperbolic), y: step, z: 1/sin θ.
+    /// 2 hyperbolic), y: step `θ/n` (`1/n` parabolic), z, w: unused.
     pub p: [f32; 4],
 }
 
@@ -74,7 +71,9 @@ pub struct CurveGpu {
     pub sigma: [f32; 4],
 }
 
-/// `struct Block`: at most [`BLOCK`] samples of one segment from the seed `Z^k₀` of each arc.
+/// `struct Block`: at most [`BLOCK`] samples of one segment, from each arc's point `P = q(k₀)`
+/// at the block's first sample and its unit tangent `T = dq/dx` there (f64, rounded once): the
+/// sample `k` is `C(δ) P + S(δ) T`, `δ = (k − k₀)·θ/n`.
 #[repr(C)]
 #[derive(Clone, Copy, Debug, Default, PartialEq, Pod, Zeroable)]
 pub struct BlockGpu {
@@ -82,8 +81,15 @@ pub struct BlockGpu {
     pub k0: u32,
     pub count: u32,
     pub out: u32,
-    pub seed_key: [f32; 2],
-    pub seed_inner: [f32; 2],
+    pub key_p: [f32; 4],
+    pub key_t: [f32; 4],
+    /// Squad: the arc of the inner quadrangle points.
+    pub inner_p: [f32; 4],
+    pub inner_t: [f32; 4],
+    /// Squad on the Minkowski spaces: `⟨P,P′⟩/κ, ⟨P,T′⟩/κ, ⟨T,P′⟩/κ, ⟨T,T′⟩/κ` of the key
+    /// arc's `(P, T)` and the inner arc's `(P′, T′)`, from which the outer slerp's cosine is
+    /// formed (0 elsewhere).
+    pub gram: [f32; 4],
 }
 
 /// `struct Span`: the Bézier control points of one span of a chapter-4 spline in its chart.
@@ -196,12 +202,6 @@ pub fn gtrig(regime: f32, x: f32) -> (f32, f32) {
     }
 }
 
-/// `(a + ιb)(c + ιd)` with `ι² = regime − 1`.
-pub fn gmul(regime: f32, a: (f32, f32), b: (f32, f32)) -> (f32, f32) {
-    let sq = regime - 1.0;
-    (a.0 * b.0 + sq * a.1 * b.1, a.0 * b.1 + a.1 * b.0)
-}
-
 /// `atan t` for `t ∈ [0, 1]`.
 pub(crate) fn atan_unit(t: f32) -> f32 {
     const A: [f32; TERMS.atan] = f32s(&poly::ATAN);
@@ -277,10 +277,14 @@ fn v4(a: [f32; 4]) -> Vec4 {
     Vec4::from_array(a)
 }
 
-/// Sample `q0 + dk` of an arc from its block seed.
-pub fn arc_sample(arc: &ArcGpu, seed: (f32, f32), dk: u32) -> Vec4 {
-    let z = gmul(arc.p[0], seed, gtrig(arc.p[0], dk as f32 * arc.p[1]));
-    z.0 * v4(arc.q0) + (z.1 * arc.p[2]) * v4(arc.u)
+/// `(C(δ), S(δ))` of an arc at `δ = dk·θ/n` from its block's first sample.
+pub fn arc_trig(arc: &ArcGpu, dk: u32) -> (f32, f32) {
+    gtrig(arc.p[0], dk as f32 * arc.p[1])
+}
+
+/// The sample `C(δ) P + S(δ) T` of an arc from its block's point and unit tangent.
+pub fn arc_point(z: (f32, f32), p: [f32; 4], t: [f32; 4]) -> Vec4 {
+    z.0 * v4(p) + z.1 * v4(t)
 }
 
 /// Squad's outer slerp `slerp(a, b, τ)`.
@@ -303,6 +307,28 @@ pub fn outer_slerp(space: u32, a: Vec4, b: Vec4, tau: f32) -> Vec4 {
         return a;
     }
     co.0 * a + (co.1 / s1) * u
+}
+
+/// Squad's outer slerp on the Minkowski spaces from its cosine `c = ⟨a, b⟩/κ`:
+/// `(S((1−τ)α) a + S(τα) b)/S(α)`, `α = acosh c` or `acos c`, `(1−τ) a + τ b` at `c = 1`.
+pub fn outer_slerp_far(a: Vec4, b: Vec4, c: f32, tau: f32) -> Vec4 {
+    let x = c - 1.0;
+    let nu = (x * (x + 2.0)).abs().sqrt();
+    let (mut wa, mut wb) = (1.0 - tau, tau);
+    if x > 0.0 {
+        let ph = log1p_pos(x + nu);
+        wa = cosh_sinh((1.0 - tau) * ph).1 / nu;
+        wb = cosh_sinh(tau * ph).1 / nu;
+    } else if x < 0.0 && x > -2.0 {
+        let th = atan2_pos(nu, c);
+        let mut y = (1.0 - tau) * th;
+        if y > HALF_PI {
+            y = PI - y;
+        }
+        wa = cos_sin_poly(y).1 / nu;
+        wb = cos_sin_poly(tau * th).1 / nu;
+    }
+    wa * a + wb * b
 }
 
 /// A chapter-4 sample.
@@ -352,11 +378,20 @@ pub fn eval_sample(
     if method == 2 {
         return bezier_sample(curve, seg, spans, k);
     }
-    let mut q = arc_sample(&seg.key, (b.seed_key[0], b.seed_key[1]), dk);
+    let zk = arc_trig(&seg.key, dk);
+    let mut q = arc_point(zk, b.key_p, b.key_t);
     if method == 1 {
-        let s = arc_sample(&seg.inner, (b.seed_inner[0], b.seed_inner[1]), dk);
+        let zi = arc_trig(&seg.inner, dk);
+        let s = arc_point(zi, b.inner_p, b.inner_t);
         let h = k as f32 / seg.info[0] as f32;
-        q = outer_slerp(curve.kind[0], q, s, 2.0 * h * (1.0 - h));
+        let tau = 2.0 * h * (1.0 - h);
+        if curve.kind[0] <= 1 {
+            q = outer_slerp(curve.kind[0], q, s, tau);
+        } else {
+            let g = b.gram;
+            let c = zk.0 * (zi.0 * g[0] + zi.1 * g[1]) + zk.1 * (zi.0 * g[2] + zi.1 * g[3]);
+            q = outer_slerp_far(q, s, c, tau);
+        }
     }
     if curve.kind[0] == 1 || curve.kind[0] >= 3 {
         q.x = 0.0;
@@ -465,7 +500,7 @@ mod tests {
     #[test]
     fn buffer_layouts_match_the_wgsl_structs() {
         let module = naga::front::wgsl::parse_str(SOURCE).expect("eval.wgsl parses");
-        crate::shaders::assert_layout!(module, "ArcGpu", ArcGpu, [q0, u, p]);
+        crate::shaders::assert_layout!(module, "ArcGpu", ArcGpu, [p]);
         crate::shaders::assert_layout!(module, "SegmentGpu", SegmentGpu, [key, inner, info]);
         crate::shaders::assert_layout!(
             module,
@@ -477,7 +512,7 @@ mod tests {
             module,
             "Block",
             BlockGpu,
-            [seg, k0, count, out, seed_key, seed_inner]
+            [seg, k0, count, out, key_p, key_t, inner_p, inner_t, gram]
         );
         crate::shaders::assert_layout!(module, "Span", SpanGpu, [p01, p23]);
         crate::shaders::assert_layout!(
