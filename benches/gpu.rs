@@ -123,6 +123,60 @@ fn bench(c: &mut Criterion) {
     g.bench_function("gpu-f32-readback/1000-squads", |b| {
         b.iter(|| ev.coords(&gpu, &ecs).unwrap().len())
     });
+    // 1000 MSquad curves on H₀² of 4 keys at distance up to 1 (the outer slerp from the
+    // blocks' Gram matrices) and 250 samples per segment
+    let msquads: Vec<_> = (0..1000)
+        .map(|i| {
+            let a = i as f64 * 0.001;
+            let hyp = |r: f64, b: f64| vec![r.cosh(), r.sinh() * b.cos(), r.sinh() * b.sin()];
+            let k = Point::parse_keys(
+                Space::Hyperbolic,
+                &[
+                    hyp(1.0, -0.75 + a),
+                    hyp(0.55, 0.2),
+                    hyp(1.0, 0.95 - a),
+                    hyp(0.85, 1.9),
+                ],
+                true,
+            )
+            .unwrap();
+            (
+                build_curve(Method::Squad, &k, Variant::DeMoivre).unwrap(),
+                SamplePlan::uniform(3, 250).unwrap(),
+            )
+        })
+        .collect();
+    let total: usize = msquads.iter().map(|(_, p)| p.total()).sum();
+    g.throughput(Throughput::Elements(total as u64));
+    g.bench_function("cpu-f64/1000-msquads-h2", |b| {
+        b.iter(|| {
+            msquads
+                .iter()
+                .map(|(c, p)| {
+                    let mut n = 0;
+                    sample_chunked(c, p, 1 << 16, |_, x| {
+                        n += x.len();
+                        Ok(())
+                    })
+                    .unwrap();
+                    n
+                })
+                .sum::<usize>()
+        })
+    });
+    let mecs: Vec<EvalCurve> = msquads
+        .iter()
+        .map(|(c, p)| EvalCurve {
+            curve: c,
+            plan: p,
+            reference: glam::DVec3::Z,
+            stereographic: false,
+            color: [1.0; 4],
+        })
+        .collect();
+    g.bench_function("gpu-f32-readback/1000-msquads-h2", |b| {
+        b.iter(|| ev.coords(&gpu, &mecs).unwrap().len())
+    });
     g.finish();
 }
 

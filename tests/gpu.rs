@@ -542,7 +542,7 @@ fn the_refusals_say_why() {
     );
     // squad's inner quadrangle points lie farther out than its keys
     let why = far("hyperbolic", Space::Hyperbolic, Method::Squad, 8.0);
-    assert!(why.contains("the inner quadrangle point s"), "{why}");
+    assert!(why.contains("the inner quadrangle point s_"), "{why}");
     // an outer slerp next to antipodal ends on S²
     let why = far("sphere", Space::Sphere, Method::Squad, 8.0);
     assert!(

@@ -533,11 +533,17 @@ fn keys_the_arithmetic_cannot_take_are_refused_and_the_rest_is_right() {
                 "--key".into(),
                 "1,0,0".into(),
                 "--key".into(),
-                far(3.0),
+                far(8.0),
                 "--key".into(),
-                format!("{},0,{}", 3f64.cosh(), 3f64.sinh()),
+                format!("{},0,{}", 8f64.cosh(), 8f64.sinh()),
             ],
-            vec!["GPU", "CPU backend"],
+            vec![
+                "GPU",
+                "inner quadrangle point s_",
+                "distance",
+                "the limit is",
+                "on the CPU",
+            ],
         ),
     ];
     for (name, args, expect) in &cases {

@@ -5,9 +5,20 @@
 //! buffer layouts and its f32 CPU mirror are [`crate::shaders::eval`], whose names are
 //! re-exported here.
 //!
-//! **Error bound** (f32 on the GPU against the f64 CPU result, measured by `tests/gpu.rs`
-//! over every space, method and regime, degenerate keys and N up to 10⁶):
-//! `|q_gpu − q_cpu|∞ ≤ 2e-6 · max(1, |q_cpu|∞)`.
+//! **Error bound** (f32 on the GPU against the f64 CPU result): wherever the GPU answers,
+//! `|q_gpu − q_cpu|∞ ≤ 2e-6 · max(1, |q_cpu|∞)` ([`GPU_BOUND`]). The kernel forms every sample
+//! from the f64 point and unit tangent of its block, so its own rounding is a few units of
+//! `ε₃₂` at any distance from the origin (measured by `tests/gpu.rs` over every space, method
+//! and regime, degenerate keys, keys at distance 0.1 … 8 from the origin and N = 10 … 10⁶:
+//! at most 1e-6). Before anything is dispatched, [`gpu_estimate`] bounds the error a priori
+//! from the keys: `ε₃₂·(b + 2A) + ε₆₄·K²`, with `A` the amplification of squad's outer slerp
+//! next to antipodal ends and `K` the largest coordinate of the points the arcs join (the f64
+//! set-up of the CPU and of the GPU's tables differ by up to `ε₆₄·K²`). Where it exceeds the
+//! bound, [`Tables::new`] refuses the curve with a [`RangeError`] that names the key (or inner
+//! quadrangle point) and its distance from the origin, or the segment and how close to
+//! antipodal its outer slerp comes: on H₀², S₁² and the split quaternions keys up to
+//! coordinates of about 6·10⁴ (distance ≈ 11.8), and squad up to inner quadrangle points of
+//! that size (keys up to distance ≈ 6–7). The renderer draws such curves from the CPU.
 
 use crate::gpu::{Gpu, GpuError};
 use crate::shaders::eval::ParamsGpu;

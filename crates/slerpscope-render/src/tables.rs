@@ -105,7 +105,7 @@ const EPS32: f64 = f32::EPSILON as f64;
 const EPS64: f64 = f64::EPSILON;
 
 /// Points of the grid on which the outer slerp of squad is checked, per segment.
-const OUTER_GRID: usize = 64;
+const OUTER_GRID: usize = 128;
 
 /// The a-priori estimate of the GPU's error for a curve, relative to `max(1, |q|)`, and what
 /// dominates it. The shader forms every sample as a sum of two terms no larger than the
@@ -148,7 +148,7 @@ impl std::fmt::Display for FarPoint {
     fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
         match self {
             FarPoint::Key(i) => write!(f, "key {i}"),
-            FarPoint::Inner(i) => write!(f, "the inner quadrangle point s{i} of squad at key {i}"),
+            FarPoint::Inner(i) => write!(f, "the inner quadrangle point s_{i} (of key {i})"),
         }
     }
 }
@@ -166,8 +166,9 @@ fn distance_of(k: f64) -> f64 {
 }
 
 /// The smallest `1 + c` of squad's outer slerp over segment `i` (`c = ⟨q(h), s(h)⟩/κ`), on
-/// a grid of [`OUTER_GRID`] + 1 values of `h`, less what `c` can move between two of them
-/// (`|dc/dh| ≤ ‖q′‖‖s‖ + ‖q‖‖s′‖`, which on the spheres is at most `θ_key + θ_inner`); only
+/// a grid of [`OUTER_GRID`] + 1 values of `h`, less what `c` can dip between two of them:
+/// `M Δh²/8` with `M ≥ |c″|`, on the spheres `(θ_key + θ_inner)²` (`c″ = ⟨q″,s⟩ + 2⟨q′,s′⟩ +
+/// ⟨q,s″⟩` and `|q′| = θ_key`, `|q″| = θ_key²`); the same margin on the Minkowski spaces. Only
 /// where the outer slerp is elliptic somewhere (`c < 1`).
 fn outer_min(key: &Arc, inner: &Arc) -> Option<f64> {
     let space = key.space();
@@ -177,11 +178,8 @@ fn outer_min(key: &Arc, inner: &Arc) -> Option<f64> {
         let c = space.form_accurate(&key.eval(h), &inner.eval(h)) / space.kappa();
         lo = lo.min(c);
     }
-    let slack = if space.is_minkowski() {
-        0.0
-    } else {
-        (key.angle() + inner.angle()) / (2 * OUTER_GRID) as f64
-    };
+    let m = (key.angle() + inner.angle()).powi(2);
+    let slack = m / (8 * OUTER_GRID * OUTER_GRID) as f64;
     (lo < 1.0).then_some((1.0 + lo - slack).max(0.0))
 }
 
@@ -277,7 +275,7 @@ fn range_message(e: &RangeError) -> String {
         )
     };
     format!(
-        "the GPU evaluates in f32 and keeps its error bound {}·max(1,|q|) only where its estimate of the error stays below it: on this {} curve {cause}, so the estimate is {:.1e}; evaluate it on the CPU",
+        "the GPU (f32) keeps its error bound {}·max(1,|q|) only where its a-priori estimate stays below it: on this {} curve {cause}, so the estimate is {:.1e}; evaluate it on the CPU",
         fmt_num(GPU_BOUND),
         e.space.name(),
         est.error

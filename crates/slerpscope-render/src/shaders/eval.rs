@@ -4,18 +4,25 @@
 //!
 //! The CPU does, in f64, all the per-segment set-up (arcs, inner quadrangle points, signs,
 //! the chart and Bézier spans of chapter 4) and, for every block of at most [`BLOCK`] samples,
-//! the power `Z^k₀` of the De Moivre recurrence at the block's first sample
-//! ([`Tables`](crate::eval::Tables)). A GPU thread then only multiplies that seed by
-//! `Z^(k−k₀)`, which it evaluates by a polynomial on `|δ| ≤ 1/2` (blocks are shortened so that
-//! `(count−1)·step ≤ 1/2`, [`MAX_DELTA`]). Squad's outer slerp, whose end points change at
-//! every sample, uses polynomial `atan2`, `asinh`, `cos/sin` on `|x| ≤ π/2` and `exp`. No WGSL
+//! each arc's point `P = q(x₀)` at the block's first sample and its unit tangent `T = dq/dx`
+//! there, in the bases of the core that do not cancel ([`Tables`](crate::eval::Tables)). A GPU
+//! thread forms `q(x₀ + δ) = C(δ) P + S(δ) T` with `(C, S)` the generalised cosine and sine of
+//! the regime, by polynomials on `|δ| ≤ 1/2` (blocks are shortened so that
+//! `(count−1)·step ≤ 1/2`, [`MAX_DELTA`]): two terms no larger than the sample, at any
+//! distance from the origin — the segment's `q₀, u` basis would cancel by `e^{2r}` at distance
+//! `r`. Squad's outer slerp, whose end points change at every sample, uses polynomial `atan2`,
+//! `asinh`, `cos/sin` on `|x| ≤ π/2` and `exp`; on the Minkowski spaces it takes its cosine
+//! `⟨q, s⟩/κ` from the block's Gram matrix of `(P, T)` against the inner arc's `(P′, T′)`
+//! ([`outer_slerp_far`]), since from the f32 ends it would carry an error of `ε·|q|²`. No WGSL
 //! built-in with a loose error bound is used, so the result is the same on every backend. The
 //! polynomials' coefficients are the core's tables ([`slerpscope_core::poly`]); a test here
 //! checks the shader's literals against them.
 //!
 //! **Error bound** (f32 on the GPU against the f64 CPU result, measured by `tests/gpu.rs`
-//! over every space, method and regime, degenerate keys and N up to 10⁶):
-//! `|q_gpu − q_cpu|∞ ≤ 2e-6 · max(1, |q_cpu|∞)`.
+//! over every space, method and regime, degenerate keys, keys up to distance 8 from the
+//! origin and N up to 10⁶): `|q_gpu − q_cpu|∞ ≤ 2e-6 · max(1, |q_cpu|∞)` wherever the GPU
+//! answers; where the a-priori estimate [`gpu_estimate`](crate::eval::gpu_estimate) exceeds
+//! it, the tables are refused ([`RangeError`](crate::eval::RangeError)).
 
 use bytemuck::{Pod, Zeroable};
 use glam::{DVec3, Vec3, Vec4, Vec4Swizzles};
