@@ -165,22 +165,30 @@ fn distance_of(k: f64) -> f64 {
     k.max(1.0).acosh()
 }
 
-/// The smallest `1 + c` of squad's outer slerp over segment `i` (`c = ⟨q(h), s(h)⟩/κ`), on
-/// a grid of [`OUTER_GRID`] + 1 values of `h`, less what `c` can dip between two of them:
-/// `M Δh²/8` with `M ≥ |c″|`, on the spheres `(θ_key + θ_inner)²` (`c″ = ⟨q″,s⟩ + 2⟨q′,s′⟩ +
-/// ⟨q,s″⟩` and `|q′| = θ_key`, `|q″| = θ_key²`); the same margin on the Minkowski spaces. Only
-/// where the outer slerp is elliptic somewhere (`c < 1`).
+/// The smallest `1 + c` of squad's outer slerp over a segment (`c = ⟨q(h), s(h)⟩/κ`), from a
+/// grid of `G + 1` values of `h`, less what `c` can dip between two of them: `M/(8G²)` with
+/// `M ≥ |c″|`, on the spheres `(θ_key + θ_inner)²` (`c″ = ⟨q″,s⟩ + 2⟨q′,s′⟩ + ⟨q,s″⟩` and
+/// `|q′| = θ_key`, `|q″| = θ_key²`); the same margin on the Minkowski spaces. A grid of 16
+/// first, and of [`OUTER_GRID`] where that leaves `1 + c` below 1/2 (`A > 1`). Only where the
+/// outer slerp is elliptic somewhere (`c < 1`).
 fn outer_min(key: &Arc, inner: &Arc) -> Option<f64> {
     let space = key.space();
-    let mut lo = f64::INFINITY;
-    for j in 0..=OUTER_GRID {
-        let h = j as f64 / OUTER_GRID as f64;
-        let c = space.form_accurate(&key.eval(h), &inner.eval(h)) / space.kappa();
-        lo = lo.min(c);
-    }
     let m = (key.angle() + inner.angle()).powi(2);
-    let slack = m / (8 * OUTER_GRID * OUTER_GRID) as f64;
-    (lo < 1.0).then_some((1.0 + lo - slack).max(0.0))
+    let mut out = None;
+    for g in [16, OUTER_GRID] {
+        let lo = (0..=g)
+            .map(|j| {
+                let h = j as f64 / g as f64;
+                space.form_accurate(&key.eval(h), &inner.eval(h)) / space.kappa()
+            })
+            .fold(f64::INFINITY, f64::min);
+        let bound = (1.0 + lo - m / (8 * g * g) as f64).max(0.0);
+        out = (lo < 1.0 || bound < 2.0).then_some(bound);
+        if bound >= 0.5 {
+            break;
+        }
+    }
+    out
 }
 
 /// The a-priori estimate of the GPU's error for `curve` ([`Estimate`]).
