@@ -132,20 +132,80 @@ fn scene(title: &str, surfaces: Vec<SurfaceSpec>, curves: Vec<CurveSpec>) -> Sce
 }
 
 /// The hyperbolic sphere seen from inside: from high on its axis, looking down at the apex
-/// region where the keys are.
+/// region where the keys are. The screen's up is the far side of the bowl as the panel seen
+/// from outside has it (the fitted camera looks from the side the keys are on, `h`), so
+/// that the two panels are not mirror images: q₀ stays on the same side.
 fn from_inside(mut s: SceneFile, keys: &[Vec<f64>]) -> SceneFile {
     let m = keys
         .iter()
         .fold(DVec3::ZERO, |a, k| a + DVec3::from_slice(k))
         / keys.len() as f64;
+    let h = DVec3::new(0.0, m.y, m.z).normalize_or(DVec3::Y);
     s.camera = Some(CameraSpec {
         eye: Some([m.x + 2.4, -0.2 * m.y, -0.2 * m.z]),
         target: Some(m.to_array()),
-        up: Some([1.0, 0.0, 0.0]),
+        up: Some((-h).to_array()),
         fov: Some(60.0),
         ..Default::default()
     });
     s
+}
+
+/// The size the figures' shared cameras are fitted at (the figures' default).
+const FIGURE_SIZE: u32 = 1024;
+
+/// One camera for the 3-D panels `scenes` of one figure, so that a reader compares like with
+/// like: fitted (at [`FIGURE_SIZE`]) to everything any of them draws, leaving room for the
+/// largest legend and the longest caption among them.
+fn share_camera(scenes: &mut [&mut SceneFile]) -> Result<(), FigureError> {
+    let Some(first) = scenes.first() else {
+        return Ok(());
+    };
+    let mut union = (**first).clone();
+    union.size = Some([FIGURE_SIZE, FIGURE_SIZE]);
+    union.camera = None;
+    let mut legend = 0;
+    for (i, s) in scenes.iter().enumerate() {
+        let mut one = (**s).clone();
+        one.size = Some([FIGURE_SIZE, FIGURE_SIZE]);
+        legend = legend.max(scene::build(&one)?.legend.len());
+        if s.title.as_ref().map_or(0, |t| t.chars().count())
+            > union.title.as_ref().map_or(0, |t| t.chars().count())
+        {
+            union.title = s.title.clone();
+        }
+        if i > 0 {
+            union.curve.extend(s.curve.iter().cloned());
+            union.polyline.extend(s.polyline.iter().cloned());
+            union.point.extend(s.point.iter().cloned());
+            union.arrow.extend(s.arrow.iter().cloned());
+        }
+    }
+    // as many legend entries as the largest legend of the figure
+    for c in &mut union.curve {
+        c.label = None;
+    }
+    for p in &mut union.polyline {
+        p.label = None;
+    }
+    for c in union.curve.iter_mut().take(legend) {
+        c.label = Some("legend".into());
+    }
+    let cam = scene::build(&union)?.camera;
+    let spec = CameraSpec {
+        eye: Some(cam.eye.to_array()),
+        target: Some(cam.target.to_array()),
+        up: Some(cam.up.to_array()),
+        fov: match cam.projection {
+            super::camera::Projection::Perspective { fov_deg } => Some(fov_deg),
+            super::camera::Projection::Orthographic { .. } => None,
+        },
+        ..Default::default()
+    };
+    for s in scenes.iter_mut() {
+        s.camera = Some(spec.clone());
+    }
+    Ok(())
 }
 
 fn minkowski_camera() -> Option<CameraSpec> {
@@ -153,8 +213,8 @@ fn minkowski_camera() -> Option<CameraSpec> {
 }
 
 fn gray(c: &mut CurveSpec) {
-    c.color = Some("#8a8a8a".into());
-    c.radius = Some(0.009);
+    c.color = Some("#6f6f6f".into());
+    c.radius = Some(0.011);
     c.label = Some("piecewise geodesics".into());
 }
 
@@ -188,6 +248,69 @@ fn velocity_plot(
         x_label: "t".into(),
         y_label: "V(q_i)".into(),
         series,
+        keys,
+        size: (1024, 720),
+    })
+}
+
+/// A label at the middle of each segment of the first curve of `file` with the number of
+/// samples the segment holds (the samples with `i ≤ t < i + 1`; the last key's sample is
+/// counted in the last segment).
+fn segment_counts(file: &SceneFile) -> Result<Vec<PointSpec>, FigureError> {
+    let b = scene::build(file)?;
+    let c = &b.curves[0];
+    let segments = c.keys_drawn.len().saturating_sub(1);
+    let mut out = Vec::new();
+    for i in 0..segments {
+        let idx: Vec<usize> = (0..c.t.len())
+            .filter(|&k| {
+                let t = c.t[k];
+                t >= i as f64 && (t < (i + 1) as f64 || i + 1 == segments)
+            })
+            .collect();
+        let Some(&mid) = idx.get(idx.len() / 2) else {
+            continue;
+        };
+        out.push(PointSpec {
+            at: c.positions[mid].to_array(),
+            color: Some("#333333".into()),
+            radius: Some(0.001),
+            label: Some(format!("{} samples", idx.len())),
+        });
+    }
+    Ok(out)
+}
+
+/// Velocity against the sample index of the first curve of each scene: series `(scene,
+/// label, colour)`, with the keys of the last scene marked.
+fn velocity_index_plot(
+    title: &str,
+    series: &[(&SceneFile, &str, Color)],
+) -> Result<Plot, FigureError> {
+    let mut out = Vec::new();
+    let mut keys = Vec::new();
+    for (file, label, color) in series {
+        let b = scene::build(file)?;
+        let c = &b.curves[0];
+        let v = angular_velocity(c.space, &c.points, Metric::Euclidean);
+        keys = c
+            .t
+            .iter()
+            .enumerate()
+            .filter(|(_, t)| (*t - t.round()).abs() < 1e-12)
+            .map(|(k, _)| k as f64)
+            .collect();
+        out.push(Series {
+            label: (*label).into(),
+            color: *color,
+            points: v.into_iter().enumerate().map(|(k, v)| (k as f64, v)).collect(),
+        });
+    }
+    Ok(Plot {
+        title: title.into(),
+        x_label: "sample index i".into(),
+        y_label: "V(q_i)".into(),
+        series: out,
         keys,
         size: (1024, 720),
     })
@@ -389,7 +512,7 @@ fn chapter4_plane(
         title,
         vec![
             SurfaceSpec {
-                opacity: Some(0.14),
+                opacity: Some(0.3),
                 grid: Some(false),
                 ..surface(surf_kind)
             },
@@ -411,14 +534,14 @@ fn chapter4_plane(
         PolylineSpec {
             points: projected,
             color: Some("#9467bd".into()),
-            radius: Some(r * 0.8),
+            radius: Some(r * 1.1),
             style: None,
             label: Some("projected onto the plane".into()),
         },
         PolylineSpec {
             points: control.clone(),
             color: Some("#1f77b4".into()),
-            radius: Some(r * 0.5),
+            radius: Some(r * 0.45),
             style: None,
             label: Some("control polygon P₀…P₃".into()),
         },
@@ -445,6 +568,18 @@ fn chapter4_plane(
             radius: Some(r * 2.5),
             label: Some(format!("P{}", scene::subscript(i))),
         });
+    }
+    // the control polygon and its points lifted off the plane towards the eye, so that the
+    // projected curve under them stays in sight
+    let n = b0.cross(b1).normalize();
+    let mut probe = s.clone();
+    probe.size = Some([FIGURE_SIZE, FIGURE_SIZE]);
+    let eye = scene::build(&probe)?.camera.eye;
+    let lift = n * if eye.dot(n) >= 0.0 { 1.0 } else { -1.0 } * f64::from(r) * 2.2;
+    let up = |p: [f64; 3]| (DVec3::from(p) + lift).to_array();
+    s.polyline[1].points = s.polyline[1].points.iter().map(|p| up(*p)).collect();
+    for p in &mut s.point {
+        p.at = up(p.at);
     }
     Ok(s)
 }
@@ -481,6 +616,7 @@ fn chapter4_panels(
         vec![bz, g],
     );
     c.camera = cam;
+    share_camera(&mut [&mut a, &mut c])?;
     Ok(vec![
         Panel {
             id: leak(format!("{fig}a")),
@@ -594,6 +730,8 @@ fn squad_panels(
             ),
         ]
     };
+    let mut panels = panels;
+    share_camera(&mut panels.iter_mut().map(|p| &mut p.2).collect::<Vec<_>>())?;
     for (p, slug, s) in panels {
         out.push(Panel {
             id: leak(format!("{fig}{p}")),
@@ -724,23 +862,41 @@ pub fn all() -> Result<Vec<Panel>, FigureError> {
             true,
         ),
     ));
-    // 2.6 / 2.7
+    // 2.6 / 2.7: 12 samples per segment, each segment labelled with its count; the plots
+    // against the sample index, so that the samples moving between segments read at a glance
     let mut pw = curve("sphere", "slerp", sphere_four());
     pw.show_samples = Some(true);
     pw.samples = Some(12);
     pw.radius = Some(0.01);
     pw.label = Some("piecewise slerp, 12 samples per segment".into());
-    let s26 = scene(
-        "Fig. 2.6a — piecewise slerp through four keys",
+    let mut s26 = scene(
+        "Fig. 2.6a — piecewise slerp through four keys: 12 samples on every segment",
         vec![surface("sphere")],
         vec![pw.clone()],
     );
-    let mut pw_fine = pw.clone();
-    pw_fine.samples = Some(64);
-    let p26 = velocity_plot(
+    let mut rp = pw.clone();
+    rp.reparam = Some(true);
+    rp.color = Some("#1f77b4".into());
+    rp.label = Some("reparametrised: samples in proportion to angle".into());
+    let mut s27 = scene(
+        "Fig. 2.7a — the same 36 samples reparametrised: in proportion to each segment's angle",
+        vec![surface("sphere")],
+        vec![rp],
+    );
+    s26.point = segment_counts(&s26)?;
+    s27.point = segment_counts(&s27)?;
+    share_camera(&mut [&mut s26, &mut s27])?;
+    let grey = Color::from_u8(0x8a, 0x8a, 0x8a);
+    let p26 = velocity_index_plot(
         "Fig. 2.6b — angular velocity: discontinuous at the keys",
-        &scene("", vec![], vec![pw_fine.clone()]),
-        &[(Metric::Euclidean, "V(q_i)")],
+        &[(&s26, "piecewise slerp", PALETTE[0])],
+    )?;
+    let p27 = velocity_index_plot(
+        "Fig. 2.7b — after reparametrisation: constant (Fig. 2.6b in grey)",
+        &[
+            (&s26, "piecewise slerp (Fig. 2.6b)", grey),
+            (&s27, "reparametrised", PALETTE[1]),
+        ],
     )?;
     v.push(scene_panel("2.6a", "piecewise-slerp", s26));
     v.push(Panel {
@@ -748,21 +904,6 @@ pub fn all() -> Result<Vec<Panel>, FigureError> {
         slug: "angular-velocity",
         kind: PanelKind::Plot(p26),
     });
-    let mut rp = pw.clone();
-    rp.reparam = Some(true);
-    rp.label = Some("reparametrised: samples in proportion to angle".into());
-    let s27 = scene(
-        "Fig. 2.7a — the same curve reparametrised",
-        vec![surface("sphere")],
-        vec![rp],
-    );
-    let mut rp_fine = pw_fine;
-    rp_fine.reparam = Some(true);
-    let p27 = velocity_plot(
-        "Fig. 2.7b — angular velocity after reparametrisation: constant",
-        &scene("", vec![], vec![rp_fine]),
-        &[(Metric::Euclidean, "V(q_i)")],
-    )?;
     v.push(scene_panel("2.7a", "reparametrised", s27));
     v.push(Panel {
         id: "2.7b",

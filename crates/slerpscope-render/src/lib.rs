@@ -16,6 +16,7 @@ pub mod draw;
 pub mod eval;
 pub mod figures;
 pub mod gpu;
+pub mod layout;
 pub mod limits;
 pub mod mesh;
 pub mod models;

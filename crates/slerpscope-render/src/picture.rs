@@ -8,7 +8,8 @@ use super::gpu::{Gpu, GpuError};
 use super::plot::PlotError;
 use super::renderer::{Offscreen, RenderError, Renderer, OFFSCREEN_FORMAT};
 use super::scene::Built;
-use super::text::{text_width, Canvas};
+use super::layout;
+use super::text::Canvas;
 use slerpscope_core::build_curve;
 
 /// Why a picture of a built scene was not painted (or its GPU curves not evaluated): each
@@ -142,20 +143,17 @@ impl Painter {
     }
 }
 
-/// Font size for a picture of height `h`.
-fn font_px(w: u32, h: u32) -> f32 {
-    (w.min(h) as f32 / 40.0).clamp(10.0, 30.0)
-}
-
 /// Draws the labels, legend and caption of `scene` onto its rendered pixels.
 pub fn annotate(px: &mut [u8], scene: &Built) {
     annotate_with(px, scene, &scene.camera)
 }
 
-/// [`annotate`] for a picture taken with another camera (animations, the viewer).
+/// [`annotate`] for a picture taken with another camera (animations, the viewer). The
+/// positions come from [`crate::layout`]: labels placed where they overprint nothing, the
+/// legend at the top left, the caption at the bottom.
 pub fn annotate_with(px: &mut [u8], scene: &Built, camera: &super::camera::Camera) {
     let (w, h) = scene.size;
-    let size = font_px(w, h);
+    let size = layout::font_px(w, h);
     let halo = Some(scene.background);
     let ink = Color::rgb(0.1, 0.1, 0.12);
     let mut canvas = Canvas {
@@ -163,73 +161,68 @@ pub fn annotate_with(px: &mut [u8], scene: &Built, camera: &super::camera::Camer
         width: w,
         height: h,
     };
-    for l in &scene.labels {
-        if let Some((x, y, z)) = camera.project(l.at, w, h) {
-            if (0.0..=1.0).contains(&z) {
-                canvas.text(
-                    x + 0.5 * size,
-                    y - 0.35 * size,
-                    size,
-                    &l.text,
-                    l.color,
-                    halo,
-                );
-            }
-        }
+    for l in placed_labels(scene, camera) {
+        canvas.text(l.x, l.y, size, &l.text, l.color, halo);
     }
-    if !scene.legend.is_empty() {
-        let pad = 0.5 * size;
-        let line = 1.35 * size;
-        let wmax = scene
-            .legend
-            .iter()
-            .map(|(_, t)| text_width(t, size))
-            .fold(0.0, f32::max);
-        let bw = (wmax + 3.0 * size + 2.0 * pad) as i32;
-        let bh = (scene.legend.len() as f32 * line + 2.0 * pad) as i32;
-        canvas.fill_rect(8, 8, bw, bh, scene.background.with_alpha(0.85));
+    if let Some(lb) = layout::legend_box(&scene.legend, size) {
+        let r = lb.rect;
+        canvas.fill_rect(
+            r.x0 as i32,
+            r.y0 as i32,
+            (r.x1 - r.x0) as i32,
+            (r.y1 - r.y0) as i32,
+            scene.background.with_alpha(0.85),
+        );
         for (i, (c, t)) in scene.legend.iter().enumerate() {
-            let y = 8.0 + pad + (i as f32 + 0.75) * line;
+            let y = r.y0 + lb.pad + (i as f32 + 0.75) * lb.line;
             canvas.fill_rect(
-                (8.0 + pad) as i32,
+                (r.x0 + lb.pad) as i32,
                 (y - 0.45 * size) as i32,
                 (2.0 * size) as i32,
                 (0.3 * size).max(3.0) as i32,
                 *c,
             );
-            canvas.text(8.0 + pad + 2.6 * size, y, size, t, ink, None);
+            canvas.text(
+                r.x0 + lb.pad + 2.6 * size,
+                y,
+                size,
+                &layout::typeset(t),
+                ink,
+                None,
+            );
         }
     }
     if let Some(t) = &scene.title {
-        let lines = wrap(t, size * 1.05, 0.94 * w as f32);
-        let n = lines.len() as f32;
-        for (i, l) in lines.iter().enumerate() {
-            let y = h as f32 - 0.6 * size - (n - 1.0 - i as f32) * 1.3 * size;
-            canvas.text_centred(0.5 * w as f32, y, size * 1.05, l, ink, halo);
+        for (l, y) in layout::caption(t, size, w, h) {
+            canvas.text_centred(0.5 * w as f32, y, size * 1.05, &l, ink, halo);
         }
     }
 }
 
-/// Breaks `text` into lines no wider than `max` pixels at `size` (at spaces).
-pub fn wrap(text: &str, size: f32, max: f32) -> Vec<String> {
-    let mut lines = Vec::new();
-    let mut cur = String::new();
-    for word in text.split(' ') {
-        let trial = if cur.is_empty() {
-            word.to_string()
-        } else {
-            format!("{cur} {word}")
-        };
-        if text_width(&trial, size) > max && !cur.is_empty() {
-            lines.push(std::mem::replace(&mut cur, word.to_string()));
-        } else {
-            cur = trial;
-        }
-    }
-    if !cur.is_empty() {
-        lines.push(cur);
-    }
-    lines
+/// The labels of `scene` seen by `camera`, placed by [`layout::place_labels`] among its
+/// markers, curves, legend and caption.
+pub fn placed_labels(scene: &Built, camera: &super::camera::Camera) -> Vec<layout::PlacedLabel> {
+    let labels: Vec<_> = scene
+        .labels
+        .iter()
+        .map(|l| (l.at, l.text.as_str(), l.color))
+        .collect();
+    let samples = scene
+        .curves
+        .iter()
+        .flat_map(|c| {
+            let step = (c.positions.len() / 400).max(1);
+            c.positions.iter().step_by(step).copied()
+        })
+        .collect();
+    let scenery = layout::Scenery {
+        size: scene.size,
+        legend: &scene.legend,
+        title: scene.title.as_deref(),
+        markers: &scene.markers,
+        samples,
+    };
+    layout::place_labels(&labels, &scenery, camera)
 }
 
 /// Encodes RGBA8 pixels as PNG.

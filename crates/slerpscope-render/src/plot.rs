@@ -3,6 +3,7 @@
 //! backend, DejaVu Sans) or SVG.
 
 use super::color::Color;
+use super::text::typeset;
 use plotters::prelude::*;
 use plotters::style::Color as _;
 use plotters::style::FontStyle;
@@ -75,7 +76,7 @@ where
     let s = plot.size.1.min(plot.size.0) as f64;
     let font = (s / 28.0).clamp(11.0, 28.0) as u32;
     let mut chart = ChartBuilder::on(&root)
-        .caption(&plot.title, ("sans-serif", font + 2))
+        .caption(typeset(&plot.title), ("sans-serif", font + 2))
         .margin((s / 40.0) as u32)
         .x_label_area_size((font as f64 * 2.6) as u32)
         .y_label_area_size((font as f64 * 4.2) as u32)
@@ -83,8 +84,8 @@ where
         .map_err(err)?;
     chart
         .configure_mesh()
-        .x_desc(&plot.x_label)
-        .y_desc(&plot.y_label)
+        .x_desc(typeset(&plot.x_label))
+        .y_desc(typeset(&plot.y_label))
         .label_style(("sans-serif", font))
         .axis_desc_style(("sans-serif", font))
         .light_line_style(RGBColor(235, 235, 235))
@@ -108,7 +109,7 @@ where
                 c.stroke_width(stroke),
             ))
             .map_err(err)?
-            .label(&ser.label)
+            .label(typeset(&ser.label))
             .legend(move |(x, y)| PathElement::new(vec![(x, y), (x + 20, y)], c.stroke_width(3)));
         // mark the samples at the keys
         let marks: Vec<(f64, f64)> = ser

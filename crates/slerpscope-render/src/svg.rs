@@ -20,7 +20,6 @@ use crate::draw::{CurveSource, SurfaceShape};
 use crate::mesh::{Mesh, MERIDIANS};
 use crate::plot::PlotError;
 use crate::scene::Built;
-use crate::text::text_width;
 use glam::{DVec3, Vec3};
 use std::fmt::Write;
 
@@ -788,7 +787,7 @@ fn triangles(
 /// Labels, legend and title as text, where [`crate::picture::annotate`] paints them.
 fn text(out: &mut String, b: &Built) {
     let (w, h) = b.size;
-    let size = (w.min(h) as f32 / 40.0).clamp(10.0, 30.0);
+    let size = crate::layout::font_px(w, h);
     // the pictures' text is laid out at a pixel height (ascent − descent, ab_glyph's
     // `PxScale`); SVG's font-size is the em
     let em = {
@@ -803,62 +802,51 @@ fn text(out: &mut String, b: &Built) {
         "stroke=\"{bg}\" stroke-width=\"{:.1}\" stroke-linejoin=\"round\" paint-order=\"stroke\"",
         0.18 * size
     );
-    for l in &b.labels {
-        if let Some((x, y, z)) = b.camera.project(l.at, w, h) {
-            if (0.0..=1.0).contains(&z) {
-                let _ = writeln!(
-                    out,
-                    "<text x=\"{:.1}\" y=\"{:.1}\" font-size=\"{:.1}\" {font} fill=\"{}\" {halo}>{}</text>",
-                    x + 0.5 * size,
-                    y - 0.35 * size,
-                    size * em,
-                    hex(l.color),
-                    esc(&l.text)
-                );
-            }
-        }
-    }
-    if !b.legend.is_empty() {
-        let pad = 0.5 * size;
-        let line = 1.35 * size;
-        let wmax = b
-            .legend
-            .iter()
-            .map(|(_, t)| text_width(t, size))
-            .fold(0.0, f32::max);
-        let bw = wmax + 3.0 * size + 2.0 * pad;
-        let bh = b.legend.len() as f32 * line + 2.0 * pad;
+    for l in crate::picture::placed_labels(b, &b.camera) {
         let _ = writeln!(
             out,
-            "<rect x=\"8\" y=\"8\" width=\"{bw:.1}\" height=\"{bh:.1}\" fill=\"{bg}\" fill-opacity=\"0.85\"/>"
+            "<text x=\"{:.1}\" y=\"{:.1}\" font-size=\"{:.1}\" {font} fill=\"{}\" {halo}>{}</text>",
+            l.x,
+            l.y,
+            size * em,
+            hex(l.color),
+            esc(&l.text)
+        );
+    }
+    if let Some(lb) = crate::layout::legend_box(&b.legend, size) {
+        let r = lb.rect;
+        let _ = writeln!(
+            out,
+            "<rect x=\"{:.1}\" y=\"{:.1}\" width=\"{:.1}\" height=\"{:.1}\" fill=\"{bg}\" fill-opacity=\"0.85\"/>",
+            r.x0,
+            r.y0,
+            r.x1 - r.x0,
+            r.y1 - r.y0
         );
         for (i, (c, t)) in b.legend.iter().enumerate() {
-            let y = 8.0 + pad + (i as f32 + 0.75) * line;
+            let y = r.y0 + lb.pad + (i as f32 + 0.75) * lb.line;
             let _ = writeln!(
                 out,
                 "<rect x=\"{:.1}\" y=\"{:.1}\" width=\"{:.1}\" height=\"{:.1}\" fill=\"{}\"/>\n<text x=\"{:.1}\" y=\"{y:.1}\" font-size=\"{:.1}\" {font} fill=\"{ink}\">{}</text>",
-                8.0 + pad,
+                r.x0 + lb.pad,
                 y - 0.45 * size,
                 2.0 * size,
                 (0.3 * size).max(3.0),
                 hex(*c),
-                8.0 + pad + 2.6 * size,
+                r.x0 + lb.pad + 2.6 * size,
                 size * em,
-                esc(t)
+                esc(&crate::layout::typeset(t))
             );
         }
     }
     if let Some(t) = &b.title {
-        let lines = crate::picture::wrap(t, size * 1.05, 0.94 * w as f32);
-        let n = lines.len() as f32;
-        for (i, l) in lines.iter().enumerate() {
-            let y = h as f32 - 0.6 * size - (n - 1.0 - i as f32) * 1.3 * size;
+        for (l, y) in crate::layout::caption(t, size, w, h) {
             let _ = writeln!(
                 out,
                 "<text x=\"{:.1}\" y=\"{y:.1}\" font-size=\"{:.1}\" {font} text-anchor=\"middle\" fill=\"{ink}\" {halo}>{}</text>",
                 0.5 * w as f32,
                 size * 1.05 * em,
-                esc(l)
+                esc(&l)
             );
         }
     }

@@ -136,3 +136,87 @@ impl Canvas<'_> {
         self.text(cx - 0.5 * w, y, size, text, color, halo);
     }
 }
+
+/// The Unicode subscript of `c`, where the embedded font has it.
+fn subscript_char(c: char) -> Option<char> {
+    let s = match c {
+        '0'..='9' => char::from_u32(0x2080 + c.to_digit(10)?)?,
+        '+' => '₊',
+        '-' | '−' => '₋',
+        '=' => '₌',
+        '(' => '₍',
+        ')' => '₎',
+        'a' => 'ₐ',
+        'e' => 'ₑ',
+        'o' => 'ₒ',
+        'x' => 'ₓ',
+        'h' => 'ₕ',
+        'k' => 'ₖ',
+        'l' => 'ₗ',
+        'm' => 'ₘ',
+        'n' => 'ₙ',
+        'p' => 'ₚ',
+        's' => 'ₛ',
+        't' => 'ₜ',
+        'i' => 'ᵢ',
+        'j' => 'ⱼ',
+        'r' => 'ᵣ',
+        'u' => 'ᵤ',
+        'v' => 'ᵥ',
+        _ => return None,
+    };
+    (font().glyph_id(s).0 != 0).then_some(s)
+}
+
+/// Typesets TeX-like subscripts: `q_i` as `qᵢ`, `q_{i+1}` as `qᵢ₊₁`. A subscript whose
+/// characters have no Unicode subscript in the font is left as it is written; a text without
+/// `_` is returned unchanged.
+pub fn typeset(text: &str) -> String {
+    if !text.contains('_') {
+        return text.to_string();
+    }
+    let chars: Vec<char> = text.chars().collect();
+    let mut out = String::with_capacity(text.len());
+    let mut i = 0;
+    while i < chars.len() {
+        if chars[i] == '_' && i + 1 < chars.len() {
+            let (group, next) = if chars[i + 1] == '{' {
+                match chars[i + 2..].iter().position(|&c| c == '}') {
+                    Some(e) => (&chars[i + 2..i + 2 + e], i + 3 + e),
+                    None => (&chars[i + 1..i + 1], i + 1),
+                }
+            } else {
+                (&chars[i + 1..i + 2], i + 2)
+            };
+            let sub: Option<String> = if group.is_empty() {
+                None
+            } else {
+                group.iter().map(|&c| subscript_char(c)).collect()
+            };
+            if let Some(s) = sub {
+                out.push_str(&s);
+                i = next;
+                continue;
+            }
+        }
+        out.push(chars[i]);
+        i += 1;
+    }
+    out
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn subscripts_are_typeset() {
+        assert_eq!(typeset("V(q_i)"), "V(qᵢ)");
+        assert_eq!(typeset("q_{i+1} and s_i"), "qᵢ₊₁ and sᵢ");
+        assert_eq!(typeset("q_r"), "qᵣ");
+        assert_eq!(typeset("no subscript"), "no subscript");
+        // a subscript the font cannot set stays as written
+        assert_eq!(typeset("a_Q"), "a_Q");
+        assert_eq!(typeset("trailing_"), "trailing_");
+    }
+}

@@ -145,6 +145,7 @@ pub(super) fn add(
         let kr = c.key_radius.unwrap_or(radius * 2.4) as f64;
         for (i, p) in key_pos.iter().enumerate() {
             list.meshes.push(mesh::ball(*p, kr, kc));
+            parts.markers.push((*p, kr));
             if c.key_labels.unwrap_or(true) {
                 parts.labels.push(Label {
                     at: *p,
@@ -158,6 +159,7 @@ pub(super) fn add(
         let sc = color_or(&key("sample_color"), &c.sample_color, color)?;
         for p in &positions[..shown] {
             list.meshes.push(mesh::ball(*p, (radius * 1.6) as f64, sc));
+            parts.markers.push((*p, (radius * 1.6) as f64));
         }
     }
     if c.show_inner.unwrap_or(false) {
@@ -187,6 +189,14 @@ pub(super) fn add(
             10,
             Some(ic),
         ));
+        // a legend that names the curve names what is drawn with it
+        if c.label.is_some() && !c.hide_curve.unwrap_or(false) {
+            let geo = if space.is_minkowski() { "MSlerp" } else { "slerp" };
+            parts.legend.push((
+                ic,
+                format!("inner quadrangle points s_i and their {geo}"),
+            ));
+        }
         for (i, s) in inner
             .iter()
             .enumerate()
@@ -195,6 +205,7 @@ pub(super) fn add(
         {
             let p = position_of(space, s, reference, stereo);
             list.meshes.push(mesh::ball(p, (radius * 2.0) as f64, ic));
+            parts.markers.push((p, (radius * 2.0) as f64));
             parts.labels.push(Label {
                 at: p,
                 text: format!("s{}", subscript(i)),

@@ -42,10 +42,9 @@ pub(super) fn point(parts: &mut Parts, i: usize, p: &PointSpec) -> Result<(), Sc
         Color::rgb(0.1, 0.1, 0.1),
     )?;
     let at = DVec3::from(p.at);
-    parts
-        .list
-        .meshes
-        .push(mesh::ball(at, p.radius.unwrap_or(0.035) as f64, color));
+    let r = p.radius.unwrap_or(0.035) as f64;
+    parts.list.meshes.push(mesh::ball(at, r, color));
+    parts.markers.push((at, r));
     if let Some(l) = &p.label {
         parts.labels.push(Label {
             at,

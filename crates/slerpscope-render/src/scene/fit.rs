@@ -35,6 +35,96 @@ pub fn fit_distance(
     any.then_some(d * 1.02)
 }
 
+/// The margin kept free inside the subject's window, in normalised device units (2% of the
+/// picture on each side).
+const MARGIN: f64 = 0.04;
+
+/// Fits a perspective view along `-dir` (`dir` points from the target to the eye) so that the
+/// screen bounds of `points` fill the window `win` = `[x0, x1, y0, y1]` (normalised device
+/// coordinates, y up) as tightly as they can: the smallest distance at which both extents fit,
+/// then the target moved across the view so that the bounds are centred in the window (when
+/// `shift`). Returns the target and the distance.
+fn fit_window(
+    points: &[DVec3],
+    target: DVec3,
+    dir: DVec3,
+    up: DVec3,
+    fov_deg: f64,
+    aspect: f64,
+    win: [f64; 4],
+    shift: bool,
+) -> Option<(DVec3, f64)> {
+    if points.is_empty() {
+        return None;
+    }
+    let f = -dir;
+    let right = f.cross(up).normalize_or(f.any_orthonormal_vector());
+    let upv = right.cross(f);
+    let ty = (fov_deg.to_radians() * 0.5).tan();
+    let tx = ty * aspect;
+    let (ww, wh) = (win[1] - win[0], win[3] - win[2]);
+    let (wx, wy) = (0.5 * (win[0] + win[1]), 0.5 * (win[2] + win[3]));
+    // the screen bounds [x0, x1, y0, y1] from distance d, or None with a point behind the eye
+    let bounds = |t: DVec3, d: f64| -> Option<[f64; 4]> {
+        let mut b = [f64::INFINITY, f64::NEG_INFINITY, f64::INFINITY, f64::NEG_INFINITY];
+        for p in points {
+            let v = *p - t;
+            let depth = d - v.dot(dir);
+            if depth <= 1e-9 * d.abs().max(1.0) {
+                return None;
+            }
+            let (x, y) = (v.dot(right) / (depth * tx), v.dot(upv) / (depth * ty));
+            b = [b[0].min(x), b[1].max(x), b[2].min(y), b[3].max(y)];
+        }
+        Some(b)
+    };
+    let fits = |t: DVec3, d: f64| bounds(t, d).is_some_and(|b| b[1] - b[0] <= ww && b[3] - b[2] <= wh);
+    let mut t = target;
+    let mut d = 0.0;
+    for _ in 0..6 {
+        let near = points
+            .iter()
+            .map(|p| (*p - t).dot(dir))
+            .fold(f64::NEG_INFINITY, f64::max);
+        let mut lo = near.max(0.0) + 1e-9;
+        let mut hi = lo * 2.0 + 1.0;
+        let mut grow = 0;
+        while !fits(t, hi) {
+            hi *= 2.0;
+            grow += 1;
+            if grow > 60 {
+                return None;
+            }
+        }
+        for _ in 0..60 {
+            let mid = 0.5 * (lo + hi);
+            if fits(t, mid) {
+                hi = mid;
+            } else {
+                lo = mid;
+            }
+        }
+        d = hi;
+        if !shift {
+            break;
+        }
+        let b = bounds(t, d)?;
+        let (cx, cy) = (0.5 * (b[0] + b[1]), 0.5 * (b[2] + b[3]));
+        if (cx - wx).abs() < 1e-4 && (cy - wy).abs() < 1e-4 {
+            break;
+        }
+        t += right * ((cx - wx) * d * tx) + upv * ((cy - wy) * d * ty);
+    }
+    Some((t, d))
+}
+
+/// The camera of a scene: the file's `spec`, with what it leaves out fitted to `list`. A
+/// fitted perspective camera frames everything drawn in the rows `band` (pixels from the
+/// top: the legend's bottom to the caption's top) of a picture of `size`, as large as it
+/// fits. Minkowski scenes have the timelike x axis up; a scene on the hyperbolic sphere
+/// (`bowl`) is seen from 52° above its rim, so that its curves lie on the bowl's inside, not
+/// on its outline.
+#[allow(clippy::too_many_arguments)]
 pub(super) fn camera_for(
     spec: Option<&CameraSpec>,
     list: &DrawList,
@@ -42,6 +132,8 @@ pub(super) fn camera_for(
     size: (u32, u32),
     curve_mean: DVec3,
     curve_normal: DVec3,
+    band: (f32, f32),
+    bowl: bool,
 ) -> Result<Camera, SceneError> {
     let (centre, radius) = list.bounding_sphere().unwrap_or((DVec3::ZERO, 1.0));
     let radius = radius.max(0.5);
@@ -61,7 +153,7 @@ pub(super) fn camera_for(
             format!("{} degrees is outside 1..170", fmt32(fov)),
         ));
     }
-    let target = spec.target.map(DVec3::from).unwrap_or(centre);
+    let mut target = spec.target.map(DVec3::from).unwrap_or(centre);
     let aspect = size.0 as f64 / size.1 as f64;
     let eye = match spec.eye {
         Some(e) => DVec3::from(e),
@@ -70,14 +162,19 @@ pub(super) fn camera_for(
             let dir = match spec.direction {
                 Some(d) => DVec3::from(d).normalize_or(DVec3::X),
                 None if minkowski => {
-                    // timelike x up: look from the side the curves are on, from a little above
+                    // timelike x up: look from the side the curves are on, from above
                     let h = DVec3::new(0.0, m.y, m.z);
                     let h = if h.length() > 0.2 {
                         h.normalize()
                     } else {
                         DVec3::new(0.0, 0.85, 0.53)
                     };
-                    (h + DVec3::X * 0.32).normalize()
+                    if bowl {
+                        let e = 52f64.to_radians();
+                        (h * e.cos() + DVec3::X * e.sin()).normalize()
+                    } else {
+                        (h + DVec3::X * 0.32).normalize()
+                    }
                 }
                 None => {
                     let d = DVec3::new(1.0, 0.72, 0.55).normalize();
@@ -100,10 +197,31 @@ pub(super) fn camera_for(
                     }
                 }
             };
-            target
-                + dir
-                    * fit_distance(list, target, dir, up, fov as f64, aspect)
-                        .unwrap_or(radius * 4.0)
+            let h = size.1 as f64;
+            let win = [
+                -1.0 + MARGIN,
+                1.0 - MARGIN,
+                1.0 - 2.0 * band.1 as f64 / h + MARGIN,
+                1.0 - 2.0 * band.0 as f64 / h - MARGIN,
+            ];
+            let mut points = Vec::new();
+            list.for_each_point(|p| points.push(p.as_dvec3()));
+            match fit_window(
+                &points,
+                target,
+                dir,
+                up,
+                fov as f64,
+                aspect,
+                win,
+                spec.target.is_none(),
+            ) {
+                Some((t, d)) => {
+                    target = t;
+                    t + dir * d
+                }
+                None => target + dir * radius * 4.0,
+            }
         }
     };
     if (eye - target).length() < 1e-9 {

@@ -75,6 +75,8 @@ use validate::bad;
 struct Parts {
     list: DrawList,
     labels: Vec<Label>,
+    /// The balls drawn at points (keys, inner points, samples, points): centre and radius.
+    markers: Vec<(DVec3, f64)>,
     legend: Vec<(Color, String)>,
     curves: Vec<BuiltCurve>,
     /// Whether anything of the scene lives in Minkowski space (timelike x up).
@@ -138,6 +140,23 @@ pub fn build(file: &SceneFile) -> Result<Built, SceneError> {
     // ... and from off the plane they lie in (the area vector Σ pᵢ × pᵢ₊₁), so that an arc is
     // not seen edge-on.
     let area: DVec3 = pts.windows(2).map(|w| w[0].cross(w[1])).sum();
+    let show_legend = file.legend.unwrap_or(!parts.legend.is_empty());
+    let legend_lines = if show_legend { parts.legend.len() } else { 0 };
+    let band = crate::layout::free_band(size, legend_lines, file.title.as_deref());
+    // the hyperbolic sphere's bowl (and not the de Sitter sphere's waist) is seen from above
+    let shapes = &parts.list.shapes;
+    let bowl = shapes
+        .iter()
+        .any(|s| matches!(s, crate::draw::SurfaceShape::Hyperbolic { .. }))
+        && !shapes
+            .iter()
+            .any(|s| matches!(s, crate::draw::SurfaceShape::Lorentzian { .. }))
+        || shapes.is_empty()
+            && !parts.curves.is_empty()
+            && parts
+                .curves
+                .iter()
+                .all(|c| matches!(c.space, Space::Hyperbolic | Space::Split));
     let camera = fit::camera_for(
         file.camera.as_ref(),
         &parts.list,
@@ -145,13 +164,14 @@ pub fn build(file: &SceneFile) -> Result<Built, SceneError> {
         size,
         mean,
         area,
+        band,
+        bowl,
     )?;
     decorations::lights(&mut parts, &file.light)?;
     let plot = match &file.plot {
         None => None,
         Some(p) => Some(plots::build(p, &parts.curves, size)?),
     };
-    let show_legend = file.legend.unwrap_or(!parts.legend.is_empty());
     Ok(Built {
         list: parts.list,
         camera,
@@ -159,6 +179,7 @@ pub fn build(file: &SceneFile) -> Result<Built, SceneError> {
         background,
         title: file.title.clone(),
         labels: parts.labels,
+        markers: parts.markers,
         legend: if show_legend {
             parts.legend
         } else {
@@ -187,6 +208,9 @@ pub struct Built {
     pub background: Color,
     pub title: Option<String>,
     pub labels: Vec<Label>,
+    /// The balls drawn at points (keys, inner points, sample dots, points): centre and
+    /// radius, which labels are placed around ([`crate::layout::place_labels`]).
+    pub markers: Vec<(DVec3, f64)>,
     pub legend: Vec<(Color, String)>,
     /// The sampled curves (for plots, animations and tests): global parameters and points.
     pub curves: Vec<BuiltCurve>,
