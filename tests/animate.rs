@@ -298,3 +298,75 @@ fn mp4_refusals_touch_nothing() {
     );
     assert_eq!(std::fs::read_dir(d.path()).unwrap().count(), 2);
 }
+
+/// Mean absolute change between consecutive frames of a GIF, in 0..255 over the RGB
+/// channels: (smallest, mean) over the steps.
+fn frame_changes(path: &std::path::Path) -> (f64, f64) {
+    use image::AnimationDecoder;
+    let f = std::fs::File::open(path).unwrap();
+    let frames = image::codecs::gif::GifDecoder::new(std::io::BufReader::new(f))
+        .unwrap()
+        .into_frames()
+        .collect_frames()
+        .unwrap();
+    let steps: Vec<f64> = frames
+        .windows(2)
+        .map(|w| {
+            let (a, b) = (w[0].buffer().as_raw(), w[1].buffer().as_raw());
+            let (sum, n) = a
+                .chunks(4)
+                .zip(b.chunks(4))
+                .flat_map(|(p, q)| (0..3).map(move |c| (p[c] as i32 - q[c] as i32).abs()))
+                .fold((0u64, 0u64), |(s, n), d| (s + d as u64, n + 1));
+            sum as f64 / n as f64
+        })
+        .collect();
+    let min = steps.iter().copied().fold(f64::INFINITY, f64::min);
+    (min, steps.iter().sum::<f64>() / steps.len() as f64)
+}
+
+/// A quaternion curve without a scene turns a large model at the centre of the sphere: the
+/// frames change visibly from one to the next (the airplane riding the curve changed them by
+/// 0.4–0.9 of 255; at the centre they change by 3.4–8.2, mean 6.1). The smallest steps are
+/// where squad slows down at the middle key.
+#[test]
+fn a_rotated_model_is_seen_turning() {
+    let d = tempfile::tempdir().unwrap();
+    let o = run(
+        &[
+            "animate", "--space", "quaternion", "--method", "squad", "--key", "1,0,0,0", "--key",
+            "0.8,0.6,0,0", "--key", "0.6,0,0.8,0", "--output", "turn.gif", "--frames", "24",
+            "--size", "240x180",
+        ],
+        d.path(),
+    );
+    assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
+    let (min, mean) = frame_changes(&d.path().join("turn.gif"));
+    assert!(
+        mean > 5.0 && min > 2.5,
+        "the model turns visibly: mean change {mean:.2}, smallest {min:.2} (of 255)"
+    );
+}
+
+/// The boost example squeezes its model plainly: its first and last frames differ by far more
+/// than a model riding a curve changes a picture.
+#[test]
+fn the_boost_squeezes_its_model_visibly() {
+    let d = tempfile::tempdir().unwrap();
+    let o = run(
+        &[
+            "animate",
+            &example("boost-split.toml"),
+            "--output",
+            "boost.gif",
+            "--frames",
+            "2",
+            "--size",
+            "240x180",
+        ],
+        d.path(),
+    );
+    assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
+    let (min, _) = frame_changes(&d.path().join("boost.gif"));
+    assert!(min > 5.0, "the squeeze changes the picture by {min:.2} of 255");
+}

@@ -223,3 +223,56 @@ fn vulkan_and_gl_give_the_same_picture() {
         assert!(m < FLIP_THRESHOLD, "{name}: Vulkan vs GL mean FLIP {m}");
     }
 }
+
+/// Every 3-D panel of the figures fills its frame: the bounding box of what is drawn spans at
+/// least 60% of the width and of the height between the legend and the caption.
+#[test]
+fn every_figure_panel_fills_its_frame() {
+    use slerpscope::render::figures::{self, PanelKind};
+    let p = default_painter();
+    let mut thin = Vec::new();
+    for panel in figures::all().unwrap() {
+        let PanelKind::Scene(s) = &panel.kind else {
+            continue;
+        };
+        let mut s = (**s).clone();
+        s.size = Some([384, 384]);
+        let b = slerpscope::render::scene::build(&s).unwrap();
+        let px = p.lock().unwrap().paint(&b).unwrap();
+        let (fw, fh) = fill_fraction(&px, 384, 384, [255; 3], subject_band(&b));
+        if fw < 0.6 || fh < 0.6 {
+            thin.push(format!("{}: {fw:.2} × {fh:.2}", panel.id));
+        }
+    }
+    assert!(thin.is_empty(), "panels that leave their frame empty: {thin:?}");
+}
+
+/// The fill fractions of the PNG panels in `FILL_DIR` (default `screenshots/`), as a table
+/// (`cargo test --test render fill_table -- --ignored --nocapture`).
+#[test]
+#[ignore]
+fn fill_table() {
+    use slerpscope::render::figures::{self, PanelKind};
+    let dir = std::env::var("FILL_DIR").unwrap_or_else(|_| "screenshots".into());
+    println!("| panel | width | height |\n|---|---|---|");
+    for panel in figures::all().unwrap() {
+        let PanelKind::Scene(s) = &panel.kind else {
+            continue;
+        };
+        let Ok(img) = image::open(std::path::Path::new(&dir).join(panel.file_name())) else {
+            continue;
+        };
+        let img = img.to_rgba8();
+        let mut s = (**s).clone();
+        s.size = Some([img.width(), img.height()]);
+        let b = slerpscope::render::scene::build(&s).unwrap();
+        let (fw, fh) = fill_fraction(
+            img.as_raw(),
+            img.width(),
+            img.height(),
+            [255; 3],
+            subject_band(&b),
+        );
+        println!("| {} | {fw:.2} | {fh:.2} |", panel.id);
+    }
+}

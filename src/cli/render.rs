@@ -6,7 +6,7 @@ use clap::Args;
 use slerpscope::render::figures;
 use slerpscope::render::plot::{Plot, Series};
 use slerpscope::render::scene::{
-    self, Backend, CurveSpec, SceneError, SceneFile, SurfaceKind, SurfaceSpec,
+    self, Backend, CurveSpec, ModelKind, ModelSpec, SceneError, SceneFile, SurfaceKind, SurfaceSpec,
 };
 use slerpscope::render::{limits, picture, Painter};
 use slerpscope::Space;
@@ -286,12 +286,40 @@ pub fn scene_for_curve(c: &CurveArgs) -> Result<SceneFile, String> {
     };
     let title = format!("{} on {} ({})", req.method, req.space, req.variant);
     let squad = req.method == slerpscope::Method::Squad;
+    let group = req.space.is_group();
+    let split = req.space == Space::Split;
+    let end = req.keys.len().saturating_sub(1) as f64;
     let mut curve = CurveSpec::new(req);
     curve.show_inner = Some(squad);
+    // a group curve turns a large airplane at the centre, with its axes reaching the sphere
+    // (or hyperboloid) and the traces of their tips; the curve is the trace of the reference
+    // axis (z for rotations, the timelike x for split quaternions), drawn in its colour
+    let model = group.then(|| {
+        curve.color = Some(if split { "#d62728" } else { "#1f77b4" }.into());
+        ModelSpec {
+            kind: Some(ModelKind::Airplane),
+            position: Some([0.0; 3]),
+            scale: Some(if split { 1.0 } else { 1.65 }),
+            trace_axes: Some(true),
+            at: Some(vec![end]),
+            ..Default::default()
+        }
+    });
+    let mut surface = SurfaceSpec::new(surface);
+    if group {
+        // the model is seen through the surface: a lighter veil
+        surface.opacity = Some(if split { 0.12 } else { 0.06 });
+    }
+    if split {
+        // the hyperboloid close round the model (which is seen across the plane the keys
+        // boost in: the scene's camera for a split model with its axes)
+        surface.height = Some(1.6);
+    }
     Ok(SceneFile {
         title: Some(title),
-        surface: vec![SurfaceSpec::new(surface)],
+        surface: vec![surface],
         curve: vec![curve],
+        model,
         ..Default::default()
     })
 }

@@ -136,3 +136,39 @@ pub fn check_golden(name: &str, px: &[u8], w: u32, h: u32) {
     let _ = std::fs::remove_file(&actual);
     let _ = std::fs::remove_file(&diff);
 }
+
+/// How much of its frame a picture's subject fills: the bounding box of the pixels that
+/// differ from the background `bg` (by more than 8 in a channel) within the rows `band`
+/// (the legend's bottom to the caption's top), as fractions of the picture's width and of the
+/// band's height.
+pub fn fill_fraction(px: &[u8], w: u32, h: u32, bg: [u8; 3], band: (f32, f32)) -> (f64, f64) {
+    let (y0, y1) = (band.0.ceil().max(0.0) as u32, (band.1.floor() as u32).min(h));
+    let (mut lx, mut hx, mut ly, mut hy) = (u32::MAX, 0, u32::MAX, 0);
+    for y in y0..y1 {
+        for x in 0..w {
+            let i = ((y * w + x) * 4) as usize;
+            if (0..3).any(|c| (px[i + c] as i32 - bg[c] as i32).abs() > 8) {
+                lx = lx.min(x);
+                hx = hx.max(x);
+                ly = ly.min(y);
+                hy = hy.max(y);
+            }
+        }
+    }
+    if lx > hx {
+        return (0.0, 0.0);
+    }
+    (
+        (hx - lx + 1) as f64 / w as f64,
+        (hy - ly + 1) as f64 / (y1 - y0).max(1) as f64,
+    )
+}
+
+/// The rows a built scene leaves for its subject: below its legend, above its caption.
+pub fn subject_band(b: &scene::Built) -> (f32, f32) {
+    use slerpscope::render::layout;
+    let (w, h) = b.size;
+    let top = layout::legend_box(&b.legend, layout::font_px(w, h)).map_or(0.0, |l| l.rect.y1);
+    let bottom = h as f32 - layout::caption_height(b.title.as_deref(), w, h);
+    (top, bottom)
+}

@@ -254,8 +254,8 @@ fn velocity_plot(
 }
 
 /// A label at the middle of each segment of the first curve of `file` with the number of
-/// samples the segment holds (the samples with `i ≤ t < i + 1`; the last key's sample is
-/// counted in the last segment).
+/// samples the segment holds (the samples with `i ≤ t < i + 1`; the last key's sample, which
+/// ends the curve, is not counted).
 fn segment_counts(file: &SceneFile) -> Result<Vec<PointSpec>, FigureError> {
     let b = scene::build(file)?;
     let c = &b.curves[0];
@@ -265,7 +265,7 @@ fn segment_counts(file: &SceneFile) -> Result<Vec<PointSpec>, FigureError> {
         let idx: Vec<usize> = (0..c.t.len())
             .filter(|&k| {
                 let t = c.t[k];
-                t >= i as f64 && (t < (i + 1) as f64 || i + 1 == segments)
+                t >= i as f64 && t < (i + 1) as f64
             })
             .collect();
         let Some(&mid) = idx.get(idx.len() / 2) else {
@@ -886,16 +886,24 @@ pub fn all() -> Result<Vec<Panel>, FigureError> {
     s26.point = segment_counts(&s26)?;
     s27.point = segment_counts(&s27)?;
     share_camera(&mut [&mut s26, &mut s27])?;
+    // the plots from 64 samples per segment (whole samples per segment round the
+    // reparametrisation's proportions less visibly than 12 do)
+    let fine = |f: &SceneFile| {
+        let mut f = f.clone();
+        f.curve[0].samples = Some(64);
+        f.point.clear();
+        f
+    };
     let grey = Color::from_u8(0x8a, 0x8a, 0x8a);
     let p26 = velocity_index_plot(
         "Fig. 2.6b — angular velocity: discontinuous at the keys",
-        &[(&s26, "piecewise slerp", PALETTE[0])],
+        &[(&fine(&s26), "piecewise slerp, 64 samples per segment", PALETTE[0])],
     )?;
     let p27 = velocity_index_plot(
-        "Fig. 2.7b — after reparametrisation: constant (Fig. 2.6b in grey)",
+        "Fig. 2.7b — after reparametrisation: constant up to whole samples (Fig. 2.6b in grey)",
         &[
-            (&s26, "piecewise slerp (Fig. 2.6b)", grey),
-            (&s27, "reparametrised", PALETTE[1]),
+            (&fine(&s26), "piecewise slerp (Fig. 2.6b)", grey),
+            (&fine(&s27), "reparametrised: samples in proportion to angle", PALETTE[1]),
         ],
     )?;
     v.push(scene_panel("2.6a", "piecewise-slerp", s26));

@@ -25,43 +25,43 @@ pub fn triad() -> Mesh {
 /// grey fuselage, yellow nose, a red tail fin on top, a red left (port) and a green right
 /// (starboard) wing tip, as on real aircraft. Size about 1.
 pub fn airplane() -> Mesh {
-    let grey = Color::from_u8(0xd0, 0xd3, 0xd8);
+    let grey = Color::from_u8(0x6e, 0x76, 0x82);
     let blue = Color::from_u8(0x3a, 0x5d, 0xa8);
     let mut m = Mesh::default();
     m.append(&mesh::cuboid(
-        DVec3::new(-0.5, -0.07, -0.07),
-        DVec3::new(0.38, 0.07, 0.07),
+        DVec3::new(-0.5, -0.09, -0.09),
+        DVec3::new(0.38, 0.09, 0.09),
         grey,
     ));
     m.append(&mesh::cone(
         DVec3::new(0.38, 0.0, 0.0),
         DVec3::new(0.58, 0.0, 0.0),
-        0.07,
+        0.09,
         Color::from_u8(0xf0, 0xc0, 0x20),
     ));
     m.append(&mesh::cuboid(
-        DVec3::new(-0.12, -0.5, -0.015),
-        DVec3::new(0.1, 0.5, 0.015),
+        DVec3::new(-0.2, -0.5, -0.025),
+        DVec3::new(0.16, 0.5, 0.025),
         blue,
     ));
     m.append(&mesh::cuboid(
-        DVec3::new(-0.12, 0.42, -0.02),
-        DVec3::new(0.1, 0.52, 0.02),
+        DVec3::new(-0.2, 0.42, -0.03),
+        DVec3::new(0.16, 0.52, 0.03),
         Color::from_u8(0xd6, 0x27, 0x28),
     ));
     m.append(&mesh::cuboid(
-        DVec3::new(-0.12, -0.52, -0.02),
-        DVec3::new(0.1, -0.42, 0.02),
+        DVec3::new(-0.2, -0.52, -0.03),
+        DVec3::new(0.16, -0.42, 0.03),
         Color::from_u8(0x2c, 0xa0, 0x2c),
     ));
     m.append(&mesh::cuboid(
-        DVec3::new(-0.5, -0.18, -0.012),
-        DVec3::new(-0.38, 0.18, 0.012),
+        DVec3::new(-0.5, -0.2, -0.02),
+        DVec3::new(-0.36, 0.2, 0.02),
         blue,
     ));
     m.append(&mesh::cuboid(
-        DVec3::new(-0.5, -0.012, 0.0),
-        DVec3::new(-0.36, 0.012, 0.24),
+        DVec3::new(-0.5, -0.02, 0.0),
+        DVec3::new(-0.34, 0.02, 0.28),
         Color::from_u8(0xd6, 0x27, 0x28),
     ));
     m

@@ -52,7 +52,7 @@ pub use curves::{
 pub use error::{in_scene_words, SceneError, SceneErrorKind};
 pub use fit::fit_distance;
 pub use lines::{line_of, with_line};
-pub use models::{build_model, model_matrix, BuiltModel};
+pub use models::{across_the_boosts, axis_trace, build_model, model_matrix, BuiltModel};
 pub use source::parse;
 pub use spec::{
     ArrowSpec, AxesSpec, Backend, CameraSpec, ColorBy, CurveSpec, LightSpec, Metric, ModelKind,
@@ -157,8 +157,21 @@ pub fn build(file: &SceneFile) -> Result<Built, SceneError> {
                 .curves
                 .iter()
                 .all(|c| matches!(c.space, Space::Hyperbolic | Space::Split));
+    // a split model with its axes is seen across the plane its curve boosts in
+    let mut camera_spec = file.camera.clone();
+    if let (Some(m), Some(bm)) = (&file.model, &model) {
+        let c = &parts.curves[bm.curve];
+        let free = camera_spec
+            .as_ref()
+            .is_none_or(|s| s.eye.is_none() && s.direction.is_none());
+        if m.trace_axes == Some(true) && c.space == Space::Split && free {
+            let mut s = camera_spec.unwrap_or_default();
+            s.direction = Some(models::across_the_boosts(c).to_array());
+            camera_spec = Some(s);
+        }
+    }
     let camera = fit::camera_for(
-        file.camera.as_ref(),
+        camera_spec.as_ref(),
         &parts.list,
         parts.minkowski,
         size,

@@ -88,12 +88,66 @@ pub fn build_model(m: &ModelSpec, curves: &[BuiltCurve]) -> Result<BuiltModel, S
     } else {
         0.22
     });
+    let mut mesh = mesh;
+    if m.trace_axes.unwrap_or(false) && curve.space.is_group() && scale > 0.0 {
+        // the model's axes, of unit length in the world: their tips lie on the quadric
+        for (axis, c) in AXES {
+            mesh.append(&crate::mesh::arrow(
+                DVec3::ZERO,
+                axis / scale,
+                0.02 / scale,
+                c,
+            ));
+        }
+    }
     Ok(BuiltModel {
         mesh,
         curve: ci,
         scale,
         position: m.position.map(DVec3::from),
     })
+}
+
+/// The model's axes and their colours (those of [`crate::models::triad`]).
+const AXES: [(DVec3, crate::color::Color); 3] = [
+    (DVec3::X, crate::color::Color::from_u8(0xd6, 0x27, 0x28)),
+    (DVec3::Y, crate::color::Color::from_u8(0x2c, 0xa0, 0x2c)),
+    (DVec3::Z, crate::color::Color::from_u8(0x1f, 0x77, 0xb4)),
+];
+
+/// The trace of the tip of axis `e` of a model turned along `curve`: R(q(t))·e at every
+/// sample (the rotation, or for split quaternions the Lorentz transformation, of q(t)).
+pub fn axis_trace(curve: &BuiltCurve, e: DVec3) -> Vec<DVec3> {
+    curve
+        .points
+        .iter()
+        .map(|q| {
+            let m: DMat3 = match curve.space {
+                Space::Split => SplitQuaternion::from_array(*q).to_lorentz_matrix(),
+                _ => Quaternion::from_array(*q).to_rotation_matrix(),
+            };
+            m * e
+        })
+        .collect()
+}
+
+/// The direction to look from at a split-quaternion model with its axes: horizontal across
+/// the plane in which the curve carries the timelike axis (the largest horizontal part of
+/// R(q(t))·x), 15° above it, so that the squeeze of a boost lies in the picture.
+pub fn across_the_boosts(curve: &BuiltCurve) -> DVec3 {
+    let h = axis_trace(curve, DVec3::X)
+        .into_iter()
+        .map(|t| DVec3::new(0.0, t.y, t.z))
+        .filter(|v| v.is_finite())
+        .max_by(|a, b| a.length().total_cmp(&b.length()))
+        .unwrap_or(DVec3::ZERO);
+    let across = if h.length() > 1e-6 {
+        DVec3::new(0.0, -h.z, h.y).normalize()
+    } else {
+        DVec3::new(0.0, 0.85, 0.53).normalize()
+    };
+    let e = 15f64.to_radians();
+    across * e.cos() + DVec3::X * e.sin()
 }
 
 /// Builds the scene's model and places its copies (default: 5 evenly spaced in t).
@@ -106,6 +160,28 @@ pub(super) fn place(
     };
     let m = build_model(spec, &parts.curves)?;
     let curve = &parts.curves[m.curve];
+    if spec.trace_axes.unwrap_or(false) && curve.space.is_group() {
+        let radius = if curve.space.is_minkowski() {
+            0.016
+        } else {
+            0.01
+        };
+        for (axis, c) in AXES {
+            // the axis the curve itself traces is drawn by the curve
+            if (curve.reference - axis).length() < 1e-12 {
+                continue;
+            }
+            let pos = axis_trace(curve, axis);
+            let pts = super::curves::curve_points(&pos, &[c], axis.any_orthonormal_vector());
+            parts.list.tubes.push((
+                crate::draw::CurveSource::Cpu(pts),
+                radius,
+                10,
+                Some(c),
+            ));
+            parts.camera_points.extend(pos.iter().step_by(8).copied());
+        }
+    }
     let at = spec.at.clone().unwrap_or_else(|| {
         let end = curve.t.last().copied().unwrap_or(1.0);
         (0..5).map(|i| end * i as f64 / 4.0).collect()

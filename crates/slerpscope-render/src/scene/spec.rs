@@ -427,6 +427,12 @@ pub struct ModelSpec {
     pub scale: Option<f64>,
     /// Draw the copies on the trace of the reference point (default) or all at `position`.
     pub position: Option<[f64; 3]>,
+    /// Group curves: give the model its axes, reaching the unit quadric (x red, y green, z
+    /// blue), and draw the trace of each axis' tip, R(q(t))·e_k — on the sphere for
+    /// rotations; for split quaternions the Lorentz transformation's, the timelike axis on
+    /// H₀², the spacelike ones on the de Sitter sphere S₁² (default false). With `position
+    /// = [0, 0, 0]` this is the model turning at the centre of its sphere or hyperboloid.
+    pub trace_axes: Option<bool>,
 }
 
 /// `[[light]]`.
