@@ -533,14 +533,14 @@ fn chapter4_plane(
     s.polyline = vec![
         PolylineSpec {
             points: projected,
-            color: Some("#9467bd".into()),
-            radius: Some(r * 1.1),
+            color: Some("#c3a6e3".into()),
+            radius: Some(r * 1.7),
             style: None,
             label: Some("projected onto the plane".into()),
         },
         PolylineSpec {
             points: control.clone(),
-            color: Some("#1f77b4".into()),
+            color: Some("#1f3f8f".into()),
             radius: Some(r * 0.45),
             style: None,
             label: Some("control polygon P₀…P₃".into()),
@@ -564,7 +564,7 @@ fn chapter4_plane(
         });
         s.point.push(PointSpec {
             at: *c,
-            color: Some("#1f77b4".into()),
+            color: Some("#1f3f8f".into()),
             radius: Some(r * 2.5),
             label: Some(format!("P{}", scene::subscript(i))),
         });

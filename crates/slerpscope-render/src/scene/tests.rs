@@ -174,14 +174,34 @@ fn a_fitted_camera_sees_the_whole_box() {
         (100, 100),
         DVec3::ZERO,
         DVec3::ZERO,
+        (0.0, 100.0),
+        false,
     )
     .unwrap();
     assert!(cam.target.length() < 1e-6);
     assert!(cam.eye.y.abs() < 1e-9 && cam.eye.z.abs() < 1e-9 && cam.eye.x > 1.0);
-    // the nearest face x = 1 spans ±1 at distance eye.x − 1: within the 30° field of view
-    // with the caption's margin (tan 15° / 1.16), and only just
-    let half = (15f64.to_radians().tan() / 1.16) * (cam.eye.x - 1.0);
-    assert!((1.0..1.1).contains(&half), "{half}");
+    // the nearest face x = 1 spans ±1 at distance eye.x − 1: exactly the 30° field of view
+    // less its 2% margin on each side (tan 15° · 0.96), up to the balls' radius (1e-6) and the
+    // f32 vertices
+    let half = (15f64.to_radians().tan() * 0.96) * (cam.eye.x - 1.0);
+    assert!((half - 1.0).abs() < 1e-5, "{half}");
+    // a legend band at the top and a caption band at the bottom: the box is framed between
+    // them, centred in that window, and smaller
+    let banded = fit::camera_for(
+        Some(&spec),
+        &list,
+        false,
+        (100, 100),
+        DVec3::ZERO,
+        DVec3::ZERO,
+        (20.0, 90.0),
+        false,
+    )
+    .unwrap();
+    let (_, top, _) = banded.project(DVec3::new(1.0, 1.0, 1.0), 100, 100).unwrap();
+    let (_, bottom, _) = banded.project(DVec3::new(1.0, 1.0, -1.0), 100, 100).unwrap();
+    // (centred to 1e-4 of the half-height: 0.005 px here)
+    assert!((top - 22.0).abs() < 0.01 && (bottom - 88.0).abs() < 0.01, "{top} {bottom}");
     assert!(matches!(cam.projection, Projection::Perspective { .. }));
     let ortho = CameraSpec {
         projection: Some(ProjectionKind::Orthographic),
@@ -194,6 +214,8 @@ fn a_fitted_camera_sees_the_whole_box() {
         (100, 100),
         DVec3::ZERO,
         DVec3::ZERO,
+        (0.0, 100.0),
+        false,
     )
     .unwrap();
     assert!(matches!(cam.projection, Projection::Orthographic { height } if height > 3.0));
