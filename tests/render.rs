@@ -73,7 +73,9 @@ fn the_velocity_plot_matches_its_golden() {
     };
     check_golden("plot-velocity", &plot.rgba().unwrap(), SIZE, 180);
     let svg = plot.svg().unwrap();
-    assert!(svg.starts_with("<svg") && svg.contains("V(q_i)") && svg.contains("<polyline"));
+    // the subscript is typeset, not printed as a literal underscore
+    assert!(svg.starts_with("<svg") && svg.contains("V(qᵢ)") && svg.contains("<polyline"));
+    assert!(!svg.contains("q_i"), "no literal underscore");
 }
 
 #[test]
