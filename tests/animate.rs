@@ -334,9 +334,23 @@ fn a_rotated_model_is_seen_turning() {
     let d = tempfile::tempdir().unwrap();
     let o = run(
         &[
-            "animate", "--space", "quaternion", "--method", "squad", "--key", "1,0,0,0", "--key",
-            "0.8,0.6,0,0", "--key", "0.6,0,0.8,0", "--output", "turn.gif", "--frames", "24",
-            "--size", "240x180",
+            "animate",
+            "--space",
+            "quaternion",
+            "--method",
+            "squad",
+            "--key",
+            "1,0,0,0",
+            "--key",
+            "0.8,0.6,0,0",
+            "--key",
+            "0.6,0,0.8,0",
+            "--output",
+            "turn.gif",
+            "--frames",
+            "24",
+            "--size",
+            "240x180",
         ],
         d.path(),
     );
@@ -368,5 +382,8 @@ fn the_boost_squeezes_its_model_visibly() {
     );
     assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
     let (min, _) = frame_changes(&d.path().join("boost.gif"));
-    assert!(min > 5.0, "the squeeze changes the picture by {min:.2} of 255");
+    assert!(
+        min > 5.0,
+        "the squeeze changes the picture by {min:.2} of 255"
+    );
 }

@@ -246,7 +246,10 @@ fn every_figure_panel_fills_its_frame() {
             thin.push(format!("{}: {fw:.2} × {fh:.2}", panel.id));
         }
     }
-    assert!(thin.is_empty(), "panels that leave their frame empty: {thin:?}");
+    assert!(
+        thin.is_empty(),
+        "panels that leave their frame empty: {thin:?}"
+    );
 }
 
 /// The fill fractions of the PNG panels in `FILL_DIR` (default `screenshots/`), as a table

@@ -142,7 +142,10 @@ pub fn check_golden(name: &str, px: &[u8], w: u32, h: u32) {
 /// (the legend's bottom to the caption's top), as fractions of the picture's width and of the
 /// band's height.
 pub fn fill_fraction(px: &[u8], w: u32, h: u32, bg: [u8; 3], band: (f32, f32)) -> (f64, f64) {
-    let (y0, y1) = (band.0.ceil().max(0.0) as u32, (band.1.floor() as u32).min(h));
+    let (y0, y1) = (
+        band.0.ceil().max(0.0) as u32,
+        (band.1.floor() as u32).min(h),
+    );
     let (mut lx, mut hx, mut ly, mut hy) = (u32::MAX, 0, u32::MAX, 0);
     for y in y0..y1 {
         for x in 0..w {

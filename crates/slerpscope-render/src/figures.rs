@@ -293,17 +293,20 @@ fn velocity_index_plot(
         let b = scene::build(file)?;
         let c = &b.curves[0];
         let v = angular_velocity(c.space, &c.points, Metric::Euclidean);
-        keys = c
-            .t
-            .iter()
-            .enumerate()
-            .filter(|(_, t)| (*t - t.round()).abs() < 1e-12)
-            .map(|(k, _)| k as f64)
-            .collect();
+        keys =
+            c.t.iter()
+                .enumerate()
+                .filter(|(_, t)| (*t - t.round()).abs() < 1e-12)
+                .map(|(k, _)| k as f64)
+                .collect();
         out.push(Series {
             label: (*label).into(),
             color: *color,
-            points: v.into_iter().enumerate().map(|(k, v)| (k as f64, v)).collect(),
+            points: v
+                .into_iter()
+                .enumerate()
+                .map(|(k, v)| (k as f64, v))
+                .collect(),
         });
     }
     Ok(Plot {
@@ -897,13 +900,21 @@ pub fn all() -> Result<Vec<Panel>, FigureError> {
     let grey = Color::from_u8(0x8a, 0x8a, 0x8a);
     let p26 = velocity_index_plot(
         "Fig. 2.6b — angular velocity: discontinuous at the keys",
-        &[(&fine(&s26), "piecewise slerp, 64 samples per segment", PALETTE[0])],
+        &[(
+            &fine(&s26),
+            "piecewise slerp, 64 samples per segment",
+            PALETTE[0],
+        )],
     )?;
     let p27 = velocity_index_plot(
         "Fig. 2.7b — after reparametrisation: constant up to whole samples (Fig. 2.6b in grey)",
         &[
             (&fine(&s26), "piecewise slerp (Fig. 2.6b)", grey),
-            (&fine(&s27), "reparametrised: samples in proportion to angle", PALETTE[1]),
+            (
+                &fine(&s27),
+                "reparametrised: samples in proportion to angle",
+                PALETTE[1],
+            ),
         ],
     )?;
     v.push(scene_panel("2.6a", "piecewise-slerp", s26));

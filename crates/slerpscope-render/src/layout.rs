@@ -7,8 +7,8 @@
 
 use crate::camera::Camera;
 use crate::color::Color;
-pub use crate::text::typeset;
 use crate::text::text_width;
+pub use crate::text::typeset;
 use glam::DVec3;
 
 /// Font size in pixels for a picture of `w × h`.
@@ -203,7 +203,9 @@ pub fn place_labels(
         }
         let rr = camera
             .project(p + right * r, w, h)
-            .map_or(0.0, |(x2, y2, _)| ((x2 - x).powi(2) + (y2 - y).powi(2)).sqrt());
+            .map_or(0.0, |(x2, y2, _)| {
+                ((x2 - x).powi(2) + (y2 - y).powi(2)).sqrt()
+            });
         Some((x, y, rr))
     };
     let markers: Vec<Rect> = scenery
@@ -319,12 +321,6 @@ mod tests {
             y1: 20.0,
         };
         assert_eq!(a.overlap(&b), 10.0);
-        assert_eq!(
-            a.overlap(&Rect {
-                x0: 11.0,
-                ..b
-            }),
-            0.0
-        );
+        assert_eq!(a.overlap(&Rect { x0: 11.0, ..b }), 0.0);
     }
 }

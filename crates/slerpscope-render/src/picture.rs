@@ -5,10 +5,10 @@ use super::color::Color;
 use super::draw::{CurveSource, DrawList, GpuJob};
 use super::eval::{EvalCurve, EvalError, Evaluator};
 use super::gpu::{Gpu, GpuError};
+use super::layout;
 use super::plot::PlotError;
 use super::renderer::{Offscreen, RenderError, Renderer, OFFSCREEN_FORMAT};
 use super::scene::Built;
-use super::layout;
 use super::text::Canvas;
 use slerpscope_core::build_curve;
 

@@ -191,11 +191,14 @@ pub(super) fn add(
         ));
         // a legend that names the curve names what is drawn with it
         if c.label.is_some() && !c.hide_curve.unwrap_or(false) {
-            let geo = if space.is_minkowski() { "MSlerp" } else { "slerp" };
-            parts.legend.push((
-                ic,
-                format!("inner quadrangle points s_i and their {geo}"),
-            ));
+            let geo = if space.is_minkowski() {
+                "MSlerp"
+            } else {
+                "slerp"
+            };
+            parts
+                .legend
+                .push((ic, format!("inner quadrangle points s_i and their {geo}")));
         }
         for (i, s) in inner
             .iter()

@@ -39,8 +39,8 @@ pub fn fit_distance(
 /// picture on each side).
 const MARGIN: f64 = 0.04;
 
-/// Fits a perspective view along `-dir` (`dir` points from the target to the eye) so that the
-/// screen bounds of `points` fill the window `win` = `[x0, x1, y0, y1]` (normalised device
+/// Fits a perspective view along `-dir` (`dir` points from the target to the eye), of the
+/// half-angle tangents `(tan_x, tan_y)`, so that the screen bounds of `points` fill the window `win` = `[x0, x1, y0, y1]` (normalised device
 /// coordinates, y up) as tightly as they can: the smallest distance at which both extents fit,
 /// then the target moved across the view so that the bounds are centred in the window (when
 /// `shift`). Returns the target and the distance.
@@ -49,8 +49,7 @@ fn fit_window(
     target: DVec3,
     dir: DVec3,
     up: DVec3,
-    fov_deg: f64,
-    aspect: f64,
+    (tx, ty): (f64, f64),
     win: [f64; 4],
     shift: bool,
 ) -> Option<(DVec3, f64)> {
@@ -60,13 +59,16 @@ fn fit_window(
     let f = -dir;
     let right = f.cross(up).normalize_or(f.any_orthonormal_vector());
     let upv = right.cross(f);
-    let ty = (fov_deg.to_radians() * 0.5).tan();
-    let tx = ty * aspect;
     let (ww, wh) = (win[1] - win[0], win[3] - win[2]);
     let (wx, wy) = (0.5 * (win[0] + win[1]), 0.5 * (win[2] + win[3]));
     // the screen bounds [x0, x1, y0, y1] from distance d, or None with a point behind the eye
     let bounds = |t: DVec3, d: f64| -> Option<[f64; 4]> {
-        let mut b = [f64::INFINITY, f64::NEG_INFINITY, f64::INFINITY, f64::NEG_INFINITY];
+        let mut b = [
+            f64::INFINITY,
+            f64::NEG_INFINITY,
+            f64::INFINITY,
+            f64::NEG_INFINITY,
+        ];
         for p in points {
             let v = *p - t;
             let depth = d - v.dot(dir);
@@ -78,7 +80,8 @@ fn fit_window(
         }
         Some(b)
     };
-    let fits = |t: DVec3, d: f64| bounds(t, d).is_some_and(|b| b[1] - b[0] <= ww && b[3] - b[2] <= wh);
+    let fits =
+        |t: DVec3, d: f64| bounds(t, d).is_some_and(|b| b[1] - b[0] <= ww && b[3] - b[2] <= wh);
     let mut t = target;
     let mut d = 0.0;
     for _ in 0..6 {
@@ -211,8 +214,10 @@ pub(super) fn camera_for(
                 target,
                 dir,
                 up,
-                fov as f64,
-                aspect,
+                {
+                    let ty = ((fov as f64).to_radians() * 0.5).tan();
+                    (ty * aspect, ty)
+                },
                 win,
                 spec.target.is_none(),
             ) {

@@ -173,12 +173,10 @@ pub(super) fn place(
             }
             let pos = axis_trace(curve, axis);
             let pts = super::curves::curve_points(&pos, &[c], axis.any_orthonormal_vector());
-            parts.list.tubes.push((
-                crate::draw::CurveSource::Cpu(pts),
-                radius,
-                10,
-                Some(c),
-            ));
+            parts
+                .list
+                .tubes
+                .push((crate::draw::CurveSource::Cpu(pts), radius, 10, Some(c)));
             parts.camera_points.extend(pos.iter().step_by(8).copied());
         }
     }

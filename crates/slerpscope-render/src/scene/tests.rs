@@ -199,9 +199,14 @@ fn a_fitted_camera_sees_the_whole_box() {
     )
     .unwrap();
     let (_, top, _) = banded.project(DVec3::new(1.0, 1.0, 1.0), 100, 100).unwrap();
-    let (_, bottom, _) = banded.project(DVec3::new(1.0, 1.0, -1.0), 100, 100).unwrap();
+    let (_, bottom, _) = banded
+        .project(DVec3::new(1.0, 1.0, -1.0), 100, 100)
+        .unwrap();
     // (centred to 1e-4 of the half-height: 0.005 px here)
-    assert!((top - 22.0).abs() < 0.01 && (bottom - 88.0).abs() < 0.01, "{top} {bottom}");
+    assert!(
+        (top - 22.0).abs() < 0.01 && (bottom - 88.0).abs() < 0.01,
+        "{top} {bottom}"
+    );
     assert!(matches!(cam.projection, Projection::Perspective { .. }));
     let ortho = CameraSpec {
         projection: Some(ProjectionKind::Orthographic),
