@@ -208,6 +208,8 @@ pub fn gpu_estimate(curve: &AnyCurve) -> Estimate {
     }
     let mut antipodal = None;
     let b = match parts(curve) {
+        // never evaluated on the GPU: `Tables::new` refuses it (`TableError::CpuOnly`)
+        Parts::Cpu => 0.0,
         Parts::Slerp(_) => 4.0,
         Parts::Bezier(_) => 8.0,
         Parts::Squad(keys, inner) => {
