@@ -452,7 +452,8 @@ fn far_table() {
         FAR_D.map(|d| format!("d={d}")).join(" | ")
     );
     for sp in FAR_SPACES {
-        for method in Method::ALL {
+        // the spline has no GPU kernel (refused: `spline_is_refused_by_the_gpu_and_drawn_from_the_cpu`)
+        for method in Method::ALL.into_iter().filter(|&m| m != Method::Spline) {
             let mut row = Vec::new();
             for d in FAR_D {
                 let mut worst: Option<f64> = None;
@@ -482,7 +483,8 @@ fn far_from_the_origin_the_gpu_keeps_its_bound_or_refuses() {
     let ev = p.evaluator();
     let (mut answered, mut refused) = (0, 0);
     for sp in FAR_SPACES {
-        for method in Method::ALL {
+        // the spline has no GPU kernel (refused: `spline_is_refused_by_the_gpu_and_drawn_from_the_cpu`)
+        for method in Method::ALL.into_iter().filter(|&m| m != Method::Spline) {
             for d in FAR_D {
                 let ns: &[usize] = match d {
                     4.0 => &FAR_N,
@@ -548,5 +550,52 @@ fn the_refusals_say_why() {
     assert!(
         why.contains("outer slerp of squad between keys 0 and 1 comes within"),
         "{why}"
+    );
+}
+
+/// The spline has no GPU kernel: the tables refuse it with its reason, and a GPU scene draws
+/// it from the CPU — the same picture as the CPU backend. Timed squad goes to the GPU as any
+/// squad (its inner points carry the times) and agrees with the CPU.
+#[test]
+fn spline_is_refused_by_the_gpu_and_drawn_from_the_cpu() {
+    let p = common::default_painter().lock().unwrap();
+    let ev = p.evaluator();
+    let keys = [
+        vec![1.0, 0.0, 0.0],
+        vec![0.0, 1.0, 0.0],
+        vec![0.0, 0.6, 0.8],
+    ];
+    let pts = Point::parse_keys(Space::Sphere, &keys, true).unwrap();
+    let times = slerpscope::KeyTimes::new(vec![0.0, 0.4, 2.0]).unwrap();
+    let plan = SamplePlan::uniform(2, 40).unwrap();
+    let ec = |c| EvalCurve {
+        curve: c,
+        plan: &plan,
+        reference: glam::DVec3::Z,
+        stereographic: false,
+        color: [1.0; 4],
+    };
+    let spline =
+        slerpscope::build_curve_timed(Method::Spline, &pts, Variant::DeMoivre, Some(&times))
+            .unwrap();
+    let e = Tables::new(&[ec(&spline)]).unwrap_err().to_string();
+    assert!(e.contains("not spline") && e.contains("CPU"), "{e}");
+    let squad = slerpscope::build_curve_timed(Method::Squad, &pts, Variant::DeMoivre, Some(&times))
+        .unwrap();
+    let gpu = ev.coords(&p.gpu, &[ec(&squad)]).unwrap();
+    let (_, cpu) = sample(&squad, &plan).unwrap();
+    for (g, c) in gpu.iter().zip(&cpu) {
+        assert!(rel_err(g, c) <= BOUND);
+    }
+    drop(p);
+    let toml = |backend: &str| {
+        format!("backend = \"{backend}\"\n[[surface]]\nkind = \"sphere\"\n[[curve]]\nspace = \"sphere\"\nmethod = \"spline\"\nkeys = [[1,0,0],[0,1,0],[0,0.6,0.8]]\ntimes = [0, 0.4, 2]\nkey_labels = false\n")
+    };
+    let (a, _) = common::render(&toml("cpu"), 128);
+    let (b, _) = common::render(&toml("gpu"), 128);
+    let m = common::flip_mean(&a, &b, 128, 128);
+    assert!(
+        m < common::FLIP_THRESHOLD,
+        "GPU scene vs CPU scene: mean FLIP {m}"
     );
 }
