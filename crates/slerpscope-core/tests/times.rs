@@ -423,8 +423,11 @@ proptest! {
     }
 
     /// The spline does not depend on the unit of time: times scaled by 2^k (up to 2^±40) or
-    /// by 3 give the same points within 1e-8 (the construction is scaled exactly; only
-    /// scipy's stopping test, `1e-9·(1 + |ω|)` in the key times' unit, sees the unit).
+    /// by 3 give the same points within 1e-6·max(1, |p|) (the construction is scaled
+    /// exactly; only the stopping test of the rates' iteration, a last change below
+    /// `1e-9·(1 + |ω|)`, sees the unit — and the error left after the last step is that
+    /// change times up to ρ/(1−ρ) for the iteration's contraction ρ, which nearly 1 for fast
+    /// keys gives a few hundred).
     #[test]
     fn the_spline_does_not_depend_on_the_unit_of_time(
         space in spaces(),
@@ -448,8 +451,8 @@ proptest! {
                 let h = j as f64 / 10.0;
                 let (Ok(a), Ok(b), Ok(c)) = (base.eval_segment(i, h), two.eval_segment(i, h), three.eval_segment(i, h)) else { continue };
                 let big = a.iter().fold(1.0f64, |m, v| m.max(v.abs()));
-                prop_assert!(sup([0, 1, 2, 3].map(|j| a[j] - b[j])) <= 1e-8 * big, "{space} 2^{k}: {a:?} {b:?}");
-                prop_assert!(sup([0, 1, 2, 3].map(|j| a[j] - c[j])) <= 1e-8 * big, "{space} ×3: {a:?} {c:?}");
+                prop_assert!(sup([0, 1, 2, 3].map(|j| a[j] - b[j])) <= 1e-6 * big, "{space} 2^{k}: {a:?} {b:?}");
+                prop_assert!(sup([0, 1, 2, 3].map(|j| a[j] - c[j])) <= 1e-6 * big, "{space} ×3: {a:?} {c:?}");
             }
         }
     }
