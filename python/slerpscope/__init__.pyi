@@ -13,7 +13,7 @@ MAX_SAMPLES: int
 Space = Literal["quaternion", "sphere", "split", "hyperbolic", "lorentzian"]
 Method = Literal["slerp", "squad", "bezier"]
 Variant = Literal["definition", "sine", "gram-schmidt", "de-moivre", "fast-de-moivre"]
-Metric = Literal["euclidean", "intrinsic"]
+Metric = Literal["minkowski", "euclidean", "intrinsic"]
 Keys = Union[npt.ArrayLike, Sequence[Sequence[float]]]
 Scene = Union[str, Mapping[str, Any]]
 
@@ -56,16 +56,17 @@ def velocity(
     samples: int = 64,
     variant: Variant = "de-moivre",
     reparam: bool = False,
-    metric: Metric = "euclidean",
+    metric: Optional[Metric] = None,
     normalize: bool = False,
 ) -> Tuple[npt.NDArray[np.float64], npt.NDArray[np.float64]]:
     """The approximate angular velocity V(q_i) = (d(q_i, q_{i−1}) + d(q_i, q_{i+1}))/2 of the
     sampled curve (thesis 2.1, 3.2; one-sided at the ends), as `slerpscope velocity` prints it:
     the step per sample, not divided by the step in t.
 
-    Returns ``(t, speed)``, both of shape (M,). `metric`: "euclidean" (coordinate norm, as
-    the thesis) or "intrinsic" (geodesic angle or rapidity). Arguments and errors otherwise
-    as `sample`.
+    Returns ``(t, speed)``, both of shape (M,). `metric`: "minkowski" (the chord in the
+    space's own norm √|⟨Δ,Δ⟩|, as the thesis; the default on split, hyperbolic, lorentzian),
+    "euclidean" (coordinate norm; the default on quaternion, sphere, where the two agree) or
+    "intrinsic" (geodesic angle or rapidity). Arguments and errors otherwise as `sample`.
     """
 
 def slerp(

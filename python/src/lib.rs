@@ -410,11 +410,13 @@ type Pair<'py> = (Bound<'py, PyArray1<f64>>, Bound<'py, PyArray1<f64>>);
 /// the step length per sample, not divided by the step in t, so piecewise slerp jumps at the
 /// keys and the reparametrised curve is flat.
 ///
-/// Returns `(t, speed)`, both of shape (M,). `metric` is "euclidean" (the coordinate norm, as
-/// the thesis) or "intrinsic" (the geodesic angle or rapidity). The other arguments and the
+/// Returns `(t, speed)`, both of shape (M,). `metric` is "minkowski" (the chord in the space's
+/// own norm √|⟨Δ,Δ⟩|, as the thesis; the default on split, hyperbolic and lorentzian),
+/// "euclidean" (the coordinate norm; the default on quaternion and sphere, where the two
+/// agree) or "intrinsic" (the geodesic angle or rapidity). The other arguments and the
 /// errors are those of `sample`.
 #[pyfunction]
-#[pyo3(signature = (space, method, keys, samples=64, variant="de-moivre", reparam=false, metric="euclidean", normalize=false))]
+#[pyo3(signature = (space, method, keys, samples=64, variant="de-moivre", reparam=false, metric=None, normalize=false))]
 #[allow(clippy::too_many_arguments)]
 fn velocity<'py>(
     py: Python<'py>,
@@ -424,11 +426,14 @@ fn velocity<'py>(
     samples: i64,
     variant: &str,
     reparam: bool,
-    metric: &str,
+    metric: Option<&str>,
     normalize: bool,
 ) -> PyResult<Pair<'py>> {
     let req = request(space, method, variant, keys, samples, reparam, normalize)?;
-    let metric: Metric = metric.parse().map_err(core_error)?;
+    let metric: Metric = match metric {
+        Some(m) => m.parse().map_err(core_error)?,
+        None => Metric::default_for(req.req.space),
+    };
     let plan = plan(&req)?;
     let space = req.req.space;
     let (t, v) = py

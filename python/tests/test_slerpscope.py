@@ -185,6 +185,18 @@ def test_slerp_velocity_is_constant_and_the_closed_form():
     assert np.allclose(vq, theta / (2 * n), rtol=0, atol=1e-14)
 
 
+def test_mslerp_velocity_defaults_to_the_lorentz_norm():
+    # Teorem 3.1.5: constant steps 2 sinh(φ/2N) in the space's own norm, the default there
+    phi, n = 2.0, 16
+    keys = [[1, 0, 0], [np.cosh(phi), np.sinh(phi), 0]]
+    _, v = slerpscope.velocity("hyperbolic", "slerp", keys, samples=n)
+    assert np.allclose(v, 2 * np.sinh(phi / (2 * n)), rtol=1e-13, atol=0)
+    _, vm = slerpscope.velocity("hyperbolic", "slerp", keys, samples=n, metric="minkowski")
+    assert np.array_equal(v, vm)
+    _, ve = slerpscope.velocity("hyperbolic", "slerp", keys, samples=n, metric="euclidean")
+    assert ve.max() / ve.min() > 2
+
+
 def test_velocity_jumps_at_keys_unless_reparametrised():
     keys = [[1, 0, 0], [0, 1, 0], [0, 0.6, 0.8]]
     _, v = slerpscope.velocity("sphere", "slerp", keys, samples=8, metric="intrinsic")
@@ -441,13 +453,15 @@ def test_the_same_numbers_as_the_command_line(space, method, variant, keys, extr
     assert np.array_equal(rows[:, 0], t) and np.array_equal(rows[:, 1:], pts)
 
 
-@pytest.mark.parametrize("metric", ["euclidean", "intrinsic"])
+@pytest.mark.parametrize("metric", ["minkowski", "euclidean", "intrinsic", None])
 def test_the_same_velocity_as_the_command_line(metric):
     exe = cli_binary()
     if exe is None:
         pytest.skip("no slerpscope binary built (cargo build)")
     keys = [[1, 0, 0], [1.5, 1.1, 0.2], [2, 0, 1.7]]
-    args = ["velocity", "--space", "hyperbolic", "--method", "squad", "--metric", metric, "--samples", "9", "--normalize"]
+    args = ["velocity", "--space", "hyperbolic", "--method", "squad", "--samples", "9", "--normalize"]
+    if metric is not None:
+        args += ["--metric", metric]
     for k in keys:
         args += ["--key", ",".join(repr(float(c)) for c in k)]
     r = subprocess.run([exe, *args], capture_output=True, text=True, timeout=60, check=True)

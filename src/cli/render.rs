@@ -226,9 +226,9 @@ pub fn run_view(a: &ViewArgs) -> Result<(), String> {
 pub struct PlotArgs {
     #[command(flatten)]
     pub curve: CurveArgs,
-    /// Distance between samples: Euclidean coordinate norm (thesis) or intrinsic angle/rapidity
-    #[arg(long, value_name = "METRIC", default_value = "euclidean", value_parser = ["euclidean", "intrinsic"])]
-    pub metric: String,
+    /// Distance between samples, as for `velocity`: minkowski (the space's own norm, the default on split, hyperbolic, lorentzian), euclidean (the default on quaternion, sphere) or intrinsic
+    #[arg(long, value_name = "METRIC", value_parser = ["minkowski", "euclidean", "intrinsic"])]
+    pub metric: Option<String>,
     /// The plot to write: .png or .svg
     #[arg(
         long,
@@ -550,11 +550,8 @@ pub fn run_plot(a: &PlotArgs) -> Result<(), String> {
     let ext = check_extension(&a.output, &["png", "svg"])?;
     slerpscope::outfile::target(&a.output)?;
     check_samples_flag(&a.curve)?;
-    let metric: Metric = a
-        .metric
-        .parse()
-        .map_err(|e: slerpscope::Error| e.to_string())?;
     let req = a.curve.build()?;
+    let metric = super::sample::metric_flag(a.metric.as_deref(), req.space)?;
     let (t, pts) = slerpscope::sample(&req.curve, &req.plan).map_err(|e| e.to_string())?;
     let v = angular_velocity(req.space, &pts, metric);
     let plot = Plot {
@@ -563,10 +560,13 @@ pub fn run_plot(a: &PlotArgs) -> Result<(), String> {
             req.method, req.space, req.variant
         ),
         x_label: "t".into(),
-        y_label: if metric == Metric::Euclidean {
-            "V(q_i) = (‖q_i − q_i−1‖ + ‖q_i − q_i+1‖)/2".into()
-        } else {
-            "V(q_i), intrinsic".into()
+        y_label: match metric {
+            Metric::Euclidean => "V(q_i) = (‖q_i − q_i−1‖ + ‖q_i − q_i+1‖)/2".into(),
+            Metric::Minkowski if req.space.is_minkowski() => {
+                "V(q_i) = (‖q_i − q_i−1‖ + ‖q_i − q_i+1‖)/2, ‖Δ‖ = √|⟨Δ,Δ⟩|".into()
+            }
+            Metric::Minkowski => "V(q_i) = (‖q_i − q_i−1‖ + ‖q_i − q_i+1‖)/2".into(),
+            Metric::Intrinsic => "V(q_i), intrinsic".into(),
         },
         series: vec![Series {
             label: String::new(),

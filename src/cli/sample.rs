@@ -24,7 +24,11 @@ pub const VELOCITY_EXAMPLES: &str = "Examples:
   slerpscope velocity --space sphere --method slerp --key 1,0,0 --key 0,1,0 --key 0,0.6,0.8 --key -0.6,0,0.8
   # reparametrised: constant velocity (Fig. 2.7b)
   slerpscope velocity --space sphere --method slerp --reparam --key 1,0,0 --key 0,1,0 --key 0,0.6,0.8 --key -0.6,0,0.8
-  # rapidity between samples on H₀² instead of the coordinate norm
+  # MSlerp on H₀²: constant steps in the Lorentz norm (the default there, Teorem 3.1.5) ...
+  slerpscope velocity --space hyperbolic --method slerp --key 1,0,0 --key 3.7621956910836314,3.626860407847019,0 --samples 8
+  # ... and the Euclidean coordinate norm of the same samples, for comparison
+  slerpscope velocity --space hyperbolic --method slerp --metric euclidean --key 1,0,0 --key 3.7621956910836314,3.626860407847019,0 --samples 8
+  # rapidity between samples on H₀²
   slerpscope velocity --space hyperbolic --method squad --metric intrinsic --key 1,0,0 --key 1.5,1.1,0.2 --key 2,0,1.7 --normalize";
 
 #[derive(Args, Debug)]
@@ -49,9 +53,9 @@ pub struct VelocityArgs {
     /// Evaluate the samples on the CPU (f64) or in the WGSL compute shader (f32)
     #[arg(long, value_name = "BACKEND", default_value = "cpu", value_parser = ["cpu", "gpu"])]
     pub backend: String,
-    /// Distance between consecutive samples: the Euclidean coordinate norm (as the thesis), or the geodesic angle/rapidity
-    #[arg(long, value_name = "METRIC", default_value = "euclidean", value_parser = ["euclidean", "intrinsic"])]
-    pub metric: String,
+    /// Distance between consecutive samples: the chord in the space's own norm √|⟨Δ,Δ⟩| (minkowski: the split/Lorentz norm, the thesis's and the default on split, hyperbolic, lorentzian), the Euclidean coordinate norm (euclidean: the default on quaternion, sphere, where the two agree), or the geodesic angle/rapidity (intrinsic)
+    #[arg(long, value_name = "METRIC", value_parser = ["minkowski", "euclidean", "intrinsic"])]
+    pub metric: Option<String>,
     /// Output format: CSV `t,speed` or one JSON object
     #[arg(long, value_name = "FORMAT", default_value = "csv", value_parser = ["csv", "json"])]
     pub format: String,
@@ -256,12 +260,16 @@ pub fn run_sample(a: &SampleArgs) -> Result<(), String> {
     })
 }
 
+/// `--metric`, or the thesis's metric of `space` when it is not given.
+pub fn metric_flag(flag: Option<&str>, space: slerpscope::Space) -> Result<Metric, String> {
+    flag.map_or(Ok(Metric::default_for(space)), |m| {
+        m.parse().map_err(|e: slerpscope::Error| e.to_string())
+    })
+}
+
 pub fn run_velocity(a: &VelocityArgs) -> Result<(), String> {
     let req = a.curve.build()?;
-    let metric: Metric = a
-        .metric
-        .parse()
-        .map_err(|e: slerpscope::Error| e.to_string())?;
+    let metric = metric_flag(a.metric.as_deref(), req.space)?;
     let json = a.format == "json";
     let dest = Destination::from_option(a.output.as_deref());
     let space = req.space;

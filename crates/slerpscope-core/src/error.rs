@@ -162,8 +162,9 @@ pub enum AlgebraError {
         q: crate::SplitQuaternion,
         lightlike: bool,
     },
-    /// [`crate::SplitQuaternion::polar`] of a split quaternion that is not timelike.
-    #[error("only timelike split quaternions have a polar form; {q:?} has N = {norm}")]
+    /// [`crate::SplitQuaternion::polar`] of a lightlike split quaternion (`N` zero within the
+    /// tolerance asked for; `norm` is NaN when `q` is not finite).
+    #[error("a lightlike or non-finite split quaternion has no polar form; {q:?} has N = {norm}")]
     NoPolarForm {
         q: crate::SplitQuaternion,
         norm: f64,

@@ -142,7 +142,7 @@ fn key_error(reason: KeyProblem, c: &[f64]) -> Error {
 }
 
 /// `k` with `2ᵏ ≤ a < 2ᵏ⁺¹` for finite `a > 0` (subnormals included).
-fn binary_exponent(a: f64) -> i32 {
+pub(crate) fn binary_exponent(a: f64) -> i32 {
     let bits = a.to_bits();
     let e = ((bits >> 52) & 0x7ff) as i32;
     if e == 0 {
@@ -156,7 +156,7 @@ fn binary_exponent(a: f64) -> i32 {
 
 /// `v·2ᵏ`, exact unless the result overflows or underflows (two steps, so that `k` may be as
 /// large as ±2098).
-fn scale_pow2(v: f64, k: i32) -> f64 {
+pub(crate) fn scale_pow2(v: f64, k: i32) -> f64 {
     let pow = |e: i32| f64::from_bits(((e + 1023) as u64) << 52);
     let k1 = (k / 2).clamp(-1022, 1023);
     let k2 = (k - k1).clamp(-1022, 1023);

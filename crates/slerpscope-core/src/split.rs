@@ -8,7 +8,8 @@
 
 use crate::error::{AlgebraError, Result};
 use crate::minkowski::{lorentz_cross, lorentz_dot, Character};
-use crate::num::{asinhc, cos_sq, sinc_sq};
+use crate::num::{asinhc, cos_sq, dot2, sinc_sq};
+use crate::space::{binary_exponent, scale_pow2};
 use glam::{DMat3, DVec3};
 use std::ops::{Add, AddAssign, Div, Mul, MulAssign, Neg, Sub, SubAssign};
 
@@ -22,23 +23,104 @@ pub struct SplitQuaternion {
     pub z: f64,
 }
 
-/// The polar form of a unit timelike split quaternion (Tanım 1.1.20), `q = sign·(…)`.
+/// The polar form of a split quaternion that is not lightlike (Tanım 1.1.20), one variant per
+/// causal character of `q` and of its vector part. `modulus` is `m = √|N_q|`; `sign` is `+1`
+/// when `w ≥ 0` and `−1` otherwise (for timelike `q`, `q` and `−q` are the same Lorentz
+/// rotation). [`Polar::to_split`] puts `q` back together.
+///
+/// The thesis writes all three cases as `q = N_q(…)` with `cos φ = q₁/N_q`, …: right for unit
+/// `q` with `N_q = +1` only. For a spacelike `q` (`N_q < 0`) its `cosh φ = √(−q₂²+q₃²+q₄²)/N_q`
+/// would be negative; the modulus is `√|N_q|` (for a unit spacelike `q`, 1).
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub enum Polar {
-    /// `q = ±1` (the vector part is zero).
-    Real { sign: f64 },
-    /// Vector part timelike: `q = ±(cos φ + ε sin φ)`, `ε² = −1`; `v ↦ q v q⁻¹` is a rotation
-    /// by `2φ` about the timelike axis `ε` (Thm 3.1.2). `sign` is `+1` when `w ≥ 0`.
-    Elliptic { sign: f64, angle: f64, axis: DVec3 },
-    /// Vector part lightlike: `q = ±(1 + ν)`, `ν² = 0`, `exp ν = 1 + ν`.
-    Parabolic { sign: f64, nilpotent: DVec3 },
-    /// Vector part spacelike: `q = ±(cosh φ + ε sinh φ)`, `ε² = +1`; `v ↦ q v q⁻¹` is a
-    /// hyperbolic rotation (boost) by `2φ` about the spacelike axis `ε` (Thm 3.1.1).
+    /// `q = sign·m` (the vector part is zero).
+    Real { sign: f64, modulus: f64 },
+    /// `N > 0`, vector part timelike (Tanım 1.1.20 (3)): `q = sign·m(cos φ + ε sin φ)`,
+    /// `ε² = −1`, `φ ∈ [0, π/2]`; `v ↦ q v q⁻¹` is a rotation by `2φ` about the timelike axis
+    /// `ε` (Thm 3.1.2).
+    Elliptic {
+        sign: f64,
+        modulus: f64,
+        angle: f64,
+        axis: DVec3,
+    },
+    /// `N > 0`, vector part lightlike: `q = sign·m(1 + ν)`, `ν² = 0`, `exp ν = 1 + ν`.
+    Parabolic {
+        sign: f64,
+        modulus: f64,
+        nilpotent: DVec3,
+    },
+    /// `N > 0`, vector part spacelike (Tanım 1.1.20 (2)): `q = sign·m(cosh φ + ε sinh φ)`,
+    /// `ε² = +1`, `φ ≥ 0`; `v ↦ q v q⁻¹` is a hyperbolic rotation (boost) by `2φ` about the
+    /// spacelike axis `ε` (Thm 3.1.1).
     Hyperbolic {
         sign: f64,
+        modulus: f64,
         rapidity: f64,
         axis: DVec3,
     },
+    /// `N < 0`, a spacelike split quaternion (Tanım 1.1.20 (1), with `√|N_q|` where the
+    /// thesis prints `N_q`): `q = m(sinh φ + ε cosh φ)`, `sinh φ = w/m`,
+    /// `cosh φ = √⟨V,V⟩_L / m`, `ε = V/√⟨V,V⟩_L` a spacelike unit vector, `φ ∈ ℝ`. Its vector
+    /// part is always spacelike (`⟨V,V⟩_L = w² + |N| > 0`). Equivalently `q = m·ε·exp(φε)`.
+    Spacelike {
+        modulus: f64,
+        rapidity: f64,
+        axis: DVec3,
+    },
+}
+
+impl Polar {
+    /// `m = √|N_q|`.
+    pub fn modulus(&self) -> f64 {
+        match *self {
+            Polar::Real { modulus, .. }
+            | Polar::Elliptic { modulus, .. }
+            | Polar::Parabolic { modulus, .. }
+            | Polar::Hyperbolic { modulus, .. }
+            | Polar::Spacelike { modulus, .. } => modulus,
+        }
+    }
+
+    /// The causal character of `q`: spacelike for [`Polar::Spacelike`], timelike otherwise.
+    pub fn character(&self) -> Character {
+        match self {
+            Polar::Spacelike { .. } => Character::Spacelike,
+            _ => Character::Timelike,
+        }
+    }
+
+    /// The split quaternion of this polar form (the formulas of each variant).
+    pub fn to_split(&self) -> SplitQuaternion {
+        let f = |s: f64, a: f64, b: f64, axis: DVec3| {
+            SplitQuaternion::from_scalar_vector(s * a, axis * (s * b))
+        };
+        match *self {
+            Polar::Real { sign, modulus } => SplitQuaternion::new(sign * modulus, 0.0, 0.0, 0.0),
+            Polar::Elliptic {
+                sign,
+                modulus,
+                angle,
+                axis,
+            } => f(sign * modulus, angle.cos(), angle.sin(), axis),
+            Polar::Parabolic {
+                sign,
+                modulus,
+                nilpotent,
+            } => f(sign * modulus, 1.0, 1.0, nilpotent),
+            Polar::Hyperbolic {
+                sign,
+                modulus,
+                rapidity,
+                axis,
+            } => f(sign * modulus, rapidity.cosh(), rapidity.sinh(), axis),
+            Polar::Spacelike {
+                modulus,
+                rapidity,
+                axis,
+            } => f(modulus, rapidity.sinh(), rapidity.cosh(), axis),
+        }
+    }
 }
 
 impl SplitQuaternion {
@@ -219,40 +301,82 @@ impl SplitQuaternion {
         Ok((self.log()? * h).exp())
     }
 
-    /// The polar form of a unit timelike split quaternion (`q` is scaled to `N = 1` first).
-    /// `rel_tol` decides when the vector part counts as lightlike.
+    /// The polar form (Tanım 1.1.20) of a split quaternion of any size that is not lightlike:
+    /// `q = sign·m(cos φ + ε sin φ)`, `sign·m(1 + ν)` or `sign·m(cosh φ + ε sinh φ)` for
+    /// timelike `q` by the character of its vector part, `m(sinh φ + ε cosh φ)` for spacelike
+    /// `q`, with `m = √|N_q|` (see [`Polar`]). `N_q` and `⟨V,V⟩_L` are evaluated on `q·2⁻ᵏ`
+    /// (an exact scaling that puts the largest coordinate in [1, 2)) in twice the working
+    /// precision, so nothing overflows or underflows for coordinates anywhere in f64's range,
+    /// and the causal characters are decided from forms that do not cancel.
+    ///
+    /// `rel_tol` is the tolerance, relative to the squared Euclidean norm, below which `N_q`
+    /// counts as 0 (then `q` is lightlike) and, for timelike `q`, `⟨V,V⟩_L` counts as 0 (then
+    /// the form is parabolic, exact to about `rel_tol` relative); with `rel_tol = 0` only
+    /// exactly null forms count. Every quantity is accurate to a few ulps; put back together
+    /// by [`Polar::to_split`], `q` comes back within about `4ε(1 + φ)` of its largest
+    /// coordinate (the rounding of `sinh φ`, `cosh φ` for rapidity `φ`), plus a few units of
+    /// the subnormal range where `m` is subnormal.
     ///
     /// # Errors
-    /// [`AlgebraError::NoPolarForm`] for `N ≤ 0`.
+    /// [`AlgebraError::NoPolarForm`] for a lightlike `q` (`|N_q| ≤ rel_tol·|q|²`, the zero
+    /// split quaternion included), which has no polar form, and for a `q` that is not finite.
     pub fn polar(self, rel_tol: f64) -> Result<Polar> {
-        let n = self.norm();
-        if !(n > 0.0 && n.is_finite()) {
-            return Err(AlgebraError::NoPolarForm { q: self, norm: n }.into());
+        let c = self.to_array();
+        let big = c.iter().fold(0.0f64, |m, v| m.max(v.abs()));
+        let no_polar = |norm: f64| AlgebraError::NoPolarForm { q: self, norm }.into();
+        if !big.is_finite() {
+            return Err(no_polar(f64::NAN));
         }
-        let r = n.sqrt();
-        let (w, v) = (self.w / r, self.vector() / r);
+        if big == 0.0 {
+            return Err(no_polar(0.0));
+        }
+        let k = binary_exponent(big);
+        let [w, x, y, z] = c.map(|v| scale_pow2(v, -k));
+        let (nh, nl) = dot2(&[(w, w), (x, x), (-y, y), (-z, z)]);
+        let n = nh + nl;
+        let e = w * w + x * x + y * y + z * z;
+        if n == 0.0 || n.abs() <= rel_tol * e {
+            return Err(no_polar(scale_pow2(n, 2 * k)));
+        }
+        let (vh, vl) = dot2(&[(-x, x), (y, y), (z, z)]);
+        let vv = vh + vl;
+        let v = DVec3::new(x, y, z);
+        let mh = n.abs().sqrt();
+        let modulus = scale_pow2(mh, k);
+        if n < 0.0 {
+            let vn = vv.sqrt();
+            return Ok(Polar::Spacelike {
+                modulus,
+                rapidity: (w / mh).asinh(),
+                axis: v / vn,
+            });
+        }
         let sign = if w >= 0.0 { 1.0 } else { -1.0 };
         if v == DVec3::ZERO {
-            return Ok(Polar::Real { sign });
+            return Ok(Polar::Real { sign, modulus });
         }
-        let (w, v) = (w * sign, v * sign);
-        Ok(match Character::of_vector(v, rel_tol) {
-            Character::Timelike => {
-                let m = (-lorentz_dot(v, v)).sqrt();
-                Polar::Elliptic {
-                    sign,
-                    angle: m.atan2(w),
-                    axis: v / m,
-                }
+        let v = v * sign;
+        Ok(if vv.abs() <= rel_tol * v.length_squared() || vv == 0.0 {
+            Polar::Parabolic {
+                sign,
+                modulus,
+                nilpotent: v / mh,
             }
-            Character::Lightlike => Polar::Parabolic { sign, nilpotent: v },
-            Character::Spacelike => {
-                let m = lorentz_dot(v, v).sqrt();
-                Polar::Hyperbolic {
-                    sign,
-                    rapidity: m.asinh(),
-                    axis: v / m,
-                }
+        } else if vv < 0.0 {
+            let vn = (-vv).sqrt();
+            Polar::Elliptic {
+                sign,
+                modulus,
+                angle: vn.atan2(w.abs()),
+                axis: v / vn,
+            }
+        } else {
+            let vn = vv.sqrt();
+            Polar::Hyperbolic {
+                sign,
+                modulus,
+                rapidity: (vn / mh).asinh(),
+                axis: v / vn,
             }
         })
     }
@@ -488,22 +612,243 @@ mod tests {
     fn polar_forms() {
         let b = SplitQuaternion::from_boost(DVec3::Z, 1.4).unwrap();
         match b.polar(1e-12).unwrap() {
-            Polar::Hyperbolic { rapidity, axis, .. } => {
+            Polar::Hyperbolic {
+                rapidity,
+                axis,
+                modulus,
+                ..
+            } => {
                 assert!((rapidity - 0.7).abs() < 1e-15);
                 assert!((axis - DVec3::Z).length() < 1e-15);
+                assert_eq!(modulus, 1.0);
             }
             p => panic!("{p:?}"),
         }
         let r = -SplitQuaternion::from_timelike_rotation(DVec3::X, 1.0).unwrap();
         assert!(matches!(r.polar(1e-12).unwrap(), Polar::Elliptic { sign, .. } if sign == -1.0));
-        let p = SplitQuaternion::new(1.0, 0.0, 0.3, 0.0) * SplitQuaternion::IDENTITY;
         assert!(matches!(
             SplitQuaternion::new(1.0, 0.3, 0.3, 0.0)
                 .polar(1e-12)
                 .unwrap(),
             Polar::Parabolic { .. }
         ));
-        assert!(p.polar(1e-12).is_ok());
+        assert_eq!(
+            SplitQuaternion::new(-4.0, 0.0, 0.0, 0.0)
+                .polar(0.0)
+                .unwrap(),
+            Polar::Real {
+                sign: -1.0,
+                modulus: 4.0
+            }
+        );
+        // Tanım 1.1.20 (1): q = j (N = −1) is sinh 0 + j cosh 0; q = 3(sinh 1 + k cosh 1).
+        let j = SplitQuaternion::J.polar(0.0).unwrap();
+        assert_eq!(
+            j,
+            Polar::Spacelike {
+                modulus: 1.0,
+                rapidity: 0.0,
+                axis: DVec3::Y
+            }
+        );
+        let q = SplitQuaternion::new(3.0 * 1f64.sinh(), 0.0, 0.0, 3.0 * 1f64.cosh());
+        match q.polar(0.0).unwrap() {
+            Polar::Spacelike {
+                modulus,
+                rapidity,
+                axis,
+            } => {
+                assert!((modulus - 3.0).abs() < 4e-16 * 3.0, "{modulus}");
+                assert!((rapidity - 1.0).abs() < 4e-16, "{rapidity}");
+                assert_eq!(axis, DVec3::Z);
+            }
+            p => panic!("{p:?}"),
+        }
+    }
+
+    /// Erratum, Tanım 1.1.20 (1): the thesis divides by `N_q`, which is negative for a
+    /// spacelike `q`, so its `cosh φ = √(−q₂²+q₃²+q₄²)/N_q` would be negative; with
+    /// `√|N_q|` the form exists and gives `q` back.
+    #[test]
+    fn spacelike_polar_form_divides_by_the_root_of_minus_n() {
+        let q = SplitQuaternion::new(0.5, 0.2, 1.1, -0.7); // N = 0.29 − 1.7 = −1.41
+        let n = q.norm();
+        assert!(n < 0.0);
+        let thesis_cosh = (-q.x * q.x + q.y * q.y + q.z * q.z).sqrt() / n;
+        assert!(thesis_cosh < 0.0, "no real φ has cosh φ = {thesis_cosh}");
+        let p = q.polar(0.0).unwrap();
+        let Polar::Spacelike { rapidity, .. } = p else {
+            panic!("{p:?}")
+        };
+        assert!((p.modulus() - (-n).sqrt()).abs() < 1e-15);
+        assert!(
+            (rapidity.cosh() * p.modulus() - (q.vector().y.powi(2) + q.z * q.z - q.x * q.x).sqrt())
+                .abs()
+                < 1e-15
+        );
+        assert!(close(p.to_split(), q, 4e-16));
+        assert_eq!(p.character(), Character::Spacelike);
+    }
+
+    /// `exp(A)` of a real 2×2 matrix by scaling and squaring a Taylor series, independent of
+    /// the algebra's closed forms.
+    fn expm(a: [[f64; 2]; 2]) -> [[f64; 2]; 2] {
+        let mm = |a: [[f64; 2]; 2], b: [[f64; 2]; 2]| {
+            [0, 1].map(|i| [0, 1].map(|j| a[i][0] * b[0][j] + a[i][1] * b[1][j]))
+        };
+        let s = 6;
+        let a = a.map(|r| r.map(|v| v / 64.0));
+        let mut term = [[1.0, 0.0], [0.0, 1.0]];
+        let mut sum = term;
+        for k in 1..30 {
+            term = mm(term, a).map(|r| r.map(|v| v / k as f64));
+            sum = [0, 1].map(|i| [0, 1].map(|j| sum[i][j] + term[i][j]));
+        }
+        (0..s).fold(sum, |m, _| mm(m, m))
+    }
+
+    /// Split quaternions of every character at every scale, near-null ones included.
+    fn polar_cases() -> Vec<SplitQuaternion> {
+        let mut v = Vec::new();
+        for scale in [
+            1.0,
+            3.5,
+            1e-300,
+            2f64.powi(-1060),
+            1e300,
+            2f64.powi(1000) * 1.7,
+        ] {
+            for (i, u) in [
+                SplitQuaternion::from_boost(DVec3::new(0.3, 1.0, -0.4), 2.4).unwrap(),
+                -SplitQuaternion::from_boost(DVec3::new(0.0, 0.6, 0.8), 0.01).unwrap(),
+                SplitQuaternion::from_timelike_rotation(DVec3::new(1.0, 0.5, 0.1), 2.9).unwrap(),
+                -SplitQuaternion::from_timelike_rotation(DVec3::X, 0.3).unwrap(),
+                SplitQuaternion::new(1.0, 0.3, 0.3, 0.0),
+                SplitQuaternion::new(0.5, 0.2, 1.1, -0.7),
+                SplitQuaternion::new(-2.0, 1.0, -0.5, 3.0),
+                SplitQuaternion::new(0.0, 0.0, 0.0, 1.0),
+                // near-null: N = ∓2e-8·(…) against |q|² ≈ 2
+                SplitQuaternion::new(1.0, 0.0, 1.0 + 1e-8, 0.0),
+                SplitQuaternion::new(1.0 + 1e-8, 0.0, 1.0, 0.0),
+                SplitQuaternion::new(0.6, 0.8, 0.0, 1.0 + 1e-12),
+                // timelike q whose vector part is nearly null
+                SplitQuaternion::new(1.0, 1.0, 1.0 + 1e-9, 0.0),
+                SplitQuaternion::new(1.0, 1.0 + 1e-9, 1.0, 0.0),
+            ]
+            .into_iter()
+            .enumerate()
+            {
+                // a subnormal scale keeps about 14 bits: the near-null cases would round to null
+                if scale < 1e-307 && i >= 8 {
+                    continue;
+                }
+                v.push(u * scale);
+            }
+        }
+        v
+    }
+
+    #[test]
+    fn polar_forms_put_q_back_together_at_every_scale() {
+        for q in polar_cases() {
+            let p = q.polar(0.0).unwrap_or_else(|e| panic!("{q:?}: {e}"));
+            let big = q.to_array().iter().fold(0.0f64, |m, v| m.max(v.abs()));
+            let phi = match p {
+                Polar::Hyperbolic { rapidity, .. } | Polar::Spacelike { rapidity, .. } => {
+                    rapidity.abs()
+                }
+                _ => 0.0,
+            };
+            let back = p.to_split();
+            let err = (back - q)
+                .to_array()
+                .iter()
+                .fold(0.0f64, |m, v| m.max(v.abs()));
+            // (plus a few units of the subnormal range, where m itself has fewer bits)
+            assert!(
+                err <= 4.0 * f64::EPSILON * (1.0 + phi) * big + 4.0 * 5e-324,
+                "{q:?} → {p:?} → {back:?}: {err:e}"
+            );
+            // the causal character is that of N in the matrix model (det), scaled to 1
+            let m = (q / big).to_matrix2();
+            let det = m[0][0] * m[1][1] - m[0][1] * m[1][0];
+            assert_eq!(p.character() == Character::Spacelike, det < 0.0, "{q:?}");
+        }
+        // tiny N relative to |q|²: lightlike within a tolerance, a polar form with 0
+        let q = SplitQuaternion::new(1.0, 0.0, 1.0 + 1e-13, 0.0);
+        assert!(q.polar(0.0).is_ok());
+        assert!(q.polar(1e-12).is_err());
+    }
+
+    #[test]
+    fn polar_forms_follow_the_2x2_matrix_model() {
+        // q/m = sign·exp(φε) (timelike) and ε·exp(φε) (spacelike), with exp the matrix
+        // exponential of the model
+        let mm = |a: [[f64; 2]; 2], b: [[f64; 2]; 2]| {
+            [0, 1].map(|i| [0, 1].map(|j| a[i][0] * b[0][j] + a[i][1] * b[1][j]))
+        };
+        for q in polar_cases().into_iter().take(13) {
+            let p = q.polar(0.0).unwrap();
+            let (s, phi_eps, lead) = match p {
+                Polar::Elliptic {
+                    sign, angle, axis, ..
+                } => (
+                    sign,
+                    SplitQuaternion::pure(axis * angle),
+                    SplitQuaternion::IDENTITY,
+                ),
+                Polar::Hyperbolic {
+                    sign,
+                    rapidity,
+                    axis,
+                    ..
+                } => (
+                    sign,
+                    SplitQuaternion::pure(axis * rapidity),
+                    SplitQuaternion::IDENTITY,
+                ),
+                Polar::Parabolic {
+                    sign, nilpotent, ..
+                } => (
+                    sign,
+                    SplitQuaternion::pure(nilpotent),
+                    SplitQuaternion::IDENTITY,
+                ),
+                Polar::Spacelike { rapidity, axis, .. } => (
+                    1.0,
+                    SplitQuaternion::pure(axis * rapidity),
+                    SplitQuaternion::pure(axis),
+                ),
+                Polar::Real { .. } => panic!("{q:?}"),
+            };
+            let want = mm(lead.to_matrix2(), expm(phi_eps.to_matrix2()))
+                .map(|r| r.map(|v| v * s * p.modulus()));
+            let got = q.to_matrix2();
+            let big = q.to_array().iter().fold(0.0f64, |m, v| m.max(v.abs()));
+            for i in 0..2 {
+                for j in 0..2 {
+                    assert!(
+                        (got[i][j] - want[i][j]).abs() <= 1e-12 * big,
+                        "{q:?}: {got:?} vs {want:?}"
+                    );
+                }
+            }
+        }
+    }
+
+    #[test]
+    fn lightlike_and_non_finite_split_quaternions_have_no_polar_form() {
+        for q in [
+            SplitQuaternion::I + SplitQuaternion::J,
+            SplitQuaternion::ZERO,
+            SplitQuaternion::new(1e300, 0.0, 1e300, 0.0),
+            SplitQuaternion::new(3e-310, 4e-310, 0.0, 5e-310),
+            SplitQuaternion::new(f64::NAN, 0.0, 0.0, 0.0),
+            SplitQuaternion::new(f64::INFINITY, 0.0, 0.0, 0.0),
+        ] {
+            let e = q.polar(0.0).unwrap_err();
+            assert!(e.to_string().contains("no polar form"), "{e}");
+        }
     }
 
     #[test]

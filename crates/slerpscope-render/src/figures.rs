@@ -611,8 +611,11 @@ fn squad_panels(
                 &format!("Fig. {fig}f — angular velocity of {word}"),
                 &f,
                 &[
-                    (Metric::Euclidean, "‖q_i − q_i±1‖ (thesis)"),
-                    (Metric::Intrinsic, "rapidity between samples"),
+                    (
+                        Metric::Minkowski,
+                        "‖q_i − q_i±1‖ in the Lorentz norm (thesis)",
+                    ),
+                    (Metric::Euclidean, "Euclidean coordinate norm (comparison)"),
                 ],
             )?),
         });
@@ -786,8 +789,11 @@ pub fn all() -> Result<Vec<Panel>, FigureError> {
         "Fig. 3.1c — angular velocity of MSlerp",
         &s31,
         &[
-            (Metric::Euclidean, "‖q_i − q_i±1‖ (thesis)"),
-            (Metric::Intrinsic, "rapidity between samples"),
+            (
+                Metric::Minkowski,
+                "‖q_i − q_i±1‖ in the Lorentz norm (thesis)",
+            ),
+            (Metric::Euclidean, "Euclidean coordinate norm (comparison)"),
         ],
     )?;
     v.push(scene_panel("3.1a", "mslerp-two-keys", s31));

@@ -1,7 +1,7 @@
 //! `[plot]`: the angular velocity V(q_i) of one of the scene's curves, laid under the
 //! picture.
 
-use super::spec::{Metric, PlotSpec};
+use super::spec::PlotSpec;
 use super::validate::{bad, fmt32};
 use super::{BuiltCurve, SceneError};
 use crate::plot::{Plot, Series};
@@ -20,7 +20,9 @@ pub(super) fn build(
     let c = curves
         .get(ci)
         .ok_or_else(|| bad("plot.curve", format!("there is no curve {ci}")))?;
-    let metric = p.metric.unwrap_or(Metric::Euclidean);
+    let metric = p
+        .metric
+        .map_or(slerpscope_core::Metric::default_for(c.space), Into::into);
     let frac = p.height.unwrap_or(0.45);
     if !(0.1..=2.0).contains(&frac) {
         return Err(bad(
@@ -28,7 +30,7 @@ pub(super) fn build(
             format!("{} is outside 0.1..2", fmt32(frac)),
         ));
     }
-    let v = angular_velocity(c.space, &c.points, metric.into());
+    let v = angular_velocity(c.space, &c.points, metric);
     Ok(Plot {
         title: p.title.clone().unwrap_or_else(|| "angular velocity".into()),
         x_label: "t".into(),

@@ -139,8 +139,11 @@ words!(
 
 words!(
     /// The distance between consecutive samples of a velocity plot.
-    Metric, "metric", "euclidean or intrinsic", {
-        /// The Euclidean coordinate norm, as the thesis (the default).
+    Metric, "metric", "minkowski, euclidean or intrinsic", {
+        /// The space's own norm of the chord, `√|⟨Δ,Δ⟩|`, as the thesis (the default on the
+        /// Minkowski spaces; on S³ and S² the Euclidean norm).
+        Minkowski = "minkowski",
+        /// The Euclidean coordinate norm (the default on S³ and S²).
         Euclidean = "euclidean",
         /// The geodesic angle or rapidity.
         Intrinsic = "intrinsic",
@@ -150,6 +153,7 @@ words!(
 impl From<Metric> for slerpscope_core::Metric {
     fn from(m: Metric) -> Self {
         match m {
+            Metric::Minkowski => slerpscope_core::Metric::Minkowski,
             Metric::Euclidean => slerpscope_core::Metric::Euclidean,
             Metric::Intrinsic => slerpscope_core::Metric::Intrinsic,
         }
@@ -446,7 +450,8 @@ pub struct LightSpec {
 pub struct PlotSpec {
     /// Which curve (default 0).
     pub curve: Option<usize>,
-    /// `euclidean` (default, as the thesis) or `intrinsic`.
+    /// `minkowski` (the space's own norm; the default on the Minkowski spaces, as the thesis),
+    /// `euclidean` (the default on S³ and S²) or `intrinsic`.
     pub metric: Option<Metric>,
     /// Height of the plot as a fraction of the picture's height (default 0.45).
     pub height: Option<f32>,
