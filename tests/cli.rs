@@ -282,6 +282,70 @@ fn reparam_shares_samples_by_angle() {
     );
 }
 
+/// Thesis §3.2: on the Minkowski spaces the chord is measured in the space's own norm by
+/// default, and MSlerp's steps are then constant (Teorem 3.1.5); `--metric euclidean` stays.
+#[test]
+fn velocity_measures_minkowski_chords_in_their_own_norm_by_default() {
+    let speeds = |extra: &[&str]| -> (Vec<f64>, String) {
+        let mut a = vec![
+            "velocity",
+            "--space",
+            "hyperbolic",
+            "--method",
+            "slerp",
+            "--key",
+            "1,0,0",
+            "--key",
+            "3.7621956910836314,3.626860407847019,0",
+            "--samples",
+            "8",
+            "--format",
+            "json",
+        ];
+        a.extend_from_slice(extra);
+        let o = run(&a);
+        assert!(o.status.success(), "{}", stderr(&o));
+        let v: serde_json::Value = serde_json::from_str(&stdout(&o)).unwrap();
+        let s = v["velocity"]
+            .as_array()
+            .unwrap()
+            .iter()
+            .map(|r| r["speed"].as_f64().unwrap())
+            .collect();
+        (s, v["metric"].as_str().unwrap().to_string())
+    };
+    let (v, metric) = speeds(&[]);
+    assert_eq!(metric, "minkowski");
+    let want = 2.0 * (2.0f64 / 16.0).sinh();
+    assert!(v.iter().all(|x| (x - want).abs() < 1e-14), "{v:?}");
+    assert_eq!(speeds(&["--metric", "minkowski"]).0, v);
+    let (e, metric) = speeds(&["--metric", "euclidean"]);
+    assert_eq!(metric, "euclidean");
+    assert!(e[8] / e[0] > 4.0, "{e:?}");
+    // on S² the default stays the Euclidean norm, the same numbers as minkowski
+    let s2 = |m: Option<&str>| {
+        let mut a = vec![
+            "velocity",
+            "--space",
+            "sphere",
+            "--method",
+            "slerp",
+            "--key",
+            "1,0,0",
+            "--key",
+            "0,1,0",
+            "--samples",
+            "4",
+        ];
+        if let Some(m) = m {
+            a.extend_from_slice(&["--metric", m]);
+        }
+        stdout(&run(&a))
+    };
+    assert_eq!(s2(None), s2(Some("minkowski")));
+    assert_eq!(s2(None), s2(Some("euclidean")));
+}
+
 #[test]
 fn velocity_rows_and_the_jump_at_the_keys() {
     let o = run(&[
@@ -607,6 +671,60 @@ fn help_has_worked_examples() {
         let t = stdout(&o);
         assert!(t.contains("Example"), "{sub:?}: {t}");
     }
+}
+
+#[test]
+fn bench_compares_with_the_thesis_tables_as_multiples_of_fast_de_moivre() {
+    let o = run(&["bench", "--json", "--samples", "50", "--repeat", "3"]);
+    assert!(o.status.success(), "{}", stderr(&o));
+    let v: serde_json::Value = serde_json::from_str(&stdout(&o)).unwrap();
+    assert_eq!(v["repeat"].as_u64(), Some(3));
+    for (table, want) in [
+        (
+            "euclidean",
+            [("de-moivre", 1.75), ("gram-schmidt", 1.80), ("sine", 4.17)],
+        ),
+        (
+            "minkowski",
+            [("de-moivre", 2.86), ("gram-schmidt", 2.89), ("sine", 6.61)],
+        ),
+    ] {
+        let rows = v[table].as_array().unwrap();
+        let row = |m: &str| rows.iter().find(|r| r["method"] == m).unwrap();
+        let fast = row("fast-de-moivre");
+        assert_eq!(fast["multiple_of_fast_de_moivre"].as_f64(), Some(1.0));
+        for (m, thesis) in want {
+            let r = row(m);
+            let t = r["thesis_multiple"].as_f64().unwrap();
+            assert!((t - thesis).abs() < 0.005, "{table} {m}: {t}");
+            let here = r["multiple_of_fast_de_moivre"].as_f64().unwrap();
+            let ns = r["ns_per_sample"].as_f64().unwrap();
+            let fns = fast["ns_per_sample"].as_f64().unwrap();
+            assert!((here - ns / fns).abs() <= 1e-12 * here, "{table} {m}");
+            assert!(r["ns_per_sample_std"].as_f64().is_some_and(|s| s >= 0.0));
+            assert!(r["thesis_name"].is_string());
+        }
+        assert!(row("dense-f64")["thesis_multiple"].is_null());
+    }
+    let o = run(&["bench", "--samples", "20", "--repeat", "2"]);
+    assert!(o.status.success(), "{}", stderr(&o));
+    let text = stdout(&o);
+    for s in [
+        "Table 2.1 as in the thesis",
+        "Table 3.1 as in the thesis",
+        "N = 20",
+        "mean ± std of 2 repetitions",
+        "HSlerp",
+        "MHSlerp",
+        "1.75×",
+        "6.61×",
+    ] {
+        assert!(text.contains(s), "{s}: {text}");
+    }
+    let o = run(&["bench", "--repeat", "1"]);
+    assert_eq!(o.status.code(), Some(2));
+    assert_eq!(stderr(&o), "error: --repeat 1 is outside 2..1000\n");
+    assert!(stdout(&o).is_empty());
 }
 
 #[test]

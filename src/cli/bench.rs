@@ -1,14 +1,17 @@
 //! `slerpscope bench`: the thesis-shaped tables (2.1 Euclidean, 3.1 Minkowski) measured here.
 
+use super::output::{write_atomically, Destination};
 use clap::Args;
 use slerpscope::dense::{self, Isa};
 use slerpscope::{build_curve, Arc, Coords, Method, Point, Space, Squad};
 use slerpscope::{eval_arc, sample_arc, Variant};
+use std::fmt::Write as _;
 use std::hint::black_box;
 use std::time::{Duration, Instant};
 
 pub const BENCH_EXAMPLES: &str = "Examples:
   slerpscope bench                      # both tables, N = 10000 samples between two keys
+  slerpscope bench --samples 10 --repeat 10   # the thesis's protocol: N = 10, mean ± std of 10
   slerpscope bench --samples 1000000    # output out of cache
   slerpscope bench --json > bench.json";
 
@@ -20,6 +23,65 @@ pub struct BenchArgs {
     /// One JSON object {"euclidean": [...], "minkowski": [...]} instead of the tables
     #[arg(long)]
     pub json: bool,
+    /// The thesis's protocol for the five variants: R timed repetitions (each of at least 20 ms
+    /// of runs), reported as mean ± standard deviation (the thesis used 10). Without it each
+    /// row is the fastest of repeated runs
+    #[arg(long, value_name = "R")]
+    pub repeat: Option<usize>,
+}
+
+/// The rows of Tables 2.1 (Euclidean) and 3.1 (Minkowski): the thesis's name of each column,
+/// the variant that is its method, and its mean time as a multiple of fast De Moivre
+/// (Leeney's "HDeMoiver"): 6.08/3.48, 6.25/3.48, 14.5/3.48 and 4.20/1.47, 4.25/1.47, 9.71/1.47
+/// ms, N = 10, 10 repetitions, Core Duo 2 GHz.
+const THESIS: [(&str, &str, &str, f64, f64); 4] = [
+    (
+        "DeMoivre",
+        "MDeMoivre",
+        "de-moivre",
+        6.08 / 3.48,
+        4.20 / 1.47,
+    ),
+    (
+        "HSlerp",
+        "MHSlerp",
+        "gram-schmidt",
+        6.25 / 3.48,
+        4.25 / 1.47,
+    ),
+    ("Slerp", "MSlerp", "sine", 14.5 / 3.48, 9.71 / 1.47),
+    ("HDeMoivre", "MHDeMoivre", "fast-de-moivre", 1.0, 1.0),
+];
+
+/// The mean and the standard deviation of `repeat` timings of `f` (each a batch of runs of at
+/// least 20 ms), in ns per sample.
+fn time_repeated(n: usize, repeat: usize, mut f: impl FnMut()) -> (f64, f64) {
+    f();
+    let t = Instant::now();
+    let mut runs = 0u32;
+    while t.elapsed() < Duration::from_millis(20) {
+        f();
+        runs += 1;
+    }
+    let v: Vec<f64> = (0..repeat)
+        .map(|_| {
+            let t = Instant::now();
+            for _ in 0..runs {
+                f();
+            }
+            t.elapsed().as_secs_f64() * 1e9 / (runs as f64 * n as f64)
+        })
+        .collect();
+    let mean = v.iter().sum::<f64>() / repeat as f64;
+    let var = v.iter().map(|x| (x - mean).powi(2)).sum::<f64>() / (repeat.max(2) - 1) as f64;
+    (mean, var.sqrt())
+}
+
+/// `println!` into a `String`.
+macro_rules! outln {
+    ($o:expr, $($t:tt)*) => {{
+        let _ = writeln!($o, $($t)*);
+    }};
 }
 
 struct Row {
@@ -77,16 +139,26 @@ fn max_err<T: Copy + Into<f64>>(arc: &Arc, n: usize, got: &[[T; 4]]) -> f64 {
         .fold(0.0, f64::max)
 }
 
-fn table(space: Space, n: usize) -> Vec<Row> {
+/// The rows of one table, and the standard deviation of each variant's time with `repeat`.
+fn table(space: Space, n: usize, repeat: Option<usize>) -> (Vec<Row>, Vec<(String, f64)>) {
     let (a, b) = keys(space);
     let arc = Arc::new(space, a, b).unwrap();
     let mut rows = Vec::new();
+    let mut spread = Vec::new();
     let mut out: Vec<Coords> = Vec::with_capacity(n + 1);
     for v in Variant::ALL {
-        let ns = time(n + 1, || {
+        let mut run = || {
             out.clear();
             sample_arc(black_box(&arc), v, n, 0..n + 1, &mut out);
-        });
+        };
+        let ns = match repeat {
+            Some(r) => {
+                let (mean, std) = time_repeated(n + 1, r, &mut run);
+                spread.push((v.name().to_string(), std));
+                mean
+            }
+            None => time(n + 1, run),
+        };
         rows.push(Row {
             method: v.name().into(),
             ns,
@@ -199,54 +271,154 @@ fn table(space: Space, n: usize) -> Vec<Row> {
         ns,
         err: max_err(&s3, n, &g64),
     });
-    rows
+    (rows, spread)
+}
+
+/// `ns` of the row named `method`.
+fn ns_of(rows: &[Row], method: &str) -> Option<f64> {
+    rows.iter().find(|r| r.method == method).map(|r| r.ns)
+}
+
+/// The thesis's comparison: each variant's time as a multiple of fast De Moivre, next to the
+/// thesis's own multiple.
+fn print_thesis_table(
+    o: &mut String,
+    table: &str,
+    minkowski: bool,
+    n: usize,
+    repeat: Option<usize>,
+    rows: &[Row],
+    spread: &[(String, f64)],
+) {
+    let fast = ns_of(rows, "fast-de-moivre").unwrap_or(f64::NAN);
+    let protocol = match repeat {
+        Some(r) => format!("mean ± std of {r} repetitions"),
+        None => "fastest of repeated runs (--repeat R for mean ± std)".into(),
+    };
+    outln!(o, 
+        "Table {table} as in the thesis: time as a multiple of fast De Moivre (Leeney), N = {n}, {protocol}"
+    );
+    outln!(o, "(the thesis: N = 10, mean of 10 repetitions, Intel Core Duo 2 GHz; only the multiples compare)");
+    outln!(
+        o,
+        "{:<12} {:<16} {:>22} {:>8} {:>8}",
+        "thesis",
+        "variant",
+        "ns/sample",
+        "here",
+        "thesis"
+    );
+    for (e, m, v, te, tm) in THESIS {
+        let ns = ns_of(rows, v).unwrap_or(f64::NAN);
+        let time = match spread.iter().find(|(name, _)| name == v) {
+            Some((_, s)) => format!("{ns:.3} ± {s:.3}"),
+            None => format!("{ns:.3}"),
+        };
+        outln!(
+            o,
+            "{:<12} {:<16} {:>22} {:>7.2}× {:>7.2}×",
+            if minkowski { m } else { e },
+            v,
+            time,
+            ns / fast,
+            if minkowski { tm } else { te }
+        );
+    }
+    o.push('\n');
 }
 
 pub fn run_bench(a: &BenchArgs) -> Result<(), String> {
     if a.samples < 2 || a.samples > 20_000_000 {
         return Err(format!("--samples {} is outside 2..20000000", a.samples));
     }
+    if a.repeat.is_some_and(|r| !(2..=1000).contains(&r)) {
+        return Err(format!(
+            "--repeat {} is outside 2..1000",
+            a.repeat.unwrap_or(0)
+        ));
+    }
     let n = a.samples;
-    let e = table(Space::Quaternion, n);
-    let m = table(Space::Hyperbolic, n);
+    let (e, e_spread) = table(Space::Quaternion, n, a.repeat);
+    let (m, m_spread) = table(Space::Hyperbolic, n, a.repeat);
     let def = |rows: &[Row]| {
         rows.iter()
             .find(|r| r.method == "definition")
             .map_or(1.0, |r| r.ns)
     };
     if a.json {
-        let js = |rows: &[Row]| {
+        let js = |rows: &[Row], spread: &[(String, f64)], minkowski: bool| {
             let d = def(rows);
+            let fast = ns_of(rows, "fast-de-moivre").unwrap_or(f64::NAN);
             serde_json::Value::Array(
                 rows.iter()
                     .map(|r| {
-                        serde_json::json!({
+                        let mut o = serde_json::json!({
                             "method": r.method,
                             "ns_per_sample": r.ns,
                             "samples_per_s": 1e9 / r.ns,
                             "ratio_to_definition": d / r.ns,
                             "max_error": r.err,
-                        })
+                            "multiple_of_fast_de_moivre": r.ns / fast,
+                        });
+                        if let Some((_, s)) = spread.iter().find(|(v, _)| *v == r.method) {
+                            o["ns_per_sample_std"] = (*s).into();
+                        }
+                        if let Some((e, m, _, te, tm)) = THESIS.iter().find(|t| t.2 == r.method) {
+                            o["thesis_name"] = (if minkowski { *m } else { *e }).into();
+                            o["thesis_multiple"] = (if minkowski { *tm } else { *te }).into();
+                        }
+                        o
                     })
                     .collect(),
             )
         };
-        let v = serde_json::json!({ "samples": n, "isa": format!("{:?}", Isa::detect()), "euclidean": js(&e), "minkowski": js(&m) });
-        println!("{v}");
-        return Ok(());
+        let v = serde_json::json!({
+            "samples": n,
+            "isa": format!("{:?}", Isa::detect()),
+            "repeat": a.repeat,
+            "euclidean": js(&e, &e_spread, false),
+            "minkowski": js(&m, &m_spread, true),
+        });
+        let mut o = String::new();
+        outln!(o, "{v}");
+        return print(&o);
     }
-    for (title, rows) in [
-        ("Euclidean: slerp on S³ (Table 2.1)", &e),
-        ("Minkowski: MSlerp on H₀² (Table 3.1)", &m),
+    let mut o = String::new();
+    for (title, table, minkowski, rows, spread) in [
+        (
+            "Euclidean: slerp on S³ (Table 2.1)",
+            "2.1",
+            false,
+            &e,
+            &e_spread,
+        ),
+        (
+            "Minkowski: MSlerp on H₀² (Table 3.1)",
+            "3.1",
+            true,
+            &m,
+            &m_spread,
+        ),
     ] {
+        print_thesis_table(&mut o, table, minkowski, n, a.repeat, rows, spread);
         let d = def(rows);
-        println!("{title}, N = {n}, {:?}", Isa::detect());
-        println!(
+        outln!(
+            o,
+            "{title}, every method measured here, N = {n}, {:?}",
+            Isa::detect()
+        );
+        outln!(
+            o,
             "{:<22} {:>12} {:>14} {:>10} {:>11}",
-            "method", "ns/sample", "samples/s", "÷ def.", "max error"
+            "method",
+            "ns/sample",
+            "samples/s",
+            "÷ def.",
+            "max error"
         );
         for r in rows.iter() {
-            println!(
+            outln!(
+                o,
                 "{:<22} {:>12.3} {:>14.3e} {:>9.1}× {:>11.1e}",
                 r.method,
                 r.ns,
@@ -255,8 +427,16 @@ pub fn run_bench(a: &BenchArgs) -> Result<(), String> {
                 r.err
             );
         }
-        println!();
+        o.push('\n');
     }
-    println!("(glam rows: glam's per-sample slerp between the S³ keys, in both tables; errors against the f64 definition; the Minkowski squad row is the f64 path)");
-    Ok(())
+    outln!(o, "(glam rows: glam's per-sample slerp between the S³ keys, in both tables; errors against the f64 definition; the Minkowski squad row is the f64 path)");
+    print(&o)
+}
+
+/// Standard output as every command writes it (a closed pipe ends the run quietly).
+fn print(text: &str) -> Result<(), String> {
+    write_atomically(&Destination::Stdout, |w| {
+        w.write_all(text.as_bytes())
+            .map_err(|e| format!("cannot write the output: {e}"))
+    })
 }
