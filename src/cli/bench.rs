@@ -295,10 +295,14 @@ fn print_thesis_table(
         Some(r) => format!("mean ± std of {r} repetitions"),
         None => "fastest of repeated runs (--repeat R for mean ± std)".into(),
     };
-    outln!(o, 
+    outln!(
+        o,
         "Table {table} as in the thesis: time as a multiple of fast De Moivre (Leeney), N = {n}, {protocol}"
     );
-    outln!(o, "(the thesis: N = 10, mean of 10 repetitions, Intel Core Duo 2 GHz; only the multiples compare)");
+    outln!(
+        o,
+        "(the thesis: N = 10, mean of 10 repetitions, Intel Core Duo 2 GHz; only the multiples compare)"
+    );
     outln!(
         o,
         "{:<12} {:<16} {:>22} {:>8} {:>8}",
@@ -429,7 +433,8 @@ pub fn run_bench(a: &BenchArgs) -> Result<(), String> {
         }
         o.push('\n');
     }
-    outln!(o, "(glam rows: glam's per-sample slerp between the S³ keys, in both tables; errors against the f64 definition; the Minkowski squad row is the f64 path)");
+    outln!(o,
+"(glam rows: glam's per-sample slerp between the S³ keys, in both tables; errors against the f64 definition; the Minkowski squad row is the f64 path)");
     print(&o)
 }
 
