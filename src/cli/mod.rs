@@ -66,8 +66,8 @@ pub struct CurveArgs {
     /// The space the keys live in
     #[arg(long, value_name = "SPACE", value_parser = ["quaternion", "sphere", "split", "hyperbolic", "lorentzian"])]
     pub space: String,
-    /// The interpolation method: piecewise slerp/MSlerp, squad/MSquad, or the chapter-4 projection + cubic Bézier
-    #[arg(long, value_name = "METHOD", value_parser = ["slerp", "squad", "bezier"])]
+    /// The interpolation method: piecewise slerp/MSlerp, squad/MSquad, the chapter-4 projection + cubic Bézier, or lerp (the normalised chord (1−h)q₀ + h q₁ scaled onto the quadric, for comparison: not constant speed)
+    #[arg(long, value_name = "METHOD", value_parser = ["slerp", "squad", "bezier", "lerp"])]
     pub method: String,
     /// How every slerp of the method is evaluated (thesis Tables 2.1/3.1)
     #[arg(long, value_name = "VARIANT", default_value = "de-moivre",

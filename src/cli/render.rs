@@ -56,7 +56,7 @@ pub struct OptCurveArgs {
     #[arg(long, value_name = "SPACE", value_parser = ["quaternion", "sphere", "split", "hyperbolic", "lorentzian"])]
     pub space: Option<String>,
     /// The interpolation method
-    #[arg(long, value_name = "METHOD", value_parser = ["slerp", "squad", "bezier"])]
+    #[arg(long, value_name = "METHOD", value_parser = ["slerp", "squad", "bezier", "lerp"])]
     pub method: Option<String>,
     /// How every slerp of the method is evaluated
     #[arg(long, value_name = "VARIANT", value_parser = ["definition", "sine", "gram-schmidt", "de-moivre", "fast-de-moivre"])]

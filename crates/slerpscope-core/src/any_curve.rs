@@ -4,6 +4,7 @@
 use crate::bezier::Bezier;
 use crate::curve::Curve;
 use crate::error::{Error, Result};
+use crate::lerp::Lerp;
 use crate::piecewise::PiecewiseSlerp;
 use crate::slerp::Variant;
 use crate::space::{Coords, Point, Space};
@@ -22,6 +23,8 @@ pub enum AnyCurve {
     Squad(Squad),
     /// [`Method::Bezier`].
     Bezier(Bezier),
+    /// [`Method::Lerp`].
+    Lerp(Lerp),
 }
 
 impl AnyCurve {
@@ -31,6 +34,7 @@ impl AnyCurve {
             AnyCurve::Slerp(_) => Method::Slerp,
             AnyCurve::Squad(_) => Method::Squad,
             AnyCurve::Bezier(_) => Method::Bezier,
+            AnyCurve::Lerp(_) => Method::Lerp,
         }
     }
 
@@ -39,6 +43,7 @@ impl AnyCurve {
             AnyCurve::Slerp(c) => c,
             AnyCurve::Squad(c) => c,
             AnyCurve::Bezier(c) => c,
+            AnyCurve::Lerp(c) => c,
         }
     }
 }
@@ -52,6 +57,12 @@ impl From<PiecewiseSlerp> for AnyCurve {
 impl From<Squad> for AnyCurve {
     fn from(c: Squad) -> Self {
         AnyCurve::Squad(c)
+    }
+}
+
+impl From<Lerp> for AnyCurve {
+    fn from(c: Lerp) -> Self {
+        AnyCurve::Lerp(c)
     }
 }
 
@@ -106,11 +117,14 @@ pub enum Method {
     Squad,
     /// The projection + cubic Bézier method of thesis ch. 4 (Fig. 4.1–4.3).
     Bezier,
+    /// Linear interpolation, the introduction's starting point, as a comparison: the chord
+    /// `(1−h)q_i + h q_{i+1}` scaled back onto the quadric ([`Lerp`]; not constant speed).
+    Lerp,
 }
 
 impl Method {
-    /// All three.
-    pub const ALL: [Method; 3] = [Method::Slerp, Method::Squad, Method::Bezier];
+    /// All of them.
+    pub const ALL: [Method; 4] = [Method::Slerp, Method::Squad, Method::Bezier, Method::Lerp];
 
     /// The CLI name.
     pub fn name(self) -> &'static str {
@@ -118,6 +132,7 @@ impl Method {
             Method::Slerp => "slerp",
             Method::Squad => "squad",
             Method::Bezier => "bezier",
+            Method::Lerp => "lerp",
         }
     }
 }
@@ -137,7 +152,7 @@ impl FromStr for Method {
             .ok_or_else(|| Error::UnknownName {
                 what: "method",
                 value: s.into(),
-                expected: &["slerp", "squad", "bezier"],
+                expected: &["slerp", "squad", "bezier", "lerp"],
             })
     }
 }
@@ -145,12 +160,13 @@ impl FromStr for Method {
 /// Builds the curve of `method` through `keys`.
 ///
 /// # Errors
-/// Those of [`PiecewiseSlerp::new`], [`Squad::new`] and [`Bezier::new`].
+/// Those of [`PiecewiseSlerp::new`], [`Squad::new`], [`Bezier::new`] and [`Lerp::new`].
 pub fn build_curve(method: Method, keys: &[Point], variant: Variant) -> Result<AnyCurve> {
     Ok(match method {
         Method::Slerp => AnyCurve::Slerp(PiecewiseSlerp::new(keys, variant)?),
         Method::Squad => AnyCurve::Squad(Squad::new(keys, variant)?),
         Method::Bezier => AnyCurve::Bezier(Bezier::new(keys, variant)?),
+        Method::Lerp => AnyCurve::Lerp(Lerp::new(keys)?),
     })
 }
 

@@ -114,6 +114,16 @@ pub enum Error {
         h: f64,
         reason: String,
     },
+    /// Keys `first` and `second` whose chord `(1−h)p + hq` leaves the region of `space` or
+    /// comes within [`crate::LERP_TOLERANCE`] of its edge (see [`crate::Lerp`]): `form` is
+    /// `⟨p,q⟩`, the chord's smallest form is `κ(κ + ⟨p,q⟩)/2`.
+    #[error("keys {first} and {second} cannot be joined by lerp: {}", lerp_reason(*.space, *.form))]
+    LerpChord {
+        first: usize,
+        second: usize,
+        space: crate::Space,
+        form: f64,
+    },
     /// An error of a caller's sink (see [`crate::sample_chunked`]), passed through as its text.
     #[error("{0}")]
     Sink(String),
@@ -239,6 +249,10 @@ impl Error {
     pub fn advice(&self) -> Option<Advice> {
         match self {
             Error::KeyPair { advice, .. } => *advice,
+            Error::LerpChord {
+                space: crate::Space::Lorentzian,
+                ..
+            } => Some(Advice::ProjectionMethod),
             Error::Key { reason, .. } | Error::Point { reason, .. } => reason.advice(),
             _ => None,
         }
@@ -257,6 +271,26 @@ impl Error {
             },
             e => e,
         }
+    }
+}
+
+fn lerp_reason(space: crate::Space, form: f64) -> String {
+    let k = space.kappa();
+    let closest = k * (k + form) / 2.0;
+    if space == crate::Space::Lorentzian {
+        format!(
+            "their chord (1−h)p + hq {} the light cone (⟨p,q⟩_L = {}; lerp needs ⟨p,q⟩_L > −1, with a margin of {})",
+            if closest <= 0.0 { "reaches" } else { "comes too close to" },
+            fmt_num(form),
+            fmt_num(2.0 * crate::LERP_TOLERANCE)
+        )
+    } else {
+        format!(
+            "their chord (1−h)p + hq passes {} 0, where it has no direction (⟨p,q⟩ = {}: the keys are {}antipodal)",
+            if closest <= 0.0 { "through" } else { "next to" },
+            fmt_num(form),
+            if closest <= 0.0 { "" } else { "nearly " }
+        )
     }
 }
 

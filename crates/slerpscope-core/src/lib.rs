@@ -41,6 +41,7 @@ mod curve;
 #[cfg(feature = "simd")]
 pub mod dense;
 mod error;
+mod lerp;
 mod minkowski;
 mod num;
 mod piecewise;
@@ -63,6 +64,7 @@ pub use arc::{Arc, ArcError, Power, Regime, ANTIPODAL_TOLERANCE};
 pub use bezier::{Bezier, Chart, Spline};
 pub use curve::Curve;
 pub use error::{fmt_num, Advice, AlgebraError, ChartError, Error, Result};
+pub use lerp::{Lerp, LERP_TOLERANCE};
 pub use minkowski::{lorentz_cross, lorentz_dot, Character};
 pub use piecewise::PiecewiseSlerp;
 pub use points::{DeSitterPoint, HyperbolicPoint, SpacePoint, SpherePoint, UnitSplitQuaternion};

@@ -55,6 +55,8 @@ enum Parts<'a> {
     Slerp(&'a [Arc]),
     Squad(&'a [Arc], &'a [Arc]),
     Bezier(&'a Bezier),
+    /// A curve the shader has no kernel for (lerp): drawn from the CPU.
+    Cpu,
 }
 
 fn parts(curve: &AnyCurve) -> Parts<'_> {
@@ -62,6 +64,7 @@ fn parts(curve: &AnyCurve) -> Parts<'_> {
         AnyCurve::Slerp(c) => Parts::Slerp(c.arcs()),
         AnyCurve::Squad(c) => Parts::Squad(c.key_arcs(), c.inner_arcs()),
         AnyCurve::Bezier(c) => Parts::Bezier(c),
+        AnyCurve::Lerp(_) => Parts::Cpu,
     }
 }
 
@@ -81,6 +84,9 @@ pub enum TableError {
     /// A curve beyond the range of the f32 error bound.
     #[error(transparent)]
     Range(#[from] RangeError),
+    /// A curve of a method the shader does not evaluate (lerp).
+    #[error("the GPU does not evaluate {method} curves: evaluate it on the CPU backend")]
+    Method { method: slerpscope_core::Method },
     /// A sample plan with `plan` segments for a curve of `curve` segments.
     #[error("the plan has {plan} segments but the curve {curve}")]
     PlanMismatch { plan: usize, curve: usize },
@@ -218,6 +224,11 @@ impl Tables {
                 Parts::Slerp(_) => 0,
                 Parts::Squad(..) => 1,
                 Parts::Bezier(_) => 2,
+                Parts::Cpu => {
+                    return Err(TableError::Method {
+                        method: ec.curve.method(),
+                    })
+                }
             };
             let mut cg = CurveGpu {
                 kind: [
@@ -256,7 +267,7 @@ impl Tables {
                 let (key, inner) = match p {
                     Parts::Slerp(a) => (Some(a[i]), None),
                     Parts::Squad(a, b) => (Some(a[i]), Some(b[i])),
-                    Parts::Bezier(_) => (None, None),
+                    Parts::Bezier(_) | Parts::Cpu => (None, None),
                 };
                 let limit = key
                     .map_or(BLOCK, |a| block_limit(&a, n))

@@ -33,8 +33,10 @@ pub(super) fn add(
     let plan = req.plan(&keys).map_err(|e| bad(&key("samples"), e))?;
     let color_by = c.color_by.unwrap_or(ColorBy::None);
     let uniform = color_by == ColorBy::None;
-    // Curves the f32 kernel cannot evaluate within its bound are drawn from the CPU.
-    let on_gpu = gpu && uniform && crate::eval::gpu_range_error(&curve).is_none();
+    // Curves the f32 kernel cannot evaluate within its bound, or has no kernel for (lerp), are
+    // drawn from the CPU.
+    let on_gpu =
+        gpu && uniform && method != Method::Lerp && crate::eval::gpu_range_error(&curve).is_none();
     // On the GPU the CPU keeps a coarse sampling only (camera, models, labels).
     let cpu_plan = if on_gpu && plan.counts().iter().any(|&n| n > 64) {
         SamplePlan::uniform(keys.len() - 1, 64).map_err(|e| bad(&key("samples"), e))?
