@@ -346,6 +346,72 @@ fn velocity_measures_minkowski_chords_in_their_own_norm_by_default() {
     assert_eq!(s2(None), s2(Some("euclidean")));
 }
 
+/// `--method lerp`: the normalised chord on every space, refused in one line where the chord
+/// leaves the space.
+#[test]
+fn lerp_samples_the_normalised_chord_or_refuses_in_one_line() {
+    let o = run(&[
+        "sample",
+        "--space",
+        "sphere",
+        "--method",
+        "lerp",
+        "--key",
+        "1,0,0",
+        "--key",
+        "0,1,0",
+        "--samples",
+        "4",
+    ]);
+    assert!(o.status.success(), "{}", stderr(&o));
+    let rows: Vec<Vec<f64>> = stdout(&o)
+        .lines()
+        .skip(1)
+        .map(|l| l.split(',').map(|v| v.parse().unwrap()).collect())
+        .collect();
+    // (1−h, h, 0) scaled to unit length: at h = 1/4, (3, 1, 0)/√10
+    assert_eq!(rows[0], [0.0, 1.0, 0.0, 0.0]);
+    assert!((rows[1][1] - 3.0 / 10f64.sqrt()).abs() < 1e-15);
+    assert!((rows[1][2] - 1.0 / 10f64.sqrt()).abs() < 1e-15);
+    assert_eq!(rows[4], [1.0, 0.0, 1.0, 0.0]);
+    for (space, a, b, what) in [
+        ("sphere", "1,0,0", "-1,0,0", "passes through 0"),
+        (
+            "lorentzian",
+            "0,1,0",
+            "0.5,-1.118033988749895,0",
+            "light cone",
+        ),
+    ] {
+        let o = run(&[
+            "velocity", "--space", space, "--method", "lerp", "--key", a, "--key", b,
+        ]);
+        assert_eq!(o.status.code(), Some(2));
+        let e = stderr(&o);
+        assert!(
+            e.starts_with("error: keys 0 and 1 cannot be joined by lerp") && e.contains(what),
+            "{e}"
+        );
+        assert_eq!(e.lines().count(), 1, "{e}");
+        assert!(stdout(&o).is_empty());
+    }
+    let o = run(&[
+        "sample",
+        "--space",
+        "sphere",
+        "--method",
+        "lerp",
+        "--key",
+        "1,0,0",
+        "--key",
+        "0,1,0",
+        "--backend",
+        "gpu",
+    ]);
+    assert_eq!(o.status.code(), Some(2));
+    assert!(stdout(&o).is_empty());
+}
+
 #[test]
 fn velocity_rows_and_the_jump_at_the_keys() {
     let o = run(&[
@@ -436,9 +502,9 @@ fn bad_input_is_refused_cleanly() {
         ),
         (
             s(&[
-                "--space", "sphere", "--method", "lerp", "--key", "1,0,0", "--key", "0,1,0",
+                "--space", "sphere", "--method", "nlerp", "--key", "1,0,0", "--key", "0,1,0",
             ]),
-            "invalid value 'lerp' for '--method",
+            "invalid value 'nlerp' for '--method",
         ),
         (
             with(&["--key", "0,1,0", "--variant", "fast"]),

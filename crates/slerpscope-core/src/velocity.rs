@@ -24,7 +24,7 @@ pub enum Metric {
     /// on the Minkowski spaces only a comparison: it is not constant along MSlerp).
     #[default]
     Euclidean,
-    /// `d(p,q) = √|⟨p − q, p − q⟩|` in the space's own form: the split norm `√|N(Δ)|` on the
+    /// `d(p,q) = √|⟨p − q, p − q⟩|` in the space's own form (the norm of Tanım 1.1.3): the split norm `√|N(Δ)|` on the
     /// split quaternions, the Lorentz norm on H₀² and S₁², the Euclidean norm on S³ and S²
     /// (thesis §3.2, `d(q₀,q₁) = ‖q₀ − q₁‖` in the split norm). Along a geodesic of rapidity
     /// (angle) step `s` it is `2 sinh(s/2)` (`2 sin(s/2)`), the same for every step
