@@ -64,7 +64,8 @@ impl Lerp {
                 Space::Hyperbolic | Space::Split => 0.0,
                 _ => LERP_TOLERANCE * size,
             };
-            if !(closest > margin) {
+            // (a NaN form is refused too)
+            if closest.is_nan() || closest <= margin {
                 return Err(Error::LerpChord {
                     first: i,
                     second: i + 1,
@@ -132,7 +133,8 @@ mod tests {
         // (the rapidity in the light-cone form, e^{2ψ} = (1−h+h e^φ)/(1−h+h e^{−φ}), which
         // does not lose digits near h = 1 as atanh does)
         let hyp = |h: f64| 0.5 * ((1.0 - h + h * ph.exp()) / (1.0 - h + h * (-ph).exp())).ln();
-        let cases: Vec<(Space, Vec<Point>, Box<dyn Fn(f64) -> Coords>)> = vec![
+        type ClosedForm<'a> = Box<dyn Fn(f64) -> Coords + 'a>;
+        let cases: Vec<(Space, Vec<Point>, ClosedForm)> = vec![
             (
                 Space::Sphere,
                 keys(

@@ -60,7 +60,7 @@ fn msquad_on_de_sitter_where_the_logarithms_exist() {
 #[test]
 fn msquad_on_de_sitter_refuses_where_a_logarithm_is_missing() {
     // 1. consecutive keys with ⟨q_i, q_i+1⟩_L ≤ −1: no geodesic, no log(q_i⁻¹ q_i+1)
-    let e = squad(&[ds(0.5, 0.0), ds(0.5, 3.14159), ds(0.3, 1.0)]).unwrap_err();
+    let e = squad(&[ds(0.5, 0.0), ds(0.5, 3.0), ds(0.3, 1.0)]).unwrap_err();
     assert!(
         matches!(
             e,
