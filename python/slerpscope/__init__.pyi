@@ -11,7 +11,7 @@ MAX_SAMPLES: int
 """The most samples one request may give: (K−1)·samples + 1 ≤ MAX_SAMPLES."""
 
 Space = Literal["quaternion", "sphere", "split", "hyperbolic", "lorentzian"]
-Method = Literal["slerp", "squad", "bezier"]
+Method = Literal["slerp", "squad", "bezier", "lerp"]
 Variant = Literal["definition", "sine", "gram-schmidt", "de-moivre", "fast-de-moivre"]
 Metric = Literal["minkowski", "euclidean", "intrinsic"]
 Keys = Union[npt.ArrayLike, Sequence[Sequence[float]]]

@@ -128,7 +128,8 @@ SIGNATURE = {
 
 
 def methods_of(space):
-    return ["slerp", "squad", "bezier"] if space in ("sphere", "hyperbolic", "lorentzian") else ["slerp", "squad"]
+    both = ["slerp", "squad", "lerp"]
+    return both + ["bezier"] if space in ("sphere", "hyperbolic", "lorentzian") else both
 
 
 @pytest.mark.parametrize("space", list(CASES))

@@ -56,8 +56,8 @@ fn unknown_words_are_refused_with_their_line_and_the_names_expected() {
         "line 2, column 8: 'torus' is not a surface; expected sphere, hyperbolic, lorentzian, light-cone or plane"
     );
     assert_eq!(
-        err("[[curve]]\nspace = \"sphere\"\nmethod = \"lerp\"\nkeys = [[1, 0, 0], [0, 1, 0]]\n"),
-        "line 3, column 10: unknown method 'lerp'; expected one of slerp, squad, bezier"
+        err("[[curve]]\nspace = \"sphere\"\nmethod = \"nlerp\"\nkeys = [[1, 0, 0], [0, 1, 0]]\n"),
+        "line 3, column 10: unknown method 'nlerp'; expected one of slerp, squad, bezier, lerp"
     );
 }
 
