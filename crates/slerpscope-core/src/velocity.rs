@@ -33,8 +33,10 @@ pub enum Metric {
     /// `⟨Δ,Δ⟩` is summed in twice the working precision ([`Space::form2`]); `Δ` itself is
     /// exact (Sterbenz) for neighbouring samples. What remains is the samples' own rounding,
     /// about `ε·K` in each coordinate of points of Euclidean norm `K`: the relative error of
-    /// `d` is then at most about `2ε·K²/d` (for consecutive samples of MSlerp at distance
-    /// `r` from the origin `K ≈ cosh r`, the chord's Euclidean length is about `K·d`).
+    /// `d` is then about `2ε·K²/d` (for consecutive samples of MSlerp at distance `r` from
+    /// the origin `K ≈ cosh r`, the chord's Euclidean length is about `K·d`). Along MSlerp the
+    /// steps were measured equal within `4ε·K²/d` and are tested to `8ε·K²/d`: 1e-12 wherever
+    /// `d ≥ 1.8e-3·K²`.
     Minkowski,
     /// The length of the geodesic from `p` to `q` in the metric of the space: the angle `θ`
     /// (S³, S², elliptic split pairs) or rapidity `φ` (H₀², hyperbolic pairs); 0 for null
