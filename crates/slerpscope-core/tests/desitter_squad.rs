@@ -108,4 +108,9 @@ fn msquad_on_de_sitter_refuses_where_a_logarithm_is_missing() {
     let e = sample(&s, &SamplePlan::uniform(3, 64).unwrap()).unwrap_err();
     assert!(matches!(e, Error::SquadOuter { .. }), "{e:?}");
     assert!(e.to_string().starts_with("squad segment"), "{e}");
+    // the same through the dense path of the recurrence variants (long runs)
+    let keys = Point::parse_keys(Space::Lorentzian, &raw, true).unwrap();
+    let s = Squad::new(&keys, Variant::DeMoivre).unwrap();
+    let e = sample(&s, &SamplePlan::uniform(3, 5000).unwrap()).unwrap_err();
+    assert!(matches!(e, Error::SquadOuter { segment: 0, .. }), "{e:?}");
 }
