@@ -5,7 +5,7 @@
 //! buffer layouts and its f32 CPU mirror are [`crate::shaders::eval`], whose names are
 //! re-exported here.
 //!
-//! **Error bound** (f32 on the GPU against the f64 CPU result, measured by `tests/gpu.rs`
+//! **Error bound** (f32 on the GPU against the f64 CPU result, measured by `tests/it/gpu.rs`
 //! over every space, method and regime, degenerate keys and N up to 10⁶):
 //! `|q_gpu − q_cpu|∞ ≤ 2e-6 · max(1, |q_cpu|∞)`.
 

@@ -67,7 +67,7 @@ fn parts(curve: &AnyCurve) -> Parts<'_> {
 
 /// The largest coordinate, in absolute value, of the keys of a Minkowski slerp or chapter-4
 /// curve that the GPU evaluates: cosh 3 ≈ 10.07 is distance 3 from the origin of H₀², as far as
-/// `tests/gpu.rs` checks the f32 bound `2e-6·max(1, |q|)`.
+/// `tests/it/gpu.rs` checks the f32 bound `2e-6·max(1, |q|)`.
 pub const GPU_MINKOWSKI_LIMIT: f64 = 10.5;
 
 /// The same for squad, whose outer slerp amplifies the error of its inner ones, over its keys

@@ -1,6 +1,6 @@
 //! The CPU mirror of `shaders/eval.wgsl`, the compute kernel that evaluates curves: its
 //! buffer layouts, the codes it reads, and its functions in f32, with the shader's names and in
-//! the same shape (`tests/gpu.rs` checks them against the GPU and against f64).
+//! the same shape (`tests/it/gpu.rs` checks them against the GPU and against f64).
 //!
 //! The CPU does, in f64, all the per-segment set-up (arcs, inner quadrangle points, signs,
 //! the chart and Bézier spans of chapter 4) and, for every block of at most [`BLOCK`] samples,
@@ -13,7 +13,7 @@
 //! polynomials' coefficients are the core's tables ([`slerpscope_core::poly`]); a test here
 //! checks the shader's literals against them.
 //!
-//! **Error bound** (f32 on the GPU against the f64 CPU result, measured by `tests/gpu.rs`
+//! **Error bound** (f32 on the GPU against the f64 CPU result, measured by `tests/it/gpu.rs`
 //! over every space, method and regime, degenerate keys and N up to 10⁶):
 //! `|q_gpu − q_cpu|∞ ≤ 2e-6 · max(1, |q_cpu|∞)`.
 

@@ -3,7 +3,7 @@
 //! src/render/eval.rs states (2e-6 relative to the f64 result), and the CPU mirror of the
 //! shader agrees with it. And a GPU-drawn curve looks like the CPU-drawn one.
 
-mod common;
+use crate::common;
 
 use slerpscope::render::eval::{EvalCurve, Tables};
 use slerpscope::{build_curve, sample, Method, Point, SamplePlan, Space, Variant};

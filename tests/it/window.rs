@@ -2,7 +2,7 @@
 //! renders, saves its screenshot and exits; the screenshot matches a golden, and a scripted
 //! orbit moves a key to where the orbit camera model says.
 
-mod common;
+use crate::common;
 
 use slerpscope::render::orbit::OrbitCamera;
 use slerpscope::render::scene;

@@ -1,7 +1,7 @@
 //! `slerpscope animate`: frame count and size, frames that differ, and first and last frames
 //! that match single renders of the model at q(0) and q(1).
 
-mod common;
+use crate::common;
 
 use std::process::Command;
 
