@@ -3,11 +3,13 @@
 //! The frames come from [`crate::render::animation::render_frames`].
 
 use crate::outfile::{self, Target, TempDir, TempFile};
-use crate::render::animation::{render_frames, Timeline};
+use crate::render::animation::{render_frames, FrameRenderer, Timeline};
 use crate::render::picture::{png_bytes, Painter};
 use crate::render::scene::Built;
 use std::io::Write;
 use std::path::{Path, PathBuf};
+
+mod palette;
 
 /// The output kinds of `animate`.
 #[derive(Clone, Debug, PartialEq)]
@@ -80,27 +82,21 @@ pub fn write(
     }
     match out {
         Output::Gif(path) => outfile::write_file(path, ".gif", |file| {
-            let mut enc = image::codecs::gif::GifEncoder::new_with_speed(file, 10);
-            enc.set_repeat(image::codecs::gif::Repeat::Infinite)
-                .map_err(|e| e.to_string())?;
-            let delay =
-                image::Delay::from_numer_denom_ms((1000.0 / fps).round().max(1.0) as u32, 1);
-            render_frames(painter, built, timeline, |i, px| {
-                let img = image::RgbaImage::from_raw(w, h, px).ok_or("bad frame size")?;
-                enc.encode_frame(image::Frame::from_parts(img, 0, 0, delay))
-                    .map_err(|e| format!("cannot encode the GIF: {e}"))?;
-                progress(i);
-                Ok::<(), String>(())
-            })
-            .map_err(String::from)
+            write_gif(painter, built, timeline, fps, file, &mut progress)
         }),
         Output::Frames(dir) => {
             let tmp = TempDir::beside(dir)?;
-            render_frames(painter, built, timeline, |i, px| {
-                tmp.write(&format!("frame-{i:04}.png"), &png_bytes(&px, w, h)?)?;
-                progress(i);
-                Ok::<(), String>(())
-            })?;
+            let mut frames = FrameRenderer::new(painter, built, timeline).map_err(String::from)?;
+            pipelined(
+                frames.len(),
+                |i| frames.render(i).map_err(|e| e.to_string()),
+                |px| Ok(png_bytes(&px, w, h)?),
+                |i, png| {
+                    tmp.write(&format!("frame-{i:04}.png"), &png)?;
+                    progress(i);
+                    Ok(())
+                },
+            )?;
             Ok(tmp.commit()?)
         }
         Output::Mp4(path) => {
@@ -176,4 +172,129 @@ pub fn write(
             }
         }
     }
+}
+
+/// Renders the frames on this thread and encodes them on another: `encode(rgba)` runs on the
+/// encoder thread, frame after frame, while the next frames render; `write(i, encoded)` runs
+/// here, in frame order. The renderer (lavapipe's threads) and the encoder then share the
+/// cores instead of taking turns.
+///
+/// # Errors
+/// The first error of the renderer, of `encode` or of `write`; no frame is rendered after it.
+fn pipelined<T: Send>(
+    n: usize,
+    mut render: impl FnMut(usize) -> Result<Vec<u8>, String>,
+    encode: impl FnMut(Vec<u8>) -> Result<T, String> + Send,
+    mut write: impl FnMut(usize, T) -> Result<(), String>,
+) -> Result<(), String> {
+    std::thread::scope(|s| {
+        // two frames in flight: the encoder never waits for the renderer's next frame, and
+        // at most three frames are held at once
+        let (to_encoder, frames_in) = std::sync::mpsc::sync_channel::<Vec<u8>>(2);
+        let (to_writer, encoded) = std::sync::mpsc::channel::<Result<T, String>>();
+        let mut encode = encode;
+        s.spawn(move || {
+            for px in frames_in {
+                let r = encode(px);
+                let failed = r.is_err();
+                if to_writer.send(r).is_err() || failed {
+                    return;
+                }
+            }
+        });
+        let mut written = 0;
+        let mut drain = |block: bool, written: &mut usize| -> Result<(), String> {
+            while *written < n {
+                let next = if block {
+                    match encoded.recv() {
+                        Ok(r) => r,
+                        Err(_) => return Err("the encoder stopped".into()),
+                    }
+                } else {
+                    match encoded.try_recv() {
+                        Ok(r) => r,
+                        Err(_) => return Ok(()),
+                    }
+                };
+                write(*written, next?)?;
+                *written += 1;
+            }
+            Ok(())
+        };
+        for i in 0..n {
+            let px = render(i)?;
+            if to_encoder.send(px).is_err() {
+                // the encoder stopped on an error, which is waiting in `encoded`
+                break;
+            }
+            drain(false, &mut written)?;
+        }
+        drop(to_encoder);
+        drain(true, &mut written)
+    })
+}
+
+/// How many frames train the GIF's palette: eight, fewer where they would hold more than
+/// `TRAIN_BYTES` (they are kept until their turn comes).
+const TRAIN_FRAMES: usize = 8;
+const TRAIN_BYTES: usize = 128 << 20;
+
+/// The GIF: one palette for the whole animation (trained on eight frames spread over it,
+/// see [`palette`]), frames mapped to it and LZW-compressed on the encoder thread.
+/// A frame with a fully transparent pixel (a translucent background) gets a palette of its
+/// own with a transparent index instead.
+fn write_gif(
+    painter: &Painter,
+    built: &Built,
+    timeline: &Timeline,
+    fps: f64,
+    file: &mut dyn Write,
+    progress: &mut impl FnMut(usize),
+) -> Result<(), String> {
+    let (w, h) = built.size;
+    let (Ok(gw), Ok(gh)) = (u16::try_from(w), u16::try_from(h)) else {
+        return Err(format!(
+            "the size {w}x{h} cannot be written as GIF: at most 65535 pixels per side"
+        ));
+    };
+    let gif_err = |e: gif::EncodingError| format!("cannot encode the GIF: {e}");
+    // the delay in hundredths of a second, as `image`'s encoder rounded it
+    let delay = ((1000.0 / fps).round().max(1.0) as u32 / 10).min(u16::MAX as u32) as u16;
+    let mut frames = FrameRenderer::new(painter, built, timeline).map_err(String::from)?;
+    let n = frames.len();
+    // the training frames (eight spread over the animation, the first and the last among
+    // them) are rendered first and kept for their turn
+    let mut keep: Vec<(usize, Vec<u8>)> = Vec::new();
+    let frame_bytes = (w as usize * h as usize * 4).max(1);
+    let k = n.min((TRAIN_BYTES / frame_bytes).clamp(1, TRAIN_FRAMES));
+    for j in 0..k {
+        let i = if k == 1 { 0 } else { j * (n - 1) / (k - 1) };
+        if !keep.iter().any(|(f, _)| *f == i) {
+            keep.push((i, frames.render(i).map_err(|e| e.to_string())?));
+        }
+    }
+    let mut pal = palette::Palette::train(&keep.iter().map(|(_, px)| &px[..]).collect::<Vec<_>>());
+    let mut enc = gif::Encoder::new(file, gw, gh, pal.rgb()).map_err(gif_err)?;
+    enc.set_repeat(gif::Repeat::Infinite).map_err(gif_err)?;
+    let encode = move |mut px: Vec<u8>| -> Result<gif::Frame<'static>, String> {
+        let mut f = match pal.indices(&px) {
+            Some(idx) => gif::Frame::from_indexed_pixels(gw, gh, idx, None),
+            None => gif::Frame::from_rgba_speed(gw, gh, &mut px, 10),
+        };
+        f.delay = delay;
+        f.dispose = gif::DisposalMethod::Background;
+        f.make_lzw_pre_encoded();
+        Ok(f)
+    };
+    let render = |i: usize| match keep.iter().position(|(k, _)| *k == i) {
+        Some(at) => Ok(keep.swap_remove(at).1),
+        None => frames.render(i).map_err(|e| e.to_string()),
+    };
+    pipelined(n, render, encode, |i, f| {
+        enc.write_lzw_pre_encoded_frame(&f).map_err(gif_err)?;
+        progress(i);
+        Ok(())
+    })?;
+    enc.into_inner().map_err(gif_err)?;
+    Ok(())
 }

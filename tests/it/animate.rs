@@ -298,3 +298,71 @@ fn mp4_refusals_touch_nothing() {
     );
     assert_eq!(std::fs::read_dir(d.path()).unwrap().count(), 2);
 }
+
+/// The GIF's frames (one palette for the animation, frames mapped to it on the encoder
+/// thread) against the PNG frames of the same animation: no farther in FLIP than each frame
+/// quantised alone by `image`'s GIF encoder (NeuQuant per frame, the former encoder; 0.009
+/// against 0.013–0.020 when measured), and nearly every pixel within 24 levels.
+#[test]
+fn gif_frames_match_the_png_frames() {
+    use image::AnimationDecoder;
+    let d = tempfile::tempdir().unwrap();
+    let (w, h) = (160u32, 120u32);
+    for out in ["a.gif", "a.png"] {
+        let o = run(
+            &[
+                "animate",
+                &example("airplane-quaternion.toml"),
+                "--output",
+                out,
+                "--frames",
+                "12",
+                "--size",
+                "160x120",
+            ],
+            d.path(),
+        );
+        assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
+    }
+    let f = std::fs::File::open(d.path().join("a.gif")).unwrap();
+    let gif = image::codecs::gif::GifDecoder::new(std::io::BufReader::new(f))
+        .unwrap()
+        .into_frames()
+        .collect_frames()
+        .unwrap();
+    assert_eq!(gif.len(), 12);
+    for (i, fr) in gif.iter().enumerate() {
+        let png = image::open(d.path().join(format!("a/frame-{i:04}.png")))
+            .unwrap()
+            .to_rgba8()
+            .into_raw();
+        let g = fr.buffer().as_raw();
+        let m = common::flip_mean(g, &png, w, h);
+        // the model: the frame alone through `image`'s GIF encoder (NeuQuant on the frame)
+        let mut one = Vec::new();
+        {
+            let mut enc = image::codecs::gif::GifEncoder::new_with_speed(&mut one, 10);
+            let img = image::RgbaImage::from_raw(w, h, png.clone()).unwrap();
+            enc.encode_frame(image::Frame::new(img)).unwrap();
+        }
+        let alone = image::codecs::gif::GifDecoder::new(std::io::Cursor::new(one))
+            .unwrap()
+            .into_frames()
+            .collect_frames()
+            .unwrap();
+        let m_alone = common::flip_mean(alone[0].buffer().as_raw(), &png, w, h);
+        assert!(
+            m <= m_alone,
+            "frame {i}: mean FLIP {m} against the PNG frame, {m_alone} for the frame alone"
+        );
+        let far = g
+            .chunks(4)
+            .zip(png.chunks(4))
+            .filter(|(a, b)| (0..3).any(|c| (a[c] as i32 - b[c] as i32).abs() > 24))
+            .count();
+        assert!(
+            far * 200 <= (w * h) as usize,
+            "frame {i}: {far} pixels more than 24 levels off"
+        );
+    }
+}

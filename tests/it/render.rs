@@ -1,7 +1,6 @@
 //! The renderer on lavapipe (or the GL backend): golden images compared by FLIP, geometry
 //! checks that do not depend on goldens, and the two backends against each other.
 
-
 use crate::common::*;
 use slerpscope::render::plot::{Plot, Series};
 use slerpscope::render::{Api, Color};

@@ -5,7 +5,7 @@
 use crate::camera::Camera;
 use crate::orbit::OrbitCamera;
 use crate::picture::{annotate_with, resolve_jobs, PaintError, Painter};
-use crate::renderer::{Offscreen, RenderError};
+use crate::renderer::{GpuScene, Offscreen, RenderError};
 use crate::scene::{Built, ModelSpec, SceneFile};
 use glam::Mat4;
 
@@ -108,6 +108,78 @@ impl Timeline {
     }
 }
 
+/// The frames of one animation, rendered one at a time in any order: the targets, the
+/// scene's draw list (its GPU curves evaluated once) and its GPU buffers are made once, each
+/// frame only moves the model, the drawn part of the curve and the camera.
+pub struct FrameRenderer<'a> {
+    painter: &'a Painter,
+    built: &'a Built,
+    timeline: Timeline,
+    target: Offscreen,
+    scene: GpuScene,
+}
+
+impl<'a> FrameRenderer<'a> {
+    /// Prepares the frames of `built` along `timeline`.
+    ///
+    /// # Errors
+    /// The targets cannot be made ([`FrameError::Render`]: a size beyond the device's limit,
+    /// out of memory) or the scene's GPU curves cannot be evaluated ([`FrameError::Scene`]).
+    pub fn new<E>(
+        painter: &'a Painter,
+        built: &'a Built,
+        timeline: &Timeline,
+    ) -> Result<FrameRenderer<'a>, FrameError<E>> {
+        let (w, h) = built.size;
+        let target = Offscreen::new(&painter.gpu, &painter.renderer, w, h)?;
+        let list = resolve_jobs(&painter.gpu, painter.evaluator(), &built.list)
+            .map_err(FrameError::Scene)?;
+        list.check_fits(&painter.gpu)?;
+        let scene = painter
+            .renderer
+            .upload(&painter.gpu, &list, built.background);
+        painter
+            .gpu
+            .check("uploading the scene")
+            .map_err(RenderError::from)?;
+        Ok(FrameRenderer {
+            painter,
+            built,
+            timeline: *timeline,
+            target,
+            scene,
+        })
+    }
+
+    /// The number of frames.
+    pub fn len(&self) -> usize {
+        self.timeline.frames
+    }
+
+    /// Whether the animation has no frames.
+    pub fn is_empty(&self) -> bool {
+        self.timeline.frames == 0
+    }
+
+    /// Frame `i` as tightly packed RGBA8 (sRGB) rows, its text laid over it.
+    ///
+    /// # Errors
+    /// The device failed to render or read back the picture.
+    pub fn render(&mut self, i: usize) -> Result<Vec<u8>, RenderError> {
+        let p = self.painter;
+        let st = self.timeline.frame(self.built, i);
+        if let Some(m) = st.model {
+            self.scene.set_model(p.gpu.queue(), 0, m);
+        }
+        self.scene.set_curve_fraction(p.gpu.queue(), st.fraction);
+        let mut px = self
+            .target
+            .try_render(&p.gpu, &p.renderer, &self.scene, &st.camera)?;
+        annotate_with(&mut px, self.built, &st.camera);
+        Ok(px)
+    }
+}
+
 /// Renders every frame of `built`, calling `sink(i, rgba)` in order.
 ///
 /// # Errors
@@ -119,26 +191,9 @@ pub fn render_frames<E>(
     timeline: &Timeline,
     mut sink: impl FnMut(usize, Vec<u8>) -> Result<(), E>,
 ) -> Result<(), FrameError<E>> {
-    let (w, h) = built.size;
-    let target = Offscreen::new(&painter.gpu, &painter.renderer, w, h)?;
-    let list =
-        resolve_jobs(&painter.gpu, painter.evaluator(), &built.list).map_err(FrameError::Scene)?;
-    list.check_fits(&painter.gpu)?;
-    let mut gs = painter
-        .renderer
-        .upload(&painter.gpu, &list, built.background);
-    painter
-        .gpu
-        .check("uploading the scene")
-        .map_err(RenderError::from)?;
-    for i in 0..timeline.frames {
-        let st = timeline.frame(built, i);
-        if let Some(m) = st.model {
-            gs.set_model(painter.gpu.queue(), 0, m);
-        }
-        gs.set_curve_fraction(painter.gpu.queue(), st.fraction);
-        let mut px = target.try_render(&painter.gpu, &painter.renderer, &gs, &st.camera)?;
-        annotate_with(&mut px, built, &st.camera);
+    let mut frames = FrameRenderer::new(painter, built, timeline)?;
+    for i in 0..frames.len() {
+        let px = frames.render(i)?;
         sink(i, px).map_err(FrameError::Sink)?;
     }
     Ok(())
