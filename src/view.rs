@@ -187,6 +187,170 @@ struct Gfx {
     egui_ctx: egui::Context,
     egui_state: egui_winit::State,
     egui_renderer: egui_wgpu::Renderer,
+    /// The 3-D view while the camera moves (made on the first moving frame).
+    moving: Option<Moving>,
+}
+
+/// While the view moves (the camera turns, pans or zooms, or the model plays), the 3-D view
+/// is drawn at half the window's width and height without MSAA, then scaled up onto the
+/// window: a sixteenth of the samples that lavapipe shades and blends at full quality, which
+/// is what keeps orbiting fluid without a GPU. The first frame after the view stops is drawn
+/// at full quality again.
+struct Moving {
+    renderer: Renderer,
+    size: (u32, u32),
+    color: wgpu::Texture,
+    depth: wgpu::Texture,
+    bind: wgpu::BindGroup,
+    blit: wgpu::RenderPipeline,
+}
+
+/// Scales a texture up onto the whole target (one triangle over the viewport, bilinear).
+const BLIT_WGSL: &str = r"
+@group(0) @binding(0) var src: texture_2d<f32>;
+@group(0) @binding(1) var smp: sampler;
+struct V { @builtin(position) pos: vec4<f32>, @location(0) uv: vec2<f32> };
+@vertex fn vs(@builtin(vertex_index) i: u32) -> V {
+    let uv = vec2<f32>(f32((i << 1u) & 2u), f32(i & 2u));
+    var o: V;
+    o.pos = vec4<f32>(uv.x * 2.0 - 1.0, 1.0 - uv.y * 2.0, 0.0, 1.0);
+    o.uv = uv;
+    return o;
+}
+@fragment fn fs(v: V) -> @location(0) vec4<f32> { return textureSample(src, smp, v.uv); }
+";
+
+impl Moving {
+    fn new(gpu: &Gpu, full: &Renderer, config: &wgpu::SurfaceConfiguration) -> Moving {
+        let device = gpu.device();
+        let renderer = full.single_sampled(gpu);
+        let size = (
+            config.width.div_ceil(2).max(1),
+            config.height.div_ceil(2).max(1),
+        );
+        let ext = wgpu::Extent3d {
+            width: size.0,
+            height: size.1,
+            depth_or_array_layers: 1,
+        };
+        let tex = |format, usage| {
+            device.create_texture(&wgpu::TextureDescriptor {
+                label: Some("view (moving)"),
+                size: ext,
+                mip_level_count: 1,
+                sample_count: 1,
+                dimension: wgpu::TextureDimension::D2,
+                format,
+                usage,
+                view_formats: &[],
+            })
+        };
+        let color = tex(
+            config.format,
+            wgpu::TextureUsages::RENDER_ATTACHMENT | wgpu::TextureUsages::TEXTURE_BINDING,
+        );
+        let depth = tex(
+            wgpu::TextureFormat::Depth32Float,
+            wgpu::TextureUsages::RENDER_ATTACHMENT,
+        );
+        let module = device.create_shader_module(wgpu::ShaderModuleDescriptor {
+            label: Some("blit"),
+            source: wgpu::ShaderSource::Wgsl(BLIT_WGSL.into()),
+        });
+        let blit = device.create_render_pipeline(&wgpu::RenderPipelineDescriptor {
+            label: Some("blit"),
+            layout: None,
+            vertex: wgpu::VertexState {
+                module: &module,
+                entry_point: Some("vs"),
+                compilation_options: Default::default(),
+                buffers: &[],
+            },
+            primitive: Default::default(),
+            depth_stencil: None,
+            multisample: Default::default(),
+            fragment: Some(wgpu::FragmentState {
+                module: &module,
+                entry_point: Some("fs"),
+                compilation_options: Default::default(),
+                targets: &[Some(config.format.into())],
+            }),
+            multiview_mask: None,
+            cache: None,
+        });
+        let sampler = device.create_sampler(&wgpu::SamplerDescriptor {
+            mag_filter: wgpu::FilterMode::Linear,
+            min_filter: wgpu::FilterMode::Linear,
+            ..Default::default()
+        });
+        let bind = device.create_bind_group(&wgpu::BindGroupDescriptor {
+            label: Some("blit"),
+            layout: &blit.get_bind_group_layout(0),
+            entries: &[
+                wgpu::BindGroupEntry {
+                    binding: 0,
+                    resource: wgpu::BindingResource::TextureView(
+                        &color.create_view(&Default::default()),
+                    ),
+                },
+                wgpu::BindGroupEntry {
+                    binding: 1,
+                    resource: wgpu::BindingResource::Sampler(&sampler),
+                },
+            ],
+        });
+        Moving {
+            renderer,
+            size,
+            color,
+            depth,
+            bind,
+            blit,
+        }
+    }
+
+    /// Draws the scene at half resolution into `vp` (the window's viewport, in window
+    /// pixels) and scales it onto `target`.
+    #[allow(clippy::too_many_arguments)]
+    fn encode(
+        &self,
+        gpu: &Gpu,
+        enc: &mut wgpu::CommandEncoder,
+        scene: &GpuScene,
+        cam: &Camera,
+        window: (u32, u32),
+        vp: (f32, f32, f32, f32),
+        target: &wgpu::TextureView,
+    ) {
+        let sx = self.size.0 as f32 / window.0.max(1) as f32;
+        let sy = self.size.1 as f32 / window.1.max(1) as f32;
+        let low = (
+            vp.0 * sx,
+            vp.1 * sy,
+            (vp.2 * sx).max(1.0),
+            (vp.3 * sy).max(1.0),
+        );
+        let cv = self.color.create_view(&Default::default());
+        let dv = self.depth.create_view(&Default::default());
+        self.renderer
+            .encode_in(gpu, enc, scene, cam, &cv, None, &dv, self.size, Some(low));
+        let mut pass = enc.begin_render_pass(&wgpu::RenderPassDescriptor {
+            label: Some("blit"),
+            color_attachments: &[Some(wgpu::RenderPassColorAttachment {
+                view: target,
+                depth_slice: None,
+                resolve_target: None,
+                ops: wgpu::Operations {
+                    load: wgpu::LoadOp::Clear(wgpu::Color::BLACK),
+                    store: wgpu::StoreOp::Store,
+                },
+            })],
+            ..Default::default()
+        });
+        pass.set_pipeline(&self.blit);
+        pass.set_bind_group(0, &self.bind, &[]);
+        pass.draw(0..3, 0..1);
+    }
 }
 
 fn targets(
@@ -228,6 +392,10 @@ struct App {
     start: Instant,
     last_frame: Instant,
     frames: u64,
+    /// When the first frame was drawn (for the frame rate `--frames` reports).
+    first_frame: Option<Instant>,
+    /// The camera and playback time of the last frame drawn (a change means the view moves).
+    last_view: Option<(Camera, f64)>,
     error: Option<String>,
     status: String,
 }
@@ -403,27 +571,46 @@ impl App {
             .min(g.config.width as f32 - 1.0)
             .max(0.0);
         let vp = Some((x0, 0.0, g.config.width as f32 - x0, g.config.height as f32));
+        let view_now = cam.map(|c| (c, self.play.t));
+        let moving = view_now.is_some() && view_now != self.last_view;
+        self.last_view = view_now;
+        if moving && g.renderer.samples() > 1 {
+            // one more frame when the view stops: drawn at full quality
+            g.window.request_redraw();
+        }
         if let (Some((_, gs)), Some(cam)) = (g.scene.as_ref(), cam) {
             let dv = g.depth.create_view(&Default::default());
             let size = (g.config.width, g.config.height);
-            match &g.color {
-                Some(c) => {
-                    let cv = c.create_view(&Default::default());
-                    g.renderer.encode_in(
-                        &g.gpu,
-                        &mut enc,
-                        gs,
-                        &cam,
-                        &cv,
-                        Some(&view),
-                        &dv,
-                        size,
-                        vp,
-                    );
+            if moving && g.renderer.samples() > 1 {
+                let stale = g.moving.as_ref().is_none_or(|m| {
+                    m.size != (size.0.div_ceil(2).max(1), size.1.div_ceil(2).max(1))
+                });
+                if stale {
+                    g.moving = Some(Moving::new(&g.gpu, &g.renderer, &g.config));
                 }
-                None => g
-                    .renderer
-                    .encode_in(&g.gpu, &mut enc, gs, &cam, &view, None, &dv, size, vp),
+                if let (Some(m), Some(vp)) = (&g.moving, vp) {
+                    m.encode(&g.gpu, &mut enc, gs, &cam, size, vp, &view);
+                }
+            } else {
+                match &g.color {
+                    Some(c) => {
+                        let cv = c.create_view(&Default::default());
+                        g.renderer.encode_in(
+                            &g.gpu,
+                            &mut enc,
+                            gs,
+                            &cam,
+                            &cv,
+                            Some(&view),
+                            &dv,
+                            size,
+                            vp,
+                        );
+                    }
+                    None => g
+                        .renderer
+                        .encode_in(&g.gpu, &mut enc, gs, &cam, &view, None, &dv, size, vp),
+                }
             }
         }
         g.egui_state
@@ -682,7 +869,18 @@ impl ApplicationHandler for App {
                 }
                 self.draw();
                 self.frames += 1;
+                let first = *self.first_frame.get_or_insert_with(Instant::now);
                 if self.opts.frames.is_some_and(|n| self.frames >= n) {
+                    // the rate over the frames after the first (which opens the window and
+                    // compiles the pipelines)
+                    let secs = first.elapsed().as_secs_f64();
+                    if self.frames > 1 && secs > 0.0 {
+                        eprintln!(
+                            "{} frames in {secs:.2} s after the first: {:.1} frames/s",
+                            self.frames - 1,
+                            (self.frames - 1) as f64 / secs
+                        );
+                    }
                     if let Some(p) = self.opts.screenshot.clone() {
                         if let Err(e) = self.save_screenshot(&p) {
                             self.error = Some(e);
@@ -811,6 +1009,7 @@ impl App {
                 egui_ctx,
                 egui_state,
                 egui_renderer,
+                moving: None,
             });
         }
         Err(last)
@@ -844,6 +1043,8 @@ pub fn run(scene: SceneFile, opts: Options) -> Result<(), String> {
         start: Instant::now(),
         last_frame: Instant::now(),
         frames: 0,
+        first_frame: None,
+        last_view: None,
         error: None,
         status: String::new(),
     };

@@ -152,10 +152,6 @@ impl Renderer {
     pub fn new(gpu: &Gpu, format: wgpu::TextureFormat) -> Renderer {
         let device = gpu.device();
         let samples = gpu.msaa_for(format);
-        let module = device.create_shader_module(wgpu::ShaderModuleDescriptor {
-            label: Some("scene.wgsl"),
-            source: wgpu::ShaderSource::Wgsl(shader::SOURCE.into()),
-        });
         let globals_layout = device.create_bind_group_layout(&wgpu::BindGroupLayoutDescriptor {
             label: Some("globals"),
             entries: &[wgpu::BindGroupLayoutEntry {
@@ -193,6 +189,34 @@ impl Renderer {
                     count: None,
                 },
             ],
+        });
+        Self::build(gpu, format, samples, globals_layout, draw_layout)
+    }
+
+    /// The same pipelines without MSAA, sharing this renderer's bind group layouts, so that
+    /// a [`GpuScene`] uploaded by either draws with both (the viewer draws with it while the
+    /// view moves).
+    pub fn single_sampled(&self, gpu: &Gpu) -> Renderer {
+        Self::build(
+            gpu,
+            self.format,
+            1,
+            self.globals_layout.clone(),
+            self.draw_layout.clone(),
+        )
+    }
+
+    fn build(
+        gpu: &Gpu,
+        format: wgpu::TextureFormat,
+        samples: u32,
+        globals_layout: wgpu::BindGroupLayout,
+        draw_layout: wgpu::BindGroupLayout,
+    ) -> Renderer {
+        let device = gpu.device();
+        let module = device.create_shader_module(wgpu::ShaderModuleDescriptor {
+            label: Some("scene.wgsl"),
+            source: wgpu::ShaderSource::Wgsl(shader::SOURCE.into()),
         });
         let layout = device.create_pipeline_layout(&wgpu::PipelineLayoutDescriptor {
             label: Some("scene"),
