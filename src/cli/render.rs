@@ -644,46 +644,111 @@ pub fn run_figures(a: &FiguresArgs) -> Result<(), String> {
     }
     let start = Instant::now();
     let mut count = 0;
-    for p in panels
+    let selected: Vec<&figures::Panel> = panels
         .iter()
         .filter(|p| a.only.is_empty() || a.only.iter().any(|o| o == p.id))
-    {
-        let t = Instant::now();
+        .collect();
+    let path_of = |p: &figures::Panel| {
         let mut path = a.out.join(p.file_name());
         if svg {
             path.set_extension("svg");
         }
-        bar.set_message(p.id.to_string());
-        let bytes = match &painter {
-            Some(painter) => figures::render_panel(painter, p, a.size)
-                .map_err(String::from)
-                .and_then(|(px, w, h)| Ok(picture::png_bytes(&px, w, h)?)),
-            None => figures::panel_svg(p, a.size)
-                .map(String::into_bytes)
-                .map_err(String::from),
-        };
-        let done = bytes.and_then(|bytes| {
-            write_atomically(&Destination::File(path.clone()), |wr| {
-                wr.write_all(&bytes)
-                    .map_err(|e| format!("cannot write '{}': {e}", path.display()))
-            })
+        path
+    };
+    // Panels render on this thread; the PNG encoding and the writing of each run on another
+    // thread while the next panel renders. The encoder takes the panels in order and stops
+    // at its first failure, so that the panels written are always the first ones.
+    let failed: Option<(usize, String)> = std::thread::scope(|s| {
+        enum Job {
+            Rgba(Vec<u8>, u32, u32),
+            Bytes(Vec<u8>),
+        }
+        let (to_writer, jobs) = std::sync::mpsc::sync_channel::<(usize, Instant, Job)>(1);
+        let (to_main, done) = std::sync::mpsc::channel::<(usize, f64, Result<(), String>)>();
+        let selected = &selected;
+        s.spawn(move || {
+            for (i, t, job) in jobs {
+                let path = path_of(selected[i]);
+                let bytes = match job {
+                    Job::Rgba(px, w, h) => picture::png_bytes(&px, w, h).map_err(String::from),
+                    Job::Bytes(b) => Ok(b),
+                };
+                let r = bytes.and_then(|bytes| {
+                    write_atomically(&Destination::File(path.clone()), |wr| {
+                        wr.write_all(&bytes)
+                            .map_err(|e| format!("cannot write '{}': {e}", path.display()))
+                    })
+                });
+                let stop = r.is_err();
+                if to_main.send((i, t.elapsed().as_secs_f64(), r)).is_err() || stop {
+                    return;
+                }
+            }
         });
-        done.map_err(|e| {
-            bar.finish_and_clear();
-            format!(
-                "panel {} ({}) failed after {count} finished panel{}: {e}",
-                p.id,
-                path.display(),
-                if count == 1 { "" } else { "s" }
-            )
-        })?;
-        note(format!(
-            "{} ({:.2} s)",
-            path.display(),
-            t.elapsed().as_secs_f64()
+        let mut finish = |(i, secs, r): (usize, f64, Result<(), String>),
+                          count: &mut usize|
+         -> Option<(usize, String)> {
+            match r {
+                Ok(()) => {
+                    note(format!("{} ({secs:.2} s)", path_of(selected[i]).display()));
+                    *count += 1;
+                    bar.set_position(*count as u64);
+                    None
+                }
+                Err(e) => Some((i, e)),
+            }
+        };
+        for (i, p) in selected.iter().enumerate() {
+            while let Ok(r) = done.try_recv() {
+                if let Some(f) = finish(r, &mut count) {
+                    return Some(f);
+                }
+            }
+            let t = Instant::now();
+            bar.set_message(p.id.to_string());
+            let job = match &painter {
+                Some(painter) => figures::render_panel(painter, p, a.size)
+                    .map(|(px, w, h)| Job::Rgba(px, w, h))
+                    .map_err(String::from),
+                None => figures::panel_svg(p, a.size)
+                    .map(|svg| Job::Bytes(svg.into_bytes()))
+                    .map_err(String::from),
+            };
+            match job {
+                Ok(job) => {
+                    if to_writer.send((i, t, job)).is_err() {
+                        break; // the writer stopped at a failure, which is in `done`
+                    }
+                }
+                Err(e) => {
+                    // the panels before this one are finished (or one of them failed)
+                    drop(to_writer);
+                    for r in done.iter() {
+                        if let Some(f) = finish(r, &mut count) {
+                            return Some(f);
+                        }
+                    }
+                    return Some((i, e));
+                }
+            }
+        }
+        drop(to_writer);
+        for r in done.iter() {
+            if let Some(f) = finish(r, &mut count) {
+                return Some(f);
+            }
+        }
+        None
+    });
+    if let Some((i, e)) = failed {
+        bar.finish_and_clear();
+        let p = selected[i];
+        return Err(format!(
+            "panel {} ({}) failed after {count} finished panel{}: {e}",
+            p.id,
+            path_of(p).display(),
+            if count == 1 { "" } else { "s" }
         ));
-        count += 1;
-        bar.set_position(count as u64);
     }
     bar.finish_and_clear();
     note(format!(

@@ -51,6 +51,9 @@ pub struct Painter {
     pub gpu: Gpu,
     pub renderer: Renderer,
     evaluator: std::sync::OnceLock<Evaluator>,
+    /// The targets of the last picture, reused by the next one of the same size (the
+    /// figures are 37 pictures of two sizes: no fresh 4x MSAA targets for each).
+    targets: std::sync::Mutex<Option<Offscreen>>,
 }
 
 /// Replaces every curve of `list` that is still to be evaluated by the compute shader with
@@ -110,6 +113,7 @@ impl Painter {
             gpu,
             renderer,
             evaluator: Default::default(),
+            targets: Default::default(),
         }
     }
 
@@ -127,12 +131,18 @@ impl Painter {
     /// device reported an error, or the plot cannot be drawn.
     pub fn paint(&self, scene: &Built) -> Result<Vec<u8>, PaintError> {
         let (w, h) = scene.size;
-        let target = Offscreen::new(&self.gpu, &self.renderer, w, h)?;
+        let mut targets = self.targets.lock().unwrap_or_else(|e| e.into_inner());
+        let target = match targets.take() {
+            Some(t) if t.size == (w, h) => t,
+            _ => Offscreen::new(&self.gpu, &self.renderer, w, h)?,
+        };
         let list = resolve_jobs(&self.gpu, self.evaluator(), &scene.list)?;
         list.check_fits(&self.gpu)?;
         let gs = self.renderer.upload(&self.gpu, &list, scene.background);
         self.gpu.check("uploading the scene")?;
         let mut px = target.try_render(&self.gpu, &self.renderer, &gs, &scene.camera)?;
+        *targets = Some(target);
+        drop(targets);
         annotate(&mut px, scene);
         if let Some(p) = &scene.plot {
             // the plot under the picture, same width (RGBA rows append)
