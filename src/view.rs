@@ -1016,16 +1016,23 @@ impl App {
     }
 }
 
-/// Whether a display is there to open a window on.
+/// Whether a display is there to open a window on: an X display, or a Wayland one where
+/// the build has the feature `wayland` (without it, Wayland sessions go through XWayland,
+/// which sets `DISPLAY`).
 pub fn has_display() -> bool {
-    std::env::var_os("DISPLAY").is_some_and(|d| !d.is_empty())
-        || std::env::var_os("WAYLAND_DISPLAY").is_some_and(|d| !d.is_empty())
+    let set = |v: &str| std::env::var_os(v).is_some_and(|d| !d.is_empty());
+    set("DISPLAY") || (cfg!(feature = "wayland") && set("WAYLAND_DISPLAY"))
 }
 
 /// Opens the viewer on `scene` and runs it until the window is closed.
 pub fn run(scene: SceneFile, opts: Options) -> Result<(), String> {
     if !has_display() {
-        return Err("no display to open a window on (neither DISPLAY nor WAYLAND_DISPLAY is set); use `slerpscope render` for a picture or `slerpscope animate` for an animation".into());
+        let why = if cfg!(feature = "wayland") {
+            "neither DISPLAY nor WAYLAND_DISPLAY is set"
+        } else {
+            "DISPLAY is not set; this build reaches Wayland through XWayland only, `--features wayland` builds a native Wayland client"
+        };
+        return Err(format!("no display to open a window on ({why}); use `slerpscope render` for a picture or `slerpscope animate` for an animation"));
     }
     ensure_runtime_dir();
     let el = EventLoop::new().map_err(|e| format!("cannot connect to the display: {e}; use `slerpscope render` or `slerpscope animate` instead"))?;
