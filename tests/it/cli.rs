@@ -651,7 +651,10 @@ fn bench_json_has_the_documented_shape() {
         assert!(dense["max_error"].as_f64().unwrap() < 1e-13);
         for (m, bound) in [("dense-f64-squad", 1e-13), ("dense-f32-squad", 2e-7)] {
             let r = rows.iter().find(|r| r["method"] == m).unwrap();
-            assert!(r["max_error"].as_f64().unwrap() <= bound, "{table} {m}: {r}");
+            assert!(
+                r["max_error"].as_f64().unwrap() <= bound,
+                "{table} {m}: {r}"
+            );
         }
     }
 }
