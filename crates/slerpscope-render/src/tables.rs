@@ -114,7 +114,7 @@ const OUTER_GRID: usize = 128;
 /// dominates it. The shader forms every sample as a sum of two terms no larger than the
 /// sample (`C(δ) P + S(δ) T`, and for squad `w_a q + w_b s`), so its f32 rounding is a few
 /// units of `ε₃₂` (the constants below are at least the largest error measured by
-/// `tests/gpu.rs` over its grid, in those units); what it cannot make up for is
+/// `tests/it/gpu.rs` over its grid, in those units); what it cannot make up for is
 /// - the outer slerp of squad next to antipodal ends (`c = cos θ → −1`), whose weights
 ///   `sin((1−τ)θ)/sin θ`, `sin τθ/sin θ` amplify the f32 errors of its ends by
 ///   `A = 1/√(2(1 + c))` (`≈ 1/(π − θ)`): `2A·ε₃₂`;
