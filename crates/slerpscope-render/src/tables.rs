@@ -210,6 +210,8 @@ pub fn gpu_estimate(curve: &AnyCurve) -> Estimate {
     let b = match parts(curve) {
         Parts::Slerp(_) => 4.0,
         Parts::Bezier(_) => 8.0,
+        // no kernel: `Tables::new` refuses it by its method, not by an estimate
+        Parts::Cpu => 0.0,
         Parts::Squad(keys, inner) => {
             if space.is_minkowski() {
                 if let AnyCurve::Squad(c) = curve {
