@@ -56,7 +56,7 @@ pub struct OptCurveArgs {
     #[arg(long, value_name = "SPACE", value_parser = ["quaternion", "sphere", "split", "hyperbolic", "lorentzian"])]
     pub space: Option<String>,
     /// The interpolation method
-    #[arg(long, value_name = "METHOD", value_parser = ["slerp", "squad", "bezier", "spline"])]
+    #[arg(long, value_name = "METHOD", value_parser = ["slerp", "squad", "bezier", "spline", "lerp"])]
     pub method: Option<String>,
     /// How every slerp of the method is evaluated
     #[arg(long, value_name = "VARIANT", value_parser = ["definition", "sine", "gram-schmidt", "de-moivre", "fast-de-moivre"])]
@@ -93,7 +93,7 @@ impl OptCurveArgs {
         let method = self
             .method
             .clone()
-            .ok_or("--method is required (slerp, squad, bezier or spline)")?;
+            .ok_or("--method is required (slerp, squad, bezier, spline or lerp)")?;
         Ok(CurveArgs {
             space,
             method,
@@ -231,9 +231,9 @@ pub fn run_view(a: &ViewArgs) -> Result<(), String> {
 pub struct PlotArgs {
     #[command(flatten)]
     pub curve: CurveArgs,
-    /// Distance between samples: Euclidean coordinate norm (thesis) or intrinsic angle/rapidity
-    #[arg(long, value_name = "METRIC", default_value = "euclidean", value_parser = ["euclidean", "intrinsic"])]
-    pub metric: String,
+    /// Distance between samples, as for `velocity`: minkowski (the space's own norm, the default on split, hyperbolic, lorentzian), euclidean (the default on quaternion, sphere) or intrinsic
+    #[arg(long, value_name = "METRIC", value_parser = ["minkowski", "euclidean", "intrinsic"])]
+    pub metric: Option<String>,
     /// The plot to write: .png or .svg
     #[arg(
         long,
@@ -583,11 +583,8 @@ pub fn run_plot(a: &PlotArgs) -> Result<(), String> {
     let ext = check_extension(&a.output, &["png", "svg"])?;
     slerpscope::outfile::target(&a.output)?;
     check_samples_flag(&a.curve)?;
-    let metric: Metric = a
-        .metric
-        .parse()
-        .map_err(|e: slerpscope::Error| e.to_string())?;
     let req = a.curve.build()?;
+    let metric = super::sample::metric_flag(a.metric.as_deref(), req.space)?;
     let (t, pts) = slerpscope::sample(&req.curve, &req.plan).map_err(|e| e.to_string())?;
     let v = angular_velocity(req.space, &pts, metric);
     let plot = Plot {
@@ -596,10 +593,13 @@ pub fn run_plot(a: &PlotArgs) -> Result<(), String> {
             req.method, req.space, req.variant
         ),
         x_label: "t".into(),
-        y_label: if metric == Metric::Euclidean {
-            "V(q_i) = (‖q_i − q_i−1‖ + ‖q_i − q_i+1‖)/2".into()
-        } else {
-            "V(q_i), intrinsic".into()
+        y_label: match metric {
+            Metric::Euclidean => "V(q_i) = (‖q_i − q_i−1‖ + ‖q_i − q_i+1‖)/2".into(),
+            Metric::Minkowski if req.space.is_minkowski() => {
+                "V(q_i) = (‖q_i − q_i−1‖ + ‖q_i − q_i+1‖)/2, ‖Δ‖ = √|⟨Δ,Δ⟩|".into()
+            }
+            Metric::Minkowski => "V(q_i) = (‖q_i − q_i−1‖ + ‖q_i − q_i+1‖)/2".into(),
+            Metric::Intrinsic => "V(q_i), intrinsic".into(),
         },
         series: vec![Series {
             label: String::new(),
@@ -677,46 +677,111 @@ pub fn run_figures(a: &FiguresArgs) -> Result<(), String> {
     }
     let start = Instant::now();
     let mut count = 0;
-    for p in panels
+    let selected: Vec<&figures::Panel> = panels
         .iter()
         .filter(|p| a.only.is_empty() || a.only.iter().any(|o| o == p.id))
-    {
-        let t = Instant::now();
+        .collect();
+    let path_of = |p: &figures::Panel| {
         let mut path = a.out.join(p.file_name());
         if svg {
             path.set_extension("svg");
         }
-        bar.set_message(p.id.to_string());
-        let bytes = match &painter {
-            Some(painter) => figures::render_panel(painter, p, a.size)
-                .map_err(String::from)
-                .and_then(|(px, w, h)| Ok(picture::png_bytes(&px, w, h)?)),
-            None => figures::panel_svg(p, a.size)
-                .map(String::into_bytes)
-                .map_err(String::from),
-        };
-        let done = bytes.and_then(|bytes| {
-            write_atomically(&Destination::File(path.clone()), |wr| {
-                wr.write_all(&bytes)
-                    .map_err(|e| format!("cannot write '{}': {e}", path.display()))
-            })
+        path
+    };
+    // Panels render on this thread; the PNG encoding and the writing of each run on another
+    // thread while the next panel renders. The encoder takes the panels in order and stops
+    // at its first failure, so that the panels written are always the first ones.
+    let failed: Option<(usize, String)> = std::thread::scope(|s| {
+        enum Job {
+            Rgba(Vec<u8>, u32, u32),
+            Bytes(Vec<u8>),
+        }
+        let (to_writer, jobs) = std::sync::mpsc::sync_channel::<(usize, Instant, Job)>(1);
+        let (to_main, done) = std::sync::mpsc::channel::<(usize, f64, Result<(), String>)>();
+        let selected = &selected;
+        s.spawn(move || {
+            for (i, t, job) in jobs {
+                let path = path_of(selected[i]);
+                let bytes = match job {
+                    Job::Rgba(px, w, h) => picture::png_bytes(&px, w, h).map_err(String::from),
+                    Job::Bytes(b) => Ok(b),
+                };
+                let r = bytes.and_then(|bytes| {
+                    write_atomically(&Destination::File(path.clone()), |wr| {
+                        wr.write_all(&bytes)
+                            .map_err(|e| format!("cannot write '{}': {e}", path.display()))
+                    })
+                });
+                let stop = r.is_err();
+                if to_main.send((i, t.elapsed().as_secs_f64(), r)).is_err() || stop {
+                    return;
+                }
+            }
         });
-        done.map_err(|e| {
-            bar.finish_and_clear();
-            format!(
-                "panel {} ({}) failed after {count} finished panel{}: {e}",
-                p.id,
-                path.display(),
-                if count == 1 { "" } else { "s" }
-            )
-        })?;
-        note(format!(
-            "{} ({:.2} s)",
-            path.display(),
-            t.elapsed().as_secs_f64()
+        let mut finish = |(i, secs, r): (usize, f64, Result<(), String>),
+                          count: &mut usize|
+         -> Option<(usize, String)> {
+            match r {
+                Ok(()) => {
+                    note(format!("{} ({secs:.2} s)", path_of(selected[i]).display()));
+                    *count += 1;
+                    bar.set_position(*count as u64);
+                    None
+                }
+                Err(e) => Some((i, e)),
+            }
+        };
+        for (i, p) in selected.iter().enumerate() {
+            while let Ok(r) = done.try_recv() {
+                if let Some(f) = finish(r, &mut count) {
+                    return Some(f);
+                }
+            }
+            let t = Instant::now();
+            bar.set_message(p.id.to_string());
+            let job = match &painter {
+                Some(painter) => figures::render_panel(painter, p, a.size)
+                    .map(|(px, w, h)| Job::Rgba(px, w, h))
+                    .map_err(String::from),
+                None => figures::panel_svg(p, a.size)
+                    .map(|svg| Job::Bytes(svg.into_bytes()))
+                    .map_err(String::from),
+            };
+            match job {
+                Ok(job) => {
+                    if to_writer.send((i, t, job)).is_err() {
+                        break; // the writer stopped at a failure, which is in `done`
+                    }
+                }
+                Err(e) => {
+                    // the panels before this one are finished (or one of them failed)
+                    drop(to_writer);
+                    for r in done.iter() {
+                        if let Some(f) = finish(r, &mut count) {
+                            return Some(f);
+                        }
+                    }
+                    return Some((i, e));
+                }
+            }
+        }
+        drop(to_writer);
+        for r in done.iter() {
+            if let Some(f) = finish(r, &mut count) {
+                return Some(f);
+            }
+        }
+        None
+    });
+    if let Some((i, e)) = failed {
+        bar.finish_and_clear();
+        let p = selected[i];
+        return Err(format!(
+            "panel {} ({}) failed after {count} finished panel{}: {e}",
+            p.id,
+            path_of(p).display(),
+            if count == 1 { "" } else { "s" }
         ));
-        count += 1;
-        bar.set_position(count as u64);
     }
     bar.finish_and_clear();
     note(format!(

@@ -4,6 +4,7 @@
 use crate::bezier::Bezier;
 use crate::curve::Curve;
 use crate::error::{Error, Result};
+use crate::lerp::Lerp;
 use crate::piecewise::PiecewiseSlerp;
 use crate::slerp::Variant;
 use crate::space::{Coords, Point, Space};
@@ -26,6 +27,8 @@ pub enum AnyCurve {
     Bezier(Bezier),
     /// [`Method::Spline`].
     Spline(KeySpline),
+    /// [`Method::Lerp`].
+    Lerp(Lerp),
 }
 
 impl AnyCurve {
@@ -36,6 +39,7 @@ impl AnyCurve {
             AnyCurve::Squad(_) => Method::Squad,
             AnyCurve::Bezier(_) => Method::Bezier,
             AnyCurve::Spline(_) => Method::Spline,
+            AnyCurve::Lerp(_) => Method::Lerp,
         }
     }
 
@@ -45,6 +49,7 @@ impl AnyCurve {
             AnyCurve::Squad(c) => c,
             AnyCurve::Bezier(c) => c,
             AnyCurve::Spline(c) => c,
+            AnyCurve::Lerp(c) => c,
         }
     }
 }
@@ -58,6 +63,12 @@ impl From<PiecewiseSlerp> for AnyCurve {
 impl From<Squad> for AnyCurve {
     fn from(c: Squad) -> Self {
         AnyCurve::Squad(c)
+    }
+}
+
+impl From<Lerp> for AnyCurve {
+    fn from(c: Lerp) -> Self {
+        AnyCurve::Lerp(c)
     }
 }
 
@@ -124,11 +135,20 @@ pub enum Method {
     /// The C² interpolating spline through the keys at their times ([`KeySpline`]; scipy's
     /// `RotationSpline` on the quaternions).
     Spline,
+    /// Linear interpolation, the introduction's starting point, as a comparison: the chord
+    /// `(1−h)q_i + h q_{i+1}` scaled back onto the quadric ([`Lerp`]; not constant speed).
+    Lerp,
 }
 
 impl Method {
-    /// All four.
-    pub const ALL: [Method; 4] = [Method::Slerp, Method::Squad, Method::Bezier, Method::Spline];
+    /// All of them.
+    pub const ALL: [Method; 5] = [
+        Method::Slerp,
+        Method::Squad,
+        Method::Bezier,
+        Method::Spline,
+        Method::Lerp,
+    ];
 
     /// The CLI name.
     pub fn name(self) -> &'static str {
@@ -137,6 +157,7 @@ impl Method {
             Method::Squad => "squad",
             Method::Bezier => "bezier",
             Method::Spline => "spline",
+            Method::Lerp => "lerp",
         }
     }
 }
@@ -156,7 +177,7 @@ impl FromStr for Method {
             .ok_or_else(|| Error::UnknownName {
                 what: "method",
                 value: s.into(),
-                expected: &["slerp", "squad", "bezier", "spline"],
+                expected: &["slerp", "squad", "bezier", "spline", "lerp"],
             })
     }
 }
@@ -164,7 +185,8 @@ impl FromStr for Method {
 /// Builds the curve of `method` through `keys` at the times `0, 1, …, K−1`.
 ///
 /// # Errors
-/// Those of [`PiecewiseSlerp::new`], [`Squad::new`], [`Bezier::new`] and [`KeySpline::new`].
+/// Those of [`PiecewiseSlerp::new`], [`Squad::new`], [`Bezier::new`], [`KeySpline::new`] and
+/// [`Lerp::new`].
 pub fn build_curve(method: Method, keys: &[Point], variant: Variant) -> Result<AnyCurve> {
     build_curve_timed(method, keys, variant, None)
 }
@@ -191,6 +213,7 @@ pub fn build_curve_timed(
         Method::Squad => AnyCurve::Squad(Squad::with_times(keys, variant, times)?),
         Method::Bezier => AnyCurve::Bezier(Bezier::new(keys, variant)?.with_times(times)),
         Method::Spline => AnyCurve::Spline(KeySpline::new(keys, times)?),
+        Method::Lerp => AnyCurve::Lerp(Lerp::new(keys)?.with_times(times)),
     })
 }
 

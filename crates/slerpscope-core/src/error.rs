@@ -120,6 +120,16 @@ pub enum Error {
     /// The interpolating spline's angular rates did not converge (see [`crate::KeySpline`]).
     #[error("the spline's rates at the keys did not converge in f64 after {iterations} iteration{} (last change {}): the key times' intervals are too uneven, or the keys turn too far for them", if *.iterations == 1 { "" } else { "s" }, fmt_num(*.change))]
     SplineRates { iterations: usize, change: f64 },
+    /// Keys `first` and `second` whose chord `(1−h)p + hq` leaves the region of `space` or
+    /// comes within [`crate::LERP_TOLERANCE`] of its edge (see [`crate::Lerp`]): `form` is
+    /// `⟨p,q⟩`, the chord's smallest form is `κ(κ + ⟨p,q⟩)/2`.
+    #[error("keys {first} and {second} cannot be joined by lerp: {}", lerp_reason(*.space, *.form))]
+    LerpChord {
+        first: usize,
+        second: usize,
+        space: crate::Space,
+        form: f64,
+    },
     /// An error of a caller's sink (see [`crate::sample_chunked`]), passed through as its text.
     #[error("{0}")]
     Sink(String),
@@ -168,8 +178,9 @@ pub enum AlgebraError {
         q: crate::SplitQuaternion,
         lightlike: bool,
     },
-    /// [`crate::SplitQuaternion::polar`] of a split quaternion that is not timelike.
-    #[error("only timelike split quaternions have a polar form; {q:?} has N = {norm}")]
+    /// [`crate::SplitQuaternion::polar`] of a lightlike split quaternion (`N` zero within the
+    /// tolerance asked for; `norm` is NaN when `q` is not finite).
+    #[error("a lightlike or non-finite split quaternion has no polar form; {q:?} has N = {norm}")]
     NoPolarForm {
         q: crate::SplitQuaternion,
         norm: f64,
@@ -244,6 +255,10 @@ impl Error {
     pub fn advice(&self) -> Option<Advice> {
         match self {
             Error::KeyPair { advice, .. } => *advice,
+            Error::LerpChord {
+                space: crate::Space::Lorentzian,
+                ..
+            } => Some(Advice::ProjectionMethod),
             Error::Key { reason, .. } | Error::Point { reason, .. } => reason.advice(),
             _ => None,
         }
@@ -262,6 +277,26 @@ impl Error {
             },
             e => e,
         }
+    }
+}
+
+fn lerp_reason(space: crate::Space, form: f64) -> String {
+    let k = space.kappa();
+    let closest = k * (k + form) / 2.0;
+    if space == crate::Space::Lorentzian {
+        format!(
+            "their chord (1−h)p + hq {} the light cone (⟨p,q⟩_L = {}; lerp needs ⟨p,q⟩_L > −1, with a margin of {})",
+            if closest <= 0.0 { "reaches" } else { "comes too close to" },
+            fmt_num(form),
+            fmt_num(2.0 * crate::LERP_TOLERANCE)
+        )
+    } else {
+        format!(
+            "their chord (1−h)p + hq passes {} 0, where it has no direction (⟨p,q⟩ = {}: the keys are {}antipodal)",
+            if closest <= 0.0 { "through" } else { "next to" },
+            fmt_num(form),
+            if closest <= 0.0 { "" } else { "nearly " }
+        )
     }
 }
 

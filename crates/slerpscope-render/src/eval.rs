@@ -8,7 +8,7 @@
 //! **Error bound** (f32 on the GPU against the f64 CPU result): wherever the GPU answers,
 //! `|q_gpu − q_cpu|∞ ≤ 2e-6 · max(1, |q_cpu|∞)` ([`GPU_BOUND`]). The kernel forms every sample
 //! from the f64 point and unit tangent of its block, so its own rounding is a few units of
-//! `ε₃₂` at any distance from the origin (measured by `tests/gpu.rs` over every space, method
+//! `ε₃₂` at any distance from the origin (measured by `tests/it/gpu.rs` over every space, method
 //! and regime, degenerate keys, keys at distance 0.1 … 8 from the origin and N = 10 … 10⁶:
 //! at most 1e-6). Before anything is dispatched, [`gpu_estimate`] bounds the error a priori
 //! from the keys: `ε₃₂·(b + 2A) + ε₆₄·K²`, with `A` the amplification of squad's outer slerp

@@ -86,7 +86,7 @@ enum Parts<'a> {
     Slerp(&'a [Arc]),
     Squad(&'a [Arc], &'a [Arc]),
     Bezier(&'a Bezier),
-    /// A curve the compute shader has no kernel for (the spline): evaluated on the CPU.
+    /// A curve the shader has no kernel for (lerp, the spline): drawn from the CPU.
     Cpu,
 }
 
@@ -96,6 +96,7 @@ fn parts(curve: &AnyCurve) -> Parts<'_> {
         AnyCurve::Squad(c) => Parts::Squad(c.key_arcs(), c.inner_arcs()),
         AnyCurve::Bezier(c) => Parts::Bezier(c),
         AnyCurve::Spline(_) => Parts::Cpu,
+        AnyCurve::Lerp(_) => Parts::Cpu,
     }
 }
 
@@ -114,7 +115,7 @@ const OUTER_GRID: usize = 128;
 /// dominates it. The shader forms every sample as a sum of two terms no larger than the
 /// sample (`C(δ) P + S(δ) T`, and for squad `w_a q + w_b s`), so its f32 rounding is a few
 /// units of `ε₃₂` (the constants below are at least the largest error measured by
-/// `tests/gpu.rs` over its grid, in those units); what it cannot make up for is
+/// `tests/it/gpu.rs` over its grid, in those units); what it cannot make up for is
 /// - the outer slerp of squad next to antipodal ends (`c = cos θ → −1`), whose weights
 ///   `sin((1−τ)θ)/sin θ`, `sin τθ/sin θ` amplify the f32 errors of its ends by
 ///   `A = 1/√(2(1 + c))` (`≈ 1/(π − θ)`): `2A·ε₃₂`;
@@ -208,10 +209,10 @@ pub fn gpu_estimate(curve: &AnyCurve) -> Estimate {
     }
     let mut antipodal = None;
     let b = match parts(curve) {
-        // never evaluated on the GPU: `Tables::new` refuses it (`TableError::CpuOnly`)
-        Parts::Cpu => 0.0,
         Parts::Slerp(_) => 4.0,
         Parts::Bezier(_) => 8.0,
+        // no kernel: `Tables::new` refuses it by its method, not by an estimate
+        Parts::Cpu => 0.0,
         Parts::Squad(keys, inner) => {
             if space.is_minkowski() {
                 if let AnyCurve::Squad(c) = curve {
@@ -252,9 +253,9 @@ pub enum TableError {
     /// A curve beyond the range of the f32 error bound.
     #[error(transparent)]
     Range(#[from] RangeError),
-    /// A curve of a method the compute shader has no kernel for (the spline).
-    #[error("the GPU evaluates slerp, squad and bezier curves, not {method}: evaluate it on the CPU backend")]
-    CpuOnly { method: slerpscope_core::Method },
+    /// A curve of a method the shader does not evaluate (lerp, the spline).
+    #[error("the GPU does not evaluate {method} curves: evaluate it on the CPU backend")]
+    Method { method: slerpscope_core::Method },
     /// A sample plan with `plan` segments for a curve of `curve` segments.
     #[error("the plan has {plan} segments but the curve {curve}")]
     PlanMismatch { plan: usize, curve: usize },
@@ -396,7 +397,7 @@ impl Tables {
                 Parts::Squad(..) => 1,
                 Parts::Bezier(_) => 2,
                 Parts::Cpu => {
-                    return Err(TableError::CpuOnly {
+                    return Err(TableError::Method {
                         method: ec.curve.method(),
                     })
                 }

@@ -1,7 +1,7 @@
 //! `[plot]`: the angular velocity V(q_i) of one of the scene's curves, laid under the
 //! picture.
 
-use super::spec::{Metric, PlotSpec};
+use super::spec::PlotSpec;
 use super::validate::{bad, fmt32};
 use super::{BuiltCurve, SceneError};
 use crate::plot::{Plot, Series};
@@ -37,7 +37,10 @@ pub(super) fn build(
     let Some(&first) = chosen.first() else {
         return Err(bad("plot.curves", "is empty; name at least one curve"));
     };
-    let metric = p.metric.unwrap_or(Metric::Euclidean);
+    let metric = p.metric.map_or(
+        slerpscope_core::Metric::default_for(first.space),
+        Into::into,
+    );
     let frac = p.height.unwrap_or(0.45);
     if !(0.1..=2.0).contains(&frac) {
         return Err(bad(
@@ -49,7 +52,7 @@ pub(super) fn build(
     let series = chosen
         .iter()
         .map(|c| {
-            let mut v = angular_velocity(c.space, &c.points, metric.into());
+            let mut v = angular_velocity(c.space, &c.points, metric);
             if rate {
                 per_unit_time(&mut v, &c.t);
             }

@@ -3,7 +3,7 @@
 //! src/render/eval.rs states (2e-6 relative to the f64 result), and the CPU mirror of the
 //! shader agrees with it. And a GPU-drawn curve looks like the CPU-drawn one.
 
-mod common;
+use crate::common;
 
 use slerpscope::render::eval::{gpu_estimate, EvalCurve, Tables, GPU_BOUND};
 use slerpscope::{build_curve, sample, Method, Point, SamplePlan, Space, Variant};
@@ -579,7 +579,7 @@ fn spline_is_refused_by_the_gpu_and_drawn_from_the_cpu() {
         slerpscope::build_curve_timed(Method::Spline, &pts, Variant::DeMoivre, Some(&times))
             .unwrap();
     let e = Tables::new(&[ec(&spline)]).unwrap_err().to_string();
-    assert!(e.contains("not spline") && e.contains("CPU"), "{e}");
+    assert!(e.contains("spline") && e.contains("CPU"), "{e}");
     let squad = slerpscope::build_curve_timed(Method::Squad, &pts, Variant::DeMoivre, Some(&times))
         .unwrap();
     let gpu = ev.coords(&p.gpu, &[ec(&squad)]).unwrap();
