@@ -452,8 +452,11 @@ fn far_table() {
         FAR_D.map(|d| format!("d={d}")).join(" | ")
     );
     for sp in FAR_SPACES {
-        // the spline has no GPU kernel (refused: `spline_is_refused_by_the_gpu_and_drawn_from_the_cpu`)
-        for method in Method::ALL.into_iter().filter(|&m| m != Method::Spline) {
+        // lerp and the spline have no GPU kernel (refused by their method)
+        for method in Method::ALL
+            .into_iter()
+            .filter(|&m| !matches!(m, Method::Spline | Method::Lerp))
+        {
             let mut row = Vec::new();
             for d in FAR_D {
                 let mut worst: Option<f64> = None;
@@ -483,8 +486,11 @@ fn far_from_the_origin_the_gpu_keeps_its_bound_or_refuses() {
     let ev = p.evaluator();
     let (mut answered, mut refused) = (0, 0);
     for sp in FAR_SPACES {
-        // the spline has no GPU kernel (refused: `spline_is_refused_by_the_gpu_and_drawn_from_the_cpu`)
-        for method in Method::ALL.into_iter().filter(|&m| m != Method::Spline) {
+        // lerp and the spline have no GPU kernel (refused by their method)
+        for method in Method::ALL
+            .into_iter()
+            .filter(|&m| !matches!(m, Method::Spline | Method::Lerp))
+        {
             for d in FAR_D {
                 let ns: &[usize] = match d {
                     4.0 => &FAR_N,
