@@ -754,7 +754,7 @@ fn squad_panels(
                 &[
                     (
                         Metric::Minkowski,
-                        "‖q_i − q_i±1‖ in the Lorentz norm (thesis)",
+                        "‖q_{i+1} − q_i‖ in the Lorentz norm (thesis)",
                     ),
                     (Metric::Euclidean, "Euclidean coordinate norm (comparison)"),
                 ],
@@ -951,7 +951,7 @@ pub fn all() -> Result<Vec<Panel>, FigureError> {
         &[
             (
                 Metric::Minkowski,
-                "‖q_i − q_i±1‖ in the Lorentz norm (thesis)",
+                "‖q_{i+1} − q_i‖ in the Lorentz norm (thesis)",
             ),
             (Metric::Euclidean, "Euclidean coordinate norm (comparison)"),
         ],
