@@ -290,7 +290,9 @@ pub fn scene_for_curve(c: &CurveArgs) -> Result<SceneFile, String> {
     let split = req.space == Space::Split;
     let end = req.keys.len().saturating_sub(1) as f64;
     let mut curve = CurveSpec::new(req);
-    curve.show_inner = Some(squad);
+    // the inner quadrangle points are drawn on the surfaces; beside a model (whose curve is
+    // the trace of an axis) they would only widen the frame round far-off points
+    curve.show_inner = Some(squad && !group);
     // a group curve turns a large airplane at the centre, with its axes reaching the sphere
     // (or hyperboloid) and the traces of their tips; the curve is the trace of the reference
     // axis (z for rotations, the timelike x for split quaternions), drawn in its colour
