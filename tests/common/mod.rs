@@ -37,7 +37,11 @@ pub fn render_with(p: &Mutex<Painter>, toml: &str, size: u32) -> (Vec<u8>, scene
     let mut f = scene::parse(toml).unwrap();
     f.size = Some([size, size]);
     let b = scene::build(&f).unwrap();
-    let px = p.lock().unwrap().paint(&b).unwrap();
+    let px = p
+        .lock()
+        .unwrap_or_else(std::sync::PoisonError::into_inner)
+        .paint(&b)
+        .unwrap();
     (px, b)
 }
 
