@@ -607,6 +607,7 @@ pub fn run_plot(a: &PlotArgs) -> Result<(), String> {
             label: String::new(),
             color: scene::PALETTE[0],
             points: t.into_iter().zip(v).collect(),
+            marks: None,
         }],
         keys: (0..=req.plan.counts().len()).map(|k| k as f64).collect(),
         size: (w, h),

@@ -65,6 +65,7 @@ fn the_velocity_plot_matches_its_golden() {
             points: (0..=40)
                 .map(|i| (i as f64 / 20.0, if i < 20 { 0.5 } else { 0.8 }))
                 .collect(),
+            marks: None,
         }],
         keys: vec![0.0, 1.0, 2.0],
         size: (SIZE, 180),

@@ -226,6 +226,7 @@ fn velocity_series(b: &Built, i: usize, metric: Metric, label: &str, color: Colo
         label: label.into(),
         color,
         points: c.t.iter().copied().zip(v).collect(),
+        marks: None,
     }
 }
 
@@ -282,7 +283,7 @@ fn segment_counts(file: &SceneFile) -> Result<Vec<PointSpec>, FigureError> {
 }
 
 /// Velocity against the sample index of the first curve of each scene: series `(scene,
-/// label, colour)`, with the keys of the last scene marked.
+/// label, colour)`, each series' key samples marked, the last scene's keys as vertical lines.
 fn velocity_index_plot(
     title: &str,
     series: &[(&SceneFile, &str, Color)],
@@ -307,6 +308,9 @@ fn velocity_index_plot(
                 .enumerate()
                 .map(|(k, v)| (k as f64, v))
                 .collect(),
+            // each series marks its own key samples (the grey Fig. 2.6b series of 2.7b at
+            // 64, 128, the reparametrised one where its segments end)
+            marks: Some(keys.clone()),
         });
     }
     Ok(Plot {

@@ -15,6 +15,9 @@ pub struct Series {
     pub label: String,
     pub color: Color,
     pub points: Vec<(f64, f64)>,
+    /// The x of this series' own key samples, marked with a dot; `None`: the samples at the
+    /// plot's `keys`.
+    pub marks: Option<Vec<f64>>,
 }
 
 /// A plot of one or more series against t.
@@ -116,7 +119,13 @@ where
             .points
             .iter()
             .copied()
-            .filter(|(t, _)| plot.keys.iter().any(|k| (k - t).abs() < 1e-9))
+            .filter(|(t, _)| {
+                ser.marks
+                    .as_ref()
+                    .unwrap_or(&plot.keys)
+                    .iter()
+                    .any(|k| (k - t).abs() < 1e-9)
+            })
             .collect();
         chart
             .draw_series(

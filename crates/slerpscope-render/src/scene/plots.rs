@@ -60,6 +60,7 @@ pub(super) fn build(
                 label: c.label.clone().unwrap_or_default(),
                 color: c.color,
                 points: c.t.iter().copied().zip(v).collect(),
+                marks: None,
             }
         })
         .collect();
