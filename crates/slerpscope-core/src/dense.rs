@@ -29,7 +29,7 @@ use crate::slerp::Variant;
 use crate::space::Coords;
 
 pub use crate::dense_squad::{
-    squad_with, DenseSquad, Precision, FAR, KERNEL_DEGREES, MAX_DEPTH, SAMPLE_RANGE_FROM,
+    squad_with, DenseSquad, Precision, FAR, FAR_F64, KERNEL_DEGREES, MAX_DEPTH, SAMPLE_RANGE_FROM,
 };
 
 /// Independent recurrences (vector lanes).

@@ -28,8 +28,8 @@
 //!    `−1/2` at all nodes and check points,
 //!
 //! else it is bisected; a segment that still fails at 64 pieces (or is sampled fewer times than
-//! the fit would cost, or lies farther out than `|q|∞ = 10⁵` on a Minkowski space) is
-//! evaluated exactly, sample by sample ([`Curve::eval_segment`], which also reports an outer
+//! the fit would cost, or lies farther out on a Minkowski space than `|q|∞ = 8` for f64
+//! output or `10⁵` for f32: [`Precision::far`]) is evaluated exactly, sample by sample ([`Curve::eval_segment`], which also reports an outer
 //! slerp that does not exist). So an f64 sample is within about `2τ_fit·s` plus the closed
 //! forms' own rounding of the scalar squad — the bound stated and tested is `1e-13·s` — and an
 //! f32 sample within `τ_fit·s` plus its rounding (`2⁻²⁴|q|∞`): `≤ 2e-7·s`. The samples are not
@@ -77,6 +77,20 @@ impl Precision {
             Precision::F32 => 2e-8,
         }
     }
+
+    /// On a Minkowski space, segments with a node beyond this `|q|∞` are evaluated exactly.
+    ///
+    /// For f64 the nodes' own rounding grows like `ε·|q|²` relative to `|q|`, as the scalar
+    /// squad's does, and the two differ by that much: from `|q|∞ ≈ 8` (distance ≈ 2.8 from
+    /// the origin) it is no longer far below `τ_fit`, and a fit that passed its check points
+    /// was measured 1.05e-13 from the scalar squad between them (keys at distance 4.1). There
+    /// the segment is evaluated exactly. f32 output has room to [`FAR`].
+    pub const fn far(self) -> f64 {
+        match self {
+            Precision::F64 => FAR_F64,
+            Precision::F32 => FAR,
+        }
+    }
 }
 
 /// The degrees of the per-sample kernels (one compiled loop each).
@@ -85,8 +99,12 @@ pub const KERNEL_DEGREES: [usize; 9] = [8, 10, 12, 14, 16, 18, 20, 22, 24];
 /// At most this many bisections (64 pieces) before a segment is evaluated exactly.
 pub const MAX_DEPTH: u32 = 6;
 
-/// On a Minkowski space, segments with a node beyond this `|q|∞` are evaluated exactly.
+/// On a Minkowski space, segments with a node beyond this `|q|∞` are evaluated exactly
+/// (f32 output; for f64 see [`FAR_F64`]).
 pub const FAR: f64 = 1e5;
+
+/// [`FAR`] for f64 output ([`Precision::far`]).
+pub const FAR_F64: f64 = 8.0;
 
 /// One piece `h ∈ [j/2ᴸ, (j+1)/2ᴸ]`: the monomial coefficients in `x = k·alpha − beta`.
 #[derive(Clone, Debug)]
@@ -311,7 +329,7 @@ impl<'a> DenseSquad<'a> {
             scale = scale.min(inf_norm(&v).max(1.0));
             values.push(v);
         }
-        if space.is_minkowski() && far > FAR {
+        if space.is_minkowski() && far > self.precision.far() {
             return None;
         }
         let tol = self.precision.tolerance() * scale;
