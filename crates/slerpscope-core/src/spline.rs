@@ -15,7 +15,9 @@
 //! `ρ_{K−2}/Δ_{K−2}`; those at the inner keys solve the block-tridiagonal system that makes
 //! the angular acceleration `J(r) r̈ + (nonlinear term in ṙ)` continuous at every key,
 //! iterated on the nonlinear term exactly as scipy's `RotationSpline._solve_for_angular_rates`
-//! does (same first guess, same matrices, tolerance `1e-9·(1 + |ω|)`), from N. Rusinkiewicz's
+//! does (same first guess, same matrices; its test `1e-9·(1 + |ω|)` made unit-free as
+//! `1e-9·(W + |ω|)`, `W` the largest rate, and the rates then iterated to the fixed point,
+//! where scipy stops), from N. Rusinkiewicz's
 //! and N. Mayorov's "Smooth attitude interpolation" note that scipy cites. Every identity of
 //! that derivation (`X³ = −σX`, `X²v = B(r,v) r − σ v`) holds in both algebras, so the
 //! formulas carry over with σ in place of |r|². (scipy's series for one coefficient near
@@ -47,14 +49,19 @@ use crate::times::KeyTimes;
 type V3 = [f64; 3];
 type M3 = [[f64; 3]; 3];
 
-/// scipy's tolerance on the change of the rates between iterations: it stops when every
-/// change is below `TOL·(1 + |ω|)` in the key times' unit. This spline asks that in its internal
-/// unit too (the same test where the longest interval is at most 2; stricter, so a few more
-/// iterations than scipy's, where it is longer).
+/// scipy's tolerance on the change of the rates between iterations: scipy stops when every
+/// change is below `TOL·(1 + |ω|)` in the key times' unit. This spline asks
+/// `TOL·(W + |ω|)`, `W` the largest rate component, which does not depend on the unit of time
+/// (a unit-dependent test made the same keys converge in one unit and be refused in another),
+/// and then polishes the rates to the fixed point (see `POLISH`), where scipy stops.
 const TOL: f64 = 1e-9;
-/// scipy stops after 10 iterations whether converged or not; this spline goes on to 64 and
-/// refuses the keys if the rates have not converged by then.
-const MAX_ITER: usize = 64;
+/// scipy stops after 10 iterations whether converged or not; this spline goes on to 512 and
+/// refuses the keys if the rates have not converged by then. (64 was too few: a property
+/// test found split-quaternion keys whose iteration contracts so slowly that it converged
+/// with the key times in one unit and not with them times 3.)
+const MAX_ITER: usize = 512;
+/// At most this many iterations after the test has passed, on to the rounding floor.
+const POLISH: usize = 512;
 
 /// The C² interpolating spline through K ≥ 2 keys at their times (module docs).
 #[derive(Clone, Debug)]
@@ -334,7 +341,7 @@ impl KeySpline {
             }
             rho.push(r);
         }
-        let (rates, rd_end, iterations) = solve_rates(group, &durations, &rho, unit)?;
+        let (rates, rd_end, iterations) = solve_rates(group, &durations, &rho)?;
         let coeffs = (0..m)
             .map(|j| {
                 let dt = durations[j];
@@ -405,7 +412,12 @@ impl KeySpline {
 /// rotation-vector derivatives at their ends.
 type Rates = (Vec<V3>, Vec<V3>, usize);
 
-fn solve_rates(group: Space, dt: &[f64], rho: &[V3], unit: f64) -> Result<Rates> {
+/// The largest component of the rates: the scale of the convergence test.
+fn rate_scale(rates: &[V3]) -> f64 {
+    rates.iter().flatten().fold(0.0f64, |m, v| m.max(v.abs()))
+}
+
+fn solve_rates(group: Space, dt: &[f64], rho: &[V3]) -> Result<Rates> {
     let m = rho.len();
     let first = scale(1.0 / dt[0], rho[0]);
     if m == 1 {
@@ -453,6 +465,7 @@ fn solve_rates(group: Space, dt: &[f64], rho: &[V3], unit: f64) -> Result<Rates>
         })?;
         let mut done = true;
         change = 0.0;
+        let w = rate_scale(&new[..n]);
         for j in 0..n {
             for c in 0..3 {
                 let delta = (new[j][c] - rates[j][c]).abs();
@@ -463,11 +476,9 @@ fn solve_rates(group: Space, dt: &[f64], rho: &[V3], unit: f64) -> Result<Rates>
                     });
                 }
                 change = change.max(delta);
-                // scipy's test in the key times' unit (rates there are these / unit), and the
-                // same test in the internal unit, so that long intervals (whose rates are
-                // small in the key times' unit) converge as well as short ones
-                // (delta is not NaN here)
-                if delta >= TOL * (unit.min(1.0) + new[j][c].abs()) {
+                // scipy's test with its absolute 1 replaced by the largest rate, so that it
+                // does not depend on the unit of time (delta is not NaN here)
+                if delta > TOL * (w + new[j][c].abs()) {
                     done = false;
                 }
             }
@@ -480,7 +491,48 @@ fn solve_rates(group: Space, dt: &[f64], rho: &[V3], unit: f64) -> Result<Rates>
             return Err(Error::SplineRates { iterations, change });
         }
     }
-    let _ = change;
+    // Polish: scipy's test stops within about TOL·ρ/(1−ρ) of the fixed point (ρ the
+    // iteration's contraction), which for slowly contracting keys is far more than TOL and
+    // depends on the unit of time. Iterate on (at most POLISH more times) until the change is
+    // at the rounding floor, 64ε of the largest rate; the rates are then the fixed point to
+    // rounding whatever the unit. If the floor is not reached, the last change must still
+    // pass the test, else the iteration does not settle and the keys are refused.
+    // `iterations` stays the count the test took.
+    let mut passes = true;
+    for _ in 0..POLISH {
+        let b: Vec<V3> = (0..n)
+            .map(|j| {
+                let rd = mat_vec(&a[j], &rates[j]);
+                let nl = nonlinear_term(group, &rho[j], &rd);
+                [0, 1, 2].map(|c| b0[j][c] - nl[c])
+            })
+            .collect();
+        let Some(new) = solve_blocks(&sub, &d, &sup, &b) else {
+            break;
+        };
+        let mut step = 0.0f64;
+        passes = true;
+        let w = rate_scale(&new[..n]);
+        for j in 0..n {
+            for c in 0..3 {
+                let delta = (new[j][c] - rates[j][c]).abs();
+                step = step.max(delta);
+                passes &= delta <= TOL * (w + new[j][c].abs());
+            }
+        }
+        if !step.is_finite() {
+            passes = false;
+            break;
+        }
+        change = step;
+        rates[..n].copy_from_slice(&new[..n]);
+        if step <= 64.0 * f64::EPSILON * w {
+            break;
+        }
+    }
+    if !passes {
+        return Err(Error::SplineRates { iterations, change });
+    }
     let rd_end: Vec<V3> = (0..m).map(|j| mat_vec(&a[j], &rates[j])).collect();
     let mut starts = vec![first];
     starts.extend_from_slice(&rates[..m - 1]);
