@@ -16,8 +16,8 @@
 //! the angular acceleration `J(r) r̈ + (nonlinear term in ṙ)` continuous at every key,
 //! iterated on the nonlinear term exactly as scipy's `RotationSpline._solve_for_angular_rates`
 //! does (same first guess, same matrices; its test `1e-9·(1 + |ω|)` made unit-free as
-//! `1e-9·(W + |ω|)`, `W` the largest rate, and the rates then iterated to the fixed point,
-//! where scipy stops), from N. Rusinkiewicz's
+//! `1e-9·(W + |ω|)`, `W` the largest rate, and the rates then iterated on until they have
+//! settled to `1e-12·W`, damped by half where scipy's iteration circles instead), from N. Rusinkiewicz's
 //! and N. Mayorov's "Smooth attitude interpolation" note that scipy cites. Every identity of
 //! that derivation (`X³ = −σX`, `X²v = B(r,v) r − σ v`) holds in both algebras, so the
 //! formulas carry over with σ in place of |r|². (scipy's series for one coefficient near
@@ -50,18 +50,19 @@ type V3 = [f64; 3];
 type M3 = [[f64; 3]; 3];
 
 /// scipy's tolerance on the change of the rates between iterations: scipy stops when every
-/// change is below `TOL·(1 + |ω|)` in the key times' unit. This spline asks
-/// `TOL·(W + |ω|)`, `W` the largest rate component, which does not depend on the unit of time
-/// (a unit-dependent test made the same keys converge in one unit and be refused in another),
-/// and then polishes the rates to the fixed point (see `POLISH`), where scipy stops.
+/// change is below `TOL·(1 + |ω|)` in the key times' unit. Here `TOL·(W + |ω|)`, `W` the
+/// largest rate component, which does not depend on the unit of time; the step at which it
+/// first passes is reported as the iteration count.
 const TOL: f64 = 1e-9;
-/// scipy stops after 10 iterations whether converged or not; this spline goes on to 512 and
-/// refuses the keys if the rates have not converged by then. (64 was too few: a property
-/// test found split-quaternion keys whose iteration contracts so slowly that it converged
-/// with the key times in one unit and not with them times 3.)
+/// The iteration goes on until its change is below `SETTLED·W`: scipy's test can pass while
+/// the rates still circle at ~1e-6 of themselves (property tests found keys on H₀² and S₁²
+/// where they do), so a spline is accepted only once its rates have settled three orders
+/// beyond it.
+const SETTLED: f64 = 1e-12;
+/// scipy stops after 10 iterations whether converged or not; this spline goes on to 512, then
+/// tries the iteration damped by half for twice as long, and refuses the keys if the rates have
+/// not settled by then.
 const MAX_ITER: usize = 512;
-/// At most this many iterations after the test has passed, on to the rounding floor.
-const POLISH: usize = 512;
 
 /// The C² interpolating spline through K ≥ 2 keys at their times (module docs).
 #[derive(Clone, Debug)]
@@ -447,11 +448,10 @@ fn solve_rates(group: Space, dt: &[f64], rho: &[V3]) -> Result<Rates> {
     let l = mat_vec(&a[m - 1], &last);
     b0[n - 1] = [0, 1, 2].map(|c| b0[n - 1][c] - 2.0 / dt[m - 1] * l[c]);
     // rates[j] is ω_{j+1}: the inner keys, then the last key.
-    let mut rates: Vec<V3> = (0..m).map(|j| scale(1.0 / dt[j], rho[j])).collect();
-    let mut iterations = 0;
-    let mut change = f64::INFINITY;
-    while iterations < MAX_ITER {
-        iterations += 1;
+    let initial: Vec<V3> = (0..m).map(|j| scale(1.0 / dt[j], rho[j])).collect();
+    // one step of scipy's iteration: the inner rates that solve the linear system with the
+    // nonlinear term taken at `rates`
+    let step = |rates: &[V3]| -> Option<Vec<V3>> {
         let b: Vec<V3> = (0..n)
             .map(|j| {
                 let rd = mat_vec(&a[j], &rates[j]);
@@ -459,80 +459,49 @@ fn solve_rates(group: Space, dt: &[f64], rho: &[V3]) -> Result<Rates> {
                 [0, 1, 2].map(|c| b0[j][c] - nl[c])
             })
             .collect();
-        let new = solve_blocks(&sub, &d, &sup, &b).ok_or(Error::SplineRates {
-            iterations,
-            change: f64::NAN,
-        })?;
-        let mut done = true;
-        change = 0.0;
-        let w = rate_scale(&new[..n]);
-        for j in 0..n {
-            for c in 0..3 {
-                let delta = (new[j][c] - rates[j][c]).abs();
-                if delta.is_nan() {
-                    return Err(Error::SplineRates {
-                        iterations,
-                        change: f64::NAN,
-                    });
-                }
-                change = change.max(delta);
-                // scipy's test with its absolute 1 replaced by the largest rate, so that it
-                // does not depend on the unit of time (delta is not NaN here)
-                if delta > TOL * (w + new[j][c].abs()) {
-                    done = false;
+        solve_blocks(&sub, &d, &sup, &b)
+    };
+    // The iteration, damped by `beta` (1: scipy's), run until its residual is at the settled
+    // level SETTLED·W (W the largest rate, so the test does not depend on the unit of time),
+    // three orders beyond scipy's tolerance: the rates are then the fixed point whatever the
+    // unit. Returns the rates and the step at which scipy's test (with W for its absolute 1)
+    // first passed, or the steps taken and the last residual.
+    let run = |beta: f64, max: usize| -> std::result::Result<(Vec<V3>, usize), (usize, f64)> {
+        let mut rates = initial.clone();
+        let mut passed = None;
+        let mut residual = f64::NAN;
+        for it in 1..=max {
+            let new = step(&rates).ok_or((it, f64::NAN))?;
+            let w = rate_scale(&new[..n]);
+            residual = 0.0;
+            let mut passes = true;
+            for j in 0..n {
+                for c in 0..3 {
+                    let delta = (new[j][c] - rates[j][c]).abs();
+                    if !delta.is_finite() {
+                        return Err((it, f64::NAN));
+                    }
+                    residual = residual.max(delta);
+                    passes &= delta <= TOL * (w + new[j][c].abs());
+                    rates[j][c] += beta * (new[j][c] - rates[j][c]);
                 }
             }
-            rates[j] = new[j];
-        }
-        if done {
-            break;
-        }
-        if iterations == MAX_ITER {
-            return Err(Error::SplineRates { iterations, change });
-        }
-    }
-    // Polish: scipy's test stops within about TOL·ρ/(1−ρ) of the fixed point (ρ the
-    // iteration's contraction), which for slowly contracting keys is far more than TOL and
-    // depends on the unit of time. Iterate on (at most POLISH more times) until the change is
-    // at the rounding floor, 64ε of the largest rate; the rates are then the fixed point to
-    // rounding whatever the unit. If the floor is not reached, the last change must still
-    // pass the test, else the iteration does not settle and the keys are refused.
-    // `iterations` stays the count the test took.
-    let mut passes = true;
-    for _ in 0..POLISH {
-        let b: Vec<V3> = (0..n)
-            .map(|j| {
-                let rd = mat_vec(&a[j], &rates[j]);
-                let nl = nonlinear_term(group, &rho[j], &rd);
-                [0, 1, 2].map(|c| b0[j][c] - nl[c])
-            })
-            .collect();
-        let Some(new) = solve_blocks(&sub, &d, &sup, &b) else {
-            break;
-        };
-        let mut step = 0.0f64;
-        passes = true;
-        let w = rate_scale(&new[..n]);
-        for j in 0..n {
-            for c in 0..3 {
-                let delta = (new[j][c] - rates[j][c]).abs();
-                step = step.max(delta);
-                passes &= delta <= TOL * (w + new[j][c].abs());
+            if passes && passed.is_none() {
+                passed = Some(it);
+            }
+            if residual <= SETTLED * w {
+                return Ok((rates, passed.unwrap_or(it)));
             }
         }
-        if !step.is_finite() {
-            passes = false;
-            break;
-        }
-        change = step;
-        rates[..n].copy_from_slice(&new[..n]);
-        if step <= 64.0 * f64::EPSILON * w {
-            break;
-        }
-    }
-    if !passes {
-        return Err(Error::SplineRates { iterations, change });
-    }
+        Err((max, residual))
+    };
+    // scipy's iteration first; where it does not settle (it can circle at ~1e-6 of the rates,
+    // passing scipy's test now and then), the same iteration damped by half
+    let (rates, iterations) = match run(1.0, MAX_ITER) {
+        Ok(r) => r,
+        Err(_) => run(0.5, 2 * MAX_ITER)
+            .map_err(|(iterations, change)| Error::SplineRates { iterations, change })?,
+    };
     let rd_end: Vec<V3> = (0..m).map(|j| mat_vec(&a[j], &rates[j])).collect();
     let mut starts = vec![first];
     starts.extend_from_slice(&rates[..m - 1]);

@@ -67,7 +67,7 @@ fn spline_and_slerp_agree_with_scipy_to_1e_9() {
             build_curve_timed(Method::Slerp, &keys, Variant::default(), Some(&times)).unwrap();
         let any =
             build_curve_timed(Method::Spline, &keys, Variant::default(), Some(&times)).unwrap();
-        // The same iteration as scipy's, with a unit-free stopping test and polished to the
+        // The same iteration as scipy's, with a unit-free stopping test and run on to the
         // fixed point: the step counts differ, so only the values are compared (scipy's count
         // is kept in the reference file).
         let _ = c.iterations;
@@ -97,7 +97,7 @@ fn spline_and_slerp_agree_with_scipy_to_1e_9() {
         eprintln!("{}: worst slerp/spline/rate/acc {worst:?}", c.name);
         assert!(worst[0] <= 1e-12, "{}: slerp {worst:?}", c.name);
         // scipy stops once the rates change by less than 1e-9·(1 + |ω|); this spline goes on
-        // to the fixed point (it polishes the rates while their change shrinks), so the two
+        // to the fixed point (until the rates have settled three orders beyond), so the two
         // agree to scipy's own convergence error: 1e-9 (measured: at most 4.3e-10).
         let bound = 1e-9;
         assert!(worst[1] <= bound, "{}: spline {worst:?}", c.name);
