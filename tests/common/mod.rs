@@ -4,7 +4,7 @@
 
 use slerpscope::render::{scene, Api, Gpu, Painter};
 use std::path::{Path, PathBuf};
-use std::sync::{Mutex, OnceLock};
+use std::sync::{Mutex, MutexGuard, OnceLock, PoisonError};
 
 /// One painter per backend for the whole test binary (lavapipe is happiest with few devices),
 /// or why there is none (the message of [`Gpu::new`], which says what to install).
@@ -32,16 +32,18 @@ pub fn default_painter() -> &'static Mutex<Painter> {
         .unwrap_or_else(|| panic!("{}", slerpscope::render::gpu::NO_ADAPTER))
 }
 
+/// A painter's lock, also after another test panicked holding it (a panic in one test must
+/// not fail every test after it).
+pub fn lock(p: &Mutex<Painter>) -> MutexGuard<'_, Painter> {
+    p.lock().unwrap_or_else(PoisonError::into_inner)
+}
+
 /// Renders scene TOML at `size`² with a painter.
 pub fn render_with(p: &Mutex<Painter>, toml: &str, size: u32) -> (Vec<u8>, scene::Built) {
     let mut f = scene::parse(toml).unwrap();
     f.size = Some([size, size]);
     let b = scene::build(&f).unwrap();
-    let px = p
-        .lock()
-        .unwrap_or_else(std::sync::PoisonError::into_inner)
-        .paint(&b)
-        .unwrap();
+    let px = lock(p).paint(&b).unwrap();
     (px, b)
 }
 

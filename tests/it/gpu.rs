@@ -245,9 +245,7 @@ fn rel_err(a: &[f32; 4], b: &[f64; 4]) -> f64 {
 
 #[test]
 fn gpu_agrees_with_the_cpu_in_every_space_method_and_regime() {
-    let p = common::default_painter()
-        .lock()
-        .unwrap_or_else(std::sync::PoisonError::into_inner);
+    let p = common::lock(common::default_painter());
     let ev = p.evaluator();
     let mut report = Vec::new();
     for (name, space, method, keys, n) in cases() {
@@ -288,9 +286,7 @@ fn gpu_agrees_with_the_cpu_in_every_space_method_and_regime() {
 
 #[test]
 fn many_curves_in_one_dispatch() {
-    let p = common::default_painter()
-        .lock()
-        .unwrap_or_else(std::sync::PoisonError::into_inner);
+    let p = common::lock(common::default_painter());
     let ev = p.evaluator();
     let all = cases();
     let mut built = Vec::new();
@@ -449,9 +445,7 @@ const FAR_N: [usize; 6] = [3, 33, 333, 3_333, 33_333, 333_333];
 #[test]
 #[ignore = "a measurement (about a minute): prints the table"]
 fn far_table() {
-    let p = common::default_painter()
-        .lock()
-        .unwrap_or_else(std::sync::PoisonError::into_inner);
+    let p = common::lock(common::default_painter());
     let ev = p.evaluator();
     println!(
         "| space | method | {} |",
@@ -488,9 +482,7 @@ fn far_table() {
 #[test]
 fn far_from_the_origin_the_gpu_keeps_its_bound_or_refuses() {
     assert_eq!(GPU_BOUND, BOUND);
-    let p = common::default_painter()
-        .lock()
-        .unwrap_or_else(std::sync::PoisonError::into_inner);
+    let p = common::lock(common::default_painter());
     let ev = p.evaluator();
     let (mut answered, mut refused) = (0, 0);
     for sp in FAR_SPACES {
@@ -539,9 +531,7 @@ fn far_from_the_origin_the_gpu_keeps_its_bound_or_refuses() {
 /// The refusals name what is too far or too close to antipodal, with the numbers.
 #[test]
 fn the_refusals_say_why() {
-    let p = common::default_painter()
-        .lock()
-        .unwrap_or_else(std::sync::PoisonError::into_inner);
+    let p = common::lock(common::default_painter());
     let ev = p.evaluator();
     let far =
         |name: &str, space, method, d| match far_case(ev, &p.gpu, (name, space), method, d, 33) {
@@ -574,9 +564,7 @@ fn the_refusals_say_why() {
 /// squad (its inner points carry the times) and agrees with the CPU.
 #[test]
 fn spline_is_refused_by_the_gpu_and_drawn_from_the_cpu() {
-    let p = common::default_painter()
-        .lock()
-        .unwrap_or_else(std::sync::PoisonError::into_inner);
+    let p = common::lock(common::default_painter());
     let ev = p.evaluator();
     let keys = [
         vec![1.0, 0.0, 0.0],

@@ -239,11 +239,7 @@ fn every_figure_panel_fills_its_frame() {
         let mut s = (**s).clone();
         s.size = Some([384, 384]);
         let b = slerpscope::render::scene::build(&s).unwrap();
-        let px = p
-            .lock()
-            .unwrap_or_else(std::sync::PoisonError::into_inner)
-            .paint(&b)
-            .unwrap();
+        let px = crate::common::lock(p).paint(&b).unwrap();
         let (fw, fh) = fill_fraction(&px, 384, 384, [255; 3], subject_band(&b));
         if fw < 0.6 || fh < 0.6 {
             thin.push(format!("{}: {fw:.2} × {fh:.2}", panel.id));
