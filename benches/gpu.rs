@@ -12,6 +12,48 @@ use slerpscope::sample_chunked;
 use slerpscope::{build_curve, Method, Point, SamplePlan, Space, Variant};
 use std::time::Duration;
 
+/// The rows `cpu-f64/NAME` and `gpu-f32-readback/NAME` of a batch of curves, the same samples
+/// on both.
+fn batch(
+    g: &mut criterion::BenchmarkGroup<'_, criterion::measurement::WallTime>,
+    gpu: &slerpscope::render::Gpu,
+    ev: &Evaluator,
+    name: &str,
+    curves: &[(slerpscope::AnyCurve, SamplePlan)],
+) {
+    let total: usize = curves.iter().map(|(_, p)| p.total()).sum();
+    g.throughput(Throughput::Elements(total as u64));
+    g.bench_function(format!("cpu-f64/{name}"), |b| {
+        b.iter(|| {
+            curves
+                .iter()
+                .map(|(c, p)| {
+                    let mut n = 0;
+                    sample_chunked(c, p, 1 << 16, |_, x| {
+                        n += x.len();
+                        Ok(())
+                    })
+                    .unwrap();
+                    n
+                })
+                .sum::<usize>()
+        })
+    });
+    let ecs: Vec<EvalCurve> = curves
+        .iter()
+        .map(|(c, p)| EvalCurve {
+            curve: c,
+            plan: p,
+            reference: glam::DVec3::Z,
+            stereographic: false,
+            color: [1.0; 4],
+        })
+        .collect();
+    g.bench_function(format!("gpu-f32-readback/{name}"), |b| {
+        b.iter(|| ev.coords(gpu, &ecs).unwrap().len())
+    });
+}
+
 fn bench(c: &mut Criterion) {
     let gpu = slerpscope::env::gpu().unwrap();
     eprintln!("adapter: {}", gpu.describe());
@@ -92,37 +134,7 @@ fn bench(c: &mut Criterion) {
             )
         })
         .collect();
-    let total: usize = squads.iter().map(|(_, p)| p.total()).sum();
-    g.throughput(Throughput::Elements(total as u64));
-    g.bench_function("cpu-f64/1000-squads", |b| {
-        b.iter(|| {
-            squads
-                .iter()
-                .map(|(c, p)| {
-                    let mut n = 0;
-                    sample_chunked(c, p, 1 << 16, |_, x| {
-                        n += x.len();
-                        Ok(())
-                    })
-                    .unwrap();
-                    n
-                })
-                .sum::<usize>()
-        })
-    });
-    let ecs: Vec<EvalCurve> = squads
-        .iter()
-        .map(|(c, p)| EvalCurve {
-            curve: c,
-            plan: p,
-            reference: glam::DVec3::Z,
-            stereographic: false,
-            color: [1.0; 4],
-        })
-        .collect();
-    g.bench_function("gpu-f32-readback/1000-squads", |b| {
-        b.iter(|| ev.coords(&gpu, &ecs).unwrap().len())
-    });
+    batch(&mut g, &gpu, &ev, "1000-squads", &squads);
     // 1000 MSquad curves on H₀² of 4 keys at distance up to 1 (the outer slerp from the
     // blocks' Gram matrices) and 250 samples per segment
     let msquads: Vec<_> = (0..1000)
@@ -146,37 +158,7 @@ fn bench(c: &mut Criterion) {
             )
         })
         .collect();
-    let total: usize = msquads.iter().map(|(_, p)| p.total()).sum();
-    g.throughput(Throughput::Elements(total as u64));
-    g.bench_function("cpu-f64/1000-msquads-h2", |b| {
-        b.iter(|| {
-            msquads
-                .iter()
-                .map(|(c, p)| {
-                    let mut n = 0;
-                    sample_chunked(c, p, 1 << 16, |_, x| {
-                        n += x.len();
-                        Ok(())
-                    })
-                    .unwrap();
-                    n
-                })
-                .sum::<usize>()
-        })
-    });
-    let mecs: Vec<EvalCurve> = msquads
-        .iter()
-        .map(|(c, p)| EvalCurve {
-            curve: c,
-            plan: p,
-            reference: glam::DVec3::Z,
-            stereographic: false,
-            color: [1.0; 4],
-        })
-        .collect();
-    g.bench_function("gpu-f32-readback/1000-msquads-h2", |b| {
-        b.iter(|| ev.coords(&gpu, &mecs).unwrap().len())
-    });
+    batch(&mut g, &gpu, &ev, "1000-msquads-h2", &msquads);
     g.finish();
 }
 
