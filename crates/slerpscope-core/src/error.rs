@@ -120,6 +120,10 @@ pub enum Error {
     /// The interpolating spline's angular rates did not converge (see [`crate::KeySpline`]).
     #[error("the spline's rates at the keys did not converge in f64 after {iterations} iteration{} (last change {}): the key times' intervals are too uneven, or the keys turn too far for them", if *.iterations == 1 { "" } else { "s" }, fmt_num(*.change))]
     SplineRates { iterations: usize, change: f64 },
+    /// The interpolating spline's rates are determined by f64 only to `error` of the largest
+    /// rate, worse than `bound` (see [`crate::KeySpline`]).
+    #[error("the spline's rates at the keys are ill-conditioned: f64 determines them only to {} of the largest rate (at most {} is accepted): the keys are too far from the origin, or turn too fast, for their intervals", fmt_num(*.error), fmt_num(*.bound))]
+    SplineConditioning { error: f64, bound: f64 },
     /// Keys `first` and `second` whose chord `(1−h)p + hq` leaves the region of `space` or
     /// comes within [`crate::LERP_TOLERANCE`] of its edge (see [`crate::Lerp`]): `form` is
     /// `⟨p,q⟩`, the chord's smallest form is `κ(κ + ⟨p,q⟩)/2`.

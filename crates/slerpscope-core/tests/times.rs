@@ -396,7 +396,7 @@ proptest! {
                 Ok(c) => c,
                 Err(e) => {
                     prop_assert!(
-                        matches!(e, Error::KeyPair { .. } | Error::InnerPoint { .. } | Error::InnerPair { .. } | Error::SplineRates { .. }),
+                        matches!(e, Error::KeyPair { .. } | Error::InnerPoint { .. } | Error::InnerPair { .. } | Error::SplineRates { .. } | Error::SplineConditioning { .. }),
                         "{space} {m}: {e}"
                     );
                     continue;
@@ -422,12 +422,15 @@ proptest! {
         }
     }
 
-    /// The spline does not depend on the unit of time: times scaled by 2^k (up to 2^±40) or
-    /// by 3 give the same points within 1e-6·max(1, |p|) (the construction is scaled
-    /// exactly; only the stopping test of the rates' iteration, a last change below
-    /// `1e-9·(1 + |ω|)`, sees the unit — and the error left after the last step is that
-    /// change times up to ρ/(1−ρ) for the iteration's contraction ρ, which nearly 1 for fast
-    /// keys gives a few hundred).
+    /// The spline does not depend on the unit of time: keys splined in one unit are splined
+    /// in every other (2^k up to 2^±40, and 3), and give the same points within
+    /// `(1e-10 + (e₁ + e₂)(1 + θ))·max(1, |p|)`: `eᵢ` the two splines' estimated relative
+    /// errors of their rates (`rate_error`, at most 1e-9), θ the largest turn of a segment at
+    /// its key rates (a rate error δω moves `r(s)` by up to about `δω·Δ` through the cubic's
+    /// Hermite basis, and the point by as much times its size), 1e-10 the evaluation's own
+    /// rounding at these sizes (observed up to 6e-12). Every quantity of the construction
+    /// scales with the unit and the decision to refuse is taken on the unit-free estimate,
+    /// so only rounding differs between units.
     #[test]
     fn the_spline_does_not_depend_on_the_unit_of_time(
         space in spaces(),
@@ -446,13 +449,19 @@ proptest! {
         let Ok(base) = base else { return Ok(()) };
         let two = KeySpline::new(&pts, Some(KeyTimes::new(t.iter().map(|x| x * 2f64.powi(k)).collect()).unwrap())).unwrap();
         let three = KeySpline::new(&pts, Some(KeyTimes::new(t.iter().map(|x| x * 3.0).collect()).unwrap())).unwrap();
+        // the largest turn of a segment at its key rates, unit-free
+        let turn = (0..pts.len() - 1).map(|i| {
+            let w = base.rates(i, 0.0)[0].iter().chain(&base.rates(i, 1.0)[0]).fold(0.0f64, |m, v| m.max(v.abs()));
+            w * (t[i + 1] - t[i])
+        }).fold(0.0f64, f64::max);
+        let rel = (base.rate_error() + three.rate_error()) * (1.0 + turn);
         for i in 0..pts.len() - 1 {
             for j in 0..=10 {
                 let h = j as f64 / 10.0;
                 let (Ok(a), Ok(b), Ok(c)) = (base.eval_segment(i, h), two.eval_segment(i, h), three.eval_segment(i, h)) else { continue };
                 let big = a.iter().fold(1.0f64, |m, v| m.max(v.abs()));
-                prop_assert!(sup([0, 1, 2, 3].map(|j| a[j] - b[j])) <= 1e-6 * big, "{space} 2^{k}: {a:?} {b:?}");
-                prop_assert!(sup([0, 1, 2, 3].map(|j| a[j] - c[j])) <= 1e-6 * big, "{space} ×3: {a:?} {c:?}");
+                prop_assert!(sup([0, 1, 2, 3].map(|j| a[j] - b[j])) <= (1e-10 + rel) * big, "{space} 2^{k}: {a:?} {b:?}");
+                prop_assert!(sup([0, 1, 2, 3].map(|j| a[j] - c[j])) <= (1e-10 + rel) * big, "{space} ×3: {a:?} {c:?}");
             }
         }
     }
@@ -485,6 +494,48 @@ fn near_antipodal_neighbours_and_tiny_steps_are_splined() {
             }
             let (jump, bound) = c2_jump(&sp, &[0.0, 0.7, 1.0, 2.5], i.max(1));
             assert!(jump <= bound, "{angle}: {jump:e} > {bound:e}");
+        }
+    }
+}
+
+/// Fast keys near the light cone on S₁² (a rotation vector of Euclidean size 130 whose
+/// Lorentzian square is 9.2): the rates' system is so ill-conditioned there that f64
+/// determines them only to ~1e-6 of themselves (the estimate is a bound; two units of time
+/// were seen to differ by 2.5e-9 in the rates and 1e-7 in the points), and the spline is
+/// refused with that estimate, in every unit of time, rather than drawn.
+#[test]
+fn ill_conditioned_rates_are_refused_with_their_error() {
+    let raw: [[f64; 2]; 3] = [
+        [
+            0.09975460267943267 + 0.9503694230513561,
+            0.39654438161192473,
+        ],
+        [0.9695732384115449 + 0.1478684711023906, 0.05224360060365752],
+        [-0.7739578556864138, -0.40646187110988535],
+    ];
+    let keys: Vec<Vec<f64>> = raw
+        .iter()
+        .map(|&[a, b]| {
+            let (x, al) = (1.5 * a, 3.2 * b);
+            let r = (1.0 + x * x).sqrt();
+            vec![x, r * al.cos(), r * al.sin()]
+        })
+        .collect();
+    let pts = Point::parse_keys(Space::Lorentzian, &keys, true).unwrap();
+    let t0 = (-0.9415952065977082f64).exp();
+    let t = [0.0, t0, t0 + (-0.016514347939210756f64).exp()];
+    for unit in [1.0, 3.0, 1e-6] {
+        let times = KeyTimes::new(t.iter().map(|x| x * unit).collect()).unwrap();
+        match KeySpline::new(&pts, Some(times)) {
+            Err(e @ Error::SplineConditioning { error, bound }) => {
+                assert!(error > 1e-7 && error < 1e-5 && bound == 1e-9, "{e}");
+                let text = e.to_string();
+                assert!(
+                    text.contains("ill-conditioned") && text.contains("at most 1e-9"),
+                    "{text}"
+                );
+            }
+            other => panic!("{unit}: {other:?}"),
         }
     }
 }
