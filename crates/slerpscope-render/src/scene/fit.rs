@@ -59,6 +59,32 @@ fn fit_window(
     let f = -dir;
     let right = f.cross(up).normalize_or(f.any_orthonormal_vector());
     let upv = right.cross(f);
+    // Only hull points can bound the view: a point's screen x is a/((d − c)·tan_x) with
+    // a = v·right, c = v·dir, the slope from (d, 0) to (c, a), and both extreme slopes from a
+    // point beyond every c touch the convex hull of the (c, a); likewise y with (c, b). The
+    // target moves across the view only, which translates these sets and keeps their hulls.
+    let hull_points: Vec<DVec3> = {
+        let v: Vec<(f64, f64, f64)> = points
+            .iter()
+            .map(|p| {
+                let v = *p - target;
+                (v.dot(dir), v.dot(right), v.dot(upv))
+            })
+            .collect();
+        let mut keep = vec![false; points.len()];
+        for i in hull_2d(&v.iter().map(|&(c, a, _)| (c, a)).collect::<Vec<_>>()) {
+            keep[i] = true;
+        }
+        for i in hull_2d(&v.iter().map(|&(c, _, b)| (c, b)).collect::<Vec<_>>()) {
+            keep[i] = true;
+        }
+        points
+            .iter()
+            .zip(keep)
+            .filter_map(|(p, k)| k.then_some(*p))
+            .collect()
+    };
+    let points = &hull_points[..];
     let (ww, wh) = (win[1] - win[0], win[3] - win[2]);
     let (wx, wy) = (0.5 * (win[0] + win[1]), 0.5 * (win[2] + win[3]));
     // the screen bounds [x0, x1, y0, y1] from distance d, or None with a point behind the eye
@@ -119,6 +145,39 @@ fn fit_window(
         t += right * ((cx - wx) * d * tx) + upv * ((cy - wy) * d * ty);
     }
     Some((t, d))
+}
+
+/// The indices of the vertices of the convex hull of `p` (Andrew's monotone chain; collinear
+/// points on an edge left out, duplicates once).
+fn hull_2d(p: &[(f64, f64)]) -> Vec<usize> {
+    let mut idx: Vec<usize> = (0..p.len()).collect();
+    idx.sort_by(|&i, &j| p[i].0.total_cmp(&p[j].0).then(p[i].1.total_cmp(&p[j].1)));
+    idx.dedup_by(|a, b| p[*a] == p[*b]);
+    if idx.len() < 3 {
+        return idx;
+    }
+    let cross = |o: usize, a: usize, b: usize| {
+        (p[a].0 - p[o].0) * (p[b].1 - p[o].1) - (p[a].1 - p[o].1) * (p[b].0 - p[o].0)
+    };
+    let mut hull: Vec<usize> = Vec::with_capacity(2 * idx.len());
+    for pass in 0..2 {
+        let start = hull.len();
+        let order: Box<dyn Iterator<Item = &usize>> = if pass == 0 {
+            Box::new(idx.iter())
+        } else {
+            Box::new(idx.iter().rev())
+        };
+        for &i in order {
+            while hull.len() >= start + 2
+                && cross(hull[hull.len() - 2], hull[hull.len() - 1], i) <= 0.0
+            {
+                hull.pop();
+            }
+            hull.push(i);
+        }
+        hull.pop();
+    }
+    hull
 }
 
 /// The camera of a scene: the file's `spec`, with what it leaves out fitted to `list`. A
@@ -263,4 +322,37 @@ pub(super) fn camera_for(
         }
     }
     Ok(cam)
+}
+
+#[cfg(test)]
+mod tests {
+    use super::hull_2d;
+
+    /// The hull keeps every point that bounds a view: for points beyond every `c`, the
+    /// largest and smallest `a/(d − c)` over the hull's vertices are those over all points
+    /// (bit for bit: the same products), on a cloud with duplicates and collinear runs.
+    #[test]
+    fn the_hull_keeps_the_extreme_slopes() {
+        let mut s = 0x2545_f491_4f6c_dd1du64;
+        let mut rnd = || {
+            s ^= s << 13;
+            s ^= s >> 7;
+            s ^= s << 17;
+            (s >> 11) as f64 / (1u64 << 53) as f64 * 2.0 - 1.0
+        };
+        let mut p: Vec<(f64, f64)> = (0..5000).map(|_| (rnd(), rnd() * 3.0)).collect();
+        p.extend((0..50).map(|i| (0.25, i as f64 * 0.01)));
+        p.extend_from_slice(&p[..100].to_vec());
+        let hull = hull_2d(&p);
+        assert!(hull.len() < 200, "{}", hull.len());
+        for d in [1.0 + 1e-9, 1.01, 1.5, 3.0, 40.0] {
+            let slope = |&(c, a): &(f64, f64)| a / (d - c);
+            let all = p.iter().map(slope);
+            let some = hull.iter().map(|&i| slope(&p[i]));
+            let max = |it: &mut dyn Iterator<Item = f64>| it.fold(f64::NEG_INFINITY, f64::max);
+            let min = |it: &mut dyn Iterator<Item = f64>| it.fold(f64::INFINITY, f64::min);
+            assert_eq!(max(&mut all.clone()), max(&mut some.clone()), "{d}");
+            assert_eq!(min(&mut all.clone()), min(&mut some.clone()), "{d}");
+        }
+    }
 }
