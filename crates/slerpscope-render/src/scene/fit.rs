@@ -342,7 +342,8 @@ mod tests {
         };
         let mut p: Vec<(f64, f64)> = (0..5000).map(|_| (rnd(), rnd() * 3.0)).collect();
         p.extend((0..50).map(|i| (0.25, i as f64 * 0.01)));
-        p.extend_from_slice(&p[..100].to_vec());
+        let dup: Vec<(f64, f64)> = p[..100].to_vec();
+        p.extend(dup);
         let hull = hull_2d(&p);
         assert!(hull.len() < 200, "{}", hull.len());
         for d in [1.0 + 1e-9, 1.01, 1.5, 3.0, 40.0] {
