@@ -2,13 +2,15 @@
 //! these as values.
 //!
 //! - `SLERPSCOPE_GPU=vulkan|gl|auto` picks the graphics API ([`gpu_api`]);
-//! - `SLERPSCOPE_MSAA=1` turns multisampling off ([`gpu`]);
+//! - `SLERPSCOPE_AA=msaa|fxaa|off` picks the anti-aliasing of pictures ([`antialias`]; the
+//!   default is the device's: MSAA on a hardware GPU, FXAA on a software rasteriser);
+//!   `SLERPSCOPE_MSAA=1`, the older switch, means `off`;
 //! - `XDG_RUNTIME_DIR` is given a private directory when it has none ([`ensure_runtime_dir`]);
 //! - `SLERPSCOPE_ISA=baseline|avx2|avx512` caps the instruction set of the dense kernels
 //!   ([`apply_isa_cap`]).
 
 #[cfg(feature = "render")]
-use crate::render::gpu::{Api, Gpu, GpuError};
+use crate::render::gpu::{Antialias, Api, Gpu, GpuError};
 
 /// `SLERPSCOPE_ISA`, if set, caps the dense kernels' instruction set for this process
 /// ([`crate::dense::Isa::set_cap`]). Call once, at start-up.
@@ -40,6 +42,9 @@ pub enum EnvError {
     /// variable that picks GL.
     #[error("{0}, or use SLERPSCOPE_GPU=gl")]
     NoVulkan(#[source] GpuError),
+    /// `SLERPSCOPE_AA` names no anti-aliasing.
+    #[error("SLERPSCOPE_AA: {0}")]
+    Antialias(String),
     /// Any other failure to open the GPU.
     #[error(transparent)]
     Gpu(#[from] GpuError),
@@ -66,7 +71,23 @@ pub fn gpu_api() -> Result<Api, EnvError> {
 }
 
 #[cfg(feature = "render")]
-/// A [`Gpu`] as the environment asks for it (API and multisampling).
+/// The anti-aliasing `SLERPSCOPE_AA` names (`SLERPSCOPE_MSAA=1`: [`Antialias::Off`]), or
+/// `None` for the device's default.
+///
+/// # Errors
+/// [`EnvError::Antialias`]: a value that names none.
+pub fn antialias() -> Result<Option<Antialias>, EnvError> {
+    match std::env::var("SLERPSCOPE_AA") {
+        Ok(v) => Antialias::parse(&v).map(Some).map_err(EnvError::Antialias),
+        Err(_) if std::env::var("SLERPSCOPE_MSAA").as_deref() == Ok("1") => {
+            Ok(Some(Antialias::Off))
+        }
+        Err(_) => Ok(None),
+    }
+}
+
+#[cfg(feature = "render")]
+/// A [`Gpu`] as the environment asks for it (API and anti-aliasing).
 ///
 /// # Errors
 /// As [`gpu_api`] and [`Gpu::request`]; without Vulkan ([`EnvError::NoVulkan`]) the message
@@ -76,7 +97,9 @@ pub fn gpu() -> Result<Gpu, EnvError> {
         GpuError::NoVulkan { .. } => EnvError::NoVulkan(e),
         e => EnvError::Gpu(e),
     })?;
-    g.msaa = std::env::var("SLERPSCOPE_MSAA").as_deref() != Ok("1");
+    if let Some(aa) = antialias()? {
+        g.antialias = aa;
+    }
     Ok(g)
 }
 

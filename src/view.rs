@@ -420,7 +420,7 @@ impl App {
             .map_err(String::from)
             .map(crate::render::animation::one_model)
             .and_then(|b| {
-                let list = resolve_jobs(&g.gpu, &g.evaluator, &b.list)?;
+                let list = resolve_jobs(&g.gpu, || &g.evaluator, &b.list)?;
                 let gs = g.renderer.upload(&g.gpu, &list, b.background);
                 Ok((b, gs))
             }) {
@@ -495,12 +495,15 @@ impl App {
         let (w, h) = (g.config.width, g.config.height);
         let r = Renderer::new(&g.gpu, OFFSCREEN_FORMAT);
         let target = Offscreen::new(&g.gpu, &r, w, h)?;
-        let list = resolve_jobs(&g.gpu, &g.evaluator, &b.list)?;
+        let list = resolve_jobs(&g.gpu, || &g.evaluator, &b.list)?;
         let mut gs = r.upload(&g.gpu, &list, b.background);
         if let (Some(m), Some(c)) = (&b.model, b.curves.first()) {
             gs.set_model(g.gpu.queue(), 0, m.matrix_at(c, self.play.t));
         }
         let mut px = target.render(&g.gpu, &r, &gs, &cam);
+        if g.gpu.antialias == crate::render::Antialias::Fxaa {
+            crate::render::fxaa::fxaa(&mut px, w, h);
+        }
         annotate_with(&mut px, b, &cam);
         let png = png_bytes(&px, w, h)?;
         // all or nothing, through links and devices, and removed on a signal (crate::outfile)
@@ -979,7 +982,11 @@ impl App {
                 };
             let caps = surface.get_capabilities(&adapter);
             let mut gpu = Gpu::open(instance, adapter)?;
-            gpu.msaa = std::env::var("SLERPSCOPE_MSAA").as_deref() != Ok("1");
+            // the window is drawn with MSAA unless the environment says otherwise (FXAA
+            // works on pictures read back: the viewer's screenshots)
+            gpu.antialias = crate::env::antialias()
+                .map_err(String::from)?
+                .unwrap_or(crate::render::Antialias::Msaa);
             let format = caps
                 .formats
                 .iter()

@@ -631,18 +631,34 @@ pub fn run_figures(a: &FiguresArgs) -> Result<(), String> {
             a.size
         ));
     }
-    let panels = figures::all()?;
+    check_size_flag(&a.size.to_string(), (a.size, a.size))?;
+    let svg = a.format == "svg";
+    // The GPU opens (loading the driver and its compiler, ~50 ms on lavapipe) on another
+    // thread while the panels are built here.
     for id in &a.only {
-        if !panels.iter().any(|p| p.id == id) {
+        if !figures::IDS.contains(&id.as_str()) {
             return Err(format!(
                 "--only {id}: no such panel; the panels are {}",
-                panels.iter().map(|p| p.id).collect::<Vec<_>>().join(", ")
+                figures::IDS.join(", ")
             ));
         }
     }
-    check_size_flag(&a.size.to_string(), (a.size, a.size))?;
-    let svg = a.format == "svg";
-    let painter = if svg { None } else { Some(painter()?) };
+    let opening = (!svg).then(|| std::thread::spawn(painter));
+    // only the figures asked for are built
+    let panels = if a.only.is_empty() {
+        figures::all()
+    } else {
+        figures::only(&a.only.iter().map(String::as_str).collect::<Vec<_>>())
+    };
+    let painter = match opening {
+        Some(t) => Some(
+            t.join()
+                .map_err(|_| "the thread opening the GPU panicked".to_string())?,
+        ),
+        None => None,
+    };
+    let panels = panels?;
+    let painter = painter.transpose()?;
     if let Some(painter) = &painter {
         let max = painter.gpu.max_texture_side();
         if a.size > max {

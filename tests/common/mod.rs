@@ -2,12 +2,14 @@
 
 #![allow(dead_code)]
 
-use slerpscope::render::{scene, Api, Gpu, Painter};
+use slerpscope::render::{scene, Antialias, Api, Gpu, Painter};
 use std::path::{Path, PathBuf};
 use std::sync::{Mutex, MutexGuard, OnceLock, PoisonError};
 
 /// One painter per backend for the whole test binary (lavapipe is happiest with few devices),
-/// or why there is none (the message of [`Gpu::new`], which says what to install).
+/// or why there is none (the message of [`Gpu::new`], which says what to install). It
+/// anti-aliases by 4× MSAA, as the goldens were made (the default on lavapipe is FXAA, which
+/// `render::fxaa_approximates_msaa` holds against them; the CLI tests run the default).
 pub fn painter_or_why(api: Api) -> Result<&'static Mutex<Painter>, &'static str> {
     static VK: OnceLock<Result<Mutex<Painter>, String>> = OnceLock::new();
     static GL: OnceLock<Result<Mutex<Painter>, String>> = OnceLock::new();
@@ -15,14 +17,31 @@ pub fn painter_or_why(api: Api) -> Result<&'static Mutex<Painter>, &'static str>
         Api::Gl => &GL,
         _ => &VK,
     };
-    cell.get_or_init(|| Gpu::new(api).map(|g| Mutex::new(Painter::new(g))))
-        .as_ref()
-        .map_err(String::as_str)
+    cell.get_or_init(|| {
+        Gpu::new(api).map(|mut g| {
+            g.antialias = Antialias::Msaa;
+            Mutex::new(Painter::new(g))
+        })
+    })
+    .as_ref()
+    .map_err(String::as_str)
 }
 
 /// One painter per backend for the whole test binary, `None` where the backend is missing.
 pub fn painter(api: Api) -> Option<&'static Mutex<Painter>> {
     painter_or_why(api).ok()
+}
+
+/// A painter of its own on Vulkan (else GL) anti-aliasing by `aa` (`None`: the device's
+/// default, as the command line has it).
+pub fn painter_with(aa: Option<Antialias>) -> Mutex<Painter> {
+    let mut g = Gpu::new(Api::Vulkan)
+        .or_else(|_| Gpu::new(Api::Gl))
+        .unwrap_or_else(|e| panic!("{e}"));
+    if let Some(aa) = aa {
+        g.antialias = aa;
+    }
+    Mutex::new(Painter::new(g))
 }
 
 /// The default painter (Vulkan, else GL); panics with the install hint when there is none.

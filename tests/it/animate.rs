@@ -92,7 +92,9 @@ fn first_and_last_frames_match_single_renders() {
     assert_eq!(names.len(), 5, "{names:?}");
     let load = |n: &str| image::open(dir.join(n)).unwrap().to_rgba8().into_raw();
     let (first, last) = (load("frame-0000.png"), load("frame-0004.png"));
-    // single renders: the model at q(0) with no curve drawn yet, and at q(3) with all of it
+    // single renders: the model at q(0) with no curve drawn yet, and at q(3) with all of it,
+    // anti-aliased as the command line does by default
+    let painter = common::painter_with(None);
     let single = |at: &str, hide: bool| {
         let mut s = scene.replace("at = [0.0, 0.75, 1.5, 2.25, 3.0]", &format!("at = [{at}]"));
         if hide {
@@ -101,7 +103,7 @@ fn first_and_last_frames_match_single_renders() {
                 "reference = [0.0, 0.0, 1.0]\nhide_curve = true",
             );
         }
-        common::render(&s, 128).0
+        common::render_with(&painter, &s, 128).0
     };
     let (s0, s1) = (single("0.0", true), single("3.0", false));
     let m0 = common::flip_mean(&first, &s0, 128, 128);

@@ -53,6 +53,54 @@ fn scenes_match_their_goldens() {
     assert!(failures.is_empty(), "{}", failures.join("\n"));
 }
 
+/// FXAA (the default on a software rasteriser) approximates the MSAA goldens. On the pixels
+/// where the picture without anti-aliasing is off the golden (by more than 24 in the sum of
+/// R, G, B: the staircase edges), FXAA's mean error is at most 0.75 of the unantialiased one
+/// (measured 0.4–0.67); elsewhere FXAA moves the picture by at most 2 on average (measured
+/// ≤ 1.6: it softens the surfaces' grid lines, which their shader anti-aliases already and
+/// MSAA leaves alone), and its mean FLIP against the golden stays under 0.02 (≤ 0.017).
+#[test]
+fn fxaa_approximates_msaa() {
+    use slerpscope::render::Antialias;
+    let (fxaa, off) = (
+        painter_with(Some(Antialias::Fxaa)),
+        painter_with(Some(Antialias::Off)),
+    );
+    let sum = |a: &[u8], b: &[u8], i: usize| -> u32 {
+        (0..3)
+            .map(|k| a[4 * i + k].abs_diff(b[4 * i + k]) as u32)
+            .sum()
+    };
+    let mut rows = Vec::new();
+    let mut bad = false;
+    for (name, toml) in golden_scenes() {
+        let golden = image::open(golden_dir().join(format!("{name}.png")))
+            .unwrap()
+            .to_rgba8();
+        let g = golden.as_raw();
+        let (f, _) = render_with(&fxaa, &toml, SIZE);
+        let (o, _) = render_with(&off, &toml, SIZE);
+        let n = (SIZE * SIZE) as usize;
+        let aliased: Vec<bool> = (0..n).map(|i| sum(g, &o, i) > 24).collect();
+        let mean = |img: &[u8], on: bool| {
+            let v: Vec<u32> = (0..n)
+                .filter(|&i| aliased[i] == on)
+                .map(|i| sum(g, img, i))
+                .collect();
+            v.iter().sum::<u32>() as f64 / v.len().max(1) as f64
+        };
+        let (edge_f, edge_o, rest_f) = (mean(&f, true), mean(&o, true), mean(&f, false));
+        let flip = flip_mean(g, &f, SIZE, SIZE);
+        rows.push(format!(
+            "{name}: on {} aliased pixels FXAA {edge_f:.1} / none {edge_o:.1}, elsewhere {rest_f:.2}, FLIP {flip:.4}",
+            aliased.iter().filter(|a| **a).count()
+        ));
+        bad |= edge_f > 0.75 * edge_o || rest_f > 2.0 || flip > 0.02;
+    }
+    eprintln!("{}", rows.join("\n"));
+    assert!(!bad, "{}", rows.join("\n"));
+}
+
 #[test]
 fn the_velocity_plot_matches_its_golden() {
     let plot = Plot {

@@ -138,7 +138,7 @@ impl<'a> FrameRenderer<'a> {
     ) -> Result<FrameRenderer<'a>, FrameError<E>> {
         let (w, h) = built.size;
         let target = Offscreen::new(&painter.gpu, &painter.renderer, w, h)?;
-        let list = resolve_jobs(&painter.gpu, painter.evaluator(), &built.list)
+        let list = resolve_jobs(&painter.gpu, || painter.evaluator(), &built.list)
             .map_err(FrameError::Scene)?;
         list.check_fits(&painter.gpu)?;
         let scene = painter
@@ -181,6 +181,10 @@ impl<'a> FrameRenderer<'a> {
         let mut px = self
             .target
             .try_render(&p.gpu, &p.renderer, &self.scene, &st.camera)?;
+        if p.gpu.antialias == crate::Antialias::Fxaa {
+            let (w, h) = self.built.size;
+            crate::fxaa::fxaa(&mut px, w, h);
+        }
         annotate_with(&mut px, self.built, &st.camera);
         Ok(px)
     }

@@ -808,232 +808,290 @@ impl From<FigureError> for String {
     }
 }
 
+/// The ids of the thesis's panels, in order.
+pub const IDS: [&str; 37] = [
+    "2.1a", "2.1b", "2.2", "2.3", "2.4", "2.5", "2.6a", "2.6b", "2.7a", "2.7b", "2.8a", "2.8b",
+    "2.8c", "2.8d", "3.1a", "3.1b", "3.1c", "3.2", "3.3", "3.4", "3.5a", "3.5b", "3.6a", "3.6b",
+    "3.6c", "3.6d", "3.6e", "3.6f", "4.1a", "4.1b", "4.1c", "4.2a", "4.2b", "4.2c", "4.3a", "4.3b",
+    "4.3c",
+];
+
 /// All panels of the thesis's Figs. 2.1–4.3, in order.
 ///
 /// # Errors
 /// A figure's scene, curve or plot that cannot be built (none can: the figures are fixed; an
 /// error is a bug).
 pub fn all() -> Result<Vec<Panel>, FigureError> {
+    panels(&|_| true)
+}
+
+/// The panels `ids` (of [`IDS`]), in the figures' order: only their figures are built (a
+/// figure's panels share a camera, so a panel is built with its figure's others, which are
+/// then left out). Ids that are no panel are ignored.
+///
+/// # Errors
+/// As [`all`].
+pub fn only(ids: &[&str]) -> Result<Vec<Panel>, FigureError> {
+    let mut v = panels(&|figure| ids.iter().any(|id| id.starts_with(figure)))?;
+    v.retain(|p| ids.contains(&p.id));
+    Ok(v)
+}
+
+/// The panels of the figures (`"2.1"`, …) that `wanted` accepts.
+fn panels(wanted: &dyn Fn(&str) -> bool) -> Result<Vec<Panel>, FigureError> {
+    let want = |figures: &[&str]| figures.iter().any(|f| wanted(f));
     let mut v = Vec::new();
     let scene_panel = |id: &'static str, slug: &'static str, s: SceneFile| Panel {
         id,
         slug,
         kind: PanelKind::Scene(Box::new(s)),
     };
-    // 2.1
-    let mut c = curve("sphere", "slerp", sphere_two());
-    c.label = Some("slerp(q₀, q₁, h)".into());
-    let s21 = scene(
-        "Fig. 2.1a — slerp between two quaternions on the sphere",
-        vec![surface("sphere")],
-        vec![c],
-    );
-    v.push(Panel {
-        id: "2.1b",
-        slug: "angular-velocity",
-        kind: PanelKind::Plot(velocity_plot(
-            "Fig. 2.1b — angular velocity of slerp: constant",
-            &s21,
-            &[(Metric::Euclidean, "V(q_i)")],
-        )?),
-    });
-    v.insert(0, scene_panel("2.1a", "slerp-two-keys", s21));
-    v.push(scene_panel("2.2", "gram-schmidt", gram_schmidt_figure()));
-    v.push(scene_panel(
-        "2.3",
-        "gram-schmidt-slerp",
-        samples_figure(
-            "Fig. 2.3 — fast slerp by Gram–Schmidt (2.18), N = 10 samples",
-            "sphere",
-            sphere_two(),
-            Variant::GramSchmidt,
-            false,
-        ),
-    ));
-    v.push(scene_panel(
-        "2.4",
-        "de-moivre-slerp",
-        samples_figure(
-            "Fig. 2.4 — slerp by De Moivre: q(n) = (q₀, q_r)·Zⁿ (2.23), N = 10",
-            "sphere",
-            sphere_two(),
-            Variant::DeMoivre,
-            false,
-        ),
-    ));
-    v.push(scene_panel(
-        "2.5",
-        "fast-de-moivre-slerp",
-        samples_figure(
-            "Fig. 2.5 — fast De Moivre (Leeney): red q(k), blue q(N−k) from the same Zᵏ",
-            "sphere",
-            sphere_two(),
-            Variant::FastDeMoivre,
-            true,
-        ),
-    ));
-    // 2.6 / 2.7: 12 samples per segment, each segment labelled with its count; the plots
-    // against the sample index, so that the samples moving between segments read at a glance
-    let mut pw = curve("sphere", "slerp", sphere_four());
-    pw.show_samples = Some(true);
-    pw.samples = Some(12);
-    pw.radius = Some(0.01);
-    pw.label = Some("piecewise slerp, 12 samples per segment".into());
-    let mut s26 = scene(
-        "Fig. 2.6a — piecewise slerp through four keys: 12 samples on every segment",
-        vec![surface("sphere")],
-        vec![pw.clone()],
-    );
-    let mut rp = pw.clone();
-    rp.reparam = Some(true);
-    rp.color = Some("#1f77b4".into());
-    rp.label = Some("reparametrised: samples in proportion to angle".into());
-    let mut s27 = scene(
-        "Fig. 2.7a — the same 36 samples reparametrised: in proportion to each segment's angle",
-        vec![surface("sphere")],
-        vec![rp],
-    );
-    s26.point = segment_counts(&s26)?;
-    s27.point = segment_counts(&s27)?;
-    share_camera(&mut [&mut s26, &mut s27])?;
-    // the plots from 64 samples per segment (whole samples per segment round the
-    // reparametrisation's proportions less visibly than 12 do)
-    let fine = |f: &SceneFile| {
-        let mut f = f.clone();
-        f.curve[0].samples = Some(64);
-        f.point.clear();
-        f
-    };
-    let grey = Color::from_u8(0x8a, 0x8a, 0x8a);
-    let p26 = velocity_index_plot(
-        "Fig. 2.6b — angular velocity: discontinuous at the keys",
-        &[(
-            &fine(&s26),
-            "piecewise slerp, 64 samples per segment",
-            PALETTE[0],
-        )],
-    )?;
-    let p27 = velocity_index_plot(
-        "Fig. 2.7b — after reparametrisation: constant up to whole samples (Fig. 2.6b in grey)",
-        &[
-            (&fine(&s26), "piecewise slerp (Fig. 2.6b)", grey),
-            (
-                &fine(&s27),
-                "reparametrised: samples in proportion to angle",
-                PALETTE[1],
+    if want(&["2.1"]) {
+        // 2.1
+        let mut c = curve("sphere", "slerp", sphere_two());
+        c.label = Some("slerp(q₀, q₁, h)".into());
+        let s21 = scene(
+            "Fig. 2.1a — slerp between two quaternions on the sphere",
+            vec![surface("sphere")],
+            vec![c],
+        );
+        v.push(Panel {
+            id: "2.1b",
+            slug: "angular-velocity",
+            kind: PanelKind::Plot(velocity_plot(
+                "Fig. 2.1b — angular velocity of slerp: constant",
+                &s21,
+                &[(Metric::Euclidean, "V(q_i)")],
+            )?),
+        });
+        v.insert(0, scene_panel("2.1a", "slerp-two-keys", s21));
+    }
+    if want(&["2.2"]) {
+        v.push(scene_panel("2.2", "gram-schmidt", gram_schmidt_figure()));
+    }
+    if want(&["2.3"]) {
+        v.push(scene_panel(
+            "2.3",
+            "gram-schmidt-slerp",
+            samples_figure(
+                "Fig. 2.3 — fast slerp by Gram–Schmidt (2.18), N = 10 samples",
+                "sphere",
+                sphere_two(),
+                Variant::GramSchmidt,
+                false,
             ),
-        ],
-    )?;
-    v.push(scene_panel("2.6a", "piecewise-slerp", s26));
-    v.push(Panel {
-        id: "2.6b",
-        slug: "angular-velocity",
-        kind: PanelKind::Plot(p26),
-    });
-    v.push(scene_panel("2.7a", "reparametrised", s27));
-    v.push(Panel {
-        id: "2.7b",
-        slug: "angular-velocity",
-        kind: PanelKind::Plot(p27),
-    });
-    // 2.8
-    v.extend(squad_panels("2.8", "sphere", sphere_four(), "sphere")?);
-    // 3.1
-    let mut c = curve("hyperbolic", "slerp", hyp_two());
-    c.label = Some("MSlerp(q₀, q₁, h)".into());
-    let mut s31 = scene(
-        "Fig. 3.1a — MSlerp between two keys on the hyperbolic sphere H₀²",
-        vec![surface("hyperbolic")],
-        vec![c],
-    );
-    s31.camera = minkowski_camera();
-    let mut s31b = from_inside(s31.clone(), &hyp_two());
-    s31b.title = Some("Fig. 3.1b — the same seen from inside the hyperbolic sphere".into());
-    let p31 = velocity_plot(
-        "Fig. 3.1c — angular velocity of MSlerp",
-        &s31,
-        &[
-            (
-                Metric::Minkowski,
-                "‖q_{i+1} − q_i‖ in the Lorentz norm (thesis)",
+        ));
+    }
+    if want(&["2.4"]) {
+        v.push(scene_panel(
+            "2.4",
+            "de-moivre-slerp",
+            samples_figure(
+                "Fig. 2.4 — slerp by De Moivre: q(n) = (q₀, q_r)·Zⁿ (2.23), N = 10",
+                "sphere",
+                sphere_two(),
+                Variant::DeMoivre,
+                false,
             ),
-            (Metric::Euclidean, "Euclidean coordinate norm (comparison)"),
-        ],
-    )?;
-    v.push(scene_panel("3.1a", "mslerp-two-keys", s31));
-    v.push(scene_panel("3.1b", "from-inside", s31b));
-    v.push(Panel {
-        id: "3.1c",
-        slug: "angular-velocity",
-        kind: PanelKind::Plot(p31),
-    });
-    v.push(scene_panel(
-        "3.2",
-        "gram-schmidt-mslerp",
-        samples_figure(
-            "Fig. 3.2 — fast MSlerp by Gram–Schmidt (3.18) on H₀², N = 10",
-            "hyperbolic",
-            hyp_two(),
-            Variant::GramSchmidt,
-            false,
-        ),
-    ));
-    v.push(scene_panel(
-        "3.3",
-        "de-moivre-mslerp",
-        samples_figure(
-            "Fig. 3.3 — MSlerp by De Moivre with Z = cosh k_φ + j sinh k_φ (3.19–3.25)",
-            "hyperbolic",
-            hyp_two(),
-            Variant::DeMoivre,
-            false,
-        ),
-    ));
-    v.push(scene_panel(
-        "3.4",
-        "fast-de-moivre-mslerp",
-        samples_figure(
-            "Fig. 3.4 — fast De Moivre MSlerp: red q(k), blue q(N−k)",
-            "hyperbolic",
-            hyp_two(),
-            Variant::FastDeMoivre,
-            true,
-        ),
-    ));
-    // 3.5
-    let mut c = curve("hyperbolic", "slerp", hyp_four());
-    c.label = Some("piecewise MSlerp".into());
-    let mut s35 = scene(
-        "Fig. 3.5a — piecewise MSlerp through four keys on H₀²",
-        vec![surface("hyperbolic")],
-        vec![c],
-    );
-    s35.camera = minkowski_camera();
-    let mut s35b = from_inside(s35.clone(), &hyp_four());
-    s35b.title = Some("Fig. 3.5b — the same seen from inside".into());
-    v.push(scene_panel("3.5a", "piecewise-mslerp", s35));
-    v.push(scene_panel("3.5b", "from-inside", s35b));
-    // 3.6
-    v.extend(squad_panels("3.6", "hyperbolic", hyp_four(), "hyperbolic")?);
-    // 4.1–4.3
-    v.extend(chapter4_panels(
-        "4.1",
-        Space::Lorentzian,
-        desitter_four(),
-        "the Lorentzian sphere S₁²",
-    )?);
-    v.extend(chapter4_panels(
-        "4.2",
-        Space::Hyperbolic,
-        hyp_four(),
-        "the hyperbolic sphere H₀²",
-    )?);
-    v.extend(chapter4_panels(
-        "4.3",
-        Space::Sphere,
-        sphere_four(),
-        "the sphere S²",
-    )?);
+        ));
+    }
+    if want(&["2.5"]) {
+        v.push(scene_panel(
+            "2.5",
+            "fast-de-moivre-slerp",
+            samples_figure(
+                "Fig. 2.5 — fast De Moivre (Leeney): red q(k), blue q(N−k) from the same Zᵏ",
+                "sphere",
+                sphere_two(),
+                Variant::FastDeMoivre,
+                true,
+            ),
+        ));
+    }
+    if want(&["2.6", "2.7"]) {
+        // 2.6 / 2.7: 12 samples per segment, each segment labelled with its count; the plots
+        // against the sample index, so that the samples moving between segments read at a glance
+        let mut pw = curve("sphere", "slerp", sphere_four());
+        pw.show_samples = Some(true);
+        pw.samples = Some(12);
+        pw.radius = Some(0.01);
+        pw.label = Some("piecewise slerp, 12 samples per segment".into());
+        let mut s26 = scene(
+            "Fig. 2.6a — piecewise slerp through four keys: 12 samples on every segment",
+            vec![surface("sphere")],
+            vec![pw.clone()],
+        );
+        let mut rp = pw.clone();
+        rp.reparam = Some(true);
+        rp.color = Some("#1f77b4".into());
+        rp.label = Some("reparametrised: samples in proportion to angle".into());
+        let mut s27 = scene(
+            "Fig. 2.7a — the same 36 samples reparametrised: in proportion to each segment's angle",
+            vec![surface("sphere")],
+            vec![rp],
+        );
+        s26.point = segment_counts(&s26)?;
+        s27.point = segment_counts(&s27)?;
+        share_camera(&mut [&mut s26, &mut s27])?;
+        // the plots from 64 samples per segment (whole samples per segment round the
+        // reparametrisation's proportions less visibly than 12 do)
+        let fine = |f: &SceneFile| {
+            let mut f = f.clone();
+            f.curve[0].samples = Some(64);
+            f.point.clear();
+            f
+        };
+        let grey = Color::from_u8(0x8a, 0x8a, 0x8a);
+        let p26 = velocity_index_plot(
+            "Fig. 2.6b — angular velocity: discontinuous at the keys",
+            &[(
+                &fine(&s26),
+                "piecewise slerp, 64 samples per segment",
+                PALETTE[0],
+            )],
+        )?;
+        let p27 = velocity_index_plot(
+            "Fig. 2.7b — after reparametrisation: constant up to whole samples (Fig. 2.6b in grey)",
+            &[
+                (&fine(&s26), "piecewise slerp (Fig. 2.6b)", grey),
+                (
+                    &fine(&s27),
+                    "reparametrised: samples in proportion to angle",
+                    PALETTE[1],
+                ),
+            ],
+        )?;
+        v.push(scene_panel("2.6a", "piecewise-slerp", s26));
+        v.push(Panel {
+            id: "2.6b",
+            slug: "angular-velocity",
+            kind: PanelKind::Plot(p26),
+        });
+        v.push(scene_panel("2.7a", "reparametrised", s27));
+        v.push(Panel {
+            id: "2.7b",
+            slug: "angular-velocity",
+            kind: PanelKind::Plot(p27),
+        });
+    }
+    if want(&["2.8"]) {
+        // 2.8
+        v.extend(squad_panels("2.8", "sphere", sphere_four(), "sphere")?);
+    }
+    if want(&["3.1"]) {
+        // 3.1
+        let mut c = curve("hyperbolic", "slerp", hyp_two());
+        c.label = Some("MSlerp(q₀, q₁, h)".into());
+        let mut s31 = scene(
+            "Fig. 3.1a — MSlerp between two keys on the hyperbolic sphere H₀²",
+            vec![surface("hyperbolic")],
+            vec![c],
+        );
+        s31.camera = minkowski_camera();
+        let mut s31b = from_inside(s31.clone(), &hyp_two());
+        s31b.title = Some("Fig. 3.1b — the same seen from inside the hyperbolic sphere".into());
+        let p31 = velocity_plot(
+            "Fig. 3.1c — angular velocity of MSlerp",
+            &s31,
+            &[
+                (
+                    Metric::Minkowski,
+                    "‖q_{i+1} − q_i‖ in the Lorentz norm (thesis)",
+                ),
+                (Metric::Euclidean, "Euclidean coordinate norm (comparison)"),
+            ],
+        )?;
+        v.push(scene_panel("3.1a", "mslerp-two-keys", s31));
+        v.push(scene_panel("3.1b", "from-inside", s31b));
+        v.push(Panel {
+            id: "3.1c",
+            slug: "angular-velocity",
+            kind: PanelKind::Plot(p31),
+        });
+    }
+    if want(&["3.2"]) {
+        v.push(scene_panel(
+            "3.2",
+            "gram-schmidt-mslerp",
+            samples_figure(
+                "Fig. 3.2 — fast MSlerp by Gram–Schmidt (3.18) on H₀², N = 10",
+                "hyperbolic",
+                hyp_two(),
+                Variant::GramSchmidt,
+                false,
+            ),
+        ));
+    }
+    if want(&["3.3"]) {
+        v.push(scene_panel(
+            "3.3",
+            "de-moivre-mslerp",
+            samples_figure(
+                "Fig. 3.3 — MSlerp by De Moivre with Z = cosh k_φ + j sinh k_φ (3.19–3.25)",
+                "hyperbolic",
+                hyp_two(),
+                Variant::DeMoivre,
+                false,
+            ),
+        ));
+    }
+    if want(&["3.4"]) {
+        v.push(scene_panel(
+            "3.4",
+            "fast-de-moivre-mslerp",
+            samples_figure(
+                "Fig. 3.4 — fast De Moivre MSlerp: red q(k), blue q(N−k)",
+                "hyperbolic",
+                hyp_two(),
+                Variant::FastDeMoivre,
+                true,
+            ),
+        ));
+    }
+    if want(&["3.5"]) {
+        // 3.5
+        let mut c = curve("hyperbolic", "slerp", hyp_four());
+        c.label = Some("piecewise MSlerp".into());
+        let mut s35 = scene(
+            "Fig. 3.5a — piecewise MSlerp through four keys on H₀²",
+            vec![surface("hyperbolic")],
+            vec![c],
+        );
+        s35.camera = minkowski_camera();
+        let mut s35b = from_inside(s35.clone(), &hyp_four());
+        s35b.title = Some("Fig. 3.5b — the same seen from inside".into());
+        v.push(scene_panel("3.5a", "piecewise-mslerp", s35));
+        v.push(scene_panel("3.5b", "from-inside", s35b));
+    }
+    if want(&["3.6"]) {
+        // 3.6
+        v.extend(squad_panels("3.6", "hyperbolic", hyp_four(), "hyperbolic")?);
+    }
+    if want(&["4.1"]) {
+        // 4.1–4.3
+        v.extend(chapter4_panels(
+            "4.1",
+            Space::Lorentzian,
+            desitter_four(),
+            "the Lorentzian sphere S₁²",
+        )?);
+    }
+    if want(&["4.2"]) {
+        v.extend(chapter4_panels(
+            "4.2",
+            Space::Hyperbolic,
+            hyp_four(),
+            "the hyperbolic sphere H₀²",
+        )?);
+    }
+    if want(&["4.3"]) {
+        v.extend(chapter4_panels(
+            "4.3",
+            Space::Sphere,
+            sphere_four(),
+            "the sphere S²",
+        )?);
+    }
     Ok(v)
 }
 
@@ -1096,5 +1154,25 @@ pub fn camera_of(panel: &Panel) -> Option<Camera> {
     match &panel.kind {
         PanelKind::Scene(s) => scene::build(s).ok().map(|b| b.camera),
         PanelKind::Plot(_) => None,
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    /// [`super::IDS`] lists the panels [`super::all`] builds, in its order, and
+    /// [`super::only`] builds each alone and any pair in order.
+    #[test]
+    fn the_ids_are_the_panels() {
+        let all = super::all().unwrap();
+        assert_eq!(all.iter().map(|p| p.id).collect::<Vec<_>>(), super::IDS);
+        for id in super::IDS {
+            let one = super::only(&[id]).unwrap();
+            assert_eq!(one.iter().map(|p| p.id).collect::<Vec<_>>(), [id]);
+        }
+        let two = super::only(&["4.3c", "2.1b"]).unwrap();
+        assert_eq!(
+            two.iter().map(|p| p.id).collect::<Vec<_>>(),
+            ["2.1b", "4.3c"]
+        );
     }
 }

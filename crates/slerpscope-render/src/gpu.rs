@@ -80,11 +80,42 @@ pub struct Gpu {
     /// Errors the device reported outside any error scope (out of memory, validation), kept
     /// for [`Gpu::check`] instead of wgpu's default of panicking.
     errors: std::sync::Arc<std::sync::Mutex<Vec<String>>>,
-    /// Whether pictures use 4× MSAA where the format supports it (the default); the
-    /// application may turn it off (`SLERPSCOPE_MSAA=1`). A plain option: it is read when a
-    /// [`crate::Renderer`] is made ([`Gpu::msaa_for`]), and a renderer keeps the sample count
-    /// it was made with, so setting it later changes only renderers made after.
-    pub msaa: bool,
+    /// How pictures are anti-aliased: [`Antialias::Msaa`] on a hardware GPU,
+    /// [`Antialias::Fxaa`] on a software rasteriser (where 4× MSAA doubles a picture's cost),
+    /// chosen when the device opens; the application may choose otherwise. A plain option:
+    /// it is read when a [`crate::Renderer`] is made ([`Gpu::msaa_for`]) and when a picture is
+    /// read back, and a renderer keeps the sample count it was made with, so setting it later
+    /// changes only renderers made after.
+    pub antialias: Antialias,
+}
+
+/// How pictures are anti-aliased.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum Antialias {
+    /// 4× multisampling, where the colour format supports it.
+    Msaa,
+    /// Single-sampled, then [`crate::fxaa::fxaa`] on the picture read back (before its text
+    /// is drawn).
+    Fxaa,
+    /// Neither (drafts).
+    Off,
+}
+
+impl Antialias {
+    /// `msaa`, `fxaa` or `off`.
+    ///
+    /// # Errors
+    /// Any other name, in a sentence that lists the three.
+    pub fn parse(name: &str) -> Result<Antialias, String> {
+        match name {
+            "msaa" => Ok(Antialias::Msaa),
+            "fxaa" => Ok(Antialias::Fxaa),
+            "off" => Ok(Antialias::Off),
+            _ => Err(format!(
+                "'{name}' is no anti-aliasing; expected msaa, fxaa or off"
+            )),
+        }
+    }
 }
 
 impl fmt::Debug for Gpu {
@@ -219,6 +250,11 @@ impl Gpu {
                 v.push(format!("{kind}: {short}"));
             }
         }));
+        let antialias = if info.device_type == wgpu::DeviceType::Cpu {
+            Antialias::Fxaa
+        } else {
+            Antialias::Msaa
+        };
         Ok(Gpu {
             instance,
             adapter,
@@ -226,7 +262,7 @@ impl Gpu {
             queue,
             info,
             errors,
-            msaa: true,
+            antialias,
         })
     }
 
@@ -285,10 +321,10 @@ impl Gpu {
         self.device.limits().max_texture_dimension_2d
     }
 
-    /// The MSAA sample count to use for `format`: 4 where supported and [`Gpu::msaa`] is on,
-    /// else 1.
+    /// The MSAA sample count to use for `format`: 4 where supported and [`Gpu::antialias`] is
+    /// [`Antialias::Msaa`], else 1.
     pub fn msaa_for(&self, format: wgpu::TextureFormat) -> u32 {
-        if !self.msaa {
+        if self.antialias != Antialias::Msaa {
             return 1;
         }
         let f = self.adapter.get_texture_format_features(format).flags;

@@ -7,7 +7,7 @@
 //!
 //! It sits on the math core (`slerpscope-core`) and knows nothing of command-line flags,
 //! environment variables, output files or windows: the `slerpscope` application passes those
-//! in as values ([`gpu::Api`], [`gpu::Gpu::msaa`]) and writes what comes out.
+//! in as values ([`gpu::Api`], [`gpu::Gpu::antialias`]) and writes what comes out.
 
 pub mod animation;
 pub mod camera;
@@ -15,6 +15,7 @@ pub mod color;
 pub mod draw;
 pub mod eval;
 pub mod figures;
+pub mod fxaa;
 pub mod gpu;
 pub mod layout;
 pub mod limits;
@@ -35,7 +36,7 @@ pub use camera::{Camera, Projection};
 pub use color::Color;
 pub use draw::{CurveSource, DrawList, GpuJob, SurfaceShape};
 pub use eval::EvalError;
-pub use gpu::{Api, Gpu, GpuError};
+pub use gpu::{Antialias, Api, Gpu, GpuError};
 pub use limits::{InputError, LimitError};
 pub use picture::{PaintError, Painter};
 pub use renderer::{GpuScene, Offscreen, RenderError, Renderer};

@@ -58,14 +58,15 @@ pub struct Painter {
 }
 
 /// Replaces every curve of `list` that is still to be evaluated by the compute shader with
-/// the GPU buffers the shader writes (no read-back).
+/// the GPU buffers the shader writes (no read-back). `evaluator` is asked for only when
+/// there is such a curve (building the compute pipelines costs a software rasteriser 15 ms).
 ///
 /// # Errors
 /// [`PaintError::Curve`]: a job's curve cannot be built from its keys;
 /// [`PaintError::Eval`]: the compute shader cannot evaluate it (range, memory, device).
-pub fn resolve_jobs(
+pub fn resolve_jobs<'e>(
     gpu: &Gpu,
-    evaluator: &Evaluator,
+    evaluator: impl Fn() -> &'e Evaluator,
     list: &DrawList,
 ) -> Result<DrawList, PaintError> {
     let run = |job: &GpuJob| -> Result<Vec<CurveSource>, PaintError> {
@@ -77,7 +78,7 @@ pub fn resolve_jobs(
             stereographic: job.stereographic,
             color: job.color.linear(),
         };
-        Ok(evaluator
+        Ok(evaluator()
             .points(gpu, &ec)?
             .into_iter()
             .map(|(buffer, count)| CurveSource::Gpu {
@@ -137,13 +138,16 @@ impl Painter {
             Some(t) if t.size == (w, h) => t,
             _ => Offscreen::new(&self.gpu, &self.renderer, w, h)?,
         };
-        let list = resolve_jobs(&self.gpu, self.evaluator(), &scene.list)?;
+        let list = resolve_jobs(&self.gpu, || self.evaluator(), &scene.list)?;
         list.check_fits(&self.gpu)?;
         let gs = self.renderer.upload(&self.gpu, &list, scene.background);
         self.gpu.check("uploading the scene")?;
         let mut px = target.try_render(&self.gpu, &self.renderer, &gs, &scene.camera)?;
         *targets = Some(target);
         drop(targets);
+        if self.gpu.antialias == crate::Antialias::Fxaa {
+            crate::fxaa::fxaa(&mut px, w, h);
+        }
         annotate(&mut px, scene);
         if let Some(p) = &scene.plot {
             // the plot under the picture, same width (RGBA rows append)

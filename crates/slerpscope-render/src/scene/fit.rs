@@ -150,8 +150,40 @@ fn fit_window(
 /// The indices of the vertices of the convex hull of `p` (Andrew's monotone chain; collinear
 /// points on an edge left out, duplicates once).
 fn hull_2d(p: &[(f64, f64)]) -> Vec<usize> {
-    let mut idx: Vec<usize> = (0..p.len()).collect();
-    idx.sort_by(|&i, &j| p[i].0.total_cmp(&p[j].0).then(p[i].1.total_cmp(&p[j].1)));
+    if p.is_empty() {
+        return Vec::new();
+    }
+    let cross_at = |o: (f64, f64), a: (f64, f64), b: (f64, f64)| {
+        (a.0 - o.0) * (b.1 - o.1) - (a.1 - o.1) * (b.0 - o.0)
+    };
+    // Akl–Toussaint: the points extreme along x, y and the diagonals span an octagon inside
+    // the hull (counter-clockwise); points strictly inside it are no hull vertices
+    let keys: [&dyn Fn((f64, f64)) -> f64; 8] = [
+        &|q| q.0,
+        &|q| q.0 + q.1,
+        &|q| q.1,
+        &|q| q.1 - q.0,
+        &|q| -q.0,
+        &|q| -q.0 - q.1,
+        &|q| -q.1,
+        &|q| q.0 - q.1,
+    ];
+    let oct: Vec<(f64, f64)> = keys
+        .iter()
+        .map(|k| {
+            p[(0..p.len())
+                .max_by(|&i, &j| k(p[i]).total_cmp(&k(p[j])))
+                .unwrap_or(0)]
+        })
+        .collect();
+    let inside = |q: (f64, f64)| {
+        (0..8).all(|e| {
+            let (a, b) = (oct[e], oct[(e + 1) % 8]);
+            a == b || cross_at(a, b, q) > 0.0
+        }) && (0..8).any(|e| oct[e] != oct[(e + 1) % 8])
+    };
+    let mut idx: Vec<usize> = (0..p.len()).filter(|&i| !inside(p[i])).collect();
+    idx.sort_unstable_by(|&i, &j| p[i].0.total_cmp(&p[j].0).then(p[i].1.total_cmp(&p[j].1)));
     idx.dedup_by(|a, b| p[*a] == p[*b]);
     if idx.len() < 3 {
         return idx;
