@@ -194,6 +194,79 @@ struct Gfx {
     egui_renderer: egui_wgpu::Renderer,
     /// The 3-D view while the camera moves (made on the first moving frame).
     moving: Option<Moving>,
+    /// The panel as last drawn, copied onto frames while it stays the same (`None` where
+    /// the window's surface cannot be copied to).
+    panel: Option<PanelCache>,
+}
+
+/// egui paints its panel on lavapipe at ~13 ms a frame (sRGB texturing and blending of every
+/// pixel of it), more than the 3-D view at half resolution. While the panel's primitives stay
+/// the same (orbiting, zooming: only the key labels over the view move), the picture it
+/// gave last is copied onto the frame instead, and egui paints only what lies outside the
+/// panel.
+struct PanelCache {
+    /// A hash of the panel's primitives and textures when `texture` was painted (`None`:
+    /// nothing painted yet).
+    key: Option<u64>,
+    /// The window size `texture` was made for.
+    size: (u32, u32),
+    texture: wgpu::Texture,
+}
+
+impl PanelCache {
+    fn new(gpu: &Gpu, config: &wgpu::SurfaceConfiguration) -> PanelCache {
+        let texture = gpu.device().create_texture(&wgpu::TextureDescriptor {
+            label: Some("panel"),
+            size: wgpu::Extent3d {
+                width: config.width,
+                height: config.height,
+                depth_or_array_layers: 1,
+            },
+            mip_level_count: 1,
+            sample_count: 1,
+            dimension: wgpu::TextureDimension::D2,
+            format: config.format,
+            usage: wgpu::TextureUsages::RENDER_ATTACHMENT | wgpu::TextureUsages::COPY_SRC,
+            view_formats: &[],
+        });
+        PanelCache {
+            key: None,
+            size: (config.width, config.height),
+            texture,
+        }
+    }
+}
+
+/// A hash of egui primitives (their clip rectangles, meshes and textures), or `None` if one
+/// is no mesh (a paint callback can draw anything).
+fn primitives_key(jobs: &[egui::ClippedPrimitive], width: u32) -> Option<u64> {
+    use std::hash::{Hash, Hasher};
+    let mut h = std::collections::hash_map::DefaultHasher::new();
+    width.hash(&mut h);
+    for j in jobs {
+        for v in [
+            j.clip_rect.min.x,
+            j.clip_rect.min.y,
+            j.clip_rect.max.x,
+            j.clip_rect.max.y,
+        ] {
+            v.to_bits().hash(&mut h);
+        }
+        match &j.primitive {
+            egui::epaint::Primitive::Mesh(m) => {
+                m.texture_id.hash(&mut h);
+                m.indices.hash(&mut h);
+                for v in &m.vertices {
+                    for f in [v.pos.x, v.pos.y, v.uv.x, v.uv.y] {
+                        f.to_bits().hash(&mut h);
+                    }
+                    v.color.to_array().hash(&mut h);
+                }
+            }
+            _ => return None,
+        }
+    }
+    Some(h.finish())
 }
 
 /// While the view moves (the camera turns, pans or zooms, or the model plays), the 3-D view
@@ -354,6 +427,13 @@ impl Moving {
         });
         pass.set_pipeline(&self.blit);
         pass.set_bind_group(0, &self.bind, &[]);
+        // the view only: the panel is painted over the rest
+        let (x, y) = (vp.0.max(0.0) as u32, vp.1.max(0.0) as u32);
+        if x < window.0 && y < window.1 {
+            let w = (vp.2.max(1.0) as u32).min(window.0 - x);
+            let h = (vp.3.max(1.0) as u32).min(window.1 - y);
+            pass.set_scissor_rect(x, y, w, h);
+        }
         pass.draw(0..3, 0..1);
     }
 }
@@ -641,6 +721,72 @@ impl App {
             size_in_pixels: [g.config.width, g.config.height],
             pixels_per_point: out.pixels_per_point,
         };
+        // The panel's primitives (clipped inside it) from the cache where they are as they
+        // were, the rest (key labels, pop-ups) painted on the frame.
+        let panel_px = x0 as u32;
+        let jobs = match g.panel.as_mut() {
+            Some(cache) if panel_px > 0 && td.set.is_empty() => {
+                let (inside, outside): (Vec<_>, Vec<_>) = jobs
+                    .into_iter()
+                    .partition(|j| j.clip_rect.max.x * out.pixels_per_point <= x0 + 0.5);
+                match primitives_key(&inside, panel_px) {
+                    Some(key) => {
+                        if cache.key != Some(key) {
+                            let mut pe = g.gpu.device().create_command_encoder(&Default::default());
+                            let extra = g.egui_renderer.update_buffers(
+                                g.gpu.device(),
+                                g.gpu.queue(),
+                                &mut pe,
+                                &inside,
+                                &screen,
+                            );
+                            {
+                                let cv = cache.texture.create_view(&Default::default());
+                                let mut pass = pe
+                                    .begin_render_pass(&wgpu::RenderPassDescriptor {
+                                        label: Some("panel (cached)"),
+                                        color_attachments: &[Some(
+                                            wgpu::RenderPassColorAttachment {
+                                                view: &cv,
+                                                depth_slice: None,
+                                                resolve_target: None,
+                                                ops: wgpu::Operations {
+                                                    load: wgpu::LoadOp::Clear(wgpu::Color::BLACK),
+                                                    store: wgpu::StoreOp::Store,
+                                                },
+                                            },
+                                        )],
+                                        ..Default::default()
+                                    })
+                                    .forget_lifetime();
+                                g.egui_renderer.render(&mut pass, &inside, &screen);
+                            }
+                            g.gpu.queue().submit(extra.into_iter().chain([pe.finish()]));
+                            cache.key = Some(key);
+                        }
+                        enc.copy_texture_to_texture(
+                            cache.texture.as_image_copy(),
+                            frame.texture.as_image_copy(),
+                            wgpu::Extent3d {
+                                width: panel_px.min(cache.size.0).min(g.config.width),
+                                height: cache.size.1.min(g.config.height),
+                                depth_or_array_layers: 1,
+                            },
+                        );
+                        outside
+                    }
+                    None => {
+                        cache.key = None;
+                        inside.into_iter().chain(outside).collect()
+                    }
+                }
+            }
+            Some(cache) => {
+                cache.key = None;
+                jobs
+            }
+            None => jobs,
+        };
         let extra =
             g.egui_renderer
                 .update_buffers(g.gpu.device(), g.gpu.queue(), &mut enc, &jobs, &screen);
@@ -855,6 +1001,9 @@ impl ApplicationHandler for App {
                         g.config.height = s.height;
                         g.surface.configure(g.gpu.device(), &g.config);
                         (g.color, g.depth) = targets(&g.gpu, &g.renderer, &g.config);
+                        if g.panel.is_some() {
+                            g.panel = Some(PanelCache::new(&g.gpu, &g.config));
+                        }
                     }
                 }
                 None
@@ -994,8 +1143,14 @@ impl App {
                 .find(|f| f.is_srgb())
                 .unwrap_or(caps.formats[0]);
             let size = window.inner_size();
+            // the panel is copied onto frames where the surface allows it (PanelCache)
+            let copy_panel = caps.usages.contains(wgpu::TextureUsages::COPY_DST);
             let config = wgpu::SurfaceConfiguration {
-                usage: wgpu::TextureUsages::RENDER_ATTACHMENT,
+                usage: if copy_panel {
+                    wgpu::TextureUsages::RENDER_ATTACHMENT | wgpu::TextureUsages::COPY_DST
+                } else {
+                    wgpu::TextureUsages::RENDER_ATTACHMENT
+                },
                 format,
                 color_space: Default::default(),
                 width: size.width.max(1),
@@ -1032,6 +1187,7 @@ impl App {
                 format,
                 egui_wgpu::RendererOptions::default(),
             );
+            let panel = copy_panel.then(|| PanelCache::new(&gpu, &config));
             return Ok(Gfx {
                 window,
                 gpu,
@@ -1046,6 +1202,7 @@ impl App {
                 egui_state,
                 egui_renderer,
                 moving: None,
+                panel,
             });
         }
         Err(last)
