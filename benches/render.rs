@@ -8,6 +8,13 @@
 //! rendered (no encoding) in the same run — the ceiling the export approaches — and the 37
 //! figures at 1024² as one batch.
 //!
+//! After criterion's groups, a table of the ratios the project holds itself to, each against
+//! its baseline measured in the same run (medians): one figure in the process against
+//! matplotlib's in Python; one figure as a whole process (`slerpscope figures --only 2.1a`)
+//! against the peer's whole process (interpreter and imports included); the 37 figures; the
+//! animation export in frames per second against rendering only. The peer runs on
+//! `$MPL_PYTHON` (default `python3`) where it can import matplotlib.
+//!
 //! `cargo bench --bench render`
 
 use criterion::{criterion_group, criterion_main, Criterion};
@@ -45,14 +52,15 @@ fn bench(c: &mut Criterion) {
         })
     });
     let peer = std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join("benches/matplotlib_peer.py");
-    let have_mpl = Command::new("python3")
+    let python = std::env::var("MPL_PYTHON").unwrap_or_else(|_| "python3".into());
+    let have_mpl = Command::new(&python)
         .args(["-c", "import matplotlib"])
         .status()
         .is_ok_and(|s| s.success());
     if have_mpl {
         g.bench_function("matplotlib-figure-2.1a-1024", |b| {
             b.iter_custom(|iters| {
-                let out = Command::new("python3")
+                let out = Command::new(&python)
                     .arg(&peer)
                     .arg(iters.to_string())
                     .output()
@@ -66,6 +74,131 @@ fn bench(c: &mut Criterion) {
     }
     g.finish();
     animation(c, &painter);
+    ratios(&painter, have_mpl.then_some((&python, &peer)));
+}
+
+fn median(mut v: Vec<f64>) -> f64 {
+    v.sort_by(f64::total_cmp);
+    v[v.len() / 2]
+}
+
+/// The median seconds of `runs` runs of `f`.
+fn time(runs: usize, mut f: impl FnMut()) -> f64 {
+    median(
+        (0..runs)
+            .map(|_| {
+                let t = std::time::Instant::now();
+                f();
+                t.elapsed().as_secs_f64()
+            })
+            .collect(),
+    )
+}
+
+/// The table of ratios (module docs), printed to stderr.
+fn ratios(painter: &Painter, peer: Option<(&String, &std::path::PathBuf)>) {
+    use slerpscope::render::animation::{animated_scene, one_model, render_frames, Timeline};
+    let panels = figures::all().unwrap();
+    let p21 = panels.iter().find(|p| p.id == "2.1a").unwrap();
+    let one = time(9, || {
+        let (px, w, h) = figures::render_panel(painter, p21, 1024).unwrap();
+        picture::png_bytes(&px, w, h).unwrap();
+    });
+    let all = time(3, || {
+        for p in &panels {
+            let (px, w, h) = figures::render_panel(painter, p, 1024).unwrap();
+            picture::png_bytes(&px, w, h).unwrap();
+        }
+    });
+    let dir = tempfile::tempdir().unwrap();
+    let exe = env!("CARGO_BIN_EXE_slerpscope");
+    let ours = || {
+        let o = Command::new(exe)
+            .args(["figures", "--only", "2.1a", "--out"])
+            .arg(dir.path())
+            .output()
+            .unwrap();
+        assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
+    };
+    let mut rows = vec![
+        format!("Fig. 2.1a at 1024², in the process: {:.1} ms", one * 1e3),
+        format!("the 37 figures at 1024², in the process: {all:.2} s (target ≤ 2 s)"),
+    ];
+    match peer {
+        Some((python, peer)) => {
+            let inner: f64 = {
+                let o = Command::new(python).arg(peer).arg("5").output().unwrap();
+                String::from_utf8_lossy(&o.stdout)
+                    .trim()
+                    .parse::<f64>()
+                    .unwrap()
+                    / 5.0
+            };
+            // whole processes, in turn, so that drift hits both
+            let (mut a, mut b) = (Vec::new(), Vec::new());
+            for _ in 0..9 {
+                a.push(time(1, ours));
+                b.push(time(1, || {
+                    let o = Command::new(python).arg(peer).arg("1").output().unwrap();
+                    assert!(o.status.success());
+                }));
+            }
+            let (a, b) = (median(a), median(b));
+            rows.push(format!(
+                "matplotlib's Fig. 2.1a in Python (imports excluded): {:.1} ms: ours {:.1}× faster",
+                inner * 1e3,
+                inner / one
+            ));
+            rows.push(format!(
+                "one figure as a process: slerpscope {:.0} ms, matplotlib {:.0} ms: {:.1}× faster (target ≥ 6×)",
+                a * 1e3,
+                b * 1e3,
+                b / a
+            ));
+        }
+        None => {
+            let a = time(9, ours);
+            rows.push(format!(
+                "one figure as a process: {:.0} ms (no matplotlib for the ratio: set MPL_PYTHON)",
+                a * 1e3
+            ));
+        }
+    }
+    let path =
+        std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join("examples/airplane-quaternion.toml");
+    let mut file =
+        slerpscope::render::scene::parse(&std::fs::read_to_string(path).unwrap()).unwrap();
+    file.size = Some([800, 600]);
+    let built = one_model(slerpscope::render::scene::build(&animated_scene(file)).unwrap());
+    let timeline = Timeline {
+        frames: 60,
+        orbit_deg: 0.0,
+    };
+    let render = time(3, || {
+        render_frames(painter, &built, &timeline, |_, _| Ok::<(), ()>(())).unwrap()
+    });
+    rows.push(format!(
+        "60 frames at 800x600, rendered only: {:.1} frames/s",
+        60.0 / render
+    ));
+    for (name, out) in [("GIF", "a.gif"), ("PNG frames", "a.png")] {
+        let t = time(3, || {
+            let out = slerpscope::export::Output::from_path(&dir.path().join(out)).unwrap();
+            slerpscope::export::write(painter, &built, &timeline, 24.0, &out, |_| {}).unwrap();
+            let _ = std::fs::remove_file(dir.path().join("a.gif"));
+            let _ = std::fs::remove_dir_all(dir.path().join("a"));
+        });
+        rows.push(format!(
+            "60 frames at 800x600 as {name}: {:.1} frames/s, {:.2} of rendering only (GIF target ≥ 25, PNG faster still)",
+            60.0 / t,
+            render / t
+        ));
+    }
+    eprintln!(
+        "\nrender ratios ({}):\n  {}",
+        painter.gpu.describe(),
+        rows.join("\n  ")
+    );
 }
 
 /// 60 frames of the airplane example at 800x600: rendered only, written as GIF, written as

@@ -650,6 +650,16 @@ pub fn run_figures(a: &FiguresArgs) -> Result<(), String> {
     } else {
         figures::only(&a.only.iter().map(String::as_str).collect::<Vec<_>>())
     };
+    let panels = panels?;
+    let selected: Vec<&figures::Panel> = panels
+        .iter()
+        .filter(|p| a.only.is_empty() || a.only.iter().any(|o| o == p.id))
+        .collect();
+    // the first panel's scene too, while the GPU opens
+    let mut first = match (&opening, selected.first()) {
+        (Some(_), Some(p)) => Some(figures::prepare(p, a.size)),
+        _ => None,
+    };
     let painter = match opening {
         Some(t) => Some(
             t.join()
@@ -657,7 +667,6 @@ pub fn run_figures(a: &FiguresArgs) -> Result<(), String> {
         ),
         None => None,
     };
-    let panels = panels?;
     let painter = painter.transpose()?;
     if let Some(painter) = &painter {
         let max = painter.gpu.max_texture_side();
@@ -674,10 +683,7 @@ pub fn run_figures(a: &FiguresArgs) -> Result<(), String> {
     // end, so that a failure is one `error:` line (the panels finished before it stay
     // written).
     use std::io::IsTerminal;
-    let todo = panels
-        .iter()
-        .filter(|p| a.only.is_empty() || a.only.iter().any(|o| o == p.id))
-        .count();
+    let todo = selected.len();
     let bar = if std::io::stderr().is_terminal() {
         let b = indicatif::ProgressBar::new(todo as u64);
         b.set_style(
@@ -696,10 +702,6 @@ pub fn run_figures(a: &FiguresArgs) -> Result<(), String> {
     }
     let start = Instant::now();
     let mut count = 0;
-    let selected: Vec<&figures::Panel> = panels
-        .iter()
-        .filter(|p| a.only.is_empty() || a.only.iter().any(|o| o == p.id))
-        .collect();
     let path_of = |p: &figures::Panel| {
         let mut path = a.out.join(p.file_name());
         if svg {
@@ -759,9 +761,12 @@ pub fn run_figures(a: &FiguresArgs) -> Result<(), String> {
             let t = Instant::now();
             bar.set_message(p.id.to_string());
             let job = match &painter {
-                Some(painter) => figures::render_panel(painter, p, a.size)
-                    .map(|(px, w, h)| Job::Rgba(px, w, h))
-                    .map_err(String::from),
+                Some(painter) => match first.take() {
+                    Some(prepared) => prepared.and_then(|pp| figures::paint(painter, &pp)),
+                    None => figures::render_panel(painter, p, a.size),
+                }
+                .map(|(px, w, h)| Job::Rgba(px, w, h))
+                .map_err(String::from),
                 None => figures::panel_svg(p, a.size)
                     .map(|svg| Job::Bytes(svg.into_bytes()))
                     .map_err(String::from),

@@ -1095,7 +1095,50 @@ fn panels(wanted: &dyn Fn(&str) -> bool) -> Result<Vec<Panel>, FigureError> {
     Ok(v)
 }
 
-/// Renders a panel at `size` (the 3-D panels are square).
+/// A panel made ready to paint at a size: its scene built (the CPU's part), or its plot.
+pub enum Prepared {
+    Scene(Box<Built>),
+    Plot(Plot),
+}
+
+/// Builds `panel` at `size` without a GPU (the 3-D panels are square), for [`paint`].
+///
+/// # Errors
+/// [`FigureError::Panel`]: the panel's scene does not build at `size`.
+pub fn prepare(panel: &Panel, size: u32) -> Result<Prepared, FigureError> {
+    match &panel.kind {
+        PanelKind::Scene(s) => {
+            let mut s = (**s).clone();
+            s.size = Some([size, size]);
+            let b = scene::build(&s).map_err(|e| FigureError::Panel {
+                id: panel.id,
+                error: Box::new(e),
+            })?;
+            Ok(Prepared::Scene(Box::new(b)))
+        }
+        PanelKind::Plot(p) => {
+            let mut p = p.clone();
+            p.size = (size, size * 7 / 10);
+            Ok(Prepared::Plot(p))
+        }
+    }
+}
+
+/// Paints a [`prepare`]d panel: RGBA8 pixels, width, height.
+///
+/// # Errors
+/// [`FigureError::Paint`], [`FigureError::Plot`]: it cannot be painted or drawn.
+pub fn paint(
+    painter: &super::Painter,
+    prepared: &Prepared,
+) -> Result<(Vec<u8>, u32, u32), FigureError> {
+    match prepared {
+        Prepared::Scene(b) => Ok((painter.paint(b)?, b.size.0, b.size.1)),
+        Prepared::Plot(p) => Ok((p.rgba()?, p.size.0, p.size.1)),
+    }
+}
+
+/// Renders a panel at `size` (the 3-D panels are square): [`prepare`], then [`paint`].
 ///
 /// # Errors
 /// [`FigureError::Panel`]: the panel's scene does not build at `size`;
@@ -1105,22 +1148,7 @@ pub fn render_panel(
     panel: &Panel,
     size: u32,
 ) -> Result<(Vec<u8>, u32, u32), FigureError> {
-    match &panel.kind {
-        PanelKind::Scene(s) => {
-            let mut s = (**s).clone();
-            s.size = Some([size, size]);
-            let b = scene::build(&s).map_err(|e| FigureError::Panel {
-                id: panel.id,
-                error: Box::new(e),
-            })?;
-            Ok((painter.paint(&b)?, size, size))
-        }
-        PanelKind::Plot(p) => {
-            let mut p = p.clone();
-            p.size = (size, size * 7 / 10);
-            Ok((p.rgba()?, p.size.0, p.size.1))
-        }
-    }
+    paint(painter, &prepare(panel, size)?)
 }
 
 /// A panel at `size` as an SVG document: a 3-D panel drawn by [`super::svg::scene_svg`]

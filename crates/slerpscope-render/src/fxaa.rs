@@ -96,6 +96,7 @@ fn rows(
         [ch(0), ch(1), ch(2)]
     };
     let lum = |c: [f32; 3]| 0.299 * c[0] + 0.587 * c[1] + 0.114 * c[2];
+    let mut flags: Vec<bool> = Vec::with_capacity(w);
     for y in range {
         // the rows above and below (clamped at the picture's edges)
         let (up, row, down) = (
@@ -103,26 +104,45 @@ fn rows(
             &l[y * w..][..w],
             &l[(y + 1).min(h - 1) * w..][..w],
         );
-        for x in 0..w {
+        // the edge test of every pixel of the row, branch-free (it vectorises): the
+        // neighbourhood's range spans at least max(1/32, max/8) of full scale, and an
+        // aliased edge steps across most of its range between two neighbours (a feature
+        // anti-aliased already, such as the surfaces' grid lines, ramps)
+        let test = |m: u8, n: u8, s: u8, e: u8, wl: u8| -> bool {
+            let lo = m.min(n).min(s).min(e).min(wl);
+            let hi = m.max(n).max(s).max(e).max(wl);
+            let range = (hi - lo) as u16;
+            let step = n
+                .abs_diff(m)
+                .max(s.abs_diff(m))
+                .max(e.abs_diff(m))
+                .max(wl.abs_diff(m)) as u16;
+            (range * 8 >= (hi as u16).max(128)) & (step * 4 >= 3 * range)
+        };
+        flags.clear();
+        flags.push(test(row[0], up[0], down[0], row[1], row[0]));
+        flags.extend(
+            row[1..w - 1]
+                .iter()
+                .zip(&up[1..w - 1])
+                .zip(&down[1..w - 1])
+                .zip(&row[2..])
+                .zip(&row[..w - 2])
+                .map(|((((&m, &n), &s), &e), &wl)| test(m, n, s, e, wl)),
+        );
+        flags.push(test(
+            row[w - 1],
+            up[w - 1],
+            down[w - 1],
+            row[w - 1],
+            row[w - 2],
+        ));
+        for x in (0..w).filter(|&x| flags[x]) {
             let (xl, xr) = (x.saturating_sub(1), (x + 1).min(w - 1));
             let m = row[x];
             let (n, s, e, wl) = (up[x], down[x], row[xr], row[xl]);
             let lo = m.min(n).min(s).min(e).min(wl);
             let hi = m.max(n).max(s).max(e).max(wl);
-            // an edge spans at least max(1/32, max/8) of full scale
-            if ((hi - lo) as u32) * 8 < (hi as u32).max(128) {
-                continue;
-            }
-            // an aliased edge steps across most of its range between two neighbours; a
-            // feature anti-aliased already (the surfaces' grid lines) ramps
-            let step = [n, s, e, wl]
-                .iter()
-                .map(|&v| v.abs_diff(m))
-                .max()
-                .unwrap_or(0);
-            if (step as u32) * 4 < 3 * (hi - lo) as u32 {
-                continue;
-            }
             let f = |v: u8| v as f32;
             let (nw, ne, sw, se) = (f(up[xl]), f(up[xr]), f(down[xl]), f(down[xr]));
             let lo = f(lo).min(nw).min(ne).min(sw).min(se);

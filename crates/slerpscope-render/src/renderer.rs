@@ -270,60 +270,81 @@ impl Renderer {
             })
         };
         let tri = wgpu::PrimitiveTopology::TriangleList;
-        let mesh = make(PipelineSpec {
-            vs: "vs_mesh",
-            fs: "fs_lit",
-            topology: tri,
-            cull: None,
-            depth_write: true,
-            blend: false,
-            vertex_buffer: true,
-        });
-        let surface_opaque = make(PipelineSpec {
-            vs: "vs_mesh",
-            fs: "fs_surface",
-            topology: tri,
-            cull: None,
-            depth_write: true,
-            blend: false,
-            vertex_buffer: true,
-        });
-        let surface_back = make(PipelineSpec {
-            vs: "vs_mesh",
-            fs: "fs_surface",
-            topology: tri,
-            cull: Some(wgpu::Face::Front),
-            depth_write: false,
-            blend: true,
-            vertex_buffer: true,
-        });
-        let surface_front = make(PipelineSpec {
-            vs: "vs_mesh",
-            fs: "fs_surface",
-            topology: tri,
-            cull: Some(wgpu::Face::Back),
-            depth_write: false,
-            blend: true,
-            vertex_buffer: true,
-        });
-        let tube = make(PipelineSpec {
-            vs: "vs_tube",
-            fs: "fs_lit",
-            topology: tri,
-            cull: None,
-            depth_write: true,
-            blend: false,
-            vertex_buffer: false,
-        });
-        let line = make(PipelineSpec {
-            vs: "vs_line",
-            fs: "fs_flat",
-            topology: wgpu::PrimitiveTopology::LineStrip,
-            cull: None,
-            depth_write: true,
-            blend: false,
-            vertex_buffer: false,
-        });
+        let specs = [
+            // mesh
+            PipelineSpec {
+                vs: "vs_mesh",
+                fs: "fs_lit",
+                topology: tri,
+                cull: None,
+                depth_write: true,
+                blend: false,
+                vertex_buffer: true,
+            },
+            // surface_opaque
+            PipelineSpec {
+                vs: "vs_mesh",
+                fs: "fs_surface",
+                topology: tri,
+                cull: None,
+                depth_write: true,
+                blend: false,
+                vertex_buffer: true,
+            },
+            // surface_back
+            PipelineSpec {
+                vs: "vs_mesh",
+                fs: "fs_surface",
+                topology: tri,
+                cull: Some(wgpu::Face::Front),
+                depth_write: false,
+                blend: true,
+                vertex_buffer: true,
+            },
+            // surface_front
+            PipelineSpec {
+                vs: "vs_mesh",
+                fs: "fs_surface",
+                topology: tri,
+                cull: Some(wgpu::Face::Back),
+                depth_write: false,
+                blend: true,
+                vertex_buffer: true,
+            },
+            // tube
+            PipelineSpec {
+                vs: "vs_tube",
+                fs: "fs_lit",
+                topology: tri,
+                cull: None,
+                depth_write: true,
+                blend: false,
+                vertex_buffer: false,
+            },
+            // line
+            PipelineSpec {
+                vs: "vs_line",
+                fs: "fs_flat",
+                topology: wgpu::PrimitiveTopology::LineStrip,
+                cull: None,
+                depth_write: true,
+                blend: false,
+                vertex_buffer: false,
+            },
+        ];
+        // compiled on two threads (a software rasteriser compiles each with LLVM, ~3 ms)
+        let [p0, p1, p2, p3, p4, p5] = specs;
+        let ([mesh, surface_opaque, surface_back], [surface_front, tube, line]) =
+            std::thread::scope(|s| {
+                let other = s.spawn(|| [p3, p4, p5].map(&make));
+                let mine = [p0, p1, p2].map(&make);
+                (
+                    mine,
+                    other
+                        .join()
+                        .unwrap_or_else(|e| std::panic::resume_unwind(e)),
+                )
+            });
         let empty_points = device.create_buffer_init(&wgpu::util::BufferInitDescriptor {
             label: Some("no points"),
             contents: bytemuck::bytes_of(&CurvePoint::default()),
