@@ -77,12 +77,10 @@ pub fn gpu_api() -> Result<Api, EnvError> {
 /// # Errors
 /// [`EnvError::Antialias`]: a value that names none.
 pub fn antialias() -> Result<Option<Antialias>, EnvError> {
-    match std::env::var("SLERPSCOPE_AA") {
-        Ok(v) => Antialias::parse(&v).map(Some).map_err(EnvError::Antialias),
-        Err(_) if std::env::var("SLERPSCOPE_MSAA").as_deref() == Ok("1") => {
-            Ok(Some(Antialias::Off))
-        }
-        Err(_) => Ok(None),
+    match std::env::var_os("SLERPSCOPE_AA").map(|v| v.to_string_lossy().into_owned()) {
+        Some(v) => Antialias::parse(&v).map(Some).map_err(EnvError::Antialias),
+        None if std::env::var("SLERPSCOPE_MSAA").as_deref() == Ok("1") => Ok(Some(Antialias::Off)),
+        None => Ok(None),
     }
 }
 
@@ -93,11 +91,13 @@ pub fn antialias() -> Result<Option<Antialias>, EnvError> {
 /// As [`gpu_api`] and [`Gpu::request`]; without Vulkan ([`EnvError::NoVulkan`]) the message
 /// also names the variable that picks GL.
 pub fn gpu() -> Result<Gpu, EnvError> {
-    let mut g = Gpu::request(gpu_api()?).map_err(|e| match e {
+    // the environment is read before the device opens, so that a bad value is the error
+    let (api, aa) = (gpu_api()?, antialias()?);
+    let mut g = Gpu::request(api).map_err(|e| match e {
         GpuError::NoVulkan { .. } => EnvError::NoVulkan(e),
         e => EnvError::Gpu(e),
     })?;
-    if let Some(aa) = antialias()? {
+    if let Some(aa) = aa {
         g.antialias = aa;
     }
     Ok(g)

@@ -237,12 +237,21 @@ impl PanelCache {
     }
 }
 
-/// A hash of egui primitives (their clip rectangles, meshes and textures), or `None` if one
-/// is no mesh (a paint callback can draw anything).
-fn primitives_key(jobs: &[egui::ClippedPrimitive], width: u32) -> Option<u64> {
+/// A hash of egui primitives (their clip rectangles, meshes and textures) and of the screen
+/// they are painted on, or `None` if one is no mesh (a paint callback can draw anything).
+fn primitives_key(
+    jobs: &[egui::ClippedPrimitive],
+    width: u32,
+    screen: &egui_wgpu::ScreenDescriptor,
+) -> Option<u64> {
     use std::hash::{Hash, Hasher};
     let mut h = std::collections::hash_map::DefaultHasher::new();
-    width.hash(&mut h);
+    (
+        width,
+        screen.size_in_pixels,
+        screen.pixels_per_point.to_bits(),
+    )
+        .hash(&mut h);
     for j in jobs {
         for v in [
             j.clip_rect.min.x,
@@ -430,9 +439,10 @@ impl Moving {
         // the view only: the panel is painted over the rest
         let (x, y) = (vp.0.max(0.0) as u32, vp.1.max(0.0) as u32);
         if x < window.0 && y < window.1 {
-            let w = (vp.2.max(1.0) as u32).min(window.0 - x);
-            let h = (vp.3.max(1.0) as u32).min(window.1 - y);
-            pass.set_scissor_rect(x, y, w, h);
+            // to the far edges of the view's pixels (a fractional panel edge included)
+            let x1 = ((vp.0 + vp.2).ceil().max(0.0) as u32).clamp(x + 1, window.0);
+            let y1 = ((vp.1 + vp.3).ceil().max(0.0) as u32).clamp(y + 1, window.1);
+            pass.set_scissor_rect(x, y, x1 - x, y1 - y);
         }
         pass.draw(0..3, 0..1);
     }
@@ -711,6 +721,8 @@ impl App {
             .egui_ctx
             .tessellate(std::mem::take(&mut out.shapes), out.pixels_per_point);
         let mut td = std::mem::take(&mut out.textures_delta);
+        // a texture changed in place would leave the cached panel stale
+        let textures_changed = !td.set.is_empty();
         for (id, deltas) in td.set.drain() {
             for d in &deltas {
                 g.egui_renderer
@@ -723,13 +735,19 @@ impl App {
         };
         // The panel's primitives (clipped inside it) from the cache where they are as they
         // were, the rest (key labels, pop-ups) painted on the frame.
-        let panel_px = x0 as u32;
+        // the panel's columns, its antialiased edge included
+        let panel_px = (x0.ceil() as u32).min(g.config.width);
         let jobs = match g.panel.as_mut() {
-            Some(cache) if panel_px > 0 && td.set.is_empty() => {
-                let (inside, outside): (Vec<_>, Vec<_>) = jobs
-                    .into_iter()
-                    .partition(|j| j.clip_rect.max.x * out.pixels_per_point <= x0 + 0.5);
-                match primitives_key(&inside, panel_px) {
+            Some(cache) if panel_px > 0 && !textures_changed => {
+                // the leading primitives inside the panel (egui paints the panel first, the
+                // labels over the view after it): the cache keeps the order of painting
+                let lead = jobs
+                    .iter()
+                    .take_while(|j| j.clip_rect.max.x * out.pixels_per_point <= panel_px as f32)
+                    .count();
+                let mut inside = jobs;
+                let outside = inside.split_off(lead);
+                match primitives_key(&inside, panel_px, &screen) {
                     Some(key) => {
                         if cache.key != Some(key) {
                             let mut pe = g.gpu.device().create_command_encoder(&Default::default());

@@ -631,7 +631,6 @@ pub fn run_figures(a: &FiguresArgs) -> Result<(), String> {
             a.size
         ));
     }
-    check_size_flag(&a.size.to_string(), (a.size, a.size))?;
     let svg = a.format == "svg";
     // The GPU opens (loading the driver and its compiler, ~50 ms on lavapipe) on another
     // thread while the panels are built here.
@@ -643,6 +642,7 @@ pub fn run_figures(a: &FiguresArgs) -> Result<(), String> {
             ));
         }
     }
+    check_size_flag(&a.size.to_string(), (a.size, a.size))?;
     let opening = (!svg).then(|| std::thread::spawn(painter));
     // only the figures asked for are built
     let panels = if a.only.is_empty() {
@@ -650,7 +650,16 @@ pub fn run_figures(a: &FiguresArgs) -> Result<(), String> {
     } else {
         figures::only(&a.only.iter().map(String::as_str).collect::<Vec<_>>())
     };
-    let panels = panels?;
+    let panels = match panels {
+        Ok(p) => p,
+        Err(e) => {
+            // not while the GPU is still opening on the other thread
+            if let Some(t) = opening {
+                let _ = t.join();
+            }
+            return Err(e.into());
+        }
+    };
     let selected: Vec<&figures::Panel> = panels
         .iter()
         .filter(|p| a.only.is_empty() || a.only.iter().any(|o| o == p.id))

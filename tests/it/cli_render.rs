@@ -230,6 +230,32 @@ fn render_errors_are_one_line_and_touch_nothing() {
             "precious"
         );
     }
+    // an anti-aliasing the environment names that does not exist: refused before anything
+    for args in [
+        vec!["figures", "--only", "2.1a", "--out", "keep-dir"],
+        vec![
+            "render", "--space", "sphere", "--method", "slerp", "--key", "1,0,0", "--key", "0,1,0",
+            "-o", "keep.png",
+        ],
+    ] {
+        let o = Command::new(env!("CARGO_BIN_EXE_slerpscope"))
+            .args(&args)
+            .current_dir(d.path())
+            .env("SLERPSCOPE_AA", "smooth")
+            .output()
+            .unwrap();
+        let err = String::from_utf8_lossy(&o.stderr);
+        assert_eq!(o.status.code(), Some(2), "{args:?}: {err}");
+        assert_eq!(
+            err.trim_end(),
+            "error: SLERPSCOPE_AA: 'smooth' is no anti-aliasing; expected msaa, fxaa or off"
+        );
+        assert!(o.stdout.is_empty());
+        assert_eq!(
+            std::fs::read_to_string(d.path().join("keep.png")).unwrap(),
+            "precious"
+        );
+    }
     let left: Vec<_> = std::fs::read_dir(d.path())
         .unwrap()
         .map(|e| e.unwrap().file_name())

@@ -727,6 +727,10 @@ fn solve_rates(group: Space, dt: &[f64], rho: &[V3]) -> Result<Rates> {
             .collect()
     };
     let finite = |x: &[V3]| x.iter().flatten().all(|v| v.is_finite());
+    // W, the largest rate component, the end keys' included (keys that go out and back, such
+    // as q₀, q₁, q₀ at even times, have inner rates of exactly 0)
+    let ends = rate_scale(&[first, last]);
+    let scale_of = |x: &[V3]| rate_scale(x).max(ends);
     // scipy's first guess and up to its 10 iterations, while they contract
     let mut x: Vec<V3> = (0..n).map(|j| scale(1.0 / dt[j], rho[j])).collect();
     let mut iterations = 0;
@@ -743,7 +747,7 @@ fn solve_rates(group: Space, dt: &[f64], rho: &[V3]) -> Result<Rates> {
         }
         iterations += 1;
         last_change = change;
-        let w = rate_scale(&new);
+        let w = scale_of(&new);
         x = new;
         if change <= SETTLED * w {
             break;
@@ -763,9 +767,10 @@ fn solve_rates(group: Space, dt: &[f64], rho: &[V3]) -> Result<Rates> {
             .unzip()
     };
     let mut converged = false;
+    let mut stalled = false;
     let mut change = f64::NAN;
     for _ in 0..NEWTON_ITER {
-        let w = rate_scale(&x);
+        let w = scale_of(&x);
         let (jac, _) = jacobian(&x);
         let Some(delta) = solve_blocks(&sub, &jac, &sup, &fx).filter(|y| finite(y)) else {
             break;
@@ -798,12 +803,13 @@ fn solve_rates(group: Space, dt: &[f64], rho: &[V3]) -> Result<Rates> {
             // |F| cannot be lowered: at its rounding floor if the step is of the size of
             // the rounding error (judged below), else stuck
             converged = change <= 10.0 * ACCURACY * w;
+            stalled = true;
             break;
         };
         x = y;
         fx = fy;
     }
-    let w = rate_scale(&x);
+    let w = scale_of(&x);
     if !converged {
         return Err(Error::SplineRates {
             iterations,
@@ -821,6 +827,13 @@ fn solve_rates(group: Space, dt: &[f64], rho: &[V3]) -> Result<Rates> {
         return Err(Error::SplineConditioning {
             error: if w > 0.0 { error / w } else { error },
             bound: ACCURACY,
+        });
+    }
+    // a stalled iteration's last step is the error left: within the estimate, or refused
+    if stalled && change > error.max(SETTLED * w) {
+        return Err(Error::SplineRates {
+            iterations,
+            change: if w > 0.0 { change / w } else { change },
         });
     }
     let mut rates = x;

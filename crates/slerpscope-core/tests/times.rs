@@ -500,9 +500,10 @@ fn near_antipodal_neighbours_and_tiny_steps_are_splined() {
 
 /// Fast keys near the light cone on S₁² (a rotation vector of Euclidean size 130 whose
 /// Lorentzian square is 9.2): the rates' system is so ill-conditioned there that f64
-/// determines them only to ~1e-6 of themselves (the estimate is a bound; two units of time
-/// were seen to differ by 2.5e-9 in the rates and 1e-7 in the points), and the spline is
-/// refused with that estimate, in every unit of time, rather than drawn.
+/// determines the inner rate only to ~1e-6 of itself, 2.4e-8 of the largest rate (the
+/// estimate is a bound; two units of time were seen to differ by 2.5e-9 in that rate and
+/// 1e-7 in the points), and the spline is refused with that estimate, in every unit of time,
+/// rather than drawn.
 #[test]
 fn ill_conditioned_rates_are_refused_with_their_error() {
     let raw: [[f64; 2]; 3] = [
@@ -528,7 +529,7 @@ fn ill_conditioned_rates_are_refused_with_their_error() {
         let times = KeyTimes::new(t.iter().map(|x| x * unit).collect()).unwrap();
         match KeySpline::new(&pts, Some(times)) {
             Err(e @ Error::SplineConditioning { error, bound }) => {
-                assert!(error > 1e-7 && error < 1e-5 && bound == 1e-9, "{e}");
+                assert!(error > 1e-8 && error < 1e-6 && bound == 1e-9, "{e}");
                 let text = e.to_string();
                 assert!(
                     text.contains("ill-conditioned") && text.contains("at most 1e-9"),
@@ -536,6 +537,57 @@ fn ill_conditioned_rates_are_refused_with_their_error() {
                 );
             }
             other => panic!("{unit}: {other:?}"),
+        }
+    }
+}
+
+/// Keys that go out and come back (q₀, q₁, q₀) have an inner rate of exactly 0 at even times
+/// (the curve reversed in time is itself): splined, through the keys, in every space and at
+/// uneven times too.
+#[test]
+fn out_and_back_keys_are_splined() {
+    let cases: [(Space, Vec<f64>, Vec<f64>); 5] = [
+        (
+            Space::Quaternion,
+            vec![1.0, 0.0, 0.0, 0.0],
+            vec![0.8, 0.6, 0.0, 0.0],
+        ),
+        (Space::Sphere, vec![1.0, 0.0, 0.0], vec![0.0, 0.6, 0.8]),
+        (
+            Space::Split,
+            vec![1.0, 0.0, 0.0, 0.0],
+            vec![1.25, 0.0, 0.75, 0.0],
+        ),
+        (
+            Space::Hyperbolic,
+            vec![1.0, 0.0, 0.0],
+            vec![1.25, 0.75, 0.0],
+        ),
+        (
+            Space::Lorentzian,
+            vec![0.0, 1.0, 0.0],
+            vec![0.75, 1.25, 0.0],
+        ),
+    ];
+    for (space, a, b) in cases {
+        let keys = points(space, &[a.clone(), b.clone(), a.clone()]);
+        for t in [None, Some(vec![0.0, 1.0, 2.0]), Some(vec![0.0, 0.3, 2.0])] {
+            let sp = KeySpline::new(&keys, t.map(|t| KeyTimes::new(t).unwrap()))
+                .unwrap_or_else(|e| panic!("{space}: {e}"));
+            assert!(sp.rate_error() <= 1e-9, "{space}");
+            let end = sp.eval_segment(1, 1.0).unwrap();
+            let mid = sp.eval_segment(0, 1.0).unwrap();
+            for (k, v) in end[4 - space.dim()..].iter().enumerate() {
+                assert!((v - a[k]).abs() <= 1e-15, "{space}: {end:?}");
+            }
+            for (k, v) in mid[4 - space.dim()..].iter().enumerate() {
+                assert!((v - b[k]).abs() <= 1e-15, "{space}: {mid:?}");
+            }
+            for j in 1..8 {
+                space
+                    .check_sample(&sp.eval_segment(0, j as f64 / 8.0).unwrap())
+                    .unwrap();
+            }
         }
     }
 }

@@ -6,9 +6,10 @@
 //! T. Lottes' FXAA (NVIDIA, 2009, "FXAA" white paper; the compact form of its version 2):
 //!
 //! - luma `L = 0.299 R + 0.587 G + 0.114 B` of the sRGB values in [0, 1];
-//! - a pixel whose 4-neighbourhood spans less than `max(1/32, max L / 8)` in luma is no edge
-//!   and is kept (flat regions, the surfaces' grid lines, which their shader anti-aliases
-//!   already by the derivatives of their coordinates);
+//! - a pixel whose 4-neighbourhood spans less than `max(1/16, max L / 8)` in luma is no edge
+//!   and is kept (flat regions), and so is one whose largest step to a neighbour is under
+//!   3/4 of that span (a ramp: a feature anti-aliased already, such as the surfaces' grid
+//!   lines, which their shader anti-aliases by the derivatives of their coordinates);
 //! - otherwise the edge direction is the gradient of the diagonal neighbours' luma turned by
 //!   90°, `d = (−((NW + NE) − (SW + SE)), (NW + SW) − (NE + SE))`, scaled so that its
 //!   smaller component is 1 (with a floor of `max((NW+NE+SW+SE)/32, 1/128)`) and clamped to
@@ -51,7 +52,10 @@ pub fn fxaa(px: &mut [u8], w: u32, h: u32) {
             s.spawn(move || rows(src, l, w, h, split..h))
         });
         let mine = rows(src, &l, w, h, 0..split);
-        (mine, other.map(|t| t.join().unwrap_or_default()))
+        (
+            mine,
+            other.map(|t| t.join().unwrap_or_else(|e| std::panic::resume_unwind(e))),
+        )
     });
     first.extend(second.unwrap_or_default());
     for (i, c) in first {
@@ -105,7 +109,7 @@ fn rows(
             &l[(y + 1).min(h - 1) * w..][..w],
         );
         // the edge test of every pixel of the row, branch-free (it vectorises): the
-        // neighbourhood's range spans at least max(1/32, max/8) of full scale, and an
+        // neighbourhood's range spans at least max(1/16, max/8) of full scale, and an
         // aliased edge steps across most of its range between two neighbours (a feature
         // anti-aliased already, such as the surfaces' grid lines, ramps)
         let test = |m: u8, n: u8, s: u8, e: u8, wl: u8| -> bool {

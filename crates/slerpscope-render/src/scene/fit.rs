@@ -63,6 +63,8 @@ fn fit_window(
     // a = v·right, c = v·dir, the slope from (d, 0) to (c, a), and both extreme slopes from a
     // point beyond every c touch the convex hull of the (c, a); likewise y with (c, b). The
     // target moves across the view only, which translates these sets and keeps their hulls.
+    // (Exactly so in exact arithmetic; in floating point a point within rounding of a hull
+    // edge could bound the view by an ulp more: every figure's camera came out the same.)
     let hull_points: Vec<DVec3> = {
         let v: Vec<(f64, f64, f64)> = points
             .iter()
