@@ -6,6 +6,32 @@ use slerpscope::render::{scene, Antialias, Api, Gpu, Painter};
 use std::path::{Path, PathBuf};
 use std::sync::{Mutex, MutexGuard, OnceLock, PoisonError};
 
+/// A private 0700 `XDG_RUNTIME_DIR` for the command-line tests (Mesa complains on stderr
+/// without one), one for the test binary.
+pub fn runtime_dir() -> PathBuf {
+    let d = std::env::temp_dir().join(format!("slerpscope-xdg-{}", std::process::id()));
+    std::fs::create_dir_all(&d).unwrap();
+    use std::os::unix::fs::PermissionsExt;
+    std::fs::set_permissions(&d, std::fs::Permissions::from_mode(0o700)).unwrap();
+    d
+}
+
+/// The `slerpscope` binary with [`runtime_dir`] as its `XDG_RUNTIME_DIR`.
+pub fn bin() -> std::process::Command {
+    let mut c = std::process::Command::new(env!("CARGO_BIN_EXE_slerpscope"));
+    c.env("XDG_RUNTIME_DIR", runtime_dir());
+    c
+}
+
+/// Runs `slerpscope args` (through [`bin`]) in `dir` and waits for it.
+pub fn run_in_dir(args: &[&str], dir: &Path) -> std::process::Output {
+    bin()
+        .args(args)
+        .current_dir(dir)
+        .output()
+        .expect("run slerpscope")
+}
+
 /// One painter per backend for the whole test binary (lavapipe is happiest with few devices),
 /// or why there is none (the message of [`Gpu::new`], which says what to install). It
 /// anti-aliases by 4× MSAA, as the goldens were made (the default on lavapipe is FXAA, which

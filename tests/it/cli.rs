@@ -1,25 +1,10 @@
 //! The command line as users and scripts see it: golden CSV per space, the output forms, and
 //! every class of bad input (exit 2, one `error:` line, nothing on stdout, no file touched).
 
-use std::path::{Path, PathBuf};
-use std::process::{Command, Output};
+use std::path::Path;
+use std::process::Output;
 
-fn bin() -> Command {
-    let mut c = Command::new(env!("CARGO_BIN_EXE_slerpscope"));
-    c.env("XDG_RUNTIME_DIR", runtime_dir());
-    c
-}
-
-fn runtime_dir() -> PathBuf {
-    let d = std::env::temp_dir().join(format!("slerpscope-xdg-{}", std::process::id()));
-    std::fs::create_dir_all(&d).unwrap();
-    #[cfg(unix)]
-    {
-        use std::os::unix::fs::PermissionsExt;
-        std::fs::set_permissions(&d, std::fs::Permissions::from_mode(0o700)).unwrap();
-    }
-    d
-}
+use crate::common::bin;
 
 fn run(args: &[&str]) -> Output {
     bin().args(args).output().expect("run slerpscope")

@@ -1,14 +1,6 @@
 //! `render`, `plot` and `figures` as a user runs them.
 
-use std::process::{Command, Output};
-
-fn run(args: &[&str], dir: &std::path::Path) -> Output {
-    Command::new(env!("CARGO_BIN_EXE_slerpscope"))
-        .args(args)
-        .current_dir(dir)
-        .output()
-        .unwrap()
-}
+use crate::common::run_in_dir as run;
 
 fn png_size(p: &std::path::Path) -> (u32, u32) {
     let img = image::open(p).unwrap_or_else(|e| panic!("{}: {e}", p.display()));
@@ -238,7 +230,7 @@ fn render_errors_are_one_line_and_touch_nothing() {
             "-o", "keep.png",
         ],
     ] {
-        let o = Command::new(env!("CARGO_BIN_EXE_slerpscope"))
+        let o = crate::common::bin()
             .args(&args)
             .current_dir(d.path())
             .env("SLERPSCOPE_AA", "smooth")

@@ -9,19 +9,7 @@ use std::path::{Path, PathBuf};
 use std::process::{Command, Output, Stdio};
 use std::time::{Duration, Instant};
 
-fn runtime_dir() -> PathBuf {
-    let d = std::env::temp_dir().join(format!("slerpscope-xdg-h-{}", std::process::id()));
-    std::fs::create_dir_all(&d).unwrap();
-    use std::os::unix::fs::PermissionsExt;
-    std::fs::set_permissions(&d, std::fs::Permissions::from_mode(0o700)).unwrap();
-    d
-}
-
-fn bin() -> Command {
-    let mut c = Command::new(env!("CARGO_BIN_EXE_slerpscope"));
-    c.env("XDG_RUNTIME_DIR", runtime_dir());
-    c
-}
+use crate::common::{bin, runtime_dir};
 
 /// Name → (length, modification time, first bytes) of everything in `dir`, recursively.
 fn snapshot(dir: &Path) -> BTreeMap<PathBuf, (u64, std::time::SystemTime, Vec<u8>)> {

@@ -6,23 +6,11 @@
 
 use std::os::unix::fs::{FileTypeExt, MetadataExt};
 use std::os::unix::process::ExitStatusExt;
-use std::path::{Path, PathBuf};
-use std::process::{Child, Command, Output, Stdio};
+use std::path::Path;
+use std::process::{Child, Output, Stdio};
 use std::time::{Duration, Instant};
 
-fn runtime_dir() -> PathBuf {
-    let d = std::env::temp_dir().join(format!("slerpscope-xdg-o-{}", std::process::id()));
-    std::fs::create_dir_all(&d).unwrap();
-    use std::os::unix::fs::PermissionsExt;
-    std::fs::set_permissions(&d, std::fs::Permissions::from_mode(0o700)).unwrap();
-    d
-}
-
-fn bin() -> Command {
-    let mut c = Command::new(env!("CARGO_BIN_EXE_slerpscope"));
-    c.env("XDG_RUNTIME_DIR", runtime_dir());
-    c
-}
+use crate::common::bin;
 
 const CURVE: [&str; 10] = [
     "--space",

@@ -5,13 +5,7 @@
 use std::path::Path;
 use std::process::{Command, Output};
 
-fn run(args: &[&str], dir: &Path) -> Output {
-    Command::new(env!("CARGO_BIN_EXE_slerpscope"))
-        .args(args)
-        .current_dir(dir)
-        .output()
-        .unwrap()
-}
+use crate::common::run_in_dir as run;
 
 fn ok(o: &Output, what: &str) {
     assert!(
