@@ -127,9 +127,13 @@ fn form(group: Space, a: &V3, b: &V3) -> f64 {
     }
 }
 
+/// The matrix of the linear map `f` (its columns are the images of the unit vectors).
+fn matrix_of(f: impl Fn(&V3) -> V3) -> M3 {
+    transpose(&I3.map(|e| f(&e)))
+}
+
 fn bracket_matrix(group: Space, r: &V3) -> M3 {
-    let cols = [[1.0, 0.0, 0.0], [0.0, 1.0, 0.0], [0.0, 0.0, 1.0]].map(|e| bracket(group, r, &e));
-    [0, 1, 2].map(|row| [cols[0][row], cols[1][row], cols[2][row]])
+    matrix_of(|e| bracket(group, r, e))
 }
 
 /// The scalar functions of scipy's matrices as functions of `σ = B(r, r)` (|r|² on the
@@ -456,10 +460,6 @@ fn rate_scale(rates: &[V3]) -> f64 {
     rates.iter().flatten().fold(0.0f64, |m, v| m.max(v.abs()))
 }
 
-fn sup_norm(x: &[V3]) -> f64 {
-    rate_scale(x)
-}
-
 /// The nonlinear term as a bilinear form `P(u, v)` in the rotvec derivative (given `r`):
 /// `nonlinear_term(r, ṙ) = P(ṙ, ṙ)`, so its derivative in `ṙ` along `e` is `P(e, ṙ) + P(ṙ, e)`.
 fn nonlinear_bilinear(group: Space, k: &Coefficients, r: &V3, u: &V3, w: &V3) -> V3 {
@@ -476,13 +476,12 @@ fn nonlinear_bilinear(group: Space, k: &Coefficients, r: &V3, u: &V3, w: &V3) ->
 /// The Jacobian of `nonlinear_term(r, ṙ)` in `ṙ` (exact: the term is quadratic in `ṙ`).
 fn nonlinear_jacobian(group: Space, r: &V3, rd: &V3) -> M3 {
     let k = coefficients(form(group, r, r));
-    let cols = [[1.0, 0.0, 0.0], [0.0, 1.0, 0.0], [0.0, 0.0, 1.0]].map(|e| {
+    matrix_of(|e| {
         add(
-            nonlinear_bilinear(group, &k, r, &e, rd),
-            nonlinear_bilinear(group, &k, r, rd, &e),
+            nonlinear_bilinear(group, &k, r, e, rd),
+            nonlinear_bilinear(group, &k, r, rd, e),
         )
-    });
-    [0, 1, 2].map(|row| [cols[0][row], cols[1][row], cols[2][row]])
+    })
 }
 
 fn transpose(m: &M3) -> M3 {
@@ -585,10 +584,12 @@ fn abs_mat_vec(m: &M3, x: &V3) -> V3 {
 /// rotation vectors on the split quaternions — count at the size of their parts; the
 /// rounding error of `ṙ = A ω` is carried through the (quadratic) nonlinear term by its
 /// Jacobian.
+#[allow(clippy::too_many_arguments)]
 fn rounding_scale(
     group: Space,
     dt: &[f64],
     rho: &[V3],
+    a: &[M3],
     x: &[V3],
     first: &V3,
     last: &V3,
@@ -596,10 +597,14 @@ fn rounding_scale(
 ) -> Vec<V3> {
     let n = x.len();
     let m = rho.len();
+    let coeffs: Vec<Coefficients> = rho
+        .iter()
+        .map(|r| coefficients(form(group, r, r)))
+        .collect();
     let (abs_a, abs_ainv): (Vec<M3>, Vec<M3>) = rho
         .iter()
-        .map(|r| {
-            let k = coefficients(form(group, r, r));
+        .zip(&coeffs)
+        .map(|(r, k)| {
             let xa = bracket_matrix(group, r).map(|row| row.map(f64::abs));
             let x2 = mat_mul(&xa, &xa);
             let f = |c1: f64, c2: f64| {
@@ -612,11 +617,10 @@ fn rounding_scale(
         .unzip();
     (0..n)
         .map(|j| {
-            let r = &rho[j];
-            let k = coefficients(form(group, r, r));
+            let (r, k) = (&rho[j], &coeffs[j]);
             // rd = A x as computed, its rounding error (in units of ε), and that error
             // carried through the nonlinear term to first order
-            let rd = mat_vec(&rotvec_dot_matrix(group, r), &x[j]);
+            let rd = mat_vec(&a[j], &x[j]);
             let rd_err = abs_mat_vec(&abs_a[j], &x[j]);
             let carried = abs_mat_vec(&nonlinear_jacobian(group, r, &rd), &rd_err);
             let cp = abs_cross(r, &rd);
@@ -756,27 +760,26 @@ fn solve_rates(group: Space, dt: &[f64], rho: &[V3]) -> Result<Rates> {
     // Newton's method from there
     let norm2 = |f: &[V3]| f.iter().flatten().map(|v| v * v).sum::<f64>();
     let mut fx = residual(&x);
-    let jacobian = |x: &[V3]| -> (Vec<M3>, Vec<M3>) {
+    let jacobian = |x: &[V3]| -> Vec<M3> {
         (0..n)
             .map(|j| {
                 let rd = mat_vec(&a[j], &x[j]);
                 let k = mat_mul(&nonlinear_jacobian(group, &rho[j], &rd), &a[j]);
-                let jac = [0, 1, 2].map(|r| [0, 1, 2].map(|c| d_blocks[j][r][c] + k[r][c]));
-                (jac, k)
+                [0, 1, 2].map(|r| [0, 1, 2].map(|c| d_blocks[j][r][c] + k[r][c]))
             })
-            .unzip()
+            .collect()
     };
     let mut converged = false;
     let mut stalled = false;
     let mut change = f64::NAN;
     for _ in 0..NEWTON_ITER {
         let w = scale_of(&x);
-        let (jac, _) = jacobian(&x);
+        let jac = jacobian(&x);
         let Some(delta) = solve_blocks(&sub, &jac, &sup, &fx).filter(|y| finite(y)) else {
             break;
         };
         iterations += 1;
-        change = sup_norm(&delta);
+        change = rate_scale(&delta);
         if change <= SETTLED * w {
             x = (0..n)
                 .map(|j| [0, 1, 2].map(|c| x[j][c] - delta[j][c]))
@@ -820,8 +823,8 @@ fn solve_rates(group: Space, dt: &[f64], rho: &[V3]) -> Result<Rates> {
     // F (a few ulps of the sum of its terms' sizes), estimated by Hager's method. It depends
     // on the keys and the ratios of their intervals only, so the decision does not see the
     // unit of time.
-    let (jac, _) = jacobian(&x);
-    let g = rounding_scale(group, dt, rho, &x, &first, &last, &d);
+    let jac = jacobian(&x);
+    let g = rounding_scale(group, dt, rho, &a, &x, &first, &last, &d);
     let error = rounding_error_estimate(&sub, &jac, &sup, &g);
     if error.is_nan() || error > ACCURACY * w {
         return Err(Error::SplineConditioning {
