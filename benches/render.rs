@@ -97,7 +97,7 @@ fn time(runs: usize, mut f: impl FnMut()) -> f64 {
 
 /// The table of ratios (module docs), printed to stderr.
 fn ratios(painter: &Painter, peer: Option<(&String, &std::path::PathBuf)>) {
-    use slerpscope::render::animation::{animated_scene, one_model, render_frames, Timeline};
+    use slerpscope::render::animation::render_frames;
     let panels = figures::all().unwrap();
     let p21 = panels.iter().find(|p| p.id == "2.1a").unwrap();
     let one = time(9, || {
@@ -164,16 +164,7 @@ fn ratios(painter: &Painter, peer: Option<(&String, &std::path::PathBuf)>) {
             ));
         }
     }
-    let path =
-        std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join("examples/airplane-quaternion.toml");
-    let mut file =
-        slerpscope::render::scene::parse(&std::fs::read_to_string(path).unwrap()).unwrap();
-    file.size = Some([800, 600]);
-    let built = one_model(slerpscope::render::scene::build(&animated_scene(file)).unwrap());
-    let timeline = Timeline {
-        frames: 60,
-        orbit_deg: 0.0,
-    };
+    let (built, timeline) = airplane();
     let render = time(3, || {
         render_frames(painter, &built, &timeline, |_, _| Ok::<(), ()>(())).unwrap()
     });
@@ -183,10 +174,7 @@ fn ratios(painter: &Painter, peer: Option<(&String, &std::path::PathBuf)>) {
     ));
     for (name, out) in [("GIF", "a.gif"), ("PNG frames", "a.png")] {
         let t = time(3, || {
-            let out = slerpscope::export::Output::from_path(&dir.path().join(out)).unwrap();
-            slerpscope::export::write(painter, &built, &timeline, 24.0, &out, |_| {}).unwrap();
-            let _ = std::fs::remove_file(dir.path().join("a.gif"));
-            let _ = std::fs::remove_dir_all(dir.path().join("a"));
+            export(painter, &built, &timeline, dir.path(), out);
         });
         rows.push(format!(
             "60 frames at 800x600 as {name}: {:.1} frames/s, {:.2} of rendering only (GIF target ≥ 25, PNG faster still)",
@@ -208,7 +196,29 @@ fn animation(c: &mut Criterion, painter: &Painter) {
     g.sample_size(10)
         .measurement_time(Duration::from_secs(10))
         .warm_up_time(Duration::from_secs(1));
-    use slerpscope::render::animation::{animated_scene, one_model, render_frames, Timeline};
+    use slerpscope::render::animation::render_frames;
+    let (built, timeline) = airplane();
+    g.throughput(criterion::Throughput::Elements(60));
+    g.bench_function("animate-60-800x600-render-only", |b| {
+        b.iter(|| render_frames(painter, &built, &timeline, |_, _| Ok::<(), ()>(())).unwrap())
+    });
+    let dir = tempfile::tempdir().unwrap();
+    for (name, out) in [("gif", "a.gif"), ("png-frames", "a.png")] {
+        g.bench_function(format!("animate-60-800x600-{name}"), |b| {
+            b.iter(|| {
+                export(painter, &built, &timeline, dir.path(), out);
+            })
+        });
+    }
+    g.finish();
+}
+
+/// The airplane example at 800x600, 60 frames, as the export benchmarks animate it.
+fn airplane() -> (
+    slerpscope::render::Built,
+    slerpscope::render::animation::Timeline,
+) {
+    use slerpscope::render::animation::{animated_scene, one_model, Timeline};
     let path =
         std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join("examples/airplane-quaternion.toml");
     let mut file =
@@ -219,22 +229,21 @@ fn animation(c: &mut Criterion, painter: &Painter) {
         frames: 60,
         orbit_deg: 0.0,
     };
-    g.throughput(criterion::Throughput::Elements(60));
-    g.bench_function("animate-60-800x600-render-only", |b| {
-        b.iter(|| render_frames(painter, &built, &timeline, |_, _| Ok::<(), ()>(())).unwrap())
-    });
-    let dir = tempfile::tempdir().unwrap();
-    for (name, out) in [("gif", "a.gif"), ("png-frames", "a.png")] {
-        g.bench_function(format!("animate-60-800x600-{name}"), |b| {
-            b.iter(|| {
-                let out = slerpscope::export::Output::from_path(&dir.path().join(out)).unwrap();
-                slerpscope::export::write(painter, &built, &timeline, 24.0, &out, |_| {}).unwrap();
-                let _ = std::fs::remove_file(dir.path().join("a.gif"));
-                let _ = std::fs::remove_dir_all(dir.path().join("a"));
-            })
-        });
-    }
-    g.finish();
+    (built, timeline)
+}
+
+/// Writes the animation to `dir/out` (a.gif, or the frames of a.png), then removes it.
+fn export(
+    painter: &Painter,
+    built: &slerpscope::render::Built,
+    timeline: &slerpscope::render::animation::Timeline,
+    dir: &std::path::Path,
+    out: &str,
+) {
+    let output = slerpscope::export::Output::from_path(&dir.join(out)).unwrap();
+    slerpscope::export::write(painter, built, timeline, 24.0, &output, |_| {}).unwrap();
+    let _ = std::fs::remove_file(dir.join("a.gif"));
+    let _ = std::fs::remove_dir_all(dir.join("a"));
 }
 
 criterion_group!(benches, bench);

@@ -237,6 +237,86 @@ impl PanelCache {
     }
 }
 
+impl PanelCache {
+    /// What egui still has to paint on the frame: `jobs` less their leading run inside the
+    /// panel's `width` columns (egui paints the panel first, the labels over the view after
+    /// it, so the order of painting is kept), which comes from the cache instead — painted
+    /// anew when it changed — by a copy onto `frame` that `enc` records. All of `jobs` where
+    /// they cannot be cached (a paint callback).
+    #[allow(clippy::too_many_arguments)]
+    fn take(
+        &mut self,
+        gpu: &Gpu,
+        egui: &mut egui_wgpu::Renderer,
+        mut jobs: Vec<egui::ClippedPrimitive>,
+        width: u32,
+        screen: &egui_wgpu::ScreenDescriptor,
+        enc: &mut wgpu::CommandEncoder,
+        frame: &wgpu::Texture,
+    ) -> Vec<egui::ClippedPrimitive> {
+        let lead = jobs
+            .iter()
+            .take_while(|j| j.clip_rect.max.x * screen.pixels_per_point <= width as f32)
+            .count();
+        let outside = jobs.split_off(lead);
+        let Some(key) = primitives_key(&jobs, width, screen) else {
+            self.key = None;
+            jobs.extend(outside);
+            return jobs;
+        };
+        if self.key != Some(key) {
+            // its own submission: egui's buffers are written anew for the frame's painting
+            let mut pe = gpu.device().create_command_encoder(&Default::default());
+            let extra = egui.update_buffers(gpu.device(), gpu.queue(), &mut pe, &jobs, screen);
+            {
+                let cv = self.texture.create_view(&Default::default());
+                let mut pass = color_pass(
+                    &mut pe,
+                    "panel (cached)",
+                    &cv,
+                    wgpu::LoadOp::Clear(wgpu::Color::BLACK),
+                )
+                .forget_lifetime();
+                egui.render(&mut pass, &jobs, screen);
+            }
+            gpu.queue().submit(extra.into_iter().chain([pe.finish()]));
+            self.key = Some(key);
+        }
+        enc.copy_texture_to_texture(
+            self.texture.as_image_copy(),
+            frame.as_image_copy(),
+            wgpu::Extent3d {
+                width: width.min(self.size.0).min(frame.width()),
+                height: self.size.1.min(frame.height()),
+                depth_or_array_layers: 1,
+            },
+        );
+        outside
+    }
+}
+
+/// A render pass drawing into `view` alone, loading it as `load` says.
+fn color_pass<'e>(
+    enc: &'e mut wgpu::CommandEncoder,
+    label: &str,
+    view: &wgpu::TextureView,
+    load: wgpu::LoadOp<wgpu::Color>,
+) -> wgpu::RenderPass<'e> {
+    enc.begin_render_pass(&wgpu::RenderPassDescriptor {
+        label: Some(label),
+        color_attachments: &[Some(wgpu::RenderPassColorAttachment {
+            view,
+            depth_slice: None,
+            resolve_target: None,
+            ops: wgpu::Operations {
+                load,
+                store: wgpu::StoreOp::Store,
+            },
+        })],
+        ..Default::default()
+    })
+}
+
 /// A hash of egui primitives (their clip rectangles, meshes and textures) and of the screen
 /// they are painted on, or `None` if one is no mesh (a paint callback can draw anything).
 fn primitives_key(
@@ -421,19 +501,7 @@ impl Moving {
         let dv = self.depth.create_view(&Default::default());
         self.renderer
             .encode_in(gpu, enc, scene, cam, &cv, None, &dv, self.size, Some(low));
-        let mut pass = enc.begin_render_pass(&wgpu::RenderPassDescriptor {
-            label: Some("blit"),
-            color_attachments: &[Some(wgpu::RenderPassColorAttachment {
-                view: target,
-                depth_slice: None,
-                resolve_target: None,
-                ops: wgpu::Operations {
-                    load: wgpu::LoadOp::Clear(wgpu::Color::BLACK),
-                    store: wgpu::StoreOp::Store,
-                },
-            })],
-            ..Default::default()
-        });
+        let mut pass = color_pass(enc, "blit", target, wgpu::LoadOp::Clear(wgpu::Color::BLACK));
         pass.set_pipeline(&self.blit);
         pass.set_bind_group(0, &self.bind, &[]);
         // the view only: the panel is painted over the rest
@@ -733,72 +801,19 @@ impl App {
             size_in_pixels: [g.config.width, g.config.height],
             pixels_per_point: out.pixels_per_point,
         };
-        // The panel's primitives (clipped inside it) from the cache where they are as they
-        // were, the rest (key labels, pop-ups) painted on the frame.
-        // the panel's columns, its antialiased edge included
+        // the panel's columns (its antialiased edge included) from the cache where they are
+        // as they were; the rest (key labels, pop-ups) painted on the frame
         let panel_px = (x0.ceil() as u32).min(g.config.width);
         let jobs = match g.panel.as_mut() {
-            Some(cache) if panel_px > 0 && !textures_changed => {
-                // the leading primitives inside the panel (egui paints the panel first, the
-                // labels over the view after it): the cache keeps the order of painting
-                let lead = jobs
-                    .iter()
-                    .take_while(|j| j.clip_rect.max.x * out.pixels_per_point <= panel_px as f32)
-                    .count();
-                let mut inside = jobs;
-                let outside = inside.split_off(lead);
-                match primitives_key(&inside, panel_px, &screen) {
-                    Some(key) => {
-                        if cache.key != Some(key) {
-                            let mut pe = g.gpu.device().create_command_encoder(&Default::default());
-                            let extra = g.egui_renderer.update_buffers(
-                                g.gpu.device(),
-                                g.gpu.queue(),
-                                &mut pe,
-                                &inside,
-                                &screen,
-                            );
-                            {
-                                let cv = cache.texture.create_view(&Default::default());
-                                let mut pass = pe
-                                    .begin_render_pass(&wgpu::RenderPassDescriptor {
-                                        label: Some("panel (cached)"),
-                                        color_attachments: &[Some(
-                                            wgpu::RenderPassColorAttachment {
-                                                view: &cv,
-                                                depth_slice: None,
-                                                resolve_target: None,
-                                                ops: wgpu::Operations {
-                                                    load: wgpu::LoadOp::Clear(wgpu::Color::BLACK),
-                                                    store: wgpu::StoreOp::Store,
-                                                },
-                                            },
-                                        )],
-                                        ..Default::default()
-                                    })
-                                    .forget_lifetime();
-                                g.egui_renderer.render(&mut pass, &inside, &screen);
-                            }
-                            g.gpu.queue().submit(extra.into_iter().chain([pe.finish()]));
-                            cache.key = Some(key);
-                        }
-                        enc.copy_texture_to_texture(
-                            cache.texture.as_image_copy(),
-                            frame.texture.as_image_copy(),
-                            wgpu::Extent3d {
-                                width: panel_px.min(cache.size.0).min(g.config.width),
-                                height: cache.size.1.min(g.config.height),
-                                depth_or_array_layers: 1,
-                            },
-                        );
-                        outside
-                    }
-                    None => {
-                        cache.key = None;
-                        inside.into_iter().chain(outside).collect()
-                    }
-                }
-            }
+            Some(cache) if panel_px > 0 && !textures_changed => cache.take(
+                &g.gpu,
+                &mut g.egui_renderer,
+                jobs,
+                panel_px,
+                &screen,
+                &mut enc,
+                &frame.texture,
+            ),
             Some(cache) => {
                 cache.key = None;
                 jobs
@@ -809,21 +824,8 @@ impl App {
             g.egui_renderer
                 .update_buffers(g.gpu.device(), g.gpu.queue(), &mut enc, &jobs, &screen);
         {
-            let mut pass = enc
-                .begin_render_pass(&wgpu::RenderPassDescriptor {
-                    label: Some("panel"),
-                    color_attachments: &[Some(wgpu::RenderPassColorAttachment {
-                        view: &view,
-                        depth_slice: None,
-                        resolve_target: None,
-                        ops: wgpu::Operations {
-                            load: wgpu::LoadOp::Load,
-                            store: wgpu::StoreOp::Store,
-                        },
-                    })],
-                    ..Default::default()
-                })
-                .forget_lifetime();
+            let mut pass =
+                color_pass(&mut enc, "panel", &view, wgpu::LoadOp::Load).forget_lifetime();
             g.egui_renderer.render(&mut pass, &jobs, &screen);
         }
         g.gpu

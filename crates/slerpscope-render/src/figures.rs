@@ -847,7 +847,6 @@ fn panels(wanted: &dyn Fn(&str) -> bool) -> Result<Vec<Panel>, FigureError> {
         kind: PanelKind::Scene(Box::new(s)),
     };
     if want(&["2.1"]) {
-        // 2.1
         let mut c = curve("sphere", "slerp", sphere_two());
         c.label = Some("slerp(q₀, q₁, h)".into());
         let s21 = scene(
@@ -975,11 +974,9 @@ fn panels(wanted: &dyn Fn(&str) -> bool) -> Result<Vec<Panel>, FigureError> {
         });
     }
     if want(&["2.8"]) {
-        // 2.8
         v.extend(squad_panels("2.8", "sphere", sphere_four(), "sphere")?);
     }
     if want(&["3.1"]) {
-        // 3.1
         let mut c = curve("hyperbolic", "slerp", hyp_two());
         c.label = Some("MSlerp(q₀, q₁, h)".into());
         let mut s31 = scene(
@@ -1049,7 +1046,6 @@ fn panels(wanted: &dyn Fn(&str) -> bool) -> Result<Vec<Panel>, FigureError> {
         ));
     }
     if want(&["3.5"]) {
-        // 3.5
         let mut c = curve("hyperbolic", "slerp", hyp_four());
         c.label = Some("piecewise MSlerp".into());
         let mut s35 = scene(
@@ -1064,11 +1060,9 @@ fn panels(wanted: &dyn Fn(&str) -> bool) -> Result<Vec<Panel>, FigureError> {
         v.push(scene_panel("3.5b", "from-inside", s35b));
     }
     if want(&["3.6"]) {
-        // 3.6
         v.extend(squad_panels("3.6", "hyperbolic", hyp_four(), "hyperbolic")?);
     }
     if want(&["4.1"]) {
-        // 4.1–4.3
         v.extend(chapter4_panels(
             "4.1",
             Space::Lorentzian,
@@ -1106,10 +1100,22 @@ pub enum Prepared {
 /// # Errors
 /// [`FigureError::Panel`]: the panel's scene does not build at `size`.
 pub fn prepare(panel: &Panel, size: u32) -> Result<Prepared, FigureError> {
+    prepare_with(panel, size, None)
+}
+
+/// [`prepare`], with the scene's curves evaluated on `backend` where it is given.
+fn prepare_with(
+    panel: &Panel,
+    size: u32,
+    backend: Option<scene::Backend>,
+) -> Result<Prepared, FigureError> {
     match &panel.kind {
         PanelKind::Scene(s) => {
             let mut s = (**s).clone();
             s.size = Some([size, size]);
+            if backend.is_some() {
+                s.backend = backend;
+            }
             let b = scene::build(&s).map_err(|e| FigureError::Panel {
                 id: panel.id,
                 error: Box::new(e),
@@ -1158,22 +1164,9 @@ pub fn render_panel(
 /// [`FigureError::Panel`]: the panel's scene does not build at `size`;
 /// [`FigureError::Svg`], [`FigureError::Plot`]: it cannot be drawn.
 pub fn panel_svg(panel: &Panel, size: u32) -> Result<String, FigureError> {
-    match &panel.kind {
-        PanelKind::Scene(s) => {
-            let mut s = (**s).clone();
-            s.size = Some([size, size]);
-            s.backend = Some(scene::Backend::Cpu);
-            let b = scene::build(&s).map_err(|e| FigureError::Panel {
-                id: panel.id,
-                error: Box::new(e),
-            })?;
-            Ok(super::svg::scene_svg(&b)?)
-        }
-        PanelKind::Plot(p) => {
-            let mut p = p.clone();
-            p.size = (size, size * 7 / 10);
-            Ok(p.svg()?)
-        }
+    match prepare_with(panel, size, Some(scene::Backend::Cpu))? {
+        Prepared::Scene(b) => Ok(super::svg::scene_svg(&b)?),
+        Prepared::Plot(p) => Ok(p.svg()?),
     }
 }
 
