@@ -660,10 +660,8 @@ pub fn run_figures(a: &FiguresArgs) -> Result<(), String> {
             return Err(e.into());
         }
     };
-    let selected: Vec<&figures::Panel> = panels
-        .iter()
-        .filter(|p| a.only.is_empty() || a.only.iter().any(|o| o == p.id))
-        .collect();
+    // (figures::only has kept just the panels asked for)
+    let selected: Vec<&figures::Panel> = panels.iter().collect();
     // the first panel's scene too, while the GPU opens
     let mut first = match (&opening, selected.first()) {
         (Some(_), Some(p)) => Some(figures::prepare(p, a.size)),
