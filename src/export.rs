@@ -145,15 +145,19 @@ pub fn write(
             let out = child
                 .wait_with_output()
                 .map_err(|e| format!("ffmpeg failed: {e}"))?;
-            // ffmpeg's own message explains a broken pipe better than the pipe does
-            if !out.status.success() {
-                let msg = String::from_utf8_lossy(&out.stderr);
+            // ffmpeg's own message explains a broken pipe better than the pipe does; with
+            // `-loglevel error` any line it prints is an error, also where it exits with 0
+            // (as on a full disk, where the MP4 lacks its index)
+            let msg = String::from_utf8_lossy(&out.stderr);
+            if !out.status.success() || !msg.trim().is_empty() {
                 return Err(format!(
                     "ffmpeg failed: {}",
                     msg.lines().next().unwrap_or("no message")
                 ));
             }
             res?;
+            check_mp4(tmp.as_file())
+                .map_err(|e| format!("ffmpeg wrote an incomplete MP4 ({e}); is the disk full?"))?;
             match target {
                 Target::Replace(_) => Ok(tmp.commit()?),
                 Target::Direct(dest) => {
@@ -172,6 +176,54 @@ pub fn write(
             }
         }
     }
+}
+
+/// Checks that `file` is a whole MP4 as far as its top-level boxes tell: boxes that tile the
+/// file exactly, with the file type (`ftyp`), the index (`moov`) and the media (`mdat`).
+///
+/// # Errors
+/// What is missing or cut short.
+fn check_mp4(mut file: &std::fs::File) -> Result<(), String> {
+    use std::io::{Read, Seek, SeekFrom};
+    let len = file
+        .metadata()
+        .map_err(|e| format!("cannot read it: {e}"))?
+        .len();
+    let (mut at, mut seen) = (0u64, Vec::new());
+    while at < len {
+        let mut head = [0u8; 16];
+        file.seek(SeekFrom::Start(at))
+            .and_then(|_| file.read_exact(&mut head[..8.min((len - at) as usize)]))
+            .map_err(|e| format!("cannot read it: {e}"))?;
+        if len - at < 8 {
+            return Err(format!("{} stray bytes at its end", len - at));
+        }
+        let size = u32::from_be_bytes([head[0], head[1], head[2], head[3]]) as u64;
+        let kind = [head[4], head[5], head[6], head[7]];
+        let size = match size {
+            0 => len - at,
+            1 => {
+                file.read_exact(&mut head[8..16])
+                    .map_err(|_| "a box header is cut short".to_string())?;
+                u64::from_be_bytes(head[8..16].try_into().unwrap_or_default())
+            }
+            n => n,
+        };
+        if size < 8 || size > len - at {
+            return Err(format!(
+                "the box '{}' at byte {at} is cut short",
+                String::from_utf8_lossy(&kind)
+            ));
+        }
+        seen.push(kind);
+        at += size;
+    }
+    for want in [b"ftyp", b"moov", b"mdat"] {
+        if !seen.iter().any(|k| k == want) {
+            return Err(format!("no '{}' box", String::from_utf8_lossy(want)));
+        }
+    }
+    Ok(())
 }
 
 /// Renders the frames on this thread and encodes them on another: `encode(rgba)` runs on the

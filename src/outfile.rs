@@ -412,6 +412,61 @@ impl Drop for TempDir {
     }
 }
 
+/// The directories [`create_dir_all`] made, deepest last: a run that fails removes those it
+/// left empty ([`NewDirs::remove_empty`]), so that a failure leaves no new empty directory.
+#[derive(Debug, Default)]
+#[must_use = "a failing run removes the directories it made"]
+pub struct NewDirs(Vec<PathBuf>);
+
+impl NewDirs {
+    /// Removes the directories that were made and are still empty, deepest first (one that
+    /// holds something stays, and so do those above it).
+    pub fn remove_empty(self) {
+        for d in self.0.iter().rev() {
+            if std::fs::remove_dir(d).is_err() {
+                break;
+            }
+        }
+    }
+}
+
+/// Creates `dir` and the directories above it that are missing, and tells which were made.
+///
+/// # Errors
+/// A directory cannot be created (those made before it are removed).
+pub fn create_dir_all(dir: &Path) -> Result<NewDirs, OutputError> {
+    let mut missing = Vec::new();
+    let mut d = dir;
+    while std::fs::symlink_metadata(d).is_err() {
+        missing.push(d.to_path_buf());
+        match d.parent() {
+            Some(p) if !p.as_os_str().is_empty() => d = p,
+            _ => break,
+        }
+    }
+    missing.reverse();
+    let mut made = NewDirs::default();
+    for m in missing {
+        match std::fs::create_dir(&m) {
+            Ok(()) => made.0.push(m),
+            // made meanwhile by somebody else: theirs, not ours
+            Err(e) if e.kind() == io::ErrorKind::AlreadyExists && m.is_dir() => {}
+            Err(e) => {
+                made.remove_empty();
+                return Err(io_err(Action::Create, &m)(e));
+            }
+        }
+    }
+    if !dir.is_dir() {
+        made.remove_empty();
+        return Err(io_err(Action::Create, dir)(io::Error::new(
+            io::ErrorKind::NotADirectory,
+            "it exists and is not a directory",
+        )));
+    }
+    Ok(made)
+}
+
 /// Writes a whole output to `path` through `write`, all or nothing (see the module
 /// documentation): nothing is created or changed unless `write` returns `Ok`.
 ///

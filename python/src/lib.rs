@@ -9,8 +9,8 @@
 //! function panics on bad input; the heavy work runs with the GIL released.
 
 use numpy::ndarray::{Array2, ArrayD, IxDyn};
-use numpy::{AllowTypeChange, IntoPyArray, PyArray1, PyArray2, PyArray3, PyArrayDyn};
-use numpy::{PyArrayLike1, PyArrayLikeDyn, PyArrayMethods, PyUntypedArrayMethods};
+use numpy::{IntoPyArray, PyArray1, PyArray2, PyArray3, PyArrayDyn};
+use numpy::{PyArrayMethods, PyUntypedArrayMethods};
 use pyo3::exceptions::{PyTypeError, PyValueError};
 use pyo3::prelude::*;
 use pyo3::types::{PyBool, PyDict, PyFloat, PyInt, PyList, PyString, PyTuple};
@@ -79,21 +79,117 @@ fn read_key(obj: &Bound<'_, PyAny>, what: &str) -> PyResult<Vec<f64>> {
     for (j, item) in items.enumerate() {
         let item = item?;
         out.push(number(&item).ok_or_else(|| {
+            let complex = is_abc(&item, "Complex");
             PyTypeError::new_err(format!(
-                "{what}: coordinate {j} ({}) is not a number",
-                item.repr().map_or_else(|_| "?".into(), |r| r.to_string())
+                "{what}: coordinate {j} ({}) is {}",
+                repr(&item),
+                if complex {
+                    "a complex number; coordinates are real (its imaginary part would be dropped)"
+                } else {
+                    "not a number"
+                }
             ))
         })?);
     }
     Ok(out)
 }
 
-/// A real number: a Python or numpy float or integer (not a string, not a bool).
+/// A real number: a Python or numpy float or integer, or any other `numbers.Real` (not a
+/// string, not a bool, not a complex number, whose imaginary part `float()` would drop).
 fn number(obj: &Bound<'_, PyAny>) -> Option<f64> {
     if obj.is_instance_of::<PyString>() || obj.is_instance_of::<PyBool>() {
         return None;
     }
-    obj.extract::<f64>().ok()
+    if obj.is_instance_of::<PyFloat>() || obj.is_instance_of::<PyInt>() || is_abc(obj, "Real") {
+        return obj.extract::<f64>().ok();
+    }
+    None
+}
+
+/// Whether `obj` is an instance of `numbers.<name>` (numpy registers its scalar types there).
+fn is_abc(obj: &Bound<'_, PyAny>, name: &str) -> bool {
+    obj.py()
+        .import("numbers")
+        .and_then(|m| m.getattr(name))
+        .and_then(|abc| obj.is_instance(&abc))
+        .unwrap_or(false)
+}
+
+/// The text of a Python object for messages (its `repr`, or `?`).
+fn repr(obj: &Bound<'_, PyAny>) -> String {
+    obj.repr().map_or_else(|_| "?".into(), |r| r.to_string())
+}
+
+/// A count argument (`samples`): a whole number (a Python or numpy integer), as an `i64`;
+/// beyond `i64` it is refused in the words of the command line's limits.
+fn count_arg(obj: &Bound<'_, PyAny>, name: &str, too_large: &str) -> PyResult<i64> {
+    if obj.is_instance_of::<PyBool>() || !(obj.is_instance_of::<PyInt>() || is_abc(obj, "Integral"))
+    {
+        return Err(PyTypeError::new_err(format!(
+            "{name} must be a whole number, not {} ({})",
+            type_name(obj),
+            repr(obj)
+        )));
+    }
+    match obj.extract::<i64>() {
+        Ok(n) => Ok(n),
+        Err(_) => {
+            let negative = obj.lt(0).unwrap_or(false);
+            let text = obj.str().map_or_else(|_| "?".into(), |s| s.to_string());
+            Err(value_error(if negative {
+                format!("--{name} {text} is negative; each segment needs at least one sample")
+            } else {
+                format!("--{name} {text} is too large; {too_large}")
+            }))
+        }
+    }
+}
+
+/// An array argument of real numbers (`times`, `at`, `t`) as float64, without a copy where it
+/// is one already; one line naming the argument otherwise (complex, boolean, strings, ragged
+/// lists are refused; integers are taken as floats). `ndim` asks for that many dimensions.
+fn real_array<'py>(
+    obj: &Bound<'py, PyAny>,
+    name: &str,
+    ndim: Option<usize>,
+) -> PyResult<Bound<'py, PyArrayDyn<f64>>> {
+    let py = obj.py();
+    let np = py.import("numpy")?;
+    let a = np.call_method1("asarray", (obj,)).map_err(|e| {
+        let msg = e.value(py).to_string();
+        value_error(format!(
+            "{name} must be an array of numbers: {}",
+            msg.lines().next().unwrap_or("numpy cannot read it")
+        ))
+    })?;
+    let dtype = a.getattr("dtype")?;
+    let kind: String = dtype.getattr("kind")?.extract()?;
+    if !matches!(kind.as_str(), "f" | "i" | "u") {
+        let what = dtype.str().map_or_else(|_| "?".into(), |s| s.to_string());
+        return Err(value_error(format!(
+            "{name} must be real numbers, not an array of {what}{}",
+            if kind == "c" {
+                " (the imaginary parts would be dropped)"
+            } else {
+                ""
+            }
+        )));
+    }
+    let a = np.call_method1("asarray", (a, "float64"))?;
+    let a = a
+        .cast_into::<PyArrayDyn<f64>>()
+        .map_err(|_| value_error(format!("{name} cannot be read as float64")))?;
+    if let Some(want) = ndim {
+        if a.ndim() != want {
+            let shape: Vec<String> = a.shape().iter().map(usize::to_string).collect();
+            return Err(value_error(format!(
+                "{name} must be a {want}-D sequence of numbers, not an array of shape ({}{})",
+                shape.join(", "),
+                if shape.len() == 1 { "," } else { "" }
+            )));
+        }
+    }
+    Ok(a)
 }
 
 fn type_name(obj: &Bound<'_, PyAny>) -> String {
@@ -204,6 +300,30 @@ fn points_array<'py>(py: Python<'py>, space: Space, pts: Vec<Coords>) -> Bound<'
         // unreachable: the vector has exactly pts.len()·dim values
         Err(_) => PyArray2::zeros(py, (0, dim), false),
     }
+}
+
+/// `samples` (default [`CurveRequest::DEFAULT_SAMPLES`]): a whole number; beyond `i64`,
+/// refused as the core refuses too many samples.
+fn samples_arg(samples: Option<&Bound<'_, PyAny>>) -> PyResult<i64> {
+    match samples {
+        None => Ok(CurveRequest::DEFAULT_SAMPLES as i64),
+        Some(s) => count_arg(
+            s,
+            "samples",
+            &format!("at most {} samples are allowed", slerpscope::MAX_SAMPLES),
+        ),
+    }
+}
+
+/// `times`: a 1-D array of real numbers, or none.
+fn times_arg(times: Option<&Bound<'_, PyAny>>) -> PyResult<Option<Vec<f64>>> {
+    times
+        .map(|t| {
+            let a = real_array(t, "times", Some(1))?;
+            let v = a.readonly().as_array().iter().copied().collect();
+            Ok(v)
+        })
+        .transpose()
 }
 
 /// The core's key-times error in Python's words: `times[i]` for key time i.
@@ -322,26 +442,32 @@ fn eval_at(curve: &AnyCurve, at: &[f64], shape: &[usize]) -> Result<Vec<Coords>,
 /// quadric, pairs no curve joins, bad sample counts and any sample that is not a valid point
 /// in f64 (nothing is returned then); TypeError for keys that are not sequences of numbers.
 #[pyfunction]
-#[pyo3(signature = (space, method, keys, samples=64, variant="de-moivre", reparam=false, times=None, at=None, normalize=false))]
+#[pyo3(
+    signature = (space, method, keys, samples=None, variant="de-moivre", reparam=false, times=None, at=None, normalize=false),
+    text_signature = "(space, method, keys, samples=64, variant='de-moivre', reparam=False, times=None, at=None, normalize=False)"
+)]
 #[allow(clippy::too_many_arguments)]
 fn sample<'py>(
     py: Python<'py>,
     space: &str,
     method: &str,
     keys: &Bound<'py, PyAny>,
-    samples: i64,
+    samples: Option<Bound<'py, PyAny>>,
     variant: &str,
     reparam: bool,
-    times: Option<PyArrayLike1<'py, f64, AllowTypeChange>>,
-    at: Option<PyArrayLikeDyn<'py, f64, AllowTypeChange>>,
+    times: Option<Bound<'py, PyAny>>,
+    at: Option<Bound<'py, PyAny>>,
     normalize: bool,
 ) -> PyResult<(Bound<'py, PyAny>, Bound<'py, PyAny>)> {
-    let times: Option<Vec<f64>> = times.map(|t| t.as_array().to_vec());
+    let samples = samples_arg(samples.as_ref())?;
+    let times = times_arg(times.as_ref())?;
     let req = request(
         space, method, variant, keys, samples, reparam, normalize, times,
     )?;
     let space = req.req.space;
     if let Some(at) = at {
+        let at = real_array(&at, "at", None)?;
+        let at = at.readonly();
         let shape = at.shape().to_vec();
         check_memory("at", at.len())?;
         let values: Vec<f64> = at.as_array().iter().copied().collect();
@@ -386,21 +512,25 @@ type Pair<'py> = (Bound<'py, PyArray1<f64>>, Bound<'py, PyArray1<f64>>);
 /// agree) or "intrinsic" (the geodesic angle or rapidity). The other arguments and the
 /// errors are those of `sample`; `t` is in key time with `times`.
 #[pyfunction]
-#[pyo3(signature = (space, method, keys, samples=64, variant="de-moivre", reparam=false, metric=None, normalize=false, times=None))]
+#[pyo3(
+    signature = (space, method, keys, samples=None, variant="de-moivre", reparam=false, metric=None, normalize=false, times=None),
+    text_signature = "(space, method, keys, samples=64, variant='de-moivre', reparam=False, metric=None, normalize=False, times=None)"
+)]
 #[allow(clippy::too_many_arguments)]
 fn velocity<'py>(
     py: Python<'py>,
     space: &str,
     method: &str,
     keys: &Bound<'py, PyAny>,
-    samples: i64,
+    samples: Option<Bound<'py, PyAny>>,
     variant: &str,
     reparam: bool,
     metric: Option<&str>,
     normalize: bool,
-    times: Option<PyArrayLike1<'py, f64, AllowTypeChange>>,
+    times: Option<Bound<'py, PyAny>>,
 ) -> PyResult<Pair<'py>> {
-    let times: Option<Vec<f64>> = times.map(|t| t.as_array().to_vec());
+    let samples = samples_arg(samples.as_ref())?;
+    let times = times_arg(times.as_ref())?;
     let req = request(
         space, method, variant, keys, samples, reparam, normalize, times,
     )?;
@@ -478,10 +608,12 @@ fn slerp<'py>(
     py: Python<'py>,
     q0: &Bound<'py, PyAny>,
     q1: &Bound<'py, PyAny>,
-    t: PyArrayLikeDyn<'py, f64, AllowTypeChange>,
+    t: &Bound<'py, PyAny>,
 ) -> PyResult<Bound<'py, PyArrayDyn<f64>>> {
     let a = unit_quaternion(q0, 0)?;
     let b = unit_quaternion(q1, 1)?;
+    let t = real_array(t, "t", None)?;
+    let t = t.readonly();
     let arc = Arc::new(Space::Quaternion, a, b).map_err(|e| core_error(e.at_keys(0, 1)))?;
     let mut shape = t.shape().to_vec();
     check_memory("t", t.len())?;
@@ -509,7 +641,7 @@ fn scene_text(scene: &Bound<'_, PyAny>) -> PyResult<(String, bool)> {
         return Ok((s.to_cow()?.into_owned(), true));
     }
     if let Ok(d) = scene.cast::<PyDict>() {
-        let table = toml_table(d, "")?;
+        let table = toml_table(d, "", 0)?;
         let text = toml::to_string(&table)
             .map_err(|e| value_error(format!("the scene cannot be written as TOML: {e}")))?;
         return Ok((text, false));
@@ -520,7 +652,14 @@ fn scene_text(scene: &Bound<'_, PyAny>) -> PyResult<(String, bool)> {
     )))
 }
 
-fn toml_table(d: &Bound<'_, PyDict>, path: &str) -> PyResult<toml::Table> {
+/// How deep a scene dict may nest (a scene file is three levels deep): deeper, and in
+/// particular a dict that holds itself, is refused instead of recursing without end.
+const MAX_SCENE_DEPTH: usize = 32;
+
+fn toml_table(d: &Bound<'_, PyDict>, path: &str, depth: usize) -> PyResult<toml::Table> {
+    if depth > MAX_SCENE_DEPTH {
+        return Err(too_deep(path));
+    }
     let mut table = toml::Table::new();
     for (k, v) in d.iter() {
         let key: String = k.extract().map_err(|_| {
@@ -542,16 +681,41 @@ fn toml_table(d: &Bound<'_, PyDict>, path: &str) -> PyResult<toml::Table> {
         if v.is_none() {
             continue; // None: the key is left out (its default)
         }
-        table.insert(key, toml_value(&v, &here)?);
+        table.insert(key, toml_value(&v, &here, depth + 1)?);
     }
     Ok(table)
 }
 
-fn toml_value(v: &Bound<'_, PyAny>, path: &str) -> PyResult<toml::Value> {
+fn too_deep(path: &str) -> PyErr {
+    // the path of a dict that holds itself is the same key again and again: shown short
+    let shown: String = path.chars().take(80).collect();
+    value_error(format!(
+        "scene {shown}{}: nested more than {MAX_SCENE_DEPTH} levels deep (a dict or list that holds itself?); a scene is three levels deep",
+        if shown.len() < path.len() { "…" } else { "" }
+    ))
+}
+
+fn toml_value(v: &Bound<'_, PyAny>, path: &str, depth: usize) -> PyResult<toml::Value> {
+    if depth > MAX_SCENE_DEPTH {
+        return Err(too_deep(path));
+    }
     if v.is_instance_of::<PyBool>() {
         return Ok(toml::Value::Boolean(v.extract()?));
     }
-    if v.is_instance_of::<PyInt>() {
+    // a numpy scalar or 0-d array (np.int64(8), np.bool_(True), np.float32(0.5)): its
+    // Python value
+    if !v.is_instance_of::<PyInt>()
+        && !v.is_instance_of::<PyFloat>()
+        && v.hasattr("__array__")?
+        && v.getattr("ndim").and_then(|n| n.extract::<usize>()).ok() == Some(0)
+    {
+        if let Ok(item) = v.call_method0("item") {
+            if !item.is(v) {
+                return toml_value(&item, path, depth + 1);
+            }
+        }
+    }
+    if v.is_instance_of::<PyInt>() || (is_abc(v, "Integral") && !v.is_instance_of::<PyFloat>()) {
         return match v.extract::<i64>() {
             Ok(i) => Ok(toml::Value::Integer(i)),
             Err(_) => Err(value_error(format!(
@@ -567,12 +731,12 @@ fn toml_value(v: &Bound<'_, PyAny>, path: &str) -> PyResult<toml::Value> {
         return Ok(toml::Value::String(s.to_cow()?.into_owned()));
     }
     if let Ok(d) = v.cast::<PyDict>() {
-        return Ok(toml::Value::Table(toml_table(d, path)?));
+        return Ok(toml::Value::Table(toml_table(d, path, depth)?));
     }
     if v.is_instance_of::<PyList>() || v.is_instance_of::<PyTuple>() || v.hasattr("__array__")? {
         let mut out = Vec::new();
         for (i, item) in v.try_iter()?.enumerate() {
-            out.push(toml_value(&item?, &format!("{path}[{i}]"))?);
+            out.push(toml_value(&item?, &format!("{path}[{i}]"), depth + 1)?);
         }
         return Ok(toml::Value::Array(out));
     }
@@ -590,26 +754,46 @@ fn toml_value(v: &Bound<'_, PyAny>, path: &str) -> PyResult<toml::Value> {
 fn paint(
     py: Python<'_>,
     scene: &Bound<'_, PyAny>,
-    size: Option<Vec<i64>>,
+    size: Option<&Bound<'_, PyAny>>,
 ) -> PyResult<(Vec<u8>, u32, u32)> {
     let (text, given) = scene_text(scene)?;
     let mut file = scene::parse(&text).map_err(|e| value_error(format!("scene: {e}")))?;
     if let Some(size) = size {
-        let shown = size
-            .iter()
-            .map(i64::to_string)
-            .collect::<Vec<_>>()
-            .join(", ");
+        // any sequence of two whole numbers; its items as Python writes them in the message
+        let items: Vec<Bound<'_, PyAny>> = if size.is_instance_of::<PyString>() {
+            Vec::new()
+        } else {
+            size.try_iter()
+                .and_then(|it| it.collect::<PyResult<Vec<_>>>())
+                .unwrap_or_default()
+        };
+        let shown = if items.is_empty() {
+            repr(size)
+        } else {
+            let parts: Vec<String> = items
+                .iter()
+                .map(|v| v.str().map_or_else(|_| "?".into(), |s| s.to_string()))
+                .collect();
+            format!("({})", parts.join(", "))
+        };
         let bad = || {
             value_error(format!(
-                "size ({shown}) is not a size; give (width, height) in positive whole pixels"
+                "size {shown} is not a size; give (width, height) in positive whole pixels"
             ))
         };
-        let [w, h] = size[..] else {
+        let side = |v: &Bound<'_, PyAny>| {
+            if v.is_instance_of::<PyBool>()
+                || !(v.is_instance_of::<PyInt>() || is_abc(v, "Integral"))
+            {
+                return None;
+            }
+            v.extract::<u32>().ok().filter(|&x| x > 0)
+        };
+        let [w, h] = &items[..] else {
             return Err(bad());
         };
-        let w = u32::try_from(w).ok().filter(|&w| w > 0).ok_or_else(bad)?;
-        let h = u32::try_from(h).ok().filter(|&h| h > 0).ok_or_else(bad)?;
+        let w = side(w).ok_or_else(bad)?;
+        let h = side(h).ok_or_else(bad)?;
         limits::picture(w, h).map_err(|e| value_error(e.message(&format!("size {w}x{h}"))))?;
         file.size = Some([w, h]);
     }
@@ -666,9 +850,9 @@ fn paint(
 fn render<'py>(
     py: Python<'py>,
     scene: &Bound<'py, PyAny>,
-    size: Option<Vec<i64>>,
+    size: Option<Bound<'py, PyAny>>,
 ) -> PyResult<Bound<'py, PyArray3<u8>>> {
-    let (px, w, h) = paint(py, scene, size)?;
+    let (px, w, h) = paint(py, scene, size.as_ref())?;
     let a =
         numpy::ndarray::Array3::from_shape_vec((h as usize, w as usize, 4), px).map_err(|e| {
             value_error(format!(
@@ -690,7 +874,7 @@ fn render_png(
     py: Python<'_>,
     scene: &Bound<'_, PyAny>,
     path: PathBuf,
-    size: Option<Vec<i64>>,
+    size: Option<Bound<'_, PyAny>>,
 ) -> PyResult<()> {
     let png_ext = path
         .extension()
@@ -703,7 +887,7 @@ fn render_png(
         )));
     }
     slerpscope::outfile::target(&path).map_err(|e| value_error(e.to_string()))?;
-    let (px, w, h) = paint(py, scene, size)?;
+    let (px, w, h) = paint(py, scene, size.as_ref())?;
     py.detach(|| {
         let png = picture::png_bytes(&px, w, h)?;
         slerpscope::outfile::write_file(&path, ".tmp", |out| {

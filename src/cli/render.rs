@@ -684,8 +684,8 @@ pub fn run_figures(a: &FiguresArgs) -> Result<(), String> {
             ));
         }
     }
-    std::fs::create_dir_all(&a.out)
-        .map_err(|e| format!("cannot create the directory '{}': {e}", a.out.display()))?;
+    // a failing run removes the directories it made while they are empty
+    let new_dirs = slerpscope::outfile::create_dir_all(&a.out)?;
     // Progress is a bar on a terminal (cleared at the end); the lines are printed at the
     // end, so that a failure is one `error:` line (the panels finished before it stay
     // written).
@@ -806,6 +806,7 @@ pub fn run_figures(a: &FiguresArgs) -> Result<(), String> {
     });
     if let Some((i, e)) = failed {
         bar.finish_and_clear();
+        new_dirs.remove_empty();
         let p = selected[i];
         return Err(format!(
             "panel {} ({}) failed after {count} finished panel{}: {e}",

@@ -477,7 +477,7 @@ fn far_table() {
 
 /// The bound wherever the GPU answers, on the grid of distances 0.1 … 8 × every space and
 /// method × N = 10 … 10⁶ (large N sparsely), and refusal exactly where the a-priori estimate
-/// exceeds the bound — never for keys up to distance 4; the estimate is never below the
+/// exceeds the bound — never for keys up to distance 4 (2 for the chapter-4 Bézier curve); the estimate is never below the
 /// measured error.
 #[test]
 fn far_from_the_origin_the_gpu_keeps_its_bound_or_refuses() {
@@ -508,7 +508,11 @@ fn far_from_the_origin_the_gpu_keeps_its_bound_or_refuses() {
                         }
                         Far::Refused(why, est) => {
                             refused += 1;
-                            assert!(d > 4.0, "{at}: refused within distance 4: {why}");
+                            // the chapter-4 Bézier curve sums large plane coordinates
+                            // in f32 and lifts them by a square root: its estimate
+                            // allows less (README: from distance 3 on H₀²)
+                            let near = if method == Method::Bezier { 2.0 } else { 4.0 };
+                            assert!(d > near, "{at}: refused within distance {near}: {why}");
                             assert!(
                                 est > GPU_BOUND,
                                 "{at}: refused with estimate {est:e}: {why}"
@@ -604,4 +608,146 @@ fn spline_is_refused_by_the_gpu_and_drawn_from_the_cpu() {
         m < common::FLIP_THRESHOLD,
         "GPU scene vs CPU scene: mean FLIP {m}"
     );
+}
+
+/// A small deterministic generator for the random GPU cases (xorshift64*), seeded from
+/// `PROPTEST_RNG_SEED` as the property tests are (CI fixes it), else from the clock; the
+/// seed is printed so that a failure can be replayed.
+struct Rng(u64);
+
+impl Rng {
+    fn seeded(what: &str) -> Rng {
+        let seed = std::env::var("PROPTEST_RNG_SEED")
+            .ok()
+            .and_then(|s| s.parse::<u64>().ok())
+            .unwrap_or_else(|| {
+                std::time::SystemTime::now()
+                    .duration_since(std::time::UNIX_EPOCH)
+                    .map_or(1, |d| d.as_nanos() as u64)
+            });
+        eprintln!("{what}: PROPTEST_RNG_SEED={seed}");
+        Rng(seed.wrapping_mul(0x9E37_79B9_7F4A_7C15) | 1)
+    }
+
+    fn next(&mut self) -> u64 {
+        self.0 ^= self.0 >> 12;
+        self.0 ^= self.0 << 25;
+        self.0 ^= self.0 >> 27;
+        self.0.wrapping_mul(0x2545_F491_4F6C_DD1D)
+    }
+
+    /// Uniform in [a, b).
+    fn range(&mut self, a: f64, b: f64) -> f64 {
+        a + (b - a) * (self.next() >> 11) as f64 / (1u64 << 53) as f64
+    }
+}
+
+/// A random key of `space` at most at distance `d` from the origin (angle `d` on the
+/// spheres): the regions the GPU must answer within its bound or refuse.
+fn random_key(rng: &mut Rng, space: Space, d: f64) -> Vec<f64> {
+    let r = rng.range(0.0, d);
+    let (a, b) = (rng.range(0.0, std::f64::consts::TAU), rng.range(-1.5, 1.5));
+    match space {
+        Space::Quaternion => {
+            let ax = lonlat(a.to_degrees(), b.to_degrees());
+            vec![r.cos(), r.sin() * ax[0], r.sin() * ax[1], r.sin() * ax[2]]
+        }
+        Space::Sphere => lonlat(a.to_degrees() * r.min(1.0) * 2.0, b.to_degrees()),
+        Space::Split => vec![
+            r.cosh() * b.cos(),
+            r.cosh() * b.sin(),
+            r.sinh() * a.cos(),
+            r.sinh() * a.sin(),
+        ],
+        Space::Hyperbolic => hyp(r, a),
+        Space::Lorentzian => ds(r.sinh() * b.signum(), a * 0.1),
+    }
+}
+
+/// GPU against CPU over random keys far out (distances up to 12), every method with a
+/// kernel on every space, 1 to 400 samples per segment: wherever the GPU answers it keeps
+/// the bound and its estimate; wherever the CPU refuses a sample (a Bézier curve that
+/// leaves its chart) the GPU refuses too; and a fair share of the cases is answered.
+#[test]
+fn random_far_keys_the_gpu_keeps_its_bound_or_refuses() {
+    let p = common::lock(common::default_painter());
+    let ev = p.evaluator();
+    let mut rng = Rng::seeded("random_far_keys");
+    for space in Space::ALL {
+        for method in [Method::Slerp, Method::Squad, Method::Bezier] {
+            if method == Method::Bezier && space.is_group() {
+                continue;
+            }
+            let (mut answered, mut refused, mut cpu_refused, mut built) = (0, 0, 0, 0);
+            let mut worst: f64 = 0.0;
+            for case in 0..150 {
+                let d = if case % 3 == 0 {
+                    rng.range(0.0, 12.0)
+                } else {
+                    rng.range(0.0, 4.0)
+                };
+                let k = 2 + (rng.next() % 4) as usize;
+                let keys: Vec<Vec<f64>> = (0..k).map(|_| random_key(&mut rng, space, d)).collect();
+                let n = 1 + (rng.next() % 400) as usize;
+                let at = format!("{space:?} {method:?} keys {keys:?} n={n}");
+                let Ok(pts) = Point::parse_keys(space, &keys, true) else {
+                    continue; // keys the core refuses (beyond its range): no curve to compare
+                };
+                let Ok(curve) = build_curve(method, &pts, Variant::Sine) else {
+                    continue; // no curve through them (no geodesic, no chart): CPU and GPU alike
+                };
+                built += 1;
+                let plan = SamplePlan::uniform(pts.len() - 1, n).unwrap();
+                let ec = EvalCurve {
+                    curve: &curve,
+                    plan: &plan,
+                    reference: glam::DVec3::Z,
+                    stereographic: false,
+                    color: [1.0; 4],
+                };
+                let estimate = gpu_estimate(&curve).error;
+                let gpu = ev.coords(&p.gpu, std::slice::from_ref(&ec));
+                match sample(&curve, &plan) {
+                    Err(e) => {
+                        cpu_refused += 1;
+                        assert!(
+                            gpu.is_err(),
+                            "{at}: the CPU refuses ({e}) but the GPU answers"
+                        );
+                    }
+                    Ok((_, cpu)) => match gpu {
+                        Ok(g) => {
+                            answered += 1;
+                            assert_eq!(g.len(), cpu.len(), "{at}");
+                            let e = g
+                                .iter()
+                                .zip(&cpu)
+                                .map(|(g, c)| rel_err(g, c))
+                                .fold(0.0, f64::max);
+                            worst = worst.max(e / estimate);
+                            assert!(e <= BOUND, "{at}: GPU error {e:e} > {BOUND:e}");
+                            assert!(
+                                e <= estimate,
+                                "{at}: GPU error {e:e} above its estimate {estimate:e}"
+                            );
+                        }
+                        Err(why) => {
+                            refused += 1;
+                            assert!(
+                                estimate > GPU_BOUND,
+                                "{at}: refused with estimate {estimate:e}: {why}"
+                            );
+                        }
+                    },
+                }
+            }
+            eprintln!(
+                "{space:?} {method:?}: {built} built, {answered} answered, {refused} refused, {cpu_refused} refused by the CPU; worst error/estimate {worst:.3}"
+            );
+            assert!(
+                answered * 3 >= built,
+                "{space:?} {method:?}: only {answered} of {built} answered"
+            );
+        }
+    }
 }

@@ -131,7 +131,8 @@ pub fn key_lengths(space: Space, keys: &[Coords]) -> Vec<f64> {
 /// key times.
 ///
 /// # Errors
-/// Those of [`Curve::sample_range`] and [`check_samples`], and the first error of `sink`.
+/// Those of [`Curve::sample_range`] and [`check_samples`]; [`crate::TimesError::Indistinct`]
+/// where a sample's time is not after the one before it in f64; the first error of `sink`.
 pub fn sample_chunked(
     curve: &dyn Curve,
     plan: &SamplePlan,
@@ -143,6 +144,9 @@ pub fn sample_chunked(
     let mut pts = Vec::with_capacity(chunk.min(plan.total()));
     let mut ts = Vec::with_capacity(chunk.min(plan.total()));
     let last = plan.counts.len() - 1;
+    // every sample's time after the one before it (f64 may not hold the times of many
+    // samples between close key times: see `TimesError::Indistinct`)
+    let mut previous = f64::NEG_INFINITY;
     for (i, &n) in plan.counts.iter().enumerate() {
         let end = if i == last { n + 1 } else { n };
         let mut k = 0;
@@ -159,6 +163,20 @@ pub fn sample_chunked(
                     curve.time_at(i, k as f64 / n as f64)
                 }
             }));
+            for (j, &t) in ts.iter().enumerate() {
+                if t <= previous {
+                    // a segment's first sample (its key) repeats the last of the one before
+                    let at = if k + j == 0 { i - 1 } else { i };
+                    return Err(crate::TimesError::Indistinct {
+                        segment: at,
+                        first: curve.time_at(at, 0.0),
+                        last: curve.time_at(at, 1.0),
+                        samples: plan.counts[at],
+                    }
+                    .into());
+                }
+                previous = t;
+            }
             check_samples(space, &ts, &pts)?;
             sink(&ts, &pts)?;
             k = k1;

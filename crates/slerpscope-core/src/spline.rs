@@ -358,7 +358,7 @@ impl KeySpline {
         let longest = (0..m)
             .map(|i| times.as_ref().map_or(1.0, |t| t.duration(i)))
             .fold(0.0f64, f64::max);
-        let unit = 2f64.powi(longest.log2().floor() as i32);
+        let unit = power_of_two_near(longest);
         let durations: Vec<f64> = (0..m)
             .map(|i| times.as_ref().map_or(1.0, |t| t.duration(i)) / unit)
             .collect();
@@ -443,12 +443,22 @@ impl KeySpline {
         let j = rate_matrix(self.group, &r);
         let w = mat_vec(&j, &rd);
         let acc = add(mat_vec(&j, &rdd), nonlinear_term(self.group, &r, &rd));
-        // from the internal unit of time to that of the key times (exact: a power of two)
+        // from the internal unit of time to that of the key times (exact: a power of two;
+        // divided rather than multiplied by the reciprocal, which overflows for a subnormal
+        // unit, and twice rather than by the square, which underflows)
         [
-            scale(1.0 / self.unit, w),
-            scale(1.0 / (self.unit * self.unit), acc),
+            w.map(|c| c / self.unit),
+            acc.map(|c| c / self.unit / self.unit),
         ]
     }
+}
+
+/// A power of two within a factor of two of `x > 0` (finite, normal or subnormal), exactly:
+/// `2^⌊log₂ x⌋` made as a product of two powers, since `powi` of an exponent below −1022
+/// rounds the reciprocal of an overflowing power to 0.
+fn power_of_two_near(x: f64) -> f64 {
+    let e = x.log2().floor().clamp(-1074.0, 1023.0) as i32;
+    2f64.powi(e / 2) * 2f64.powi(e - e / 2)
 }
 
 /// scipy's `_solve_for_angular_rates`: the rates at the starts of the segments, the

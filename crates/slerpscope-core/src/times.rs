@@ -47,6 +47,16 @@ pub enum TimesError {
         value: f64,
         previous: f64,
     },
+    /// Two key times so close, for the samples asked of the segment between them, that f64
+    /// cannot tell the samples' times apart: printed, several rows would share one time, or
+    /// a key's time would stand beside a point that is not the key.
+    #[error("key time {} = {} and key time {} = {} are too close for {samples} samples per segment: the samples' times are not distinct in f64; give fewer samples or key times that differ in more digits", .segment, fmt_num(*.first), .segment + 1, fmt_num(*.last))]
+    Indistinct {
+        segment: usize,
+        first: f64,
+        last: f64,
+        samples: usize,
+    },
     /// A time asked of a curve that is NaN or infinite.
     #[error("the time {} is not finite", fmt_num(*.time))]
     TimeNotFinite { time: f64 },

@@ -591,3 +591,155 @@ fn out_and_back_keys_are_splined() {
         }
     }
 }
+
+proptest! {
+    #![proptest_config(ProptestConfig::with_cases(400))]
+
+    /// Key times over the whole range of f64 — units from subnormal (2⁻¹⁰⁷⁴) to 2¹⁰⁰⁰, offsets
+    /// up to 2⁶³ units, where the steps vanish in the offset — for every method: each curve is built or
+    /// refused with a named reason; sampled, its times are finite, strictly increasing and
+    /// exactly the key times at the keys, where its points are the keys; or the sampling is
+    /// refused because f64 cannot tell the samples' times apart. A spline splined at unit
+    /// times is splined at every power-of-two unit (the unit no longer underflows).
+    #[test]
+    fn key_times_over_the_whole_f64_range_are_right_or_refused(
+        space in spaces(),
+        raw in prop::collection::vec(prop::array::uniform4(-1.0f64..1.0), 3..6),
+        gaps in prop::collection::vec(-3.0f64..3.0, 5),
+        k in -1074i32..1000,
+        offset in prop_oneof![Just(0.0), -1.0f64..1.0],
+        far in 0i32..64,
+        n in 1usize..12,
+    ) {
+        let keys: Vec<Vec<f64>> = raw.iter().map(|r| far_point(space, r[0], r[1], r[2], r[3])).collect();
+        let Ok(pts) = Point::parse_keys(space, &keys, true) else { return Ok(()) };
+        // 2^k exactly, also where 2^k is subnormal
+        let unit = 2f64.powi(k / 2) * 2f64.powi(k - k / 2);
+        prop_assert!(unit > 0.0 && unit.is_finite());
+        let mut u = vec![0.0];
+        for g in gaps.iter().take(pts.len() - 1) {
+            let last = *u.last().unwrap();
+            u.push(last + (g.exp() * 16.0).round().max(1.0));
+        }
+        // an offset of up to 2^63 units: the steps of a few units vanish in it from 2^53 on
+        let start = offset * unit * 2f64.powi(far);
+        let t: Vec<f64> = u.iter().map(|x| start + x * unit).collect();
+        let times = match KeyTimes::new(t.clone()) {
+            Ok(times) => times,
+            Err(e) => {
+                // an offset so large that the steps vanish in it, or times (or their
+                // differences) beyond f64: what the generator made, refused by name
+                prop_assert!(matches!(e, TimesError::NotIncreasing { .. } | TimesError::Overflow { .. } | TimesError::NotFinite { .. }), "{e}");
+                return Ok(());
+            }
+        };
+        for m in Method::ALL {
+            let c = match build_curve_timed(m, &pts, Variant::default(), Some(&times)) {
+                Ok(c) => c,
+                Err(e) => {
+                    prop_assert!(
+                        matches!(e, Error::KeyPair { .. } | Error::InnerPoint { .. } | Error::InnerPair { .. } | Error::SplineRates { .. } | Error::SplineConditioning { .. } | Error::NotASurface { .. } | Error::Chart(_) | Error::LerpChord { .. }),
+                        "{space} {m} times {t:?}: {e}"
+                    );
+                    if m == Method::Spline && offset == 0.0 {
+                        // the same keys at the unit-1 times are refused too
+                        let plain = KeyTimes::new(u.clone()).unwrap();
+                        prop_assert!(
+                            KeySpline::new(&pts, Some(plain)).is_err(),
+                            "{space}: splined at unit 1, refused at unit 2^{k}: {e}"
+                        );
+                    }
+                    continue;
+                }
+            };
+            let plan = slerpscope_core::SamplePlan::uniform(pts.len() - 1, n).unwrap();
+            match slerpscope_core::sample(&c, &plan) {
+                Ok((ts, ps)) => {
+                    prop_assert_eq!(ts.len(), n * (pts.len() - 1) + 1);
+                    for w in ts.windows(2) {
+                        prop_assert!(w[0].is_finite() && w[0] < w[1], "{space} {m}: times {w:?} of {t:?}");
+                    }
+                    for (p, tau) in ps.iter().zip(&ts) {
+                        let big = p.iter().fold(1.0f64, |a, v| a.max(v.abs()));
+                        prop_assert!(
+                            (space.form(p, p) - space.kappa()).abs() <= 1e-9 * big * big,
+                            "{space} {m} t={tau}: {p:?}"
+                        );
+                    }
+                    for i in 0..pts.len() {
+                        prop_assert_eq!(ts[n * i], t[i]);
+                        // the chapter-4 curve approximates its inner keys
+                        if m != Method::Bezier || i == 0 || i + 1 == pts.len() {
+                            prop_assert_eq!(ps[n * i], c.keys()[i], "{} {}: key {}", space, m, i);
+                        }
+                    }
+                }
+                Err(e) => prop_assert!(
+                    matches!(e, Error::Times(TimesError::Indistinct { .. }) | Error::Sample { .. } | Error::SquadOuter { .. } | Error::Chart(_)),
+                    "{space} {m} times {t:?}: {e}"
+                ),
+            }
+        }
+    }
+}
+
+/// The examples: times whose samples f64 cannot tell apart are refused, naming them;
+/// a subnormal unit and a span of nearly 2·f64::MAX are splined like any other.
+#[test]
+fn indistinct_sample_times_are_refused_and_extreme_units_are_splined() {
+    let pts = Point::parse_keys(
+        Space::Sphere,
+        &[
+            vec![1.0, 0.0, 0.0],
+            vec![0.0, 1.0, 0.0],
+            vec![0.0, 0.0, 1.0],
+        ],
+        false,
+    )
+    .unwrap();
+    let t = KeyTimes::new(vec![1e16, 10000000000000002.0, 10000000000000004.0]).unwrap();
+    for m in Method::ALL.into_iter().filter(|&m| m != Method::Bezier) {
+        let c = build_curve_timed(m, &pts, Variant::default(), Some(&t)).unwrap();
+        let plan = slerpscope_core::SamplePlan::uniform(2, 4).unwrap();
+        let e = slerpscope_core::sample(&c, &plan).unwrap_err();
+        assert!(
+            matches!(
+                e,
+                Error::Times(TimesError::Indistinct {
+                    segment: 0,
+                    samples: 4,
+                    ..
+                })
+            ),
+            "{m}: {e}"
+        );
+        assert!(
+            e.to_string().contains("key time 0 = 1e16 and key time 1 ="),
+            "{e}"
+        );
+        // two samples per segment are distinct: 1e16, 1e16 + 1 (rounded to even: 1e16)…
+        let plan = slerpscope_core::SamplePlan::uniform(2, 1).unwrap();
+        assert!(slerpscope_core::sample(&c, &plan).is_ok(), "{m}");
+    }
+    for times in [
+        vec![0.0, 1e-308, 2e-308],
+        vec![0.0, 5e-324, 1e-323],
+        vec![-f64::MAX, 0.0, f64::MAX],
+    ] {
+        let t = KeyTimes::new(times.clone()).unwrap();
+        let s = KeySpline::new(&pts, Some(t)).unwrap_or_else(|e| panic!("{times:?}: {e}"));
+        let plain =
+            KeySpline::new(&pts, Some(KeyTimes::new(vec![0.0, 1.0, 2.0]).unwrap())).unwrap();
+        for j in 0..=8 {
+            let h = j as f64 / 8.0;
+            let (a, b) = (
+                s.eval_segment(0, h).unwrap(),
+                plain.eval_segment(0, h).unwrap(),
+            );
+            assert!(
+                sup([0, 1, 2, 3].map(|i| a[i] - b[i])) < 1e-12,
+                "{times:?} h={h}: {a:?} {b:?}"
+            );
+        }
+    }
+}

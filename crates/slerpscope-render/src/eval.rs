@@ -30,8 +30,8 @@ pub use crate::shaders::eval::{
     space_code, ArcGpu, BlockGpu, CurveGpu, SegmentGpu, SpanGpu, BLOCK, MAX_DELTA, SOURCE,
 };
 pub use crate::tables::{
-    coordinate_limit, gpu_estimate, gpu_range_error, Estimate, EvalCurve, FarPoint, RangeError,
-    TableError, Tables, GPU_BOUND,
+    bezier_estimate, coordinate_limit, gpu_estimate, gpu_range_error, BezierWorst, Estimate,
+    EvalCurve, FarPoint, RangeError, TableError, Tables, GPU_BOUND,
 };
 
 /// Why the GPU could not evaluate curves.

@@ -29,6 +29,10 @@ pub const MAX_OBJECTS: u64 = 20_000;
 pub const MAX_SCENE_BYTES: u64 = 64 << 20;
 /// The largest model (OBJ) file read.
 pub const MAX_MODEL_BYTES: u64 = 64 << 20;
+/// The most characters of one text of a scene (a title, a label, a plot's title): a caption
+/// of this length already fills a large picture, and laying text out costs about 10 µs a
+/// character (a megabyte of caption took 10 s per PNG).
+pub const MAX_TEXT_CHARS: usize = 10_000;
 
 /// A byte count for messages: `6.9 GB`, `512 MB`, `40 kB`.
 pub fn bytes(n: u64) -> String {
@@ -237,7 +241,8 @@ impl From<InputError> for String {
 
 /// Reads a whole input file (a scene or a model) of at most `limit` bytes; only regular files
 /// are read, and FIFOs (`/dev/stdin` from a pipe) where `pipes` (`what` names the kind of
-/// file in messages).
+/// file in messages). Where not `pipes`, the file is opened without blocking, so that a FIFO
+/// with no writer is refused at once instead of waiting for one.
 ///
 /// # Errors
 /// The file cannot be opened or read, is not a regular file (a directory, a device such as
@@ -253,7 +258,15 @@ pub fn read_input(
         path: path.to_path_buf(),
         source,
     };
-    let f = std::fs::File::open(path).map_err(io)?;
+    // where pipes are not read, a FIFO is opened without waiting for a writer (a blocking
+    // open of a FIFO nobody writes would never return), then refused by its type below
+    let mut open = std::fs::OpenOptions::new();
+    open.read(true);
+    #[cfg(unix)]
+    if !pipes {
+        std::os::unix::fs::OpenOptionsExt::custom_flags(&mut open, libc::O_NONBLOCK);
+    }
+    let f = open.open(path).map_err(io)?;
     let m = f.metadata().map_err(io)?;
     if m.is_dir() {
         return Err(InputError::Directory {

@@ -83,6 +83,17 @@ pub enum ObjError {
     /// All its vertices at one point.
     #[error("the OBJ file '{0}' has no extent")]
     NoExtent(String),
+    /// A vertex position or normal that is not a finite number (NaN, or beyond f32's range).
+    #[error("the OBJ file '{path}': {what} {index} is ({value}); expected finite numbers")]
+    NotFinite {
+        path: String,
+        /// `vertex` or `normal`.
+        what: &'static str,
+        /// Its index in the file's order (from 0).
+        index: usize,
+        /// Its coordinates as written in the message (`NaN, 0, 1`).
+        value: String,
+    },
 }
 
 /// Loads a Wavefront OBJ file (all its objects), centres it at the origin and scales it to
@@ -113,6 +124,22 @@ pub fn load_obj(path: &Path) -> Result<Mesh, ObjError> {
         let m = &model.mesh;
         let base = out.vertices.len() as u32;
         let n = m.positions.len() / 3;
+        let finite =
+            |what, v: &[f32]| match v.chunks(3).position(|c| !c.iter().all(|x| x.is_finite())) {
+                Some(index) => Err(ObjError::NotFinite {
+                    path: path.display().to_string(),
+                    what,
+                    index,
+                    value: v[3 * index..3 * index + 3]
+                        .iter()
+                        .map(|x| format!("{x}"))
+                        .collect::<Vec<_>>()
+                        .join(", "),
+                }),
+                None => Ok(()),
+            };
+        finite("vertex", &m.positions)?;
+        finite("normal", &m.normals)?;
         for i in 0..n {
             let normal = if m.normals.len() == m.positions.len() {
                 [m.normals[3 * i], m.normals[3 * i + 1], m.normals[3 * i + 2]]
@@ -148,18 +175,21 @@ pub fn load_obj(path: &Path) -> Result<Mesh, ObjError> {
             v.normal = Vec3::from(v.normal).normalize_or_zero().to_array();
         }
     }
+    // in f64: the centre and the radius of finite f32 positions cannot overflow there
     let (lo, hi) = out.bounds();
-    let c = 0.5 * (lo + hi);
+    let c = 0.5 * (lo.as_dvec3() + hi.as_dvec3());
     let r = out
         .vertices
         .iter()
-        .map(|v| (Vec3::from(v.pos) - c).length())
-        .fold(0.0f32, f32::max);
+        .map(|v| (Vec3::from(v.pos).as_dvec3() - c).length())
+        .fold(0.0f64, f64::max);
     if !(r > 0.0 && r.is_finite()) {
         return Err(ObjError::NoExtent(path.display().to_string()));
     }
     for v in &mut out.vertices {
-        v.pos = ((Vec3::from(v.pos) - c) / r).to_array();
+        v.pos = ((Vec3::from(v.pos).as_dvec3() - c) / r)
+            .as_vec3()
+            .to_array();
     }
     Ok(out)
 }

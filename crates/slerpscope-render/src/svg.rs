@@ -74,7 +74,20 @@ fn mix(a: Color, b: Color, t: f32) -> Color {
     .with_alpha(a.a)
 }
 
+/// Text as XML character data or an attribute value: the five markup characters escaped, and
+/// any character XML 1.0 does not allow (scenes refuse them: [`crate::scene::text_char_allowed`])
+/// replaced by U+FFFD, so that the file is well-formed whatever reaches it.
 fn esc(s: &str) -> String {
+    let s: String = s
+        .chars()
+        .map(|c| {
+            if crate::scene::text_char_allowed(c) {
+                c
+            } else {
+                '\u{fffd}'
+            }
+        })
+        .collect();
     s.replace('&', "&amp;")
         .replace('<', "&lt;")
         .replace('>', "&gt;")

@@ -124,8 +124,11 @@ const OUTER_GRID: usize = 128;
 ///   squad, the inner quadrangle points) differently by up to `ε₆₄·K²` (keys at distance 12
 ///   joined by a spacelike arc on S₁², `K ≈ 8·10⁴`, differ by 1.4e-6).
 ///
-/// So `E = ε₃₂·(b + 2A) + ε₆₄·K²`, with `b` = 4 (slerp), 8 (Bézier), 2 (squad on S³, S²),
-/// 8 (squad on the Minkowski spaces). The GPU evaluates a curve only where `E ≤`
+/// So `E = ε₃₂·(b + 2A) + ε₆₄·K²`, with `b` = 4 (slerp on S³, S²), 2 (squad on S³, S²),
+/// 10 (slerp on the Minkowski spaces), 8 (squad on the Minkowski spaces). The chapter-4 Bézier curve has an estimate of its own
+/// ([`bezier_estimate`]): its shader sums the Bernstein form of each span in f32 and lifts
+/// the plane point by a square root, so its error grows with the size of the span's control
+/// points relative to the points they sum to, and without bound next to the chart's edge. The GPU evaluates a curve only where `E ≤`
 /// [`GPU_BOUND`]; keys up to distance 4 from the origin (`K ≈ 27`, and up to `K ≈ 340` for
 /// squad's inner points) are far inside: there `E ≈ b·ε₃₂`.
 #[derive(Clone, Copy, Debug, PartialEq)]
@@ -138,6 +141,20 @@ pub struct Estimate {
     pub far: (FarPoint, f64),
     /// Squad: the segment whose outer slerp comes closest to antipodal ends and `A` there.
     pub antipodal: Option<(usize, f64)>,
+    /// The chapter-4 Bézier curve: where its estimate is largest ([`BezierWorst`]).
+    pub bezier: Option<BezierWorst>,
+}
+
+/// Where the estimate of a chapter-4 Bézier curve is largest: its span (a cubic piece of the
+/// smoothing spline), the lower bound there of the lift's radicand (`1 − |v|²`,
+/// `1 + v₀² − v₁²`, `1 + |v|²`; at or below 0 the curve may leave its chart) and the size
+/// of the plane coordinates the shader sums to reach points of size about `size`.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct BezierWorst {
+    pub span: usize,
+    pub radicand: f64,
+    pub plane: f64,
+    pub size: f64,
 }
 
 /// A point whose size enters [`Estimate`]: key `i`, or the inner quadrangle point `s_i` of
@@ -209,8 +226,20 @@ pub fn gpu_estimate(curve: &AnyCurve) -> Estimate {
     }
     let mut antipodal = None;
     let b = match parts(curve) {
+        // on the Minkowski spaces the f32 recurrence loses up to 7.5 ε₃₂ (split quaternions
+        // at distance 4 to 6, found by `random_far_keys_the_gpu_keeps_its_bound_or_refuses`)
+        Parts::Slerp(_) if space.is_minkowski() => 10.0,
         Parts::Slerp(_) => 4.0,
-        Parts::Bezier(_) => 8.0,
+        Parts::Bezier(bz) => {
+            let (error, worst) = bezier_estimate(bz);
+            return Estimate {
+                error,
+                base: 0.0,
+                far,
+                antipodal: None,
+                bezier: Some(worst),
+            };
+        }
         // no kernel: `Tables::new` refuses it by its method, not by an estimate
         Parts::Cpu => 0.0,
         Parts::Squad(keys, inner) => {
@@ -244,7 +273,181 @@ pub fn gpu_estimate(curve: &AnyCurve) -> Estimate {
         base: b,
         far,
         antipodal,
+        bezier: None,
     }
+}
+
+/// The four Bernstein coefficients of a cubic on `[0, 1]` split at `1/2` (de Casteljau):
+/// the halves' coefficients.
+fn halves(p: [[f64; 2]; 4]) -> [[[f64; 2]; 4]; 2] {
+    let mid = |a: [f64; 2], b: [f64; 2]| [0.5 * (a[0] + b[0]), 0.5 * (a[1] + b[1])];
+    let (a, b, c) = (mid(p[0], p[1]), mid(p[1], p[2]), mid(p[2], p[3]));
+    let (d, e) = (mid(a, b), mid(b, c));
+    let f = mid(d, e);
+    [[p[0], a, d, f], [f, e, c, p[3]]]
+}
+
+/// How finely each span is cut for [`bezier_estimate`]: into `2^BEZIER_SPLITS` pieces, and
+/// where that does not show the bound, down to `2^BEZIER_DEPTH`.
+const BEZIER_SPLITS: u32 = 4;
+const BEZIER_DEPTH: u32 = 24;
+/// [`bezier_estimate`]'s constants, in units of `ε₃₂`: the error of the Bernstein sum per unit
+/// of `Σ B_k |P_k|`, of the parameter per unit of `max|ΔP|·(1.5 n_s + 1)`, and of each
+/// rounded sum of products (ρ, the lift) per unit of its terms' size. At least the largest
+/// errors measured by `tests/it/gpu.rs` in those units.
+const BZ_SUM: f64 = 0.7;
+const BZ_PARAM: f64 = 0.35;
+const BZ_ROUND: f64 = 0.7;
+
+/// The a-priori estimate of the GPU's error for a chapter-4 Bézier curve, relative to
+/// `max(1, |q|∞)`, and where it is largest. The shader forms each sample
+/// `v = Σ B_k(s) P_k` (the span's Bernstein form, `P_k` rounded to f32) and lifts it,
+/// `p = b₀ v₀ + b₁ v₁ + a √ρ` with `ρ = 1 + σ₀ v₀² + σ₁ v₁²`. Over each sixteenth of a span
+/// the hull of the (subdivided) control points bounds `v` and so `ρ` from below and above,
+/// and per component
+/// - `δv ≤ ε₃₂·(6 max Σ B_k |P_k| + 3 max|ΔP|·(1.5 n_s + 1))` — the sum and its rounded
+///   coefficients, then the parameter `s`, which the shader rounds in units of the spans'
+///   count `n_s`;
+/// - `δρ ≤ 2|v|·δv + δv² + 3ε₃₂(1 + |v|²)` and
+///   `δ√ρ ≤ min(Σ|v_c|/√ρ·δv_c + |δv|²/(2√ρ) + 1.5ε₃₂(1 + |v|²)/√ρ, √δρ) + ε₃₂√ρ`
+///   (with `|v_c|/√ρ ≤ 1` on H₀²);
+/// - `δp ≤ δv₀ + δv₁ + δ√ρ + 1.5ε₃₂(|v₀| + |v₁| + √ρ)`,
+///
+/// divided by the smallest `max(1, |q|₂/√3) ≤ max(1, |q|∞)` there (`|q|₂² = 1`,
+/// `1 + 2|v|²`, `1 + 2v₀²` on S², H₀², S₁²). Where `ρ` may reach 0 the estimate is infinite:
+/// next to its chart's edge the lift loses every digit in f32, and beyond it the curve has
+/// no point at all (the CPU refuses it) — so the GPU never answers where the CPU refuses.
+pub fn bezier_estimate(b: &Bezier) -> (f64, BezierWorst) {
+    let chart = b.chart();
+    let mut worst = (
+        0.0f64,
+        BezierWorst {
+            span: 0,
+            radicand: f64::INFINITY,
+            plane: 0.0,
+            size: 1.0,
+        },
+    );
+    // pieces looked at, at most: a curve that needs more is refused (its estimate so far is
+    // above the bound)
+    let mut budget = 1usize << 16;
+    for (j, p) in bezier_control(b).iter().enumerate() {
+        // the shader's s = uu − j of span j, where uu = (i + k/n)·n_s/(K−1) ≤ j + 1 carries
+        // about 1.5 ε₃₂ of its size
+        let ds = 1.5 * (j + 1) as f64 + 1.0;
+        let mut todo = vec![(*p, p.map(|c| c.map(f64::abs)), 0u32)];
+        while let Some((p, a, depth)) = todo.pop() {
+            let (e, w) = piece_estimate(chart, &p, &a, depth, ds);
+            let w = BezierWorst { span: j, ..w };
+            let e = if e.is_nan() { f64::INFINITY } else { e };
+            // cut further where the hull is too coarse to show the bound, down to pieces of
+            // 2^-BEZIER_DEPTH of a span; a piece that still exceeds it there refuses the curve
+            if (e > GPU_BOUND || depth < BEZIER_SPLITS) && depth < BEZIER_DEPTH && budget > 0 {
+                budget -= 1;
+                let (hp, ha) = (halves(p), halves(a));
+                todo.push((hp[0], ha[0], depth + 1));
+                todo.push((hp[1], ha[1], depth + 1));
+                continue;
+            }
+            if e > worst.0 {
+                worst = (e, w);
+            }
+            if e > GPU_BOUND {
+                return worst;
+            }
+        }
+    }
+    worst
+}
+
+/// [`bezier_estimate`] over one piece of a span, `2^-depth` of it: its Bernstein
+/// coefficients `p` and those `a` of `Σ B_k |P_k|`.
+fn piece_estimate(
+    chart: Chart,
+    p: &[[f64; 2]; 4],
+    a: &[[f64; 2]; 4],
+    depth: u32,
+    ds: f64,
+) -> (f64, BezierWorst) {
+    // the hull: |v_c| between lo and hi, Σ B_k |P_k| at most sum
+    let (mut lo, mut hi, mut sum) = ([0.0f64; 2], [0.0f64; 2], [0.0f64; 2]);
+    // |dv_c/ds| on the piece: its derivative's Bernstein coefficients 3Δp, in the
+    // span's parameter (the piece is 2^-depth of it)
+    let dmax: [f64; 2] = std::array::from_fn(|c| {
+        let steep = (0..3)
+            .map(|k| (p[k + 1][c] - p[k][c]).abs())
+            .fold(0.0, f64::max);
+        3.0 * steep * 2f64.powi(depth as i32)
+    });
+    for c in 0..2 {
+        let min = p.iter().map(|q| q[c]).fold(f64::INFINITY, f64::min);
+        let max = p.iter().map(|q| q[c]).fold(f64::NEG_INFINITY, f64::max);
+        hi[c] = min.abs().max(max.abs());
+        lo[c] = if min <= 0.0 && max >= 0.0 {
+            0.0
+        } else {
+            min.abs().min(max.abs())
+        };
+        sum[c] = a.iter().map(|q| q[c]).fold(0.0, f64::max);
+    }
+    let (rad_lo, rad_hi) = match chart {
+        Chart::Hyperbolic => (
+            1.0 + lo[0] * lo[0] + lo[1] * lo[1],
+            1.0 + hi[0] * hi[0] + hi[1] * hi[1],
+        ),
+        Chart::Sphere { .. } => (
+            1.0 - hi[0] * hi[0] - hi[1] * hi[1],
+            1.0 - lo[0] * lo[0] - lo[1] * lo[1],
+        ),
+        Chart::Lorentzian { .. } => (
+            1.0 + lo[0] * lo[0] - hi[1] * hi[1],
+            1.0 + hi[0] * hi[0] - lo[1] * lo[1],
+        ),
+    };
+    // per component of v: the sum and the parameter s
+    let dv: [f64; 2] = std::array::from_fn(|c| EPS32 * (BZ_SUM * sum[c] + BZ_PARAM * dmax[c] * ds));
+    let dv2 = (dv[0] * dv[0] + dv[1] * dv[1]).sqrt();
+    let v2 = hi[0] * hi[0] + hi[1] * hi[1];
+    let root_hi = rad_hi.max(0.0).sqrt();
+    // the rows of (b₀ b₁ a) are orthonormal: |δq|∞ ≤ |(δv, δ√ρ)|₂, and
+    // δ√ρ ≤ |∇√ρ|·|δv| + |δv|²/(2√ρ) + (rounding of ρ)/(2√ρ), |∇√ρ| = |v|/√ρ
+    // (below 1 on H₀²); √δρ where that is smaller
+    let dq = if rad_lo > 0.0 {
+        let root_lo = rad_lo.sqrt();
+        let grad = (v2.sqrt() / root_lo).min(if chart == Chart::Hyperbolic {
+            1.0
+        } else {
+            f64::INFINITY
+        });
+        let drad = 2.0 * v2.sqrt() * dv2 + dv2 * dv2 + BZ_ROUND * EPS32 * (1.0 + v2);
+        let dsqrt = (grad * dv2
+            + dv2 * dv2 / (2.0 * root_lo)
+            + BZ_ROUND * EPS32 * (1.0 + v2) / (2.0 * root_lo))
+            .min(drad.sqrt())
+            + EPS32 * root_hi;
+        (dv2 * dv2 + dsqrt * dsqrt).sqrt() + BZ_ROUND * EPS32 * (v2.sqrt() + root_hi)
+    } else {
+        f64::INFINITY
+    };
+    // the smallest max(1, |q|∞) there
+    let size = match chart {
+        Chart::Hyperbolic => rad_lo.max(1.0).sqrt(),
+        Chart::Sphere { .. } => 1.0,
+        Chart::Lorentzian { .. } => lo[0].max(((1.0 + lo[0] * lo[0]) / 2.0).sqrt()).max(1.0),
+    };
+    // the f64 set-up: the control points from the keys, as the other methods' K²
+    let setup = EPS64 * (1.0 + hi[0].max(hi[1])).powi(2);
+    let dp = dq;
+    let e = dp / size + setup;
+    (
+        e,
+        BezierWorst {
+            span: 0,
+            radicand: rad_lo,
+            plane: sum[0].max(sum[1]),
+            size,
+        },
+    )
 }
 
 /// Why the tables of a set of curves could not be built.
@@ -274,7 +477,22 @@ fn range_message(e: &RangeError) -> String {
     let est = &e.estimate;
     let amp = est.antipodal.map_or(0.0, |(_, a)| a);
     let (what, k) = est.far;
-    let cause = if EPS64 * k * k >= 2.0 * EPS32 * amp {
+    let cause = if let Some(bz) = est.bezier {
+        if bz.radicand <= 0.0 {
+            format!(
+                "the smoothed curve may come to the edge of its chart in span {} (the lift's radicand is bounded there only by {}), where f32's square root loses its digits",
+                bz.span,
+                fmt_num(bz.radicand.max(-1e300))
+            )
+        } else {
+            format!(
+                "span {} sums plane coordinates of up to {} to points of size {}",
+                bz.span,
+                fmt_num((bz.plane * 10.0).round() / 10.0),
+                fmt_num((bz.size * 10.0).round() / 10.0)
+            )
+        }
+    } else if EPS64 * k * k >= 2.0 * EPS32 * amp {
         let lim = coordinate_limit(est.base + 2.0 * amp);
         format!(
             "{what} has a coordinate of {} (distance {} from the origin); the limit is {} (distance {})",
@@ -356,6 +574,17 @@ fn chart_gpu(c: &mut CurveGpu, chart: Chart) {
 /// The Bézier form of each span of the chapter-4 spline (exact for cubics: from its values at
 /// 0, 1/3, 2/3, 1 of the span).
 fn bezier_spans(b: &Bezier) -> Vec<SpanGpu> {
+    bezier_control(b)
+        .iter()
+        .map(|[p0, p1, p2, p3]| SpanGpu {
+            p01: [p0[0] as f32, p0[1] as f32, p1[0] as f32, p1[1] as f32],
+            p23: [p2[0] as f32, p2[1] as f32, p3[0] as f32, p3[1] as f32],
+        })
+        .collect()
+}
+
+/// The Bézier control points of each span in f64 (what [`bezier_spans`] rounds).
+fn bezier_control(b: &Bezier) -> Vec<[[f64; 2]; 4]> {
     let sp = b.spline();
     let ns = sp.spans();
     (0..ns)
@@ -370,10 +599,7 @@ fn bezier_spans(b: &Bezier) -> Vec<SpanGpu> {
                 p1[k] = (2.0 * r1 - r2) / 18.0;
                 p2[k] = (2.0 * r2 - r1) / 18.0;
             }
-            SpanGpu {
-                p01: [p0[0] as f32, p0[1] as f32, p1[0] as f32, p1[1] as f32],
-                p23: [p2[0] as f32, p2[1] as f32, p3[0] as f32, p3[1] as f32],
-            }
+            [p0, p1, p2, p3]
         })
         .collect()
 }

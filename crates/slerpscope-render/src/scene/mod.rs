@@ -59,7 +59,7 @@ pub use spec::{
     ModelSpec, PlotSpec, PointSpec, PolylineSpec, ProjectionKind, SceneFile, Style, SurfaceKind,
     SurfaceSpec, View,
 };
-pub use validate::{validate, MAX_COORD};
+pub use validate::{text_char_allowed, validate, MAX_COORD};
 
 use crate::color::Color;
 use crate::draw::DrawList;

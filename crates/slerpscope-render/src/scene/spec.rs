@@ -212,11 +212,74 @@ where
     KeyTimes::new(v).map(Some).map_err(serde::de::Error::custom)
 }
 
+/// A fixed-length array of the file (`eye = [x, y, z]`) read from exactly `N` values: serde's
+/// own arrays read the first `N` and drop the rest, so `at = [0, 0, 1, 99]` would draw
+/// (0, 0, 1). Too few or too many values are the same error, with the file's line and column:
+/// `invalid length 4, expected an array of length 3`.
+struct Exact<T, const N: usize>([T; N]);
+
+impl<'de, T: Deserialize<'de>, const N: usize> Deserialize<'de> for Exact<T, N> {
+    fn deserialize<D: Deserializer<'de>>(d: D) -> Result<Self, D::Error> {
+        struct Values<T, const N: usize>(std::marker::PhantomData<T>);
+        impl<'de, T: Deserialize<'de>, const N: usize> serde::de::Visitor<'de> for Values<T, N> {
+            type Value = [T; N];
+
+            fn expecting(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+                write!(f, "an array of length {N}")
+            }
+
+            fn visit_seq<A: serde::de::SeqAccess<'de>>(
+                self,
+                mut seq: A,
+            ) -> Result<[T; N], A::Error> {
+                let mut got = Vec::with_capacity(N);
+                while let Some(x) = seq.next_element::<T>()? {
+                    got.push(x);
+                    if got.len() > N {
+                        // count the rest without keeping it
+                        let mut len = got.len();
+                        while seq.next_element::<serde::de::IgnoredAny>()?.is_some() {
+                            len += 1;
+                        }
+                        return Err(serde::de::Error::invalid_length(len, &self));
+                    }
+                }
+                got.try_into()
+                    .map_err(|v: Vec<T>| serde::de::Error::invalid_length(v.len(), &self))
+            }
+        }
+        d.deserialize_seq(Values::<T, N>(std::marker::PhantomData))
+            .map(Exact)
+    }
+}
+
+/// `[T; N]` of exactly `N` values ([`Exact`]).
+fn exact<'de, D: Deserializer<'de>, T: Deserialize<'de>, const N: usize>(
+    d: D,
+) -> Result<[T; N], D::Error> {
+    Exact::deserialize(d).map(|e| e.0)
+}
+
+/// An optional `[T; N]` of exactly `N` values ([`Exact`]).
+fn exact_opt<'de, D: Deserializer<'de>, T: Deserialize<'de>, const N: usize>(
+    d: D,
+) -> Result<Option<[T; N]>, D::Error> {
+    exact(d).map(Some)
+}
+
+/// A list of `[T; N]`, each of exactly `N` values ([`Exact`]).
+fn exact_vec<'de, D: Deserializer<'de>, T: Deserialize<'de>, const N: usize>(
+    d: D,
+) -> Result<Vec<[T; N]>, D::Error> {
+    Vec::<Exact<T, N>>::deserialize(d).map(|v| v.into_iter().map(|e| e.0).collect())
+}
+
 /// A scene as written in TOML.
 #[derive(Clone, Debug, Default, Deserialize)]
 #[serde(deny_unknown_fields)]
 pub struct SceneFile {
     pub title: Option<String>,
+    #[serde(default, deserialize_with = "exact_opt")]
     pub size: Option<[u32; 2]>,
     pub background: Option<String>,
     pub camera: Option<CameraSpec>,
@@ -248,11 +311,15 @@ pub struct SceneFile {
 #[derive(Clone, Debug, Default, Deserialize)]
 #[serde(deny_unknown_fields)]
 pub struct CameraSpec {
+    #[serde(default, deserialize_with = "exact_opt")]
     pub eye: Option<[f64; 3]>,
     /// Instead of `eye`: the direction from the target towards the eye; the distance is
     /// fitted to the scene.
+    #[serde(default, deserialize_with = "exact_opt")]
     pub direction: Option<[f64; 3]>,
+    #[serde(default, deserialize_with = "exact_opt")]
     pub target: Option<[f64; 3]>,
+    #[serde(default, deserialize_with = "exact_opt")]
     pub up: Option<[f64; 3]>,
     /// Vertical field of view, degrees (perspective).
     pub fov: Option<f32>,
@@ -276,8 +343,11 @@ pub struct SurfaceSpec {
     /// Also draw the lower sheet of the two-sheeted hyperboloid.
     pub lower_sheet: Option<bool>,
     /// Plane: centre, two spanning directions, half-width, grid step.
+    #[serde(default, deserialize_with = "exact_opt")]
     pub center: Option<[f64; 3]>,
+    #[serde(default, deserialize_with = "exact_opt")]
     pub u: Option<[f64; 3]>,
+    #[serde(default, deserialize_with = "exact_opt")]
     pub v: Option<[f64; 3]>,
     pub half: Option<f64>,
     pub step: Option<f64>,
@@ -342,6 +412,7 @@ pub struct CurveSpec {
     pub hide_curve: Option<bool>,
     /// Group spaces: the reference point whose trace q(t) v q(t)⁻¹ is drawn (default
     /// (0,0,1) on S³, (1,0,0) on the split quaternions).
+    #[serde(default, deserialize_with = "exact_opt")]
     pub reference: Option<[f64; 3]>,
     /// `trace` (default) or, for quaternions, `stereographic` (S³ → R³ from −1).
     pub view: Option<View>,
@@ -404,6 +475,7 @@ impl CurveSpec {
 #[derive(Clone, Debug, Default, Deserialize)]
 #[serde(deny_unknown_fields)]
 pub struct PolylineSpec {
+    #[serde(deserialize_with = "exact_vec")]
     pub points: Vec<[f64; 3]>,
     pub color: Option<String>,
     pub radius: Option<f32>,
@@ -415,6 +487,7 @@ pub struct PolylineSpec {
 #[derive(Clone, Debug, Default, Deserialize)]
 #[serde(deny_unknown_fields)]
 pub struct PointSpec {
+    #[serde(deserialize_with = "exact")]
     pub at: [f64; 3],
     pub color: Option<String>,
     pub radius: Option<f32>,
@@ -425,7 +498,9 @@ pub struct PointSpec {
 #[derive(Clone, Debug, Default, Deserialize)]
 #[serde(deny_unknown_fields)]
 pub struct ArrowSpec {
+    #[serde(deserialize_with = "exact")]
     pub from: [f64; 3],
+    #[serde(deserialize_with = "exact")]
     pub to: [f64; 3],
     pub color: Option<String>,
     pub radius: Option<f32>,
@@ -445,6 +520,7 @@ pub struct ModelSpec {
     pub at: Option<Vec<f64>>,
     pub scale: Option<f64>,
     /// Draw the copies on the trace of the reference point (default) or all at `position`.
+    #[serde(default, deserialize_with = "exact_opt")]
     pub position: Option<[f64; 3]>,
     /// Group curves: give the model its axes, reaching the unit quadric (x red, y green, z
     /// blue), and draw the trace of each axis' tip, R(q(t))·e_k — on the sphere for
@@ -459,6 +535,7 @@ pub struct ModelSpec {
 #[serde(deny_unknown_fields)]
 pub struct LightSpec {
     /// Direction towards the light, in world coordinates.
+    #[serde(deserialize_with = "exact")]
     pub direction: [f64; 3],
     pub color: Option<String>,
     /// Default 0.8.

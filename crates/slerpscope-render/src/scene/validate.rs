@@ -70,6 +70,41 @@ fn check_len(key: &str, v: Option<f64>, max: f64) -> Result<(), SceneError> {
     }
 }
 
+/// Whether `c` can stand in a picture's text: not a control character (but tab, line feed
+/// and carriage return) and not U+FFFE or U+FFFF — exactly the characters XML 1.0 allows, so
+/// that an SVG of the scene stays a well-formed XML file.
+pub fn text_char_allowed(c: char) -> bool {
+    matches!(c, '\t' | '\n' | '\r') || !(c.is_control() || c == '\u{fffe}' || c == '\u{ffff}')
+}
+
+/// A text of the scene (a title or a label): at most [`crate::limits::MAX_TEXT_CHARS`]
+/// characters, each one a picture can show ([`text_char_allowed`]).
+fn check_text(key: &str, text: Option<&str>) -> Result<(), SceneError> {
+    use crate::limits::MAX_TEXT_CHARS;
+    let Some(text) = text else { return Ok(()) };
+    let n = text.chars().count();
+    if n > MAX_TEXT_CHARS {
+        return Err(bad(
+            key,
+            format!("a text of {n} characters is too long; at most {MAX_TEXT_CHARS}"),
+        ));
+    }
+    if let Some((i, c)) = text
+        .chars()
+        .enumerate()
+        .find(|&(_, c)| !text_char_allowed(c))
+    {
+        return Err(bad(
+            key,
+            format!(
+                "character {i} is U+{:04X}, a control character; a text may hold any character but control characters (tab and line breaks aside) and U+FFFE, U+FFFF",
+                c as u32
+            ),
+        ));
+    }
+    Ok(())
+}
+
 /// Checks every number and every count of a scene before anything is built: non-finite or
 /// out-of-range values, and scenes too large to build (see [`crate::limits`]).
 ///
@@ -77,6 +112,21 @@ fn check_len(key: &str, v: Option<f64>, max: f64) -> Result<(), SceneError> {
 /// One line naming the key (`curve[2].radius: …`), the value and what was expected.
 pub fn validate(file: &SceneFile) -> Result<(), SceneError> {
     use crate::limits::{self, MAX_CURVES, MAX_KEYS, MAX_OBJECTS, MAX_POLYLINES};
+    check_text("title", file.title.as_deref())?;
+    let labels = (file.curve.iter().map(|c| ("curve", &c.label)))
+        .chain(file.polyline.iter().map(|p| ("polyline", &p.label)));
+    let mut count = std::collections::HashMap::new();
+    for (table, label) in labels
+        .chain(file.point.iter().map(|p| ("point", &p.label)))
+        .chain(file.arrow.iter().map(|a| ("arrow", &a.label)))
+    {
+        let i = count.entry(table).or_insert(0usize);
+        check_text(&format!("{table}[{i}].label"), label.as_deref())?;
+        *i += 1;
+    }
+    if let Some(p) = &file.plot {
+        check_text("plot.title", p.title.as_deref())?;
+    }
     if let Some([w, h]) = file.size {
         limits::picture(w, h)
             .map_err(|e| SceneError::limit("size", format!("size = [{w}, {h}]"), e))?;
