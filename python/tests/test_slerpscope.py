@@ -521,3 +521,114 @@ def test_the_isa_cap_of_the_environment():
     assert r.stderr.strip().splitlines()[-1] == (
         "ValueError: SLERPSCOPE_ISA: 'bogus' is not an instruction set; expected baseline, avx2 or avx512"
     )
+
+
+# --- hostile arguments: one line, the ValueError of the rest of the API, no crash ----------
+
+
+SPHERE2 = [[1, 0, 0], [0, 1, 0]]
+SCENE = {
+    "size": [48, 48],
+    "curve": [{"space": "sphere", "method": "slerp", "keys": SPHERE2, "samples": 8}],
+}
+
+
+def one_line(e):
+    msg = str(e.value)
+    assert "\n" not in msg, msg
+    return msg
+
+
+def test_scene_dicts_that_hold_themselves_or_nest_deeply_are_refused():
+    d = {"title": "x"}
+    d["self"] = d
+    deep = {}
+    cur = deep
+    for _ in range(100_000):
+        cur["a"] = {}
+        cur = cur["a"]
+    lst = []
+    cur = lst
+    for _ in range(100_000):
+        nxt = []
+        cur.append(nxt)
+        cur = nxt
+    for scene in [d, deep, {"curve": lst}, {"curve": [lst]}]:
+        for f in (slerpscope.render, lambda s: slerpscope.render_png(s, "never.png")):
+            with pytest.raises(ValueError) as e:
+                f(scene)
+            assert "nested more than 32 levels deep" in one_line(e)
+    assert not Path("never.png").exists()
+
+
+def test_numpy_scalars_in_a_scene_dict_are_their_values():
+    scene = {
+        "size": [np.int64(48), np.int32(48)],
+        "curve": [
+            {
+                "space": "sphere",
+                "method": "slerp",
+                "keys": np.array(SPHERE2, dtype=float),
+                "samples": np.int64(8),
+                "radius": np.float32(0.02),
+                "show_keys": np.bool_(False),
+            }
+        ],
+    }
+    assert slerpscope.render(scene).shape == (48, 48, 4)
+    assert np.array_equal(slerpscope.render(scene), slerpscope.render(SCENE | {"curve": [SCENE["curve"][0] | {"radius": 0.019999999552965164, "show_keys": False}]}))
+
+
+def test_times_of_the_wrong_shape_or_kind_are_one_line_value_errors():
+    keys = [[1, 0, 0], [0, 1, 0], [0, 0, 1]]
+    for times, want in [
+        ([[0, 1, 2]], "times must be a 1-D sequence of numbers, not an array of shape (1, 3)"),
+        (np.array([0, 1j, 2]), "times must be real numbers, not an array of complex128"),
+        (["0", "1", "2"], "times must be real numbers, not an array of <U1"),
+        ([[0], [1, 2]], "times must be an array of numbers:"),
+        ([True, False, True], "times must be real numbers, not an array of bool"),
+    ]:
+        for f in (slerpscope.sample, slerpscope.velocity):
+            with pytest.raises(ValueError) as e:
+                f("sphere", "slerp", keys, times=times)
+            assert one_line(e).startswith(want), str(e.value)
+    # integers and numpy integers are times like any other
+    t, _ = slerpscope.sample("sphere", "slerp", keys, samples=2, times=np.array([0, 1, 3], dtype=np.int32))
+    assert t.tolist() == [0.0, 0.5, 1.0, 2.0, 3.0]
+    with pytest.raises(ValueError) as e:
+        slerpscope.slerp([1, 0, 0, 0], [0, 1, 0, 0], np.array([0.5 + 1j]))
+    assert one_line(e).startswith("t must be real numbers")
+    with pytest.raises(ValueError) as e:
+        slerpscope.sample("sphere", "slerp", SPHERE2, at=[0.5j])
+    assert one_line(e).startswith("at must be real numbers")
+
+
+def test_complex_keys_are_refused_not_truncated():
+    for keys in (np.array([[1, 0, 0], [0, 1j, 0]]), [[1, 0, 0], [0, 1 + 0j, 0]], [[1, 0, 0], [0, np.complex64(1), 0]]):
+        with pytest.raises(TypeError) as e:
+            slerpscope.sample("sphere", "slerp", keys)
+        assert "complex number" in one_line(e)
+    with pytest.raises(TypeError):
+        slerpscope.slerp([1, 0, 0, 1j], [0, 1, 0, 0], 0.5)
+    # numpy reals are keys
+    t, p = slerpscope.sample("sphere", "slerp", [[np.float32(1), np.int64(0), 0], [0, np.float64(1), 0]], samples=2)
+    assert p.shape == (3, 3)
+
+
+def test_counts_beyond_i64_are_value_errors_naming_them():
+    for f in (slerpscope.sample, slerpscope.velocity):
+        with pytest.raises(ValueError) as e:
+            f("sphere", "slerp", SPHERE2, samples=2**64)
+        assert one_line(e) == "--samples 18446744073709551616 is too large; at most 1000000000 samples are allowed"
+        with pytest.raises(ValueError) as e:
+            f("sphere", "slerp", SPHERE2, samples=-(2**70))
+        assert one_line(e).startswith("--samples -1180591620717411303424 is negative")
+        with pytest.raises(TypeError) as e:
+            f("sphere", "slerp", SPHERE2, samples=4.0)
+        assert one_line(e) == "samples must be a whole number, not float (4.0)"
+        assert f("sphere", "slerp", SPHERE2, samples=np.int16(3))[0].shape == (4,)
+    with pytest.raises(ValueError) as e:
+        slerpscope.render(SCENE, size=(2**64, 16))
+    assert one_line(e).startswith("size (18446744073709551616, 16) is not a size")
+    assert slerpscope.render(SCENE, size=(np.int64(32), 24)).shape == (24, 32, 4)
+    assert "samples=64" in slerpscope.sample.__text_signature__

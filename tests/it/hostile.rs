@@ -643,3 +643,143 @@ fn keys_the_arithmetic_cannot_take_are_refused_and_the_rest_is_right() {
         r[4]
     );
 }
+
+const LORENTZIAN_OFF_CHART: [&str; 8] = [
+    "-7.333620646134957,0.22291042446266535,-7.398128325737719",
+    "1490.4788257895502,261.8576178206827,-1467.2963974999304",
+    "-907.8912867695487,247.72498718636257,-873.4414229446548",
+    "504.9017050229481,180.17420050928166,-471.66088369285114",
+    "2.4313118048513576,-1.788805432839819,-1.3082248338310627",
+    "2.431311804851357,1.788805432839819,1.3082248338310627",
+    "257.0029505688437,-121.9023523198622,-226.2505980102057",
+    "257.0029505688437,121.9023523198622,226.2505980102057",
+];
+
+/// The GPU refuses what the CPU refuses (a Bézier curve that leaves its chart) and what its
+/// estimate cannot promise (large plane coordinates cancelling to small points).
+#[test]
+fn the_gpu_refuses_the_bezier_curves_the_cpu_refuses_or_it_cannot_bound() {
+    let d = tempdir();
+    for (space, keys) in [
+        ("lorentzian", &LORENTZIAN_OFF_CHART[..4]),
+        ("hyperbolic", &LORENTZIAN_OFF_CHART[4..]),
+    ] {
+        for backend in ["gpu", "cpu"] {
+            let mut c = bin();
+            c.args([
+                "sample",
+                "--space",
+                space,
+                "--method",
+                "bezier",
+                "--samples",
+                "257",
+            ]);
+            for k in keys {
+                c.args(["--key", k]);
+            }
+            c.args(["--backend", backend]);
+            if space == "hyperbolic" && backend == "cpu" {
+                let o = run_in(d.path(), c);
+                assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
+                continue;
+            }
+            let expect: &[&str] = match (space, backend) {
+                ("lorentzian", "cpu") => &["leaves the chart", "radicand is -0.079"],
+                ("lorentzian", _) => &["lorentzian curve", "evaluate it on the CPU"],
+                _ => &["sums plane coordinates", "evaluate it on the CPU"],
+            };
+            refuse(&format!("{space} bezier {backend}"), d.path(), c, expect);
+        }
+    }
+}
+
+/// Model files that are not regular files are refused at once, a FIFO too (it hung in
+/// `open()`), for PNG and SVG; a model with a NaN vertex is refused naming it.
+#[test]
+fn model_files_that_are_fifos_or_hold_nan_are_refused() {
+    let d = tempdir();
+    let fifo = d.path().join("model.obj");
+    let c = std::ffi::CString::new(fifo.to_str().unwrap()).unwrap();
+    // SAFETY: mkfifo(3) on a path of our temporary directory
+    assert_eq!(unsafe { libc::mkfifo(c.as_ptr(), 0o600) }, 0);
+    std::fs::write(
+        d.path().join("nan.obj"),
+        "v 0 0 0\nv 1 0 0\nv nan 1 0\nv 0 0 1\nf 1 3 2\nf 1 2 4\nf 1 4 3\nf 2 3 4\n",
+    )
+    .unwrap();
+    let scene = |path: &str| {
+        format!("[[curve]]\nspace = \"quaternion\"\nmethod = \"slerp\"\nkeys = [[1,0,0,0],[0.7071,0.7071,0,0]]\nnormalize = true\n[model]\nkind = \"obj\"\npath = \"{path}\"\n")
+    };
+    std::fs::write(d.path().join("fifo.toml"), scene("model.obj")).unwrap();
+    std::fs::write(d.path().join("nan.toml"), scene("nan.obj")).unwrap();
+    for out in ["a.png", "a.svg"] {
+        let mut c = bin();
+        c.args(["render", "fifo.toml", "--size", "64x64", "-o", out]);
+        refuse(
+            &format!("FIFO model to {out}"),
+            d.path(),
+            c,
+            &["model.obj", "not a regular file"],
+        );
+        let mut c = bin();
+        c.args(["render", "nan.toml", "--size", "64x64", "-o", out]);
+        refuse(
+            &format!("NaN model to {out}"),
+            d.path(),
+            c,
+            &["nan.obj", "has a vertex (NaN, 1, 0)"],
+        );
+    }
+}
+
+/// Key times whose samples f64 cannot tell apart are refused naming them; the spline takes
+/// a subnormal unit and a span of nearly 2·f64::MAX as squad and slerp do.
+#[test]
+fn extreme_key_times_are_refused_by_name_or_sampled_right() {
+    let d = tempdir();
+    let keys = ["--key", "1,0,0", "--key", "0,1,0", "--key", "0,0,1"];
+    for m in ["slerp", "squad", "spline", "lerp"] {
+        let mut c = bin();
+        c.args(["sample", "--space", "sphere", "--method", m])
+            .args(keys)
+            .args([
+                "--times",
+                "1e16,10000000000000002,10000000000000004",
+                "--samples",
+                "4",
+            ]);
+        refuse(
+            &format!("{m} at 1e16"),
+            d.path(),
+            c,
+            &["key time 0 = 1e16", "not distinct in f64"],
+        );
+        for times in [
+            "0,1e-308,2e-308",
+            "-1.7976931348623157e308,0,1.7976931348623157e308",
+        ] {
+            let mut c = bin();
+            c.args(["sample", "--space", "sphere", "--method", m])
+                .args(keys)
+                .arg(format!("--times={times}"))
+                .args(["--samples", "2"]);
+            let o = run_in(d.path(), c);
+            let out = String::from_utf8_lossy(&o.stdout);
+            assert!(
+                o.status.success(),
+                "{m} {times}: {}",
+                String::from_utf8_lossy(&o.stderr)
+            );
+            let rows: Vec<&str> = out.lines().collect();
+            assert_eq!(rows.len(), 6, "{m} {times}: {out}");
+            let first = times.split(',').next().unwrap().parse::<f64>().unwrap();
+            assert!(
+                rows[1].starts_with(&format!("{},1.0,0.0,0.0", slerpscope::fmt_num(first)))
+                    || rows[1].starts_with("0.0,1.0,0.0,0.0"),
+                "{m} {times}: {out}"
+            );
+            assert!(rows[5].ends_with(",0.0,0.0,1.0"), "{m} {times}: {out}");
+        }
+    }
+}

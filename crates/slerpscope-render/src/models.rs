@@ -84,13 +84,11 @@ pub enum ObjError {
     #[error("the OBJ file '{0}' has no extent")]
     NoExtent(String),
     /// A vertex position or normal that is not a finite number (NaN, or beyond f32's range).
-    #[error("the OBJ file '{path}': {what} {index} is ({value}); expected finite numbers")]
+    #[error("the OBJ file '{path}' has a {what} ({value}); expected finite numbers")]
     NotFinite {
         path: String,
         /// `vertex` or `normal`.
         what: &'static str,
-        /// Its index in the file's order (from 0).
-        index: usize,
         /// Its coordinates as written in the message (`NaN, 0, 1`).
         value: String,
     },
@@ -129,7 +127,6 @@ pub fn load_obj(path: &Path) -> Result<Mesh, ObjError> {
                 Some(index) => Err(ObjError::NotFinite {
                     path: path.display().to_string(),
                     what,
-                    index,
                     value: v[3 * index..3 * index + 3]
                         .iter()
                         .map(|x| format!("{x}"))
