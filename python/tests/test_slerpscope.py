@@ -90,11 +90,12 @@ def test_times_work_with_every_method():
     for space, keys in CASES.items():
         times = np.cumsum(np.linspace(0.2, 1.0, len(keys))) - 0.2
         for method in ("slerp", "squad", "bezier", "spline"):
-            try:
-                t, pts = slerpscope.sample(space, method, keys, samples=4, times=times)
-            except ValueError as e:  # bezier is not defined on the groups
-                assert method == "bezier" and "not on" in str(e), (space, method, e)
+            if method == "bezier" and space in ("quaternion", "split"):
+                # not defined on the groups: refused in the command line's words
+                with pytest.raises(ValueError, match="works on the surfaces"):
+                    slerpscope.sample(space, method, keys, samples=4, times=times)
                 continue
+            t, pts = slerpscope.sample(space, method, keys, samples=4, times=times)
             assert np.array_equal(t[::4], times), (space, method)
             t2, _ = slerpscope.velocity(space, method, keys, samples=4, times=times)
             assert np.array_equal(t2, t)
@@ -169,11 +170,8 @@ def test_samples_lie_on_the_quadric(space):
         keys = CASES[space]
         if method == "bezier" and space == "lorentzian":
             keys = [[0, 1, 0], [0.5, 0.6, 1], [-0.3, -0.2, 1.1], [0.2, -1, 0.2]]
-        try:
-            t, pts = slerpscope.sample(space, method, keys, samples=32, normalize=True)
-        except ValueError as e:  # a curve the core refuses is refused in words, never returned
-            assert str(e) and "\n" not in str(e)
-            continue
+        # every case is a curve the core draws: a refusal fails the test
+        t, pts = slerpscope.sample(space, method, keys, samples=32, normalize=True)
         assert pts.shape == (3 * 32 + 1, len(sig))
         assert np.all(np.isfinite(pts))
         form = np.sum(np.asarray(sig) * pts * pts, axis=1)

@@ -131,7 +131,24 @@ pub fn golden_dir() -> PathBuf {
 /// differ in a handful of edge pixels (mean FLIP 1e-5 to 6e-5 at 256²); recolouring one curve
 /// from #d62728 to #c03030 gives 0.010 and turning the camera by under a degree 0.06.
 /// 0.002 is 30× above the backend noise and 5× below the smallest real change measured.
+/// Across machines the same lavapipe shades a few thousand pixels one or two levels apart
+/// (another CPU, another libm: mean FLIP 0.003–0.004 at 256² although no pixel moved); such
+/// channels are taken as the golden's before FLIP ([`SHADING_NOISE`]).
 pub const FLIP_THRESHOLD: f32 = 0.002;
+
+/// The levels (of 255) by which a channel may differ from its golden as shading noise across
+/// machines (measured: at most 2 in the flat interiors of every golden scene). A recoloured
+/// curve changes its pixels by 22 levels, a moved camera the edges by up to 255.
+pub const SHADING_NOISE: u8 = 2;
+
+/// `px` with every channel that is within [`SHADING_NOISE`] of `golden` set to the golden's.
+pub fn without_shading_noise(golden: &[u8], px: &[u8]) -> Vec<u8> {
+    golden
+        .iter()
+        .zip(px)
+        .map(|(&g, &p)| if g.abs_diff(p) <= SHADING_NOISE { g } else { p })
+        .collect()
+}
 
 /// Where the tests write what a failing comparison produced: `<name>.actual.png` and
 /// `<name>.diff.png`, in cargo's temporary directory for integration tests
@@ -170,7 +187,7 @@ pub fn check_golden(name: &str, px: &[u8], w: u32, h: u32) {
         (w, h),
         "golden {name} has another size"
     );
-    let m = flip_mean(g.as_raw(), px, w, h);
+    let m = flip_mean(g.as_raw(), &without_shading_noise(g.as_raw(), px), w, h);
     if m > FLIP_THRESHOLD {
         save(&actual, px, image::ExtendedColorType::Rgba8);
         save(

@@ -255,11 +255,14 @@ fn reparam_shares_samples_by_angle() {
         "--metric",
         "intrinsic",
     ]);
+    assert!(o.status.success(), "{}", stderr(&o));
     let v: Vec<f64> = stdout(&o)
         .lines()
         .skip(1)
         .map(|l| l.split(',').nth(1).unwrap().parse().unwrap())
         .collect();
+    // one row per sample: an empty output cannot pass the check below
+    assert_eq!(v.len(), 13, "{v:?}");
     assert!(
         v.iter()
             .all(|x| (x - std::f64::consts::PI / 16.0).abs() < 1e-12),
@@ -302,6 +305,7 @@ fn velocity_measures_minkowski_chords_in_their_own_norm_by_default() {
     let (v, metric) = speeds(&[]);
     assert_eq!(metric, "minkowski");
     let want = 2.0 * (2.0f64 / 16.0).sinh();
+    assert_eq!(v.len(), 9, "{v:?}");
     assert!(v.iter().all(|x| (x - want).abs() < 1e-14), "{v:?}");
     assert_eq!(speeds(&["--metric", "minkowski"]).0, v);
     let (e, metric) = speeds(&["--metric", "euclidean"]);

@@ -327,10 +327,21 @@ fn a_gpu_drawn_curve_looks_like_the_cpu_drawn_one() {
         ("hyperbolic", "slerp", "hyperbolic", "[[1,0,0],[1.5430806348152437,1.1752011936438014,0]]"),
         ("quaternion", "squad", "sphere", "[[1,0,0,0],[0.7071,0.7071,0,0],[0.5,0.5,0.5,0.5]]"),
         ("lorentzian", "bezier", "lorentzian", "[[-0.7, 1.1469, -0.4180], [0.35, 1.0, 0.3620], [1.0, 0.8216, 1.1534], [0.15, -0.1801, 1.0003]]"),
+        ("split", "squad", "hyperbolic", "[[1,0,0,0],[1.2,0,0.66,0],[1.5,0.3,0.9,0.6]]"),
+        ("hyperbolic", "bezier", "hyperbolic", "[[1,0,0],[1.5430806348152437,1.1752011936438014,0],[1.5,0.2,1.1],[2,1.5,0.7]]"),
     ] {
         let toml = |backend: &str| format!("backend = \"{backend}\"\n[[surface]]\nkind = \"{surf}\"\nheight = 2.0\n[[curve]]\nspace = \"{space}\"\nmethod = \"{method}\"\nkeys = {keys}\nnormalize = true\nkey_labels = false\nsamples = 200\nradius = 0.03\n");
-        let (a, _) = common::render(&toml("cpu"), 256);
-        let (b, _) = common::render(&toml("gpu"), 256);
+        let (a, built_cpu) = common::render(&toml("cpu"), 256);
+        let (b, built_gpu) = common::render(&toml("gpu"), 256);
+        // the route: a scene falls back to the CPU silently where the GPU refuses, so the
+        // comparison means something only where the curve really went to the compute shader
+        let route = |b: &slerpscope::render::scene::Built| match &b.list.tubes[..] {
+            [(slerpscope::render::draw::CurveSource::Job(_), ..)] => "gpu",
+            [(slerpscope::render::draw::CurveSource::Cpu(_), ..)] => "cpu",
+            _ => "other",
+        };
+        assert_eq!(route(&built_cpu), "cpu", "{space} {method}: the CPU scene's route");
+        assert_eq!(route(&built_gpu), "gpu", "{space} {method}: the GPU scene's route");
         let m = common::flip_mean(&a, &b, 256, 256);
         eprintln!("{space} {method}: GPU-drawn vs CPU-drawn mean FLIP {m}");
         assert!(m < common::FLIP_THRESHOLD, "{space} {method}: GPU-drawn vs CPU-drawn mean FLIP {m}");
@@ -441,7 +452,7 @@ const FAR_N: [usize; 6] = [3, 33, 333, 3_333, 33_333, 333_333];
 
 /// The measurement table of the README's "Supported ranges and accuracy": every space and
 /// method, distances 0.1 … 8, N = 10 … 10⁶ (samples per segment × 3 + 1), the worst error over
-/// N. `cargo test --test gpu far_table -- --ignored --nocapture`
+/// N. `cargo test --release --test it gpu::far_table -- --ignored --nocapture`
 #[test]
 #[ignore = "a measurement (about a minute): prints the table"]
 fn far_table() {
@@ -553,8 +564,12 @@ fn the_refusals_say_why() {
         "{why}"
     );
     // squad's inner quadrangle points lie farther out than its keys
+    // (where its outer slerp also cancels, that is the larger term and is named instead)
     let why = far("hyperbolic", Space::Hyperbolic, Method::Squad, 8.0);
-    assert!(why.contains("the inner quadrangle point s_"), "{why}");
+    assert!(
+        why.contains("the inner quadrangle point s_") || why.contains("its sums cancel: points"),
+        "{why}"
+    );
     // an outer slerp next to antipodal ends on S²
     let why = far("sphere", Space::Sphere, Method::Squad, 8.0);
     assert!(

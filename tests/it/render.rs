@@ -147,12 +147,33 @@ fn the_golden_threshold_sees_real_changes() {
         0.0,
         "renders are deterministic"
     );
-    let mb = flip_mean(&a, &b, SIZE, SIZE);
-    let mc = flip_mean(&a, &c, SIZE, SIZE);
+    // as `check_golden` compares: shading noise of two levels taken out first
+    let mb = flip_mean(&a, &without_shading_noise(&a, &b), SIZE, SIZE);
+    let mc = flip_mean(&a, &without_shading_noise(&a, &c), SIZE, SIZE);
     eprintln!("mean FLIP: recoloured curve {mb}, camera moved {mc}");
     assert!(
         mb > FLIP_THRESHOLD && mc > FLIP_THRESHOLD,
         "recolour {mb}, camera {mc}"
+    );
+    // and shading noise alone (every channel of every pixel one or two levels off) passes
+    let noisy: Vec<u8> = a
+        .iter()
+        .enumerate()
+        .map(|(i, &v)| {
+            if i % 4 == 3 {
+                v
+            } else {
+                v.saturating_add(1 + (i % 2) as u8).min(254)
+            }
+        })
+        .collect();
+    assert!(
+        flip_mean(&a, &noisy, SIZE, SIZE) > FLIP_THRESHOLD,
+        "the noise is visible to FLIP"
+    );
+    assert_eq!(
+        flip_mean(&a, &without_shading_noise(&a, &noisy), SIZE, SIZE),
+        0.0
     );
 }
 
@@ -300,7 +321,7 @@ fn every_figure_panel_fills_its_frame() {
 }
 
 /// The fill fractions of the PNG panels in `FILL_DIR` (default `screenshots/`), as a table
-/// (`cargo test --test render fill_table -- --ignored --nocapture`).
+/// (`cargo test --release --test it render::fill_table -- --ignored --nocapture`).
 #[test]
 #[ignore]
 fn fill_table() {

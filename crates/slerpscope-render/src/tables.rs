@@ -124,8 +124,9 @@ const OUTER_GRID: usize = 128;
 ///   squad, the inner quadrangle points) differently by up to `ε₆₄·K²` (keys at distance 12
 ///   joined by a spacelike arc on S₁², `K ≈ 8·10⁴`, differ by 1.4e-6).
 ///
-/// So `E = ε₃₂·(b + 2A) + ε₆₄·K²`, with `b` = 4 (slerp on S³, S²), 2 (squad on S³, S²),
-/// 10 (slerp on the Minkowski spaces), 8 (squad on the Minkowski spaces). The chapter-4 Bézier curve has an estimate of its own
+/// and, far out on the Minkowski spaces, sums whose terms are far larger than the point
+/// they make (a factor `R` on `b`: `cancellation`). So `E = ε₃₂·(b·R + 2A) + ε₆₄·K²`, with `b` = 4 (slerp on S³, S²), 2 (squad on S³, S²),
+/// 14 (slerp on the Minkowski spaces), 8 (squad on the Minkowski spaces). The chapter-4 Bézier curve has an estimate of its own
 /// ([`bezier_estimate`]): its shader sums the Bernstein form of each span in f32 and lifts
 /// the plane point by a square root, so its error grows with the size of the span's control
 /// points relative to the points they sum to, and without bound next to the chart's edge. The GPU evaluates a curve only where `E ≤`
@@ -143,6 +144,9 @@ pub struct Estimate {
     pub antipodal: Option<(usize, f64)>,
     /// The chapter-4 Bézier curve: where its estimate is largest ([`BezierWorst`]).
     pub bezier: Option<BezierWorst>,
+    /// How much the shader's sums cancel far out on a Minkowski space (1 elsewhere), which
+    /// multiplies `b`.
+    pub thin: f64,
 }
 
 /// Where the estimate of a chapter-4 Bézier curve is largest: its span (a cubic piece of the
@@ -212,6 +216,69 @@ fn outer_min(key: &Arc, inner: &Arc) -> Option<f64> {
     out
 }
 
+/// Points of the segment grid on which [`cancellation`] compares the sizes.
+const CANCEL_GRID: usize = 64;
+
+/// How much the sums of the shader cancel on a Minkowski space: the largest ratio, over a
+/// grid of each segment, of the size of the terms it adds — a block's point and the part
+/// `sin δ·T` of its tangent on an elliptic arc (`|δ| ≤ MAX_DELTA`), `q₀ + x u` on a parabolic
+/// one (a hyperbolic arc's chord basis does not cancel), squad's outer slerp's two ends — to
+/// the size of the point they make, `max(1, |q|∞)`, over [`CANCEL_USUAL`], at least 1. Far out
+/// the sums can cancel by orders of magnitude: an elliptic split arc from a key at distance 5
+/// to one near the origin, a squad segment between keys at distance 5 and 9 whose outer slerp
+/// passes near the origin. 1 on S³ and S².
+fn cancellation(curve: &AnyCurve) -> f64 {
+    if !curve.space().is_minkowski() {
+        return 1.0;
+    }
+    let big = |c: &Coords| c.iter().fold(0.0f64, |m, v| m.max(v.abs()));
+    // the size of the terms an arc's point is summed from at h
+    let terms = |a: &Arc, h: f64| {
+        let x = h * a.angle();
+        match a.regime() {
+            // a block's point P and tangent T = −sin x q₀ + cos x e₁, the tangent reached by
+            // sin δ ≤ 1/2 of it (|δ| ≤ MAX_DELTA)
+            Regime::Elliptic => {
+                let e1 = a.u().map(|v| v / a.norm_u());
+                let t = axpy(-x.sin(), &a.q0(), x.cos(), &e1);
+                big(&a.eval(h)) + MAX_DELTA.sin() * big(&t)
+            }
+            // the shader starts each block from the point and tangent of the chord basis,
+            // which do not cancel (its constant b covers them: measured to distance 12)
+            Regime::Hyperbolic => big(&a.eval(h)),
+            Regime::Parabolic => big(&a.q0()) + h * big(&a.u()),
+        }
+    };
+    let mut worst = 0.0f64;
+    for j in 0..=CANCEL_GRID {
+        let h = j as f64 / CANCEL_GRID as f64;
+        match parts(curve) {
+            Parts::Slerp(arcs) => {
+                for a in arcs {
+                    worst = worst.max(terms(a, h) / big(&a.eval(h)).max(1.0));
+                }
+            }
+            Parts::Squad(keys, inner) => {
+                for (i, (k, s)) in keys.iter().zip(inner).enumerate() {
+                    let Ok(p) = curve.eval_segment(i, h) else {
+                        return f64::INFINITY;
+                    };
+                    // the outer slerp's ends against its point (its arcs are squad's b)
+                    let (qk, qs) = (k.eval(h), s.eval(h));
+                    worst = worst.max((big(&qk) + big(&qs)) / big(&p).max(1.0));
+                }
+            }
+            _ => return 1.0,
+        }
+    }
+    (worst / CANCEL_USUAL).max(1.0)
+}
+
+/// The ratio [`cancellation`] takes as usual: sums that cancel this much are what the
+/// constants `b` were measured on (squads on the test grid out to distance 4 reach 16, where
+/// their error stays below half the estimate this gives).
+const CANCEL_USUAL: f64 = 12.0;
+
 /// The a-priori estimate of the GPU's error for `curve` ([`Estimate`]).
 pub fn gpu_estimate(curve: &AnyCurve) -> Estimate {
     let space = curve.space();
@@ -226,9 +293,10 @@ pub fn gpu_estimate(curve: &AnyCurve) -> Estimate {
     }
     let mut antipodal = None;
     let b = match parts(curve) {
-        // on the Minkowski spaces the f32 recurrence loses up to 7.5 ε₃₂ (split quaternions
-        // at distance 4 to 6, found by `random_far_keys_the_gpu_keeps_its_bound_or_refuses`)
-        Parts::Slerp(_) if space.is_minkowski() => 10.0,
+        // on the Minkowski spaces the f32 recurrence loses up to 10 ε₃₂ where a block's
+        // points shrink towards a key near the origin from one far out (split quaternions
+        // from distance 4 to 1, found by `random_far_keys_the_gpu_keeps_its_bound_or_refuses`)
+        Parts::Slerp(_) if space.is_minkowski() => 14.0,
         Parts::Slerp(_) => 4.0,
         Parts::Bezier(bz) => {
             let (error, worst) = bezier_estimate(bz);
@@ -238,6 +306,7 @@ pub fn gpu_estimate(curve: &AnyCurve) -> Estimate {
                 far,
                 antipodal: None,
                 bezier: Some(worst),
+                thin: 1.0,
             };
         }
         // no kernel: `Tables::new` refuses it by its method, not by an estimate
@@ -268,12 +337,15 @@ pub fn gpu_estimate(curve: &AnyCurve) -> Estimate {
         }
     };
     let amp = antipodal.map_or(0.0, |(_, a)| a);
+    // sums that cancel far out on the Minkowski spaces amplify the base
+    let thin = cancellation(curve);
     Estimate {
-        error: EPS32 * (b + 2.0 * amp) + EPS64 * far.1 * far.1,
+        error: EPS32 * (b * thin + 2.0 * amp) + EPS64 * far.1 * far.1,
         base: b,
         far,
         antipodal,
         bezier: None,
+        thin,
     }
 }
 
@@ -492,6 +564,13 @@ fn range_message(e: &RangeError) -> String {
                 fmt_num((bz.size * 10.0).round() / 10.0)
             )
         }
+    } else if est.thin > 1.0
+        && EPS32 * est.base * est.thin >= (EPS64 * k * k).max(2.0 * EPS32 * amp)
+    {
+        format!(
+            "its sums cancel: points {}× smaller than the terms they are summed from",
+            fmt_num((est.thin * 10.0).round() / 10.0)
+        )
     } else if EPS64 * k * k >= 2.0 * EPS32 * amp {
         let lim = coordinate_limit(est.base + 2.0 * amp);
         format!(
