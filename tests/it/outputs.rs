@@ -141,12 +141,13 @@ fn a_device_node_is_written_and_never_replaced() {
     let c = std::ffi::CString::new(node.to_str().unwrap()).unwrap();
     // SAFETY: mknod(2) of /dev/null's numbers in our temporary directory
     let made = unsafe { libc::mknod(c.as_ptr(), libc::S_IFCHR | 0o666, libc::makedev(1, 3)) };
-    if made != 0 {
-        // SAFETY: geteuid has no preconditions
-        assert_ne!(unsafe { libc::geteuid() }, 0, "mknod failed as root");
-        eprintln!("skipped: mknod needs root (CI runs as root)");
-        return;
-    }
+    // no silent skip: without root the test fails and says why
+    assert_eq!(
+        made,
+        0,
+        "mknod of a device node failed ({}): the test needs root, as CI has",
+        std::io::Error::last_os_error()
+    );
     sample_to(d.path(), "null");
     let m = std::fs::symlink_metadata(&node).unwrap();
     assert!(m.file_type().is_char_device(), "the device was replaced");
@@ -367,13 +368,14 @@ fn render_timed(dir: &Path, name: &str, toml: &str) -> Duration {
 #[test]
 fn a_200000_point_polyline_renders_in_bounded_time() {
     let d = tempfile::tempdir().unwrap();
-    let small = render_timed(d.path(), "p20k.toml", &spiral(20_000));
+    // bounded by `render_timed`'s 120 s watchdog (a quadratic step at 200,000 points would
+    // not finish in it); how the time grows is measured by the render benchmark, not here
     let big = render_timed(d.path(), "p200k.toml", &spiral(200_000));
-    // linear: ten times the points, well under a hundred times the time (start-up included)
-    assert!(
-        big < small * 25 + Duration::from_secs(5),
-        "20k points: {small:?}, 200k points: {big:?}"
-    );
+    eprintln!("200k points: {big:?}");
+    let img = image::open(d.path().join("poly.png")).unwrap().to_rgba8();
+    assert_eq!(img.dimensions(), (256, 256));
+    let drawn = img.pixels().filter(|p| p.0[..3] != [255, 255, 255]).count();
+    assert!(drawn > 1000, "the spiral is drawn: {drawn} pixels");
 }
 
 #[test]

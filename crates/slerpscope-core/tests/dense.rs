@@ -152,6 +152,8 @@ fn every_instruction_set_gives_the_same_bits() {
             isas.push(Isa::Avx512);
         }
     }
+    // said, not silent: which instruction sets this CPU let the test compare
+    eprintln!("comparing {isas:?} (of {:?})", Isa::ALL);
     for (name, arc) in arcs() {
         let da = DenseArc::new(&arc, 5000);
         let run = |isa| {
