@@ -11,6 +11,37 @@ fn example(name: &str) -> String {
     format!("{}/examples/{name}", env!("CARGO_MANIFEST_DIR"))
 }
 
+/// The picture the library paints for scene file `path` at `w × h`, as the command line
+/// renders it (on the GPU unless the scene says otherwise, the device's default
+/// anti-aliasing).
+fn library_picture(path: &str, w: u32, h: u32) -> (Vec<u8>, u32, u32) {
+    use slerpscope::render::scene;
+    static PAINTER: std::sync::OnceLock<std::sync::Mutex<slerpscope::render::Painter>> =
+        std::sync::OnceLock::new();
+    let painter = PAINTER.get_or_init(|| crate::common::painter_with(None));
+    let mut f = scene::parse(&std::fs::read_to_string(path).unwrap()).unwrap();
+    f.size = Some([w, h]);
+    f.backend = f.backend.or(Some(scene::Backend::Gpu));
+    let b = scene::build(&f).unwrap();
+    let px = crate::common::lock(painter).paint(&b).unwrap();
+    let (w, h) = b.output_size();
+    (px, w, h)
+}
+
+/// What the command line wrote is the library's picture of the same scene (mean FLIP under
+/// the golden threshold), not merely a PNG of the right size.
+fn same_picture_as_the_library(png: &std::path::Path, scene: &str, w: u32, h: u32) {
+    let img = image::open(png).unwrap().to_rgba8();
+    let (px, lw, lh) = library_picture(scene, w, h);
+    assert_eq!((img.width(), img.height()), (lw, lh), "{}", png.display());
+    let m = crate::common::flip_mean(img.as_raw(), &px, lw, lh);
+    assert!(
+        m < crate::common::FLIP_THRESHOLD,
+        "{}: mean FLIP {m} against the library's picture of {scene}",
+        png.display()
+    );
+}
+
 #[test]
 fn render_scene_files_and_curve_flags() {
     let d = tempfile::tempdir().unwrap();
@@ -45,6 +76,7 @@ fn render_scene_files_and_curve_flags() {
             String::from_utf8_lossy(&o.stderr)
         );
         assert_eq!(png_size(&out), (200, 150));
+        same_picture_as_the_library(&out, &example(ex), 200, 150);
     }
     // default output name: the scene's stem in the current directory
     let o = run(
@@ -316,6 +348,40 @@ fn an_obj_model_is_turned_along_the_curve() {
     let o = run(&["render", "s.toml", "--size", "96x96"], d.path());
     assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
     assert_eq!(png_size(&d.path().join("s.png")), (96, 96));
+    // the model is in the picture: its tan (#c8a070, shaded) where the scene without it has
+    // none, and the picture is the library's
+    let tan = |p: &std::path::Path| {
+        image::open(p)
+            .unwrap()
+            .to_rgba8()
+            .pixels()
+            .filter(|px| {
+                let [r, g, b, _] = px.0.map(i32::from);
+                r > g && g > b && r - b > 40 && r > 60
+            })
+            .count()
+    };
+    std::fs::write(
+        d.path().join("none.toml"),
+        scene.split("[model]").next().unwrap(),
+    )
+    .unwrap();
+    let o = run(&["render", "none.toml", "--size", "96x96"], d.path());
+    assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
+    let (with, without) = (
+        tan(&d.path().join("s.png")),
+        tan(&d.path().join("none.png")),
+    );
+    assert!(
+        with > 40 && without < 5,
+        "tan pixels: {with} with the model, {without} without"
+    );
+    // (the library reads the model from its absolute path: it reads paths from the current
+    // directory, as the command line does)
+    let abs = d.path().join("abs.toml");
+    let tet = d.path().join("tet.obj");
+    std::fs::write(&abs, scene.replace("tet.obj", tet.to_str().unwrap())).unwrap();
+    same_picture_as_the_library(&d.path().join("s.png"), abs.to_str().unwrap(), 96, 96);
     std::fs::write(
         d.path().join("bad.toml"),
         scene.replace("tet.obj", "missing.obj"),
@@ -347,6 +413,12 @@ fn a_3d_panel_with_its_plot_in_one_picture() {
     assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
     // the plot (half the height) goes under the 3-D panel
     assert_eq!(png_size(&d.path().join("f.png")), (200, 240));
+    same_picture_as_the_library(
+        &d.path().join("f.png"),
+        &example("slerp-with-velocity.toml"),
+        200,
+        160,
+    );
     std::fs::write(
         d.path().join("bad.toml"),
         "[[light]]\ndirection = [0, 0, 0]\n",

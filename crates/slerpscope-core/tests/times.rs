@@ -406,9 +406,10 @@ proptest! {
             match slerpscope_core::sample(&c, &plan) {
                 Ok((ts, ps)) => {
                     for (k, p) in ps.iter().enumerate() {
-                        let big = p.iter().fold(1.0f64, |a, v| a.max(v.abs()));
+                        // README's bound: |Q(p) − κ| ≤ 1e-12·Σpᵢ²
+                        let sum2: f64 = p.iter().map(|v| v * v).sum();
                         prop_assert!(
-                            (space.form(p, p) - space.kappa()).abs() <= 1e-9 * big * big,
+                            (space.form(p, p) - space.kappa()).abs() <= 1e-12 * sum2,
                             "{space} {m} t={}: {p:?}", ts[k]
                         );
                     }
@@ -446,9 +447,16 @@ proptest! {
             t.push(last + g.exp());
         }
         let base = KeySpline::new(&pts, Some(KeyTimes::new(t.clone()).unwrap()));
-        let Ok(base) = base else { return Ok(()) };
-        let two = KeySpline::new(&pts, Some(KeyTimes::new(t.iter().map(|x| x * 2f64.powi(k)).collect()).unwrap())).unwrap();
-        let three = KeySpline::new(&pts, Some(KeyTimes::new(t.iter().map(|x| x * 3.0).collect()).unwrap())).unwrap();
+        let two = KeySpline::new(&pts, Some(KeyTimes::new(t.iter().map(|x| x * 2f64.powi(k)).collect()).unwrap()));
+        let three = KeySpline::new(&pts, Some(KeyTimes::new(t.iter().map(|x| x * 3.0).collect()).unwrap()));
+        // refused in one unit, refused in every unit (the decision is unit-free)
+        let (base, two, three) = match (base, two, three) {
+            (Ok(a), Ok(b), Ok(c)) => (a, b, c),
+            (a, b, c) => {
+                prop_assert!(a.is_err() && b.is_err() && c.is_err(), "{space}: splined in some units only: unit 1 {:?}, 2^{k} {:?}, 3 {:?}", a.err(), b.err(), c.err());
+                return Ok(());
+            }
+        };
         // the largest turn of a segment at its key rates, unit-free
         let turn = (0..pts.len() - 1).map(|i| {
             let w = base.rates(i, 0.0)[0].iter().chain(&base.rates(i, 1.0)[0]).fold(0.0f64, |m, v| m.max(v.abs()));
@@ -458,7 +466,12 @@ proptest! {
         for i in 0..pts.len() - 1 {
             for j in 0..=10 {
                 let h = j as f64 / 10.0;
-                let (Ok(a), Ok(b), Ok(c)) = (base.eval_segment(i, h), two.eval_segment(i, h), three.eval_segment(i, h)) else { continue };
+                let (a, b, c) = (base.eval_segment(i, h), two.eval_segment(i, h), three.eval_segment(i, h));
+                let (Ok(a), Ok(b), Ok(c)) = (a.clone(), b.clone(), c.clone()) else {
+                    // a point one unit cannot evaluate, no unit can
+                    prop_assert!(a.is_err() && b.is_err() && c.is_err(), "{space} h={h}: {a:?} {b:?} {c:?}");
+                    continue;
+                };
                 let big = a.iter().fold(1.0f64, |m, v| m.max(v.abs()));
                 prop_assert!(sup([0, 1, 2, 3].map(|j| a[j] - b[j])) <= (1e-10 + rel) * big, "{space} 2^{k}: {a:?} {b:?}");
                 prop_assert!(sup([0, 1, 2, 3].map(|j| a[j] - c[j])) <= (1e-10 + rel) * big, "{space} ×3: {a:?} {c:?}");
@@ -660,9 +673,10 @@ proptest! {
                         prop_assert!(w[0].is_finite() && w[0] < w[1], "{space} {m}: times {w:?} of {t:?}");
                     }
                     for (p, tau) in ps.iter().zip(&ts) {
-                        let big = p.iter().fold(1.0f64, |a, v| a.max(v.abs()));
+                        // README's bound: |Q(p) − κ| ≤ 1e-12·Σpᵢ²
+                        let sum2: f64 = p.iter().map(|v| v * v).sum();
                         prop_assert!(
-                            (space.form(p, p) - space.kappa()).abs() <= 1e-9 * big * big,
+                            (space.form(p, p) - space.kappa()).abs() <= 1e-12 * sum2,
                             "{space} {m} t={tau}: {p:?}"
                         );
                     }
