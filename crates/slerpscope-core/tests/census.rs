@@ -554,6 +554,7 @@ fn refused(case: &Case, msg: &str) -> Result<bool, String> {
     if !case.may_refuse.iter().any(|m| msg.contains(m)) {
         return Err(format!("refused: {msg}"));
     }
+    reason_holds(case, msg)?;
     // "keys i and j … no geodesic joins them" on the de Sitter sphere: confirm, from the keys as
     // given and in plain arithmetic, that ⟨p,q⟩_L ≤ −1 (within the rounding of far keys)
     if case.space == Space::Lorentzian && msg.contains("no geodesic joins them") {
@@ -572,6 +573,62 @@ fn refused(case: &Case, msg: &str) -> Result<bool, String> {
         }
     }
     Ok(false)
+}
+
+/// The key `i` of a case as four coordinates (the point spaces' padded with a leading 0).
+fn key_coords(case: &Case, i: usize) -> Coords {
+    let k = &case.keys[i];
+    if k.len() == 4 {
+        [k[0], k[1], k[2], k[3]]
+    } else {
+        [0.0, k[0], k[1], k[2]]
+    }
+}
+
+/// `i` of a message that starts "key i ".
+fn key_of(msg: &str) -> Option<usize> {
+    msg.strip_prefix("key ")?.split(' ').next()?.parse().ok()
+}
+
+/// Each refusal reason checked on its own, from the keys as given and in plain arithmetic
+/// (beyond its words): a key "is not a point" of the quadric only if it is off it by more
+/// than the relative 1e-9 the keys are allowed; "too far from the origin" only if on the
+/// quadric it has a coordinate beyond 2²⁴; "antipodal" keys only if they are within 1e-5 of
+/// −1 in cosine.
+fn reason_holds(case: &Case, msg: &str) -> Result<(), String> {
+    let sig = sig(case.space);
+    if msg.contains("is not a point of") {
+        let i = key_of(msg).ok_or_else(|| format!("no key named: {msg}"))?;
+        let p = key_coords(case, i);
+        let off = (form_dd(sig, &p) - kappa(case.space)).abs();
+        let scale: f64 = p.iter().map(|v| v * v).sum();
+        if case.normalize || off <= 1e-9 * scale {
+            return Err(format!(
+                "key {i} refused as off its quadric, off by {off:e} of {scale:e}: {msg}"
+            ));
+        }
+    }
+    if msg.contains("is too far from the origin") {
+        let i = key_of(msg).ok_or_else(|| format!("no key named: {msg}"))?;
+        let p = key_coords(case, i);
+        let q = form_dd(sig, &p) / kappa(case.space);
+        let largest = big(&p) / q.abs().sqrt();
+        if q > 0.0 && largest <= 16_777_216.0 * (1.0 - 1e-9) {
+            return Err(format!("key {i} refused as too far with its largest coordinate {largest:e} on the quadric: {msg}"));
+        }
+    }
+    if msg.contains("are antipodal") {
+        let (i, j) = key_pair(msg).ok_or_else(|| format!("no pair named: {msg}"))?;
+        let (p, q) = (key_coords(case, i), key_coords(case, j));
+        let dot: f64 = (0..4).map(|c| sig[c] * p[c] * q[c]).sum();
+        let c = dot / (form_dd(sig, &p).abs() * form_dd(sig, &q).abs()).sqrt();
+        if c > -1.0 + 1e-5 {
+            return Err(format!(
+                "keys {i} and {j} refused as antipodal with cosine {c}: {msg}"
+            ));
+        }
+    }
+    Ok(())
 }
 
 /// `(i, j)` of a message that starts "keys i and j ".
@@ -650,4 +707,17 @@ fn every_input_is_right_or_refused_for_a_reason() {
         total.wrong,
         wrong.join("\n")
     );
+    // a census that refused everything would pass the checks above: every category answers
+    // a share of its inputs (lightlike keys are refused by design but for a few that
+    // normalise to points within range)
+    for ((si, cat), t) in &table {
+        let floor = if *cat == Category::Lightlike { 1 } else { 25 };
+        assert!(
+            t.accepted >= floor,
+            "{} {cat:?}: only {} of {} inputs accepted (at least {floor})",
+            Space::ALL[*si],
+            t.accepted,
+            t.accepted + t.refused
+        );
+    }
 }
