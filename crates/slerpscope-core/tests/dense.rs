@@ -85,7 +85,7 @@ fn arcs() -> Vec<(&'static str, Arc)> {
 /// The error of a sample against the f64 definition, relative to max(1, |q|∞): on S³ and S²
 /// this is the angle (chord) error.
 fn err<T: Copy + Into<f64>>(arc: &Arc, n: usize, k: usize, q: &[T; 4]) -> f64 {
-    let r: Coords = eval_arc(arc, Variant::Definition, k as f64 / n as f64);
+    let r: Coords = eval_arc(arc, Variant::Sine, k as f64 / n as f64);
     let s = r.iter().fold(1.0f64, |m, v| m.max(v.abs()));
     (0..4)
         .map(|i| (q[i].into() - r[i]).abs())
@@ -112,6 +112,7 @@ fn dense_f64_and_f32_stay_within_their_bounds_for_n_up_to_1e7() {
     let isa = Isa::detect();
     let mut worst64 = 0.0f64;
     let mut worst32 = 0.0f64;
+    let mut worst_antipodal = 0.0f64;
     for (name, arc) in arcs() {
         for n in [1usize, 7, 1000, 100_000, 10_000_000] {
             let da = DenseArc::new(&arc, n);
@@ -122,22 +123,21 @@ fn dense_f64_and_f32_stay_within_their_bounds_for_n_up_to_1e7() {
                 dense::slerp_with(isa, &da, k0, &mut o32);
                 for i in (0..len).step_by((len / 500).max(1)).chain([len - 1]) {
                     let (e64, e32) = (err(&arc, n, k0 + i, &o64[i]), err(&arc, n, k0 + i, &o32[i]));
-                    let cond = if name.contains("antipodal") { 1e3 } else { 1.0 };
-                    if cond == 1.0 {
-                        worst64 = worst64.max(e64);
+                    // the tangent form a q₀ + b u sums terms up to 1/sin θ: next to antipodal
+                    // keys (θ → π) its rounding grows as ε/sin θ — the stated bound
+                    let bound = 1e-13 + 4.0 * f64::EPSILON / arc.sin_angle().abs();
+                    worst64 = worst64.max(e64 / bound * 1e-13);
+                    if name.contains("antipodal") {
+                        worst_antipodal = worst_antipodal.max(e64);
                     }
                     worst32 = worst32.max(e32);
-                    assert!(
-                        e64 <= 1e-13 * cond,
-                        "{name} N={n} k={}: f64 error {e64:e}",
-                        k0 + i
-                    );
+                    assert!(e64 <= bound, "{name} N={n} k={}: f64 error {e64:e}", k0 + i);
                     assert!(e32 <= 2e-7, "{name} N={n} k={}: f32 error {e32:e}", k0 + i);
                 }
             }
         }
     }
-    eprintln!("worst f64 error {worst64:.2e} (well-conditioned pairs; the pair 1e-3 from antipodal is ill-conditioned as such), worst f32 error {worst32:.2e}");
+    eprintln!("worst f64 error {worst64:.2e} (relative to the bound, in units of 1e-13), {worst_antipodal:.2e} on the pair 1e-3 from antipodal (bound 1e-13 + 4ε/sin θ = {:.2e}), worst f32 error {worst32:.2e}", 1e-13 + 4.0 * f64::EPSILON / 1e-3);
 }
 
 #[test]

@@ -271,18 +271,18 @@ proptest! {
             for (k, p) in s.iter().enumerate() {
                 prop_assert!(p.iter().all(|x| x.is_finite()));
                 let h = k as f64 / n as f64;
-                let tol = 1e-12 * norm_e(p).powi(2).max(1.0) * scale(&arc, h) / norm_e(p).max(1.0);
+                let tol = 1e-12 * norm_e(p).powi(2).max(1.0);
                 prop_assert!(on_quadric_within(space, p, tol), "{} {} {:?} {:?} k={}", v, space, mode, p, k);
                 // README's bound: `definition` multiplies two key-sized group elements, so it
                 // agrees with the sums of key-sized terms within 1e-12·K², K the larger key norm
                 // (a de Sitter pair at distance 8 with c = 0.36 differs by 1.2e-7 at K = 1490)
                 let k_norm = norm_e(&arc.q0()).max(norm_e(&arc.q1())).max(1.0);
                 let d = max_diff(p, &all[0][k]);
-                prop_assert!(d <= 1e-12 * scale(&arc, h).max(k_norm * k_norm), "{} vs definition: {} at k={} ({:?} {:?}, scale {})", v, d, k, space, mode, scale(&arc, h));
+                prop_assert!(d <= 1e-12 * k_norm * k_norm, "{} vs definition: {} at k={} ({:?} {:?}, scale {})", v, d, k, space, mode, scale(&arc, h));
                 // the sums of key-sized terms agree with `sine` within the sums' own bound
                 if v != Variant::Definition {
                     let d = max_diff(p, &all[1][k]);
-                    prop_assert!(d <= 1e-12 * scale(&arc, h), "{} vs sine: {} at k={} ({:?} {:?}, scale {})", v, d, k, space, mode, scale(&arc, h));
+                    prop_assert!(d <= 1e-12 * k_norm, "{} vs sine: {} at k={} ({:?} {:?}, scale {})", v, d, k, space, mode, scale(&arc, h));
                 }
             }
         }
