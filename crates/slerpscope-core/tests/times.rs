@@ -757,3 +757,71 @@ fn indistinct_sample_times_are_refused_and_extreme_units_are_splined() {
         }
     }
 }
+
+/// The share of timed curves (squad and the spline) that are built and sampled, per space,
+/// over inputs drawn as `timed_curves_are_right_or_refused` draws them: a property that
+/// refused nearly everything would check nothing.
+#[test]
+fn timed_curves_are_mostly_accepted_on_every_space() {
+    let mut seed = 0x2013_u64;
+    let mut uni = |a: f64, b: f64| {
+        seed ^= seed << 13;
+        seed ^= seed >> 7;
+        seed ^= seed << 17;
+        a + (b - a) * (seed >> 11) as f64 / (1u64 << 53) as f64
+    };
+    for gap in GAPS {
+        for space in Space::ALL {
+            for m in [Method::Squad, Method::Spline] {
+                let (mut built, mut sampled, mut tried) = (0, 0, 0);
+                for _ in 0..300 {
+                    let k = 3 + (uni(0.0, 4.0) as usize);
+                    let keys: Vec<Vec<f64>> = (0..k)
+                        .map(|_| {
+                            far_point(
+                                space,
+                                uni(-1.0, 1.0),
+                                uni(-1.0, 1.0),
+                                uni(-1.0, 1.0),
+                                uni(-1.0, 1.0),
+                            )
+                        })
+                        .collect();
+                    let Ok(pts) = Point::parse_keys(space, &keys, true) else {
+                        continue;
+                    };
+                    tried += 1;
+                    let mut t = vec![uni(-1e6, 1e6)];
+                    for _ in 1..pts.len() {
+                        let last = *t.last().unwrap();
+                        t.push(last + uni(gap.0, gap.1).exp());
+                    }
+                    let times = KeyTimes::new(t).unwrap();
+                    let Ok(c) = build_curve_timed(m, &pts, Variant::default(), Some(&times)) else {
+                        continue;
+                    };
+                    built += 1;
+                    let plan = slerpscope_core::SamplePlan::uniform(pts.len() - 1, 8).unwrap();
+                    if slerpscope_core::sample(&c, &plan).is_ok() {
+                        sampled += 1;
+                    }
+                }
+                eprintln!(
+                    "ln Δ in {gap:?}: {space} {m}: {sampled} of {tried} sampled ({built} built)"
+                );
+                assert!(
+                sampled * 100 >= tried * MIN_ACCEPTED_PERCENT,
+                "ln Δ in {gap:?}: {space} {m}: only {sampled} of {tried} timed curves sampled (at least {MIN_ACCEPTED_PERCENT}%)"
+            );
+            }
+        }
+    }
+}
+
+/// The ranges of `ln Δ` drawn: the property's own (intervals up to e¹⁶ apart, where the
+/// spline's overshoot leaves the supported range often) and even ones.
+const GAPS: [(f64, f64); 2] = [(-8.0, 8.0), (-2.0, 2.0)];
+/// The least share of timed curves accepted per space, method and range (measured: 16% for
+/// the H₀² spline at uneven intervals and 18% for de Sitter squad, whose keys are often
+/// joined by no geodesic; 77–100% elsewhere).
+const MIN_ACCEPTED_PERCENT: usize = 12;
