@@ -759,6 +759,11 @@ fn random_far_keys_the_gpu_keeps_its_bound_or_refuses() {
             eprintln!(
                 "{space:?} {method:?}: {built} built, {answered} answered, {refused} refused, {cpu_refused} refused by the CPU; worst error/estimate {worst:.3}"
             );
+            // the keys the core refuses (no curve through them) are few: most cases compare
+            assert!(
+                built >= 100,
+                "{space:?} {method:?}: only {built} of 150 cases had a curve"
+            );
             assert!(
                 answered * 3 >= built,
                 "{space:?} {method:?}: only {answered} of {built} answered"
