@@ -122,14 +122,16 @@ const OUTER_GRID: usize = 128;
 /// - far out on the Minkowski spaces, the f64 set-up itself: the CPU and the GPU's f64 tables
 ///   round the arcs through points of size `K` (the largest coordinate of the keys and, for
 ///   squad, the inner quadrangle points) differently by up to `ε₆₄·K²` (keys at distance 12
-///   joined by a spacelike arc on S₁², `K ≈ 8·10⁴`, differ by 1.4e-6).
+///   joined by a spacelike arc on S₁², `K ≈ 8·10⁴`, differ by 1.4e-6);
+/// - far out on the Minkowski spaces, sums whose terms are far larger than the point they
+///   make (a factor `R` on `b`: `cancellation`).
 ///
-/// and, far out on the Minkowski spaces, sums whose terms are far larger than the point
-/// they make (a factor `R` on `b`: `cancellation`). So `E = ε₃₂·(b·R + 2A) + ε₆₄·K²`, with `b` = 4 (slerp on S³, S²), 2 (squad on S³, S²),
-/// 14 (slerp on the Minkowski spaces), 8 (squad on the Minkowski spaces). The chapter-4 Bézier curve has an estimate of its own
-/// ([`bezier_estimate`]): its shader sums the Bernstein form of each span in f32 and lifts
-/// the plane point by a square root, so its error grows with the size of the span's control
-/// points relative to the points they sum to, and without bound next to the chart's edge. The GPU evaluates a curve only where `E ≤`
+/// So `E = ε₃₂·(b·R + 2A) + ε₆₄·K²`, with `b` = 4 (slerp on S³, S²), 2 (squad on S³, S²),
+/// 14 (slerp on the Minkowski spaces), 8 (squad on the Minkowski spaces). The chapter-4
+/// Bézier curve has an estimate of its own ([`bezier_estimate`]): its shader sums the
+/// Bernstein form of each span in f32 and lifts the plane point by a square root, so its
+/// error grows with the size of the span's control points relative to the points they sum
+/// to, and without bound next to the chart's edge. The GPU evaluates a curve only where `E ≤`
 /// [`GPU_BOUND`]; keys up to distance 4 from the origin (`K ≈ 27`, and up to `K ≈ 340` for
 /// squad's inner points) are far inside: there `E ≈ b·ε₃₂`.
 #[derive(Clone, Copy, Debug, PartialEq)]
