@@ -417,22 +417,38 @@ fn far_case(
     d: f64,
     n: usize,
 ) -> Far {
-    let Ok(pts) = Point::parse_keys(space, &far_keys(name, d), true) else {
-        return Far::NoCurve;
-    };
+    // the grid's keys are all within the core's range
+    let pts = Point::parse_keys(space, &far_keys(name, d), true).unwrap();
     let Ok(curve) = build_curve(method, &pts, Variant::Sine) else {
+        // the only curve the grid has no keys for: the chapter-4 method on the groups
+        assert!(
+            method == Method::Bezier && space.is_group(),
+            "{name} {method:?} d={d}: no curve"
+        );
         return Far::NoCurve;
     };
     let plan = SamplePlan::uniform(pts.len() - 1, n).unwrap();
-    let Ok((_, cpu)) = sample(&curve, &plan) else {
-        return Far::NoCurve;
-    };
     let ec = EvalCurve {
         curve: &curve,
         plan: &plan,
         reference: glam::DVec3::Z,
         stereographic: false,
         color: [1.0; 4],
+    };
+    let cpu = match sample(&curve, &plan) {
+        Ok((_, cpu)) => cpu,
+        Err(e) => {
+            // what the CPU refuses the GPU refuses
+            let gpu = ev.coords(gpu, std::slice::from_ref(&ec));
+            assert!(
+                gpu.is_err(),
+                "{name} {method:?} d={d} n={n}: the CPU refuses ({e}), the GPU answers"
+            );
+            return Far::Refused(
+                gpu.err().map_or_else(String::new, |e| e.to_string()),
+                gpu_estimate(&curve).error,
+            );
+        }
     };
     let estimate = gpu_estimate(&curve).error;
     match ev.coords(gpu, std::slice::from_ref(&ec)) {

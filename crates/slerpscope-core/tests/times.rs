@@ -384,13 +384,20 @@ proptest! {
         offset in -1e6f64..1e6,
     ) {
         let keys: Vec<Vec<f64>> = raw.iter().map(|r| far_point(space, r[0], r[1], r[2], r[3])).collect();
-        let Ok(pts) = Point::parse_keys(space, &keys, true) else { return Ok(()) };
+        let pts = match Point::parse_keys(space, &keys, true) {
+            Ok(pts) => pts,
+            Err(e) => {
+                // keys the core refuses are refused as keys, naming the one at fault
+                prop_assert!(matches!(e, Error::Key { .. }), "{space}: {e}");
+                return Ok(());
+            }
+        };
         let mut t = vec![offset];
         for g in gaps.iter().take(pts.len() - 1) {
             let last = *t.last().unwrap();
             t.push(last + g.exp());
         }
-        let Ok(times) = KeyTimes::new(t.clone()) else { return Ok(()) };
+        let times = KeyTimes::new(t.clone()).expect("increasing finite times");
         for m in [Method::Squad, Method::Spline] {
             let c = match build_curve_timed(m, &pts, Variant::default(), Some(&times)) {
                 Ok(c) => c,
@@ -440,7 +447,14 @@ proptest! {
         k in -40i32..40,
     ) {
         let keys: Vec<Vec<f64>> = raw.iter().map(|r| far_point(space, r[0], r[1], r[2], r[3])).collect();
-        let Ok(pts) = Point::parse_keys(space, &keys, true) else { return Ok(()) };
+        let pts = match Point::parse_keys(space, &keys, true) {
+            Ok(pts) => pts,
+            Err(e) => {
+                // keys the core refuses are refused as keys, naming the one at fault
+                prop_assert!(matches!(e, Error::Key { .. }), "{space}: {e}");
+                return Ok(());
+            }
+        };
         let mut t = vec![0.0];
         for g in gaps.iter().take(pts.len() - 1) {
             let last = *t.last().unwrap();
@@ -625,7 +639,14 @@ proptest! {
         n in 1usize..12,
     ) {
         let keys: Vec<Vec<f64>> = raw.iter().map(|r| far_point(space, r[0], r[1], r[2], r[3])).collect();
-        let Ok(pts) = Point::parse_keys(space, &keys, true) else { return Ok(()) };
+        let pts = match Point::parse_keys(space, &keys, true) {
+            Ok(pts) => pts,
+            Err(e) => {
+                // keys the core refuses are refused as keys, naming the one at fault
+                prop_assert!(matches!(e, Error::Key { .. }), "{space}: {e}");
+                return Ok(());
+            }
+        };
         // 2^k exactly, also where 2^k is subnormal
         let unit = 2f64.powi(k / 2) * 2f64.powi(k - k / 2);
         prop_assert!(unit > 0.0 && unit.is_finite());
