@@ -593,8 +593,8 @@ fn key_of(msg: &str) -> Option<usize> {
 /// Each refusal reason checked on its own, from the keys as given and in plain arithmetic
 /// (beyond its words): a key "is not a point" of the quadric only if it is off it by more
 /// than the relative 1e-9 the keys are allowed; "too far from the origin" only if on the
-/// quadric it has a coordinate beyond 2²⁴; "antipodal" keys only if they are within 1e-5 of
-/// −1 in cosine.
+/// quadric it has a coordinate beyond 2²⁴; "not timelike/spacelike" only if ⟨p,p⟩/κ is not
+/// clearly positive; "antipodal" keys only if they are within 1e-5 of −1 in cosine.
 fn reason_holds(case: &Case, msg: &str) -> Result<(), String> {
     let sig = sig(case.space);
     if msg.contains("is not a point of") {
@@ -615,6 +615,17 @@ fn reason_holds(case: &Case, msg: &str) -> Result<(), String> {
         let largest = big(&p) / q.abs().sqrt();
         if q > 0.0 && largest <= 16_777_216.0 * (1.0 - 1e-9) {
             return Err(format!("key {i} refused as too far with its largest coordinate {largest:e} on the quadric: {msg}"));
+        }
+    }
+    if msg.contains("is not timelike") || msg.contains("is not spacelike") {
+        // the key is not clearly on its quadric's side of the light cone: ⟨p,p⟩/κ is not
+        // positive beyond the rounding of its terms
+        let i = key_of(msg).ok_or_else(|| format!("no key named: {msg}"))?;
+        let p = key_coords(case, i);
+        let q = form_dd(sig, &p) / kappa(case.space);
+        let scale: f64 = p.iter().map(|v| v * v).sum();
+        if q > 1e-9 * scale {
+            return Err(format!("key {i} refused as on the wrong side of the light cone with ⟨p,p⟩/κ = {q:e} of {scale:e}: {msg}"));
         }
     }
     if msg.contains("are antipodal") {
