@@ -103,6 +103,11 @@ fn kinds(out: &str) -> Vec<(&'static str, Vec<String>)> {
         v.extend(s(tail));
         v
     };
+    // PNG and SVG: the same command, the output's extension chooses
+    let render = with(
+        &["render"],
+        &[&CURVE[..], &MORE, &["--size", "256x256", "--output", out]].concat(),
+    );
     vec![
         (
             "csv",
@@ -111,20 +116,8 @@ fn kinds(out: &str) -> Vec<(&'static str, Vec<String>)> {
                 &[&CURVE[..], &MORE, &["--samples", "100000", "-o", out]].concat(),
             ),
         ),
-        (
-            "png",
-            with(
-                &["render"],
-                &[&CURVE[..], &MORE, &["--size", "256x256", "--output", out]].concat(),
-            ),
-        ),
-        (
-            "svg",
-            with(
-                &["render"],
-                &[&CURVE[..], &MORE, &["--size", "256x256", "--output", out]].concat(),
-            ),
-        ),
+        ("png", render.clone()),
+        ("svg", render),
         (
             "gif",
             with(

@@ -234,6 +234,17 @@ fn cases() -> Vec<Case> {
     ]
 }
 
+/// `curve` by `plan` for the evaluator, traced from (0, 0, 1) in white.
+fn eval_curve<'a>(curve: &'a slerpscope::AnyCurve, plan: &'a SamplePlan) -> EvalCurve<'a> {
+    EvalCurve {
+        curve,
+        plan,
+        reference: glam::DVec3::Z,
+        stereographic: false,
+        color: [1.0; 4],
+    }
+}
+
 fn rel_err(a: &[f32; 4], b: &[f64; 4]) -> f64 {
     let scale = b.iter().fold(1.0f64, |m, v| m.max(v.abs()));
     a.iter()
@@ -253,13 +264,7 @@ fn gpu_agrees_with_the_cpu_in_every_space_method_and_regime() {
         let curve = build_curve(method, &pts, Variant::Sine).unwrap();
         let plan = SamplePlan::uniform(pts.len() - 1, n).unwrap();
         let (_, cpu) = sample(&curve, &plan).unwrap();
-        let ec = EvalCurve {
-            curve: &curve,
-            plan: &plan,
-            reference: glam::DVec3::Z,
-            stereographic: false,
-            color: [1.0; 4],
-        };
+        let ec = eval_curve(&curve, &plan);
         let gpu = ev.coords(&p.gpu, std::slice::from_ref(&ec)).unwrap();
         assert_eq!(gpu.len(), cpu.len(), "{name}");
         let worst = gpu
@@ -428,13 +433,7 @@ fn far_case(
         return Far::NoCurve;
     };
     let plan = SamplePlan::uniform(pts.len() - 1, n).unwrap();
-    let ec = EvalCurve {
-        curve: &curve,
-        plan: &plan,
-        reference: glam::DVec3::Z,
-        stereographic: false,
-        color: [1.0; 4],
-    };
+    let ec = eval_curve(&curve, &plan);
     let cpu = match sample(&curve, &plan) {
         Ok((_, cpu)) => cpu,
         Err(e) => {
@@ -609,13 +608,7 @@ fn spline_is_refused_by_the_gpu_and_drawn_from_the_cpu() {
     let pts = Point::parse_keys(Space::Sphere, &keys, true).unwrap();
     let times = slerpscope::KeyTimes::new(vec![0.0, 0.4, 2.0]).unwrap();
     let plan = SamplePlan::uniform(2, 40).unwrap();
-    let ec = |c| EvalCurve {
-        curve: c,
-        plan: &plan,
-        reference: glam::DVec3::Z,
-        stereographic: false,
-        color: [1.0; 4],
-    };
+    let ec = |c| eval_curve(c, &plan);
     let spline =
         slerpscope::build_curve_timed(Method::Spline, &pts, Variant::DeMoivre, Some(&times))
             .unwrap();
@@ -729,13 +722,7 @@ fn random_far_keys_the_gpu_keeps_its_bound_or_refuses() {
                 };
                 built += 1;
                 let plan = SamplePlan::uniform(pts.len() - 1, n).unwrap();
-                let ec = EvalCurve {
-                    curve: &curve,
-                    plan: &plan,
-                    reference: glam::DVec3::Z,
-                    stereographic: false,
-                    color: [1.0; 4],
-                };
+                let ec = eval_curve(&curve, &plan);
                 let estimate = gpu_estimate(&curve).error;
                 let gpu = ev.coords(&p.gpu, std::slice::from_ref(&ec));
                 match sample(&curve, &plan) {
