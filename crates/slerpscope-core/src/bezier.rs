@@ -195,9 +195,115 @@ fn choose_sphere(keys: &[Coords]) -> Result<Chart> {
         }
     }
     if score(best) <= 1e-9 {
+        // The search above misses thin hemispheres; decide exactly. The axis of largest
+        // margin points to the point of the keys' convex hull nearest the origin, and the
+        // margin is its distance: the keys lie in an open hemisphere exactly when the hull
+        // misses the origin.
+        let near = nearest_hull_point(&pts);
+        let exact = near.normalize_or_zero();
+        if exact != DVec3::ZERO && score(exact) > 1e-9 {
+            return Ok(sphere_chart(exact));
+        }
         return Err(ChartError::NoSphereChart.into());
     }
     Ok(sphere_chart(best))
+}
+
+/// The point of the convex hull of `pts` nearest the origin (Wolfe's minimum-norm-point
+/// algorithm, 1976: a finite sequence of affine minimisations over at most four hull points).
+fn nearest_hull_point(pts: &[DVec3]) -> DVec3 {
+    let scale = pts.iter().map(|p| p.length_squared()).fold(0.0, f64::max);
+    let Some(&first) = pts
+        .iter()
+        .min_by(|a, b| a.length_squared().total_cmp(&b.length_squared()))
+    else {
+        return DVec3::ZERO;
+    };
+    let mut set: Vec<DVec3> = vec![first];
+    let mut weight: Vec<f64> = vec![1.0];
+    let mut x = first;
+    for _ in 0..1000 {
+        if x.length_squared() <= 1e-24 * scale {
+            return DVec3::ZERO;
+        }
+        let Some(&next) = pts.iter().min_by(|a, b| x.dot(**a).total_cmp(&x.dot(**b))) else {
+            break;
+        };
+        // optimal: no hull point lies farther below the plane through x normal to it
+        if x.dot(next) >= x.length_squared() - 1e-15 * scale || set.len() == 4 {
+            return x;
+        }
+        set.push(next);
+        weight.push(0.0);
+        loop {
+            let Some(mu) = affine_nearest(&set) else {
+                return x;
+            };
+            if mu.iter().all(|&m| m > 0.0) {
+                weight = mu;
+                break;
+            }
+            // step from the weights towards mu until the first weight reaches zero
+            let theta = weight
+                .iter()
+                .zip(&mu)
+                .filter(|(_, m)| **m <= 0.0)
+                .map(|(w, m)| w / (w - m))
+                .fold(1.0, f64::min);
+            for (w, m) in weight.iter_mut().zip(&mu) {
+                *w += theta * (m - *w);
+            }
+            let mut i = 0;
+            while i < set.len() {
+                if weight[i] <= 1e-15 {
+                    set.swap_remove(i);
+                    weight.swap_remove(i);
+                } else {
+                    i += 1;
+                }
+            }
+            if set.is_empty() {
+                return x;
+            }
+            let total: f64 = weight.iter().sum();
+            weight.iter_mut().for_each(|w| *w /= total);
+        }
+        x = set.iter().zip(&weight).map(|(p, w)| *p * *w).sum();
+    }
+    x
+}
+
+/// The weights μ (summing to 1) of the point of the affine hull of `set` nearest the origin,
+/// by Gaussian elimination with partial pivoting on [[SᵀS, 1], [1ᵀ, 0]]; `None` when the
+/// points are affinely dependent.
+fn affine_nearest(set: &[DVec3]) -> Option<Vec<f64>> {
+    let n = set.len();
+    let mut a = vec![vec![0.0; n + 2]; n + 1];
+    for i in 0..n {
+        for j in 0..n {
+            a[i][j] = set[i].dot(set[j]);
+        }
+        a[i][n] = 1.0;
+        a[n][i] = 1.0;
+    }
+    a[n][n + 1] = 1.0;
+    for c in 0..=n {
+        let piv = (c..=n).max_by(|&i, &j| a[i][c].abs().total_cmp(&a[j][c].abs()))?;
+        if a[piv][c].abs() <= 1e-14 {
+            return None;
+        }
+        a.swap(c, piv);
+        let pivot = a[c].clone();
+        for (r, row) in a.iter_mut().enumerate() {
+            if r != c {
+                let f = row[c] / pivot[c];
+                for (x, p) in row.iter_mut().zip(&pivot).skip(c) {
+                    *x -= f * p;
+                }
+            }
+        }
+    }
+    Some((0..n).map(|i| a[i][n + 1] / a[i][i]).collect())
 }
 
 fn choose_lorentzian(keys: &[Coords]) -> Result<Chart> {
@@ -212,13 +318,29 @@ fn choose_lorentzian(keys: &[Coords]) -> Result<Chart> {
             continue;
         }
         any_side = true;
-        let control: Vec<[f64; 2]> = keys.iter().map(|p| chart.project(p)).collect();
-        let spline = Spline::new(control);
-        let margin = (0..=256 * spline.spans())
-            .map(|j| chart.radicand(spline.eval(j as f64 / (256 * spline.spans()) as f64)))
-            .fold(f64::INFINITY, f64::min);
+        let margin = chart_margin(&chart, keys);
         if margin >= 0.0 && best.as_ref().is_none_or(|(b, _)| margin > *b) {
             best = Some((margin, chart));
+        }
+    }
+    if best.is_none() {
+        // The grid misses thin ranges of axes; the axes with every key on their side are
+        // exactly an open arc: |α − θ_i| < π/2 for each key's direction θ_i = atan2(z, y).
+        // Try axes spread over that arc.
+        if let Some((lo, hi)) = lorentzian_axes(keys) {
+            for i in 1..m {
+                let chart = Chart::Lorentzian {
+                    alpha: lo + (hi - lo) * i as f64 / m as f64,
+                };
+                if keys.iter().any(|p| chart.side(p) <= 1e-9) {
+                    continue;
+                }
+                any_side = true;
+                let margin = chart_margin(&chart, keys);
+                if margin >= 0.0 && best.as_ref().is_none_or(|(b, _)| margin > *b) {
+                    best = Some((margin, chart));
+                }
+            }
         }
     }
     match best {
@@ -226,6 +348,35 @@ fn choose_lorentzian(keys: &[Coords]) -> Result<Chart> {
         None if !any_side => Err(ChartError::NoLorentzianChart.into()),
         None => Err(ChartError::CurveLeavesCharts.into()),
     }
+}
+
+/// The smallest radicand of the smoothed curve in `chart` (negative: it leaves the chart).
+fn chart_margin(chart: &Chart, keys: &[Coords]) -> f64 {
+    let control: Vec<[f64; 2]> = keys.iter().map(|p| chart.project(p)).collect();
+    let spline = Spline::new(control);
+    (0..=256 * spline.spans())
+        .map(|j| chart.radicand(spline.eval(j as f64 / (256 * spline.spans()) as f64)))
+        .fold(f64::INFINITY, f64::min)
+}
+
+/// The open arc `(lo, hi)` of angles α with `cos α·y + sin α·z > 0` for every key, or `None`.
+fn lorentzian_axes(keys: &[Coords]) -> Option<(f64, f64)> {
+    use std::f64::consts::{FRAC_PI_2, PI, TAU};
+    let first = keys.first()?;
+    let t0 = first[3].atan2(first[2]);
+    // every direction relative to the first, in (−π, π]; the arc is ∩ (θ_i − π/2, θ_i + π/2)
+    let (mut lo, mut hi) = (t0 - FRAC_PI_2, t0 + FRAC_PI_2);
+    for p in keys {
+        let mut d = p[3].atan2(p[2]) - t0;
+        if d > PI {
+            d -= TAU;
+        } else if d <= -PI {
+            d += TAU;
+        }
+        lo = lo.max(t0 + d - FRAC_PI_2);
+        hi = hi.min(t0 + d + FRAC_PI_2);
+    }
+    (lo < hi).then_some((lo, hi))
 }
 
 /// A clamped uniform B-spline of degree `min(3, K−1)` in the plane (see the module docs).

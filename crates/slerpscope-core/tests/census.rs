@@ -30,6 +30,12 @@ const LIMIT: f64 = 16_777_216.0;
 /// power-based variants (a sum of key-sized terms), 2 for `definition` (a product of two
 /// key-sized group elements), one more for squad, whose outer slerp moves with its inner
 /// ones' end points.
+///
+/// Near θ = π on the Minkowski spaces the bound is multiplied by `max(1, 2/sin θ)` for the
+/// smallest `sin θ` of the elliptic arcs the curve evaluates — for `definition`, whose
+/// logarithm divides a vector part of key-sized terms by `sin θ`, and for squad, whose outer
+/// slerp (checked on 65 points per segment) amplifies the difference of its ends by its
+/// weights' `1/sin θ`. Measured: at most 0.72 of that over forty seeds.
 const AGREE: f64 = 1e-12;
 
 thread_local! {
@@ -436,9 +442,32 @@ fn run(case: &Case, g: &mut Rng) -> Result<bool, String> {
     // The scale of the terms: the keys and, for squad, the inner quadrangle points, which are
     // the end points of its inner slerps (and may lie farther out than the keys).
     let mut big_key = keys.iter().map(|k| norm(&k.coords())).fold(1.0, f64::max);
+    let mut chains: Vec<Vec<Coords>> = vec![keys.iter().map(|k| k.coords()).collect()];
     if case.method == Method::Squad {
         if let Ok(sq) = slerpscope_core::Squad::new(&keys, Variant::default()) {
             big_key = sq.inner_points().iter().map(norm).fold(big_key, f64::max);
+            chains.push(sq.inner_points().to_vec());
+        }
+    }
+    let mut sin_min = elliptic_sin_min(space, &chains);
+    if chains.len() == 2 && space.is_minkowski() {
+        // squad's outer slerps, between the points of its two inner slerps
+        let (q, s) = (&chains[0], &chains[1]);
+        for i in 0..q.len() - 1 {
+            let (Ok(a), Ok(b)) = (
+                slerpscope_core::Arc::new(space, q[i], q[i + 1]),
+                slerpscope_core::Arc::new(space, s[i], s[i + 1]),
+            ) else {
+                continue;
+            };
+            for k in 0..=64 {
+                let h = k as f64 / 64.0;
+                let pair = vec![
+                    slerpscope_core::eval_arc(&a, Variant::Sine, h),
+                    slerpscope_core::eval_arc(&b, Variant::Sine, h),
+                ];
+                sin_min = sin_min.min(elliptic_sin_min(space, &[pair]));
+            }
         }
     }
     for v in variants {
@@ -526,8 +555,22 @@ fn run(case: &Case, g: &mut Rng) -> Result<bool, String> {
         } else {
             1 + depth
         };
-        let bound = AGREE * big_key.powi(power);
-        let ratio = d / (f64::EPSILON * big_key.powi(power));
+        // near θ = π on the Minkowski spaces: definition's logarithm divides a vector part
+        // formed from key-sized terms by sin θ, and squad's outer slerp amplifies the
+        // difference of its ends by its weights' 1/sin θ, for every variant (see AGREE)
+        let cond = if *v == Variant::Definition || case.method == Method::Squad {
+            (2.0 / sin_min).max(1.0)
+        } else {
+            1.0
+        };
+        let bound = AGREE * big_key.powi(power) * cond;
+        let ratio = d / (f64::EPSILON * big_key.powi(power) * cond);
+        if std::env::var_os("CENSUS_SIN").is_some() && cond > 1.0 {
+            eprintln!(
+                "SIN {space} {} {v} ratio {ratio:.0} sin {sin_min:.3e} K {big_key:.2}",
+                case.method
+            );
+        }
         WORST.with(|w| {
             let mut w = w.borrow_mut();
             let i = usize::from(*v == Variant::Definition);
@@ -548,6 +591,26 @@ fn run(case: &Case, g: &mut Rng) -> Result<bool, String> {
         }
     }
     Ok(true)
+}
+
+/// The smallest sin θ of the elliptic arcs between consecutive points of each chain on the
+/// Minkowski spaces (1 elsewhere and where there is none).
+fn elliptic_sin_min(space: Space, chains: &[Vec<Coords>]) -> f64 {
+    if !space.is_minkowski() {
+        return 1.0;
+    }
+    let sig = sig(space);
+    let dot = |p: &Coords, q: &Coords| (0..4).map(|c| sig[c] * p[c] * q[c]).sum::<f64>();
+    let mut m: f64 = 1.0;
+    for ch in chains {
+        for w in ch.windows(2) {
+            let c = dot(&w[0], &w[1]) / (dot(&w[0], &w[0]) * dot(&w[1], &w[1])).abs().sqrt();
+            if c.abs() < 1.0 {
+                m = m.min((1.0 - c * c).sqrt());
+            }
+        }
+    }
+    m
 }
 
 fn refused(case: &Case, msg: &str) -> Result<bool, String> {
@@ -599,9 +662,12 @@ fn reason_holds(case: &Case, msg: &str) -> Result<(), String> {
     let sig = sig(case.space);
     if msg.contains("is not a point of") {
         let i = key_of(msg).ok_or_else(|| format!("no key named: {msg}"))?;
+        // in units of a power of two near the key's size, so that huge keys do not overflow
         let p = key_coords(case, i);
-        let off = (form_dd(sig, &p) - kappa(case.space)).abs();
-        let scale: f64 = p.iter().map(|v| v * v).sum();
+        let e = big(&p).log2().floor() as i32;
+        let ps = p.map(|v| v * 2f64.powi(-e));
+        let off = (form_dd(sig, &ps) - kappa(case.space) * 4f64.powi(-e)).abs();
+        let scale: f64 = ps.iter().map(|v| v * v).sum();
         if case.normalize || off <= 1e-9 * scale {
             return Err(format!(
                 "key {i} refused as off its quadric, off by {off:e} of {scale:e}: {msg}"
@@ -612,7 +678,13 @@ fn reason_holds(case: &Case, msg: &str) -> Result<(), String> {
         let i = key_of(msg).ok_or_else(|| format!("no key named: {msg}"))?;
         let p = key_coords(case, i);
         let q = form_dd(sig, &p) / kappa(case.space);
-        let largest = big(&p) / q.abs().sqrt();
+        // a key within the keys' tolerance of the quadric is on it as given (far keys are
+        // moved along the quadric, not scaled); a normalised key is scaled onto it
+        let largest = if case.normalize {
+            big(&p) / q.abs().sqrt()
+        } else {
+            big(&p)
+        };
         if q > 0.0 && largest <= 16_777_216.0 * (1.0 - 1e-9) {
             return Err(format!("key {i} refused as too far with its largest coordinate {largest:e} on the quadric: {msg}"));
         }
@@ -626,6 +698,110 @@ fn reason_holds(case: &Case, msg: &str) -> Result<(), String> {
         let scale: f64 = p.iter().map(|v| v * v).sum();
         if q > 1e-9 * scale {
             return Err(format!("key {i} refused as on the wrong side of the light cone with ⟨p,p⟩/κ = {q:e} of {scale:e}: {msg}"));
+        }
+    }
+    if msg.contains("cannot be told from the light cone") {
+        // a key as large as the range, with a form that is zero within the keys' tolerance
+        // and not clearly on its quadric's side of the cone
+        let i = key_of(msg).ok_or_else(|| format!("no key named: {msg}"))?;
+        let p = key_coords(case, i);
+        let q = form_dd(sig, &p) / kappa(case.space);
+        let scale: f64 = p.iter().map(|v| v * v).sum();
+        if q > 1e-9 * scale || q.abs() > 3e-9 * scale || big(&p) < 8_388_608.0 * (1.0 - 1e-9) {
+            return Err(format!("key {i} refused as lightlike with ⟨p,p⟩/κ = {q:e} of {scale:e}, largest {:e}: {msg}", big(&p)));
+        }
+    }
+    if msg.contains("are negatives of each other") {
+        let (i, j) = key_pair(msg).ok_or_else(|| format!("no pair named: {msg}"))?;
+        let (p, q) = (key_coords(case, i), key_coords(case, j));
+        let off = (0..4).map(|c| (p[c] + q[c]).abs()).fold(0.0, f64::max);
+        if off > 1e-6 * big(&p) {
+            return Err(format!(
+                "keys {i} and {j} refused as negatives, |p+q|∞ = {off:e}: {msg}"
+            ));
+        }
+    }
+    if msg.contains("do not lie in one open hemisphere") {
+        // no axis a with ⟨a,p_i⟩ > 0 for every key: look for one (a perceptron from the mean,
+        // which finds one whenever the keys leave a margin)
+        let keys: Vec<Coords> = (0..case.keys.len()).map(|i| key_coords(case, i)).collect();
+        let unit = |p: &Coords| {
+            let n = norm(p);
+            p.map(|v| v / n)
+        };
+        let keys: Vec<Coords> = keys.iter().map(unit).collect();
+        let mut a = [0.0; 4];
+        for k in &keys {
+            (0..4).for_each(|c| a[c] += k[c]);
+        }
+        for _ in 0..20_000 {
+            let worst = keys
+                .iter()
+                .map(|k| (0..4).map(|c| a[c] * k[c]).sum::<f64>())
+                .enumerate()
+                .fold(
+                    (0, f64::INFINITY),
+                    |m, (i, d)| if d < m.1 { (i, d) } else { m },
+                );
+            if worst.1 > 1e-6 * norm(&a) {
+                return Err(format!(
+                    "refused as in no open hemisphere, but every key has ⟨a,p⟩ > 0 for a = {a:?}: {msg}"
+                ));
+            }
+            (0..4).for_each(|c| a[c] += keys[worst.0][c]);
+        }
+    }
+    if msg.contains("no chart of the Lorentzian sphere holds all keys")
+        || msg.contains("leaves every chart of the Lorentzian sphere")
+    {
+        // The charts are the spacelike axes a = (0, cos α, sin α) with ⟨a,p⟩_L > 0 for every
+        // key: one exists exactly when the keys' directions θ = atan2(z, y) lie in an open half
+        // circle, that is when the largest gap between them (around the circle) exceeds π.
+        let mut th: Vec<f64> = (0..case.keys.len())
+            .map(|i| {
+                let p = key_coords(case, i);
+                p[3].atan2(p[2])
+            })
+            .collect();
+        th.sort_by(f64::total_cmp);
+        let wrap = th[0] + std::f64::consts::TAU - th[th.len() - 1];
+        let gap = th.windows(2).map(|w| w[1] - w[0]).fold(wrap, f64::max);
+        let pi = std::f64::consts::PI;
+        if msg.contains("no chart") && gap > pi + 1e-6 {
+            return Err(format!(
+                "refused as in no chart, but the keys' directions leave a gap of {gap} > π: {msg}"
+            ));
+        }
+        if msg.contains("leaves every chart") && gap < pi - 1e-6 {
+            return Err(format!("no chart holds the keys (largest gap {gap} < π), but the refusal says the curve leaves them: {msg}"));
+        }
+    }
+    // reasons about the inner quadrangle points and the outer slerp: the value the message
+    // states must be what its reason says (⟨p,q⟩ ≤ −1, a coordinate beyond 2²⁴)
+    if msg.contains("inner quadrangle point") || msg.starts_with("squad segment") {
+        let stated = |after: &str| -> Option<f64> {
+            let rest = &msg[msg.find(after)? + after.len()..];
+            rest.split([' ', ',', ':']).next()?.parse().ok()
+        };
+        if msg.contains("≤ −1") {
+            // the number just before "≤ −1"
+            let v: Option<f64> = msg[..msg.find(" ≤ −1").unwrap()]
+                .rsplit(' ')
+                .next()
+                .and_then(|w| w.parse().ok());
+            let v = v.ok_or_else(|| format!("no value stated: {msg}"))?;
+            if v > -1.0 {
+                return Err(format!("refused with ⟨p,q⟩ = {v} > −1: {msg}"));
+            }
+        } else if msg.contains("beyond the supported") {
+            let v = stated("coordinate of ").ok_or_else(|| format!("no value stated: {msg}"))?;
+            if v.abs() <= 16_777_216.0 {
+                return Err(format!(
+                    "refused with a coordinate of {v}, within the range: {msg}"
+                ));
+            }
+        } else {
+            return Err(format!("an inner-point refusal of no known reason: {msg}"));
         }
     }
     if msg.contains("are antipodal") {
@@ -656,7 +832,12 @@ fn key_pair(msg: &str) -> Option<(usize, usize)> {
 fn every_input_is_right_or_refused_for_a_reason() {
     let mut table: BTreeMap<(usize, Category), Tally> = BTreeMap::new();
     let mut wrong = Vec::new();
-    let mut g = Rng(0x5eed_2013);
+    // CENSUS_SEED=n draws another census (CI keeps the fixed one)
+    let seed = std::env::var("CENSUS_SEED")
+        .ok()
+        .and_then(|s| s.parse().ok())
+        .unwrap_or(0x5eed_2013);
+    let mut g = Rng(seed);
     for (si, space) in Space::ALL.into_iter().enumerate() {
         for cat in CATEGORIES {
             for _ in 0..CASES {
@@ -719,10 +900,15 @@ fn every_input_is_right_or_refused_for_a_reason() {
         wrong.join("\n")
     );
     // a census that refused everything would pass the checks above: every category answers
-    // a share of its inputs (lightlike keys are refused by design but for a few that
-    // normalise to points within range)
+    // a share of its inputs. Lightlike keys are refused by design but for the few that
+    // normalise to points within range (0–2 of 320 per space over thirty seeds): they are
+    // held to their refusals' reasons alone. The floor of 10 lies below the fewest accepted
+    // over thirty seeds (13, far keys on S₁², where most pairs have no geodesic).
     for ((si, cat), t) in &table {
-        let floor = if *cat == Category::Lightlike { 1 } else { 25 };
+        if *cat == Category::Lightlike {
+            continue;
+        }
+        let floor = 10;
         assert!(
             t.accepted >= floor,
             "{} {cat:?}: only {} of {} inputs accepted (at least {floor})",
@@ -730,5 +916,51 @@ fn every_input_is_right_or_refused_for_a_reason() {
             t.accepted,
             t.accepted + t.refused
         );
+    }
+}
+
+/// Keys in a thin open hemisphere (margin 0.014) or a thin range of de Sitter charts, which the
+/// census found refused as in none: they are now sampled, on their surface.
+#[test]
+fn thin_charts_are_found() {
+    let cases: [(Space, Vec<Vec<f64>>); 2] = [
+        (
+            Space::Sphere,
+            vec![
+                vec![
+                    -0.07535913038718642,
+                    0.9680864901328312,
+                    0.23901788445549974,
+                ],
+                vec![-0.8194139680128104, -0.4021041004770219, 0.4085009686709029],
+                vec![0.605128824882374, -0.5986845647213864, -0.5247817615550688],
+                vec![-0.568136874859815, 0.7736520140629244, 0.2805049956077496],
+            ],
+        ),
+        (
+            Space::Lorentzian,
+            vec![
+                vec![0.5512098979160289, 0.3888450953567251, 1.0736069315059484],
+                vec![
+                    -0.5512098979160289,
+                    -0.3888450953567251,
+                    -1.0735658816724338,
+                ],
+                vec![
+                    -0.2410946756396599,
+                    -1.0033189332956012,
+                    -0.22688711006218495,
+                ],
+            ],
+        ),
+    ];
+    for (space, raw) in cases {
+        let keys = Point::parse_keys(space, &raw, true).unwrap();
+        let curve = build_curve(Method::Bezier, &keys, Variant::default())
+            .unwrap_or_else(|e| panic!("{space}: {e}"));
+        let (_, pts) = sample(&curve, &SamplePlan::uniform(keys.len() - 1, 16).unwrap()).unwrap();
+        for p in &pts {
+            assert_eq!(invalid(space, p), None, "{space}: {p:?}");
+        }
     }
 }
