@@ -6,7 +6,7 @@ use crate::env::ensure_runtime_dir;
 use crate::render::camera::Camera;
 use crate::render::gpu::{Api, Gpu};
 use crate::render::orbit::{Action, Button, Input, Key, OrbitCamera, Playback};
-use crate::render::picture::{annotate_with, png_bytes, resolve_jobs};
+use crate::render::picture::{annotate_frame, png_bytes, resolve_jobs};
 use crate::render::renderer::{GpuScene, Offscreen, Renderer, OFFSCREEN_FORMAT};
 use crate::render::scene::{
     self, Backend, Built, CurveSpec, ModelSpec, SceneFile, SurfaceKind, SurfaceSpec,
@@ -655,14 +655,18 @@ impl App {
         let target = Offscreen::new(&g.gpu, &r, w, h)?;
         let list = resolve_jobs(&g.gpu, || &g.evaluator, &b.list)?;
         let mut gs = r.upload(&g.gpu, &list, b.background);
-        if let (Some(m), Some(c)) = (&b.model, b.curves.first()) {
-            gs.set_model(g.gpu.queue(), 0, m.matrix_at(c, self.play.t));
+        let model = match (&b.model, b.curves.first()) {
+            (Some(m), Some(c)) => Some(m.matrix_at(c, self.play.t)),
+            _ => None,
+        };
+        if let Some(m) = model {
+            gs.set_model(g.gpu.queue(), 0, m);
         }
         let mut px = target.render(&g.gpu, &r, &gs, &cam);
         if g.gpu.antialias == crate::render::Antialias::Fxaa {
             crate::render::fxaa::fxaa(&mut px, w, h);
         }
-        annotate_with(&mut px, b, &cam);
+        annotate_frame(&mut px, b, &cam, model);
         let png = png_bytes(&px, w, h)?;
         // all or nothing, through links and devices, and removed on a signal (crate::outfile)
         crate::outfile::write_file(path, ".png", |w| {

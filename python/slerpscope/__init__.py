@@ -8,6 +8,9 @@ the command line's output):
 
 - ``sample(space, method, keys, samples=64, ...)`` -> ``(t, points)``
 - ``velocity(space, method, keys, samples=64, ...)`` -> ``(t, speed)``
+
+The names they take are ``SPACES``, ``METHODS`` (slerp, squad, bezier, spline, lerp),
+``VARIANTS`` and ``METRICS``.
 - ``slerp(q0, q1, t)`` -> points of shape ``t.shape + (4,)``, quaternions **[w, x, y, z]**
 - ``render(scene, size=None)`` -> ``(h, w, 4)`` uint8 RGBA
 - ``render_png(scene, path, size=None)``
@@ -17,7 +20,29 @@ x, y, z for "sphere", "hyperbolic" and "lorentzian" (in Minkowski space x is tim
 Errors raise ``ValueError`` with the line the command line prints after ``error: ``.
 """
 
-from ._slerpscope import MAX_SAMPLES, render, render_png, sample, slerp, velocity
+from ._slerpscope import (
+    MAX_SAMPLES,
+    METHODS,
+    METRICS,
+    SPACES,
+    VARIANTS,
+    render,
+    render_png,
+    sample,
+    slerp,
+    velocity,
+)
 
-__all__ = ["sample", "velocity", "slerp", "render", "render_png", "MAX_SAMPLES"]
+__all__ = [
+    "sample",
+    "velocity",
+    "slerp",
+    "render",
+    "render_png",
+    "MAX_SAMPLES",
+    "SPACES",
+    "METHODS",
+    "VARIANTS",
+    "METRICS",
+]
 __version__ = "0.1.0"

@@ -9,9 +9,17 @@ import numpy.typing as npt
 __version__: str
 MAX_SAMPLES: int
 """The most samples one request may give: (K−1)·samples + 1 ≤ MAX_SAMPLES."""
+SPACES: list[str]
+"""The spaces, as `Space` lists them."""
+METHODS: list[str]
+"""The methods, as `Method` lists them."""
+VARIANTS: list[str]
+"""The variants, as `Variant` lists them."""
+METRICS: list[str]
+"""The metrics of `velocity`, as `Metric` lists them."""
 
 Space = Literal["quaternion", "sphere", "split", "hyperbolic", "lorentzian"]
-Method = Literal["slerp", "squad", "bezier", "lerp"]
+Method = Literal["slerp", "squad", "bezier", "spline", "lerp"]
 Variant = Literal["definition", "sine", "gram-schmidt", "de-moivre", "fast-de-moivre"]
 Metric = Literal["minkowski", "euclidean", "intrinsic"]
 Keys = Union[npt.ArrayLike, Sequence[Sequence[float]]]
@@ -35,9 +43,11 @@ def sample(
     Minkowski space). Without `at`, M = (K−1)·samples + 1 at t = i + k/samples (with
     `reparam`, the samples shared among the segments in proportion to their angles).
 
-    `times` (one per key, finite, strictly increasing; method "slerp" only, squad and bezier
-    are refused) gives the keys times: segment i runs from times[i] to times[i+1] at
-    constant speed, as scipy's ``Slerp``, and `t` is returned in time units. `at` (any
+    `times` (one per key, finite, strictly increasing; every method) gives the keys times,
+    and `t` is returned in time units: segment i runs from times[i] to times[i+1], at
+    constant speed for "slerp" (scipy's ``Slerp``); "squad" weighs its inner points by the
+    intervals (C¹ in time); "spline" is the C² spline through the keys at their times
+    (scipy's ``RotationSpline``); "bezier" and "lerp" run each segment over its interval. `at` (any
     shape) evaluates the curve at those parameters instead: global parameters in [0, K−1],
     or times in [times[0], times[-1]] with `times`; `points` then has shape
     ``at.shape + (dim,)`` and `samples`/`reparam` are not used. `normalize` projects keys
@@ -58,6 +68,7 @@ def velocity(
     reparam: bool = False,
     metric: Optional[Metric] = None,
     normalize: bool = False,
+    times: Optional[npt.ArrayLike] = None,
 ) -> Tuple[npt.NDArray[np.float64], npt.NDArray[np.float64]]:
     """The approximate angular velocity V(q_i) = (d(q_i, q_{i−1}) + d(q_i, q_{i+1}))/2 of the
     sampled curve (thesis 2.1, 3.2; one-sided at the ends), as `slerpscope velocity` prints it:
@@ -66,7 +77,8 @@ def velocity(
     Returns ``(t, speed)``, both of shape (M,). `metric`: "minkowski" (the chord in the
     space's own norm √|⟨Δ,Δ⟩|, as the thesis; the default on split, hyperbolic, lorentzian),
     "euclidean" (coordinate norm; the default on quaternion, sphere, where the two agree) or
-    "intrinsic" (geodesic angle or rapidity). Arguments and errors otherwise as `sample`.
+    "intrinsic" (geodesic angle or rapidity). `times` as for `sample` (`t` is then in key
+    time). Arguments and errors otherwise as `sample`.
     """
 
 def slerp(

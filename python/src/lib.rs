@@ -421,8 +421,9 @@ fn eval_at(curve: &AnyCurve, at: &[f64], shape: &[usize]) -> Result<Vec<Coords>,
     Ok(pts)
 }
 
-/// Sample the curve of `method` ("slerp", "squad" or "bezier") through `keys` in `space`
-/// ("quaternion", "sphere", "split", "hyperbolic", "lorentzian"), as `slerpscope sample` does.
+/// Sample the curve of `method` ("slerp", "squad", "bezier", "spline" or "lerp": METHODS)
+/// through `keys` in `space` ("quaternion", "sphere", "split", "hyperbolic" or "lorentzian":
+/// SPACES), as `slerpscope sample` does; `variant` is one of VARIANTS.
 ///
 /// Returns `(t, points)`: `t` of shape (M,), `points` of shape (M, 4) (quaternion, split:
 /// w, x, y, z) or (M, 3) (sphere, hyperbolic, lorentzian: x, y, z; in Minkowski space x is
@@ -430,10 +431,11 @@ fn eval_at(curve: &AnyCurve, at: &[f64], shape: &[usize]) -> Result<Vec<Coords>,
 /// samples shared among the segments by angle).
 ///
 /// `times` (one per key, finite, strictly increasing) gives the keys times, and `t` is
-/// returned in time units: segment i runs from times[i] to times[i+1] — at constant speed for
-/// "slerp" (scipy's `Slerp`); "squad" weighs its inner points by the intervals so that it is
-/// C¹ in time; "spline" is the C² spline through the keys at their times (scipy's
-/// `RotationSpline` on quaternions). `at` (any shape) evaluates the curve at those
+/// returned in time units, for every method: segment i runs from times[i] to times[i+1] — at
+/// constant speed for "slerp" (scipy's `Slerp`); "squad" weighs its inner points by the
+/// intervals so that it is C¹ in time; "spline" is the C² spline through the keys at their
+/// times (scipy's `RotationSpline` on quaternions); "bezier" and "lerp" run each segment over
+/// its interval. `at` (any shape) evaluates the curve at those
 /// parameters instead of sampling it: global parameters in [0, K−1], or times in
 /// [times[0], times[-1]] when `times` is given; `points` then has shape at.shape + (dim,), and
 /// `samples`/`reparam` are not used. `normalize` projects keys onto the quadric by scaling.
@@ -506,7 +508,7 @@ type Pair<'py> = (Bound<'py, PyArray1<f64>>, Bound<'py, PyArray1<f64>>);
 /// the step length per sample, not divided by the step in t, so piecewise slerp jumps at the
 /// keys and the reparametrised curve is flat.
 ///
-/// Returns `(t, speed)`, both of shape (M,). `metric` is "minkowski" (the chord in the space's
+/// Returns `(t, speed)`, both of shape (M,). `metric` (METRICS) is "minkowski" (the chord in the space's
 /// own norm √|⟨Δ,Δ⟩|, as the thesis; the default on split, hyperbolic and lorentzian),
 /// "euclidean" (the coordinate norm; the default on quaternion and sphere, where the two
 /// agree) or "intrinsic" (the geodesic angle or rapidity). The other arguments and the
@@ -910,5 +912,12 @@ fn _slerpscope(m: &Bound<'_, PyModule>) -> PyResult<()> {
     m.add_function(wrap_pyfunction!(render, m)?)?;
     m.add_function(wrap_pyfunction!(render_png, m)?)?;
     m.add("MAX_SAMPLES", slerpscope::MAX_SAMPLES)?;
+    // the names every function takes, from the core's own lists (the stubs and the docs are
+    // tested against them)
+    let names = |v: &[String]| v.to_vec();
+    m.add("SPACES", names(&Space::ALL.map(|s| s.to_string())))?;
+    m.add("METHODS", names(&Method::ALL.map(|s| s.to_string())))?;
+    m.add("VARIANTS", names(&Variant::ALL.map(|s| s.to_string())))?;
+    m.add("METRICS", names(&Metric::ALL.map(|s| s.to_string())))?;
     Ok(())
 }

@@ -10,9 +10,12 @@ use std::hint::black_box;
 use std::time::{Duration, Instant};
 
 pub const BENCH_EXAMPLES: &str = "Examples:
-  slerpscope bench                      # both tables, N = 10000 samples between two keys
-  slerpscope bench --samples 10 --repeat 10   # the thesis's protocol: N = 10, mean ± std of 10
-  slerpscope bench --samples 1000000    # output out of cache
+  # both tables, N = 10000 samples between two keys
+  slerpscope bench
+  # the thesis's protocol: N = 10, mean ± std of 10 repetitions
+  slerpscope bench --samples 10 --repeat 10
+  # output out of cache
+  slerpscope bench --samples 1000000
   slerpscope bench --json > bench.json";
 
 #[derive(Args, Debug)]

@@ -20,7 +20,7 @@ const EXIT_ERROR: u8 = 2;
     version,
     about = "Slerp, squad and their Minkowski counterparts (MSlerp, MSquad) on quaternions, split quaternions and the Euclidean, hyperbolic and de Sitter spheres",
     long_about = None,
-    after_help = "Spaces and coordinates (the first coordinate of E₁³, x, is timelike):\n  quaternion  w,x,y,z  w²+x²+y²+z² = 1\n  sphere      x,y,z    x²+y²+z² = 1\n  split       w,x,y,z  w²+x²−y²−z² = 1\n  hyperbolic  x,y,z    −x²+y²+z² = −1, x > 0\n  lorentzian  x,y,z    −x²+y²+z² = 1\n\nExample:\n  slerpscope sample --space sphere --method slerp --key 1,0,0 --key 0,1,0 --samples 4"
+    after_help = "Spaces and coordinates (the first coordinate of E₁³, x, is timelike):\n  quaternion  w,x,y,z  w²+x²+y²+z² = 1\n  sphere      x,y,z    x²+y²+z² = 1\n  split       w,x,y,z  w²+x²−y²−z² = 1\n  hyperbolic  x,y,z    −x²+y²+z² = −1, x > 0\n  lorentzian  x,y,z    −x²+y²+z² = 1\n\nExample:\n  slerpscope sample --space sphere --method slerp \\\n      --key 1,0,0 --key 0,1,0 --samples 4"
 )]
 struct Cli {
     #[command(subcommand)]
@@ -197,14 +197,29 @@ pub fn parse_numbers(flag: &str, text: &str) -> Result<Vec<f64>, String> {
 /// Turns a clap error into one line: its message and hints joined, without the usage block.
 fn one_line(e: &clap::Error) -> String {
     let text = e.render().to_string();
-    let parts: Vec<&str> = text
-        .lines()
-        .map(str::trim)
-        .filter(|l| {
-            !l.is_empty() && !l.starts_with("Usage:") && !l.starts_with("For more information")
-        })
-        .collect();
-    let joined = parts.join("; ");
+    // clap's indented lines are the items of the line before them ("… were not provided:"
+    // then "  --space <SPACE>"): they join it as a list, the other lines join with "; "
+    let mut joined = String::new();
+    let mut items = 0;
+    for line in text.lines() {
+        let l = line.trim();
+        if l.is_empty() || l.starts_with("Usage:") || l.starts_with("For more information") {
+            continue;
+        }
+        let item = line.starts_with(' ') && (items > 0 || joined.ends_with(':'));
+        if joined.is_empty() {
+            joined.push_str(l);
+        } else if item {
+            joined.push_str(if items == 0 { " " } else { ", " });
+            joined.push_str(l);
+            items += 1;
+            continue;
+        } else {
+            joined.push_str("; ");
+            joined.push_str(l);
+        }
+        items = 0;
+    }
     let joined = joined
         .strip_prefix("error: ")
         .unwrap_or(&joined)

@@ -18,36 +18,54 @@ pub const RENDER_EXAMPLES: &str = "Examples:
   # a scene file (see examples/*.toml)
   slerpscope render examples/squad-sphere.toml --output squad.png
   # straight from curve flags: MSquad on the hyperbolic sphere, 800×600
-  slerpscope render --space hyperbolic --method squad --key 1,0,0 --key 1.5,1,0.5 --key 2,0,1.7320508075688772 --normalize --size 800x600 --output msquad.png
+  slerpscope render --space hyperbolic --method squad --normalize \\
+      --key 1,0,0 --key 1.5,1,0.5 --key 2,0,1.7320508075688772 \\
+      --size 800x600 --output msquad.png
   # a vector figure (SVG, drawn on the CPU)
   slerpscope render examples/squad-sphere.toml --output squad.svg
   # the GL backend instead of Vulkan
   SLERPSCOPE_GPU=gl slerpscope render examples/squad-sphere.toml";
 
 pub const PLOT_EXAMPLES: &str = "Examples:
-  slerpscope plot --space sphere --method slerp --key 1,0,0 --key 0,1,0 --key 0,0.6,0.8 --output velocity.svg
-  slerpscope plot --space hyperbolic --method squad --metric intrinsic --key 1,0,0 --key 1.5,1,0.5 --key 2,0,1.7320508075688772 --normalize";
+  slerpscope plot --space sphere --method slerp --key 1,0,0 \\
+      --key 0,1,0 --key 0,0.6,0.8 --output velocity.svg
+  slerpscope plot --space hyperbolic --method squad --metric intrinsic \\
+      --key 1,0,0 --key 1.5,1,0.5 --key 2,0,1.7320508075688772 \\
+      --normalize";
 
 pub const ANIMATE_EXAMPLES: &str = "Examples:
   # the airplane of the scene turned along its squad, 48 frames at 24 fps
-  slerpscope animate examples/airplane-quaternion.toml --output plane.gif --frames 48
-  # a boost squeezing a triad, with the camera orbiting 90°, as numbered PNGs in boost/
-  slerpscope animate examples/boost-split.toml --output boost.png --orbit 90
+  slerpscope animate examples/airplane-quaternion.toml \\
+      --output plane.gif --frames 48
+  # a boost squeezing a triad, the camera orbiting 90° over the whole
+  # animation, as numbered PNGs in boost/
+  slerpscope animate examples/boost-split.toml --output boost.png \\
+      --orbit 90
   # from curve flags, as MP4 (needs ffmpeg on the PATH)
-  slerpscope animate --space quaternion --method squad --key 1,0,0,0 --key 0.7071,0.7071,0,0 --key 0.5,0.5,0.5,0.5 --normalize --output squad.mp4";
+  slerpscope animate --space quaternion --method squad --normalize \\
+      --key 1,0,0,0 --key 0.7071,0.7071,0,0 --key 0.5,0.5,0.5,0.5 \\
+      --output squad.mp4";
 
 pub const VIEW_EXAMPLES: &str = "Examples:
   slerpscope view examples/squad-sphere.toml
-  slerpscope view --space hyperbolic --method squad --key 1,0,0 --key 1.5,1,0.5 --key 2,0,1.7320508075688772 --normalize
-  # scripts and tests: 30 frames turning the camera 2° a frame, save the last one, exit
-  slerpscope view examples/airplane-quaternion.toml --frames 30 --orbit 2 --screenshot shot.png
-Controls: drag to turn, right- or shift-drag to pan, wheel to zoom, R or double-click to reset,
-space to play/pause the model, arrow keys to step, +/- for speed, S for a screenshot, Esc to quit.";
+  slerpscope view --space hyperbolic --method squad --normalize \\
+      --key 1,0,0 --key 1.5,1,0.5 --key 2,0,1.7320508075688772
+  # scripts and tests: 30 frames turning the camera 2° a frame, save the
+  # last one, exit
+  slerpscope view examples/airplane-quaternion.toml --frames 30 \\
+      --orbit 2 --screenshot shot.png
+
+Controls: drag to turn, right- or shift-drag to pan, wheel to zoom,
+R or double-click to reset, space to play/pause the model, arrow keys
+to step, +/- for speed, S for a screenshot, Esc to quit.";
 
 pub const FIGURES_EXAMPLES: &str = "Examples:
-  slerpscope figures                       # every panel of the thesis into screenshots/
-  slerpscope figures --out /tmp/figs --size 512 --only 2.8c --only 3.6f
-  slerpscope figures --format svg --out /tmp/figs    # vector figures, drawn on the CPU";
+  # every panel of the thesis into screenshots/
+  slerpscope figures
+  # two panels and every panel of Fig. 2.8, 512 pixels wide, into figs/
+  slerpscope figures --out figs --size 512 --only 2.1a --only 2.8
+  # vector figures, drawn on the CPU
+  slerpscope figures --format svg --out figs";
 
 /// The curve flags, optional (a scene file can be given instead).
 #[derive(Args, Debug, Clone, Default)]
@@ -58,13 +76,13 @@ pub struct OptCurveArgs {
     /// The interpolation method
     #[arg(long, value_name = "METHOD", value_parser = ["slerp", "squad", "bezier", "spline", "lerp"])]
     pub method: Option<String>,
-    /// How every slerp of the method is evaluated
+    /// How every slerp of the method is evaluated (default: de-moivre, or the scene's)
     #[arg(long, value_name = "VARIANT", value_parser = ["definition", "sine", "gram-schmidt", "de-moivre", "fast-de-moivre"])]
     pub variant: Option<String>,
     /// A key (comma-separated coordinates); at least two
     #[arg(long = "key", value_name = "C,C,C[,C]", allow_hyphen_values = true, action = clap::ArgAction::Append)]
     pub keys: Vec<String>,
-    /// Samples per segment
+    /// Samples per segment (default: 64, or the scene's)
     #[arg(long, value_name = "N", allow_hyphen_values = true)]
     pub samples: Option<u64>,
     /// Reparametrise by angle (constant angular velocity)
@@ -125,7 +143,7 @@ pub struct RenderArgs {
     /// Picture size, WIDTHxHEIGHT (default: the scene's, or 1024x1024)
     #[arg(long, value_name = "WxH")]
     pub size: Option<String>,
-    /// Evaluate the curves in the WGSL compute shader and draw them from its output buffer (gpu), or on the CPU
+    /// Evaluate the curves in the WGSL compute shader and draw them from its output buffer (gpu), or on the CPU (default: gpu, or the scene's)
     #[arg(long, value_name = "BACKEND", value_parser = ["cpu", "gpu"])]
     pub backend: Option<String>,
 }
@@ -154,7 +172,7 @@ pub struct AnimateArgs {
     /// Frame size, WIDTHxHEIGHT
     #[arg(long, value_name = "WxH", default_value = "480x480")]
     pub size: String,
-    /// Degrees the camera orbits about its up axis over the animation
+    /// Degrees the camera orbits about its up axis over the whole animation (view's --orbit is per frame)
     #[arg(
         long,
         value_name = "DEG",
@@ -162,7 +180,7 @@ pub struct AnimateArgs {
         allow_hyphen_values = true
     )]
     pub orbit: f64,
-    /// Evaluate the curves on the GPU (default) or the CPU
+    /// Evaluate the curves on the GPU or the CPU (default: gpu, or the scene's)
     #[arg(long, value_name = "BACKEND", value_parser = ["cpu", "gpu"])]
     pub backend: Option<String>,
 }
@@ -181,7 +199,7 @@ pub struct ViewArgs {
     /// Where --frames saves the last frame (the 3-D view with its labels, without the panel)
     #[arg(long, value_name = "FILE.png")]
     pub screenshot: Option<PathBuf>,
-    /// Turn the camera by DEG degrees every frame (a scripted orbit)
+    /// Turn the camera by DEG degrees every frame, a scripted orbit (animate's --orbit is the total over the animation)
     #[arg(
         long,
         value_name = "DEG",
@@ -255,7 +273,7 @@ pub struct FiguresArgs {
     /// Side of the square 3-D panels in pixels (plots are 10:7)
     #[arg(long, value_name = "N", default_value_t = 1024)]
     pub size: u32,
-    /// Render only these panels (e.g. 2.8c); repeatable
+    /// Render only these panels (e.g. 2.8c) or figures (2.8: all its panels); repeatable
     #[arg(long, value_name = "ID")]
     pub only: Vec<String>,
     /// png (rendered on the GPU) or svg (vector figures drawn on the CPU)
@@ -294,10 +312,15 @@ pub fn scene_for_curve(c: &CurveArgs) -> Result<SceneFile, String> {
     let group = req.space.is_group();
     let split = req.space == Space::Split;
     let end = req.keys.len().saturating_sub(1) as f64;
+    let minkowski = req.space.is_minkowski();
     let mut curve = CurveSpec::new(req);
     // the inner quadrangle points are drawn on the surfaces; beside a model (whose curve is
     // the trace of an axis) they would only widen the frame round far-off points
     curve.show_inner = Some(squad && !group);
+    if squad && !group {
+        // the legend then names the curve and the orange inner points and their curve
+        curve.label = Some(if minkowski { "MSquad" } else { "squad" }.into());
+    }
     // a group curve turns a large airplane at the centre, with its axes reaching the sphere
     // (or hyperboloid) and the traces of their tips; the curve is the trace of the reference
     // axis (z for rotations, the timelike x for split quaternions), drawn in its colour
@@ -596,11 +619,11 @@ pub fn run_plot(a: &PlotArgs) -> Result<(), String> {
         ),
         x_label: "t".into(),
         y_label: match metric {
-            Metric::Euclidean => "V(q_i) = (‖q_i − q_i−1‖ + ‖q_i − q_i+1‖)/2".into(),
+            Metric::Euclidean => "V(q_i) = (‖q_i − q_{i−1}‖ + ‖q_i − q_{i+1}‖)/2".into(),
             Metric::Minkowski if req.space.is_minkowski() => {
-                "V(q_i) = (‖q_i − q_i−1‖ + ‖q_i − q_i+1‖)/2, ‖Δ‖ = √|⟨Δ,Δ⟩|".into()
+                "V(q_i) = (‖q_i − q_{i−1}‖ + ‖q_i − q_{i+1}‖)/2, ‖Δ‖ = √|⟨Δ,Δ⟩|".into()
             }
-            Metric::Minkowski => "V(q_i) = (‖q_i − q_i−1‖ + ‖q_i − q_i+1‖)/2".into(),
+            Metric::Minkowski => "V(q_i) = (‖q_i − q_{i−1}‖ + ‖q_i − q_{i+1}‖)/2".into(),
             Metric::Intrinsic => "V(q_i), intrinsic".into(),
         },
         series: vec![Series {
@@ -635,9 +658,9 @@ pub fn run_figures(a: &FiguresArgs) -> Result<(), String> {
     // The GPU opens (loading the driver and its compiler, ~50 ms on lavapipe) on another
     // thread while the panels are built here.
     for id in &a.only {
-        if !figures::IDS.contains(&id.as_str()) {
+        if !figures::IDS.iter().any(|p| figures::selects(id, p)) {
             return Err(format!(
-                "--only {id}: no such panel; the panels are {}",
+                "--only {id}: no such panel or figure; the panels are {} (a figure's id, like 2.8, names all its panels)",
                 figures::IDS.join(", ")
             ));
         }
@@ -817,7 +840,8 @@ pub fn run_figures(a: &FiguresArgs) -> Result<(), String> {
     }
     bar.finish_and_clear();
     note(format!(
-        "{count} panels in {:.1} s",
+        "{count} panel{} in {:.1} s",
+        if count == 1 { "" } else { "s" },
         start.elapsed().as_secs_f64()
     ));
     for l in notes {

@@ -10,26 +10,42 @@ use std::path::PathBuf;
 
 pub const SAMPLE_EXAMPLES: &str = "Examples:
   # a quarter great circle on S², 4 samples: t,x,y,z
-  slerpscope sample --space sphere --method slerp --key 1,0,0 --key 0,1,0 --samples 4
+  slerpscope sample --space sphere --method slerp \\
+      --key 1,0,0 --key 0,1,0 --samples 4
   # MSlerp on the hyperbolic sphere H₀² (x timelike, −x²+y²+z² = −1)
-  slerpscope sample --space hyperbolic --method slerp --key 1,0,0 --key 1.5430806348152437,1.1752011936438014,0
+  slerpscope sample --space hyperbolic --method slerp --key 1,0,0 \\
+      --key 1.5430806348152437,1.1752011936438014,0
   # squad through three rotations, as JSON, into a file
-  slerpscope sample --space quaternion --method squad --key 1,0,0,0 --key 0.7071067811865476,0.7071067811865476,0,0 \\
+  slerpscope sample --space quaternion --method squad --key 1,0,0,0 \\
+      --key 0.7071067811865476,0.7071067811865476,0,0 \\
       --key 0.5,0.5,0.5,0.5 --format json --output squad.json
   # the chapter-4 projection method on the de Sitter sphere
-  slerpscope sample --space lorentzian --method bezier --key 0,1,0 --key 0.5,0.6,1 --key -0.3,-0.2,1.1 --key 0.2,-1,0.2 --normalize";
+  slerpscope sample --space lorentzian --method bezier --normalize \\
+      --key 0,1,0 --key 0.5,0.6,1 --key -0.3,-0.2,1.1 --key 0.2,-1,0.2
+  # the C² spline at uneven key times, evaluated at two times
+  slerpscope sample --space quaternion --method spline --key 1,0,0,0 \\
+      --key 0,1,0,0 --key 0.5,0.5,0.5,0.5 --times 0,1,3 --at 2.5,0.5";
 
 pub const VELOCITY_EXAMPLES: &str = "Examples:
-  # piecewise slerp through four keys: the velocity jumps at the keys (Fig. 2.6b)
-  slerpscope velocity --space sphere --method slerp --key 1,0,0 --key 0,1,0 --key 0,0.6,0.8 --key -0.6,0,0.8
+  # piecewise slerp through four keys: the velocity jumps at the keys
+  # (Fig. 2.6b)
+  slerpscope velocity --space sphere --method slerp --key 1,0,0 \\
+      --key 0,1,0 --key 0,0.6,0.8 --key -0.6,0,0.8
   # reparametrised: constant velocity (Fig. 2.7b)
-  slerpscope velocity --space sphere --method slerp --reparam --key 1,0,0 --key 0,1,0 --key 0,0.6,0.8 --key -0.6,0,0.8
-  # MSlerp on H₀²: constant steps in the Lorentz norm (the default there, Teorem 3.1.5) ...
-  slerpscope velocity --space hyperbolic --method slerp --key 1,0,0 --key 3.7621956910836314,3.626860407847019,0 --samples 8
-  # ... and the Euclidean coordinate norm of the same samples, for comparison
-  slerpscope velocity --space hyperbolic --method slerp --metric euclidean --key 1,0,0 --key 3.7621956910836314,3.626860407847019,0 --samples 8
+  slerpscope velocity --space sphere --method slerp --reparam \\
+      --key 1,0,0 --key 0,1,0 --key 0,0.6,0.8 --key -0.6,0,0.8
+  # MSlerp on H₀²: constant steps in the Lorentz norm (the default there,
+  # Teorem 3.1.5) ...
+  slerpscope velocity --space hyperbolic --method slerp --key 1,0,0 \\
+      --key 3.7621956910836314,3.626860407847019,0 --samples 8
+  # ... and the Euclidean coordinate norm of the same samples
+  slerpscope velocity --space hyperbolic --method slerp \\
+      --metric euclidean --key 1,0,0 \\
+      --key 3.7621956910836314,3.626860407847019,0 --samples 8
   # rapidity between samples on H₀²
-  slerpscope velocity --space hyperbolic --method squad --metric intrinsic --key 1,0,0 --key 1.5,1.1,0.2 --key 2,0,1.7 --normalize";
+  slerpscope velocity --space hyperbolic --method squad \\
+      --metric intrinsic --normalize \\
+      --key 1,0,0 --key 1.5,1.1,0.2 --key 2,0,1.7";
 
 #[derive(Args, Debug)]
 pub struct SampleArgs {

@@ -364,8 +364,8 @@ fn gif_frames_match_the_png_frames() {
 }
 
 /// Mean absolute change between consecutive frames of a GIF, in 0..255 over the RGB
-/// channels: (smallest, mean) over the steps.
-fn frame_changes(path: &std::path::Path) -> (f64, f64) {
+/// channels: (smallest, largest, mean) over the steps.
+fn frame_changes(path: &std::path::Path) -> (f64, f64, f64) {
     use image::AnimationDecoder;
     let f = std::fs::File::open(path).unwrap();
     let frames = image::codecs::gif::GifDecoder::new(std::io::BufReader::new(f))
@@ -386,13 +386,14 @@ fn frame_changes(path: &std::path::Path) -> (f64, f64) {
         })
         .collect();
     let min = steps.iter().copied().fold(f64::INFINITY, f64::min);
-    (min, steps.iter().sum::<f64>() / steps.len() as f64)
+    let max = steps.iter().copied().fold(0.0, f64::max);
+    (min, max, steps.iter().sum::<f64>() / steps.len() as f64)
 }
 
 /// A quaternion curve without a scene turns a large model at the centre of the sphere: the
 /// frames change visibly from one to the next (the airplane riding the curve changed them by
-/// 0.4–0.9 of 255; at the centre they change by 3.4–8.2, mean 6.1). The smallest steps are
-/// where squad slows down at the middle key.
+/// 0.4–0.9 of 255; at the centre they change by several levels: README quotes what this test
+/// prints). The smallest steps are where squad slows down at the middle key.
 #[test]
 fn a_rotated_model_is_seen_turning() {
     let d = tempfile::tempdir().unwrap();
@@ -419,7 +420,8 @@ fn a_rotated_model_is_seen_turning() {
         d.path(),
     );
     assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
-    let (min, mean) = frame_changes(&d.path().join("turn.gif"));
+    let (min, max, mean) = frame_changes(&d.path().join("turn.gif"));
+    eprintln!("frame to frame: {min:.2}–{max:.2} of 255 (mean {mean:.2})");
     assert!(
         mean > 5.0 && min > 2.5,
         "the model turns visibly: mean change {mean:.2}, smallest {min:.2} (of 255)"
@@ -445,7 +447,7 @@ fn the_boost_squeezes_its_model_visibly() {
         d.path(),
     );
     assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
-    let (min, _) = frame_changes(&d.path().join("boost.gif"));
+    let (min, _, _) = frame_changes(&d.path().join("boost.gif"));
     assert!(
         min > 5.0,
         "the squeeze changes the picture by {min:.2} of 255"

@@ -979,3 +979,14 @@ fn bad_times_and_at_are_refused_cleanly() {
     assert!(o.stdout.is_empty());
     assert_eq!(stderr(&o).lines().count(), 1, "{}", stderr(&o));
 }
+
+/// A missing flag is one line that reads as a sentence: the flags listed after the colon.
+#[test]
+fn missing_flags_are_listed_in_one_line() {
+    let o = run(&["sample"]);
+    assert_eq!(o.status.code(), Some(2));
+    assert_eq!(
+        stderr(&o),
+        "error: the following required arguments were not provided: --space <SPACE>, --method <METHOD> (see --help)\n"
+    );
+}

@@ -428,3 +428,40 @@ fn a_3d_panel_with_its_plot_in_one_picture() {
     assert!(String::from_utf8_lossy(&o.stderr)
         .contains("light[0].direction: must be a non-zero direction"));
 }
+
+/// `--only` takes a whole figure (2.8: its four panels) as well as a panel, and the summary
+/// counts in the singular for one.
+#[test]
+fn figures_only_takes_a_figure_or_a_panel() {
+    let d = tempfile::tempdir().unwrap();
+    let o = run(
+        &["figures", "--only", "2.8", "--out", "a", "--size", "96"],
+        d.path(),
+    );
+    assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
+    let mut names: Vec<String> = std::fs::read_dir(d.path().join("a"))
+        .unwrap()
+        .map(|e| e.unwrap().file_name().into_string().unwrap())
+        .collect();
+    names.sort();
+    assert_eq!(
+        names,
+        [
+            "fig-2.8a-keys-piecewise.png",
+            "fig-2.8b-keys-and-inner-quadrangle.png",
+            "fig-2.8c-smoothed-with-inner-points.png",
+            "fig-2.8d-squad.png"
+        ]
+    );
+    assert!(String::from_utf8_lossy(&o.stderr).contains("4 panels in "));
+    let o = run(
+        &["figures", "--only", "2.2", "--out", "b", "--size", "96"],
+        d.path(),
+    );
+    assert!(o.status.success());
+    let err = String::from_utf8_lossy(&o.stderr);
+    assert!(err.contains("1 panel in "), "{err}");
+    // 2.8 names 2.8a…d, not 2.8x or 2.80
+    let o = run(&["figures", "--only", "2.", "--out", "c"], d.path());
+    assert_eq!(o.status.code(), Some(2));
+}

@@ -8,8 +8,8 @@ use slerpscope::render::orbit::OrbitCamera;
 use slerpscope::render::scene;
 use std::process::{Child, Command};
 
-struct Display {
-    name: String,
+pub(crate) struct Display {
+    pub(crate) name: String,
     child: Option<Child>,
 }
 
@@ -23,7 +23,7 @@ impl Drop for Display {
 }
 
 /// The display to use: $DISPLAY if set, else a private Xvfb.
-fn display() -> Display {
+pub(crate) fn display() -> Display {
     if let Ok(d) = std::env::var("DISPLAY") {
         if !d.is_empty() {
             return Display {

@@ -63,6 +63,11 @@ mod squad;
 mod times;
 mod velocity;
 
+/// The `glam` (0.34) whose `DQuat` and `DVec3` this crate takes and returns: use
+/// `slerpscope_core::glam::DQuat` to need no `glam` dependency of your own, or depend on the
+/// same version of `glam`.
+pub use glam;
+
 pub use any_curve::{build_curve, build_curve_timed, AnyCurve, Method};
 pub use arc::{Arc, ArcError, Power, Regime, ANTIPODAL_TOLERANCE};
 pub use bezier::{Bezier, Chart, Spline};

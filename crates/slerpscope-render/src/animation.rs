@@ -4,7 +4,7 @@
 
 use crate::camera::Camera;
 use crate::orbit::OrbitCamera;
-use crate::picture::{annotate_with, resolve_jobs, PaintError, Painter};
+use crate::picture::{annotate_frame, resolve_jobs, PaintError, Painter};
 use crate::renderer::{GpuScene, Offscreen, RenderError};
 use crate::scene::{Built, ModelSpec, SceneFile};
 use glam::Mat4;
@@ -185,7 +185,7 @@ impl<'a> FrameRenderer<'a> {
             let (w, h) = self.built.size;
             crate::fxaa::fxaa(&mut px, w, h);
         }
-        annotate_with(&mut px, self.built, &st.camera);
+        annotate_frame(&mut px, self.built, &st.camera, st.model);
         Ok(px)
     }
 }

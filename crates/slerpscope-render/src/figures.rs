@@ -825,7 +825,8 @@ pub fn all() -> Result<Vec<Panel>, FigureError> {
     panels(&|_| true)
 }
 
-/// The panels `ids` (of [`IDS`]), in the figures' order: only their figures are built (a
+/// The panels `ids` (of [`IDS`], or a figure's id for all its panels: see [`selects`]), in
+/// the figures' order: only their figures are built (a
 /// figure's panels share a camera, so a panel is built with its figure's others, which are
 /// then left out). Ids that are no panel are ignored.
 ///
@@ -833,8 +834,18 @@ pub fn all() -> Result<Vec<Panel>, FigureError> {
 /// As [`all`].
 pub fn only(ids: &[&str]) -> Result<Vec<Panel>, FigureError> {
     let mut v = panels(&|figure| ids.iter().any(|id| id.starts_with(figure)))?;
-    v.retain(|p| ids.contains(&p.id));
+    v.retain(|p| ids.iter().any(|id| selects(id, p.id)));
     Ok(v)
+}
+
+/// Whether `id` names the panel `panel`: its own id (`2.8c`, `2.2`), or its figure's (`2.8`
+/// names 2.8a … 2.8d).
+#[must_use]
+pub fn selects(id: &str, panel: &str) -> bool {
+    panel == id
+        || panel
+            .strip_prefix(id)
+            .is_some_and(|rest| rest.len() == 1 && rest.chars().all(|c| c.is_ascii_lowercase()))
 }
 
 /// The panels of the figures (`"2.1"`, …) that `wanted` accepts.

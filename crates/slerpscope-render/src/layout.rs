@@ -162,13 +162,99 @@ pub struct Scenery<'a> {
     pub title: Option<&'a str>,
     pub markers: &'a [(DVec3, f64)],
     pub samples: Vec<DVec3>,
+    /// The triangles of the models drawn, which a label should not cover either.
+    pub solids: Vec<[DVec3; 3]>,
+}
+
+/// Which cells of a grid over the picture the models' triangles cover, with a summed-area
+/// table for the covered area of a rectangle.
+struct Occupancy {
+    cell: f32,
+    cols: usize,
+    rows: usize,
+    /// `sum[(r, c)]`: covered cells above and left of cell (r, c), `(rows+1)·(cols+1)`.
+    sum: Vec<u32>,
+}
+
+impl Occupancy {
+    fn new(
+        tris: impl Iterator<Item = [(f32, f32); 3]>,
+        (w, h): (u32, u32),
+        cell: f32,
+    ) -> Occupancy {
+        let cols = ((w as f32 / cell).ceil() as usize).max(1);
+        let rows = ((h as f32 / cell).ceil() as usize).max(1);
+        let mut hit = vec![false; cols * rows];
+        for [a, b, c] in tris {
+            let edge = |p: (f32, f32), q: (f32, f32), x: f32, y: f32| {
+                (q.0 - p.0) * (y - p.1) - (q.1 - p.1) * (x - p.0)
+            };
+            let area = edge(a, b, c.0, c.1);
+            if area.abs() < 1e-6 {
+                continue;
+            }
+            let lo = |v: f32| ((v / cell).floor().max(0.0)) as usize;
+            let (x0, x1) = (
+                lo(a.0.min(b.0).min(c.0)),
+                lo(a.0.max(b.0).max(c.0)).min(cols - 1),
+            );
+            let (y0, y1) = (
+                lo(a.1.min(b.1).min(c.1)),
+                lo(a.1.max(b.1).max(c.1)).min(rows - 1),
+            );
+            for r in y0..=y1 {
+                for col in x0..=x1 {
+                    let (x, y) = ((col as f32 + 0.5) * cell, (r as f32 + 0.5) * cell);
+                    let (e0, e1, e2) = (edge(a, b, x, y), edge(b, c, x, y), edge(c, a, x, y));
+                    let inside = if area > 0.0 {
+                        e0 >= 0.0 && e1 >= 0.0 && e2 >= 0.0
+                    } else {
+                        e0 <= 0.0 && e1 <= 0.0 && e2 <= 0.0
+                    };
+                    if inside {
+                        hit[r * cols + col] = true;
+                    }
+                }
+            }
+        }
+        let mut sum = vec![0u32; (rows + 1) * (cols + 1)];
+        for r in 0..rows {
+            for c in 0..cols {
+                sum[(r + 1) * (cols + 1) + c + 1] = u32::from(hit[r * cols + c])
+                    + sum[r * (cols + 1) + c + 1]
+                    + sum[(r + 1) * (cols + 1) + c]
+                    - sum[r * (cols + 1) + c];
+            }
+        }
+        Occupancy {
+            cell,
+            cols,
+            rows,
+            sum,
+        }
+    }
+
+    /// The covered area (pixels²) of the cells whose centres lie in `r`.
+    fn area(&self, r: &Rect) -> f32 {
+        let idx = |v: f32, n: usize| ((v / self.cell - 0.5).ceil().max(0.0) as usize).min(n);
+        let (c0, c1) = (idx(r.x0, self.cols), idx(r.x1, self.cols));
+        let (r0, r1) = (idx(r.y0, self.rows), idx(r.y1, self.rows));
+        if c1 <= c0 || r1 <= r0 {
+            return 0.0;
+        }
+        let w = self.cols + 1;
+        let n = self.sum[r1 * w + c1] + self.sum[r0 * w + c0]
+            - self.sum[r0 * w + c1]
+            - self.sum[r1 * w + c0];
+        n as f32 * self.cell * self.cell
+    }
 }
 
 /// Places `labels` (anchor, text, colour) of a picture seen by `camera`: each at the first of
-/// eight positions around its point (up-right first, as a reader expects) at three distances
+/// eight positions around its point (up-right first, as a reader expects) at five distances
 /// that costs least, the cost being the area it shares with labels placed before it, the
 /// markers (keys, inner points, sample dots), the legend, the caption and the outside of the
-/// picture, and, lightly, the curves' samples it covers. Labels behind the camera are left
+/// picture, and, less, the curves' samples and the models' vertices it covers. Labels behind the camera are left
 /// out.
 pub fn place_labels(
     labels: &[(DVec3, &str, Color)],
@@ -224,6 +310,16 @@ pub fn place_labels(
         .iter()
         .filter_map(|p| disc(*p, 0.0).map(|(x, y, _)| (x, y)))
         .collect();
+    let solids = Occupancy::new(
+        scenery.solids.iter().filter_map(|t| {
+            let a = disc(t[0], 0.0)?;
+            let b = disc(t[1], 0.0)?;
+            let c = disc(t[2], 0.0)?;
+            Some([(a.0, a.1), (b.0, b.1), (c.0, c.1)])
+        }),
+        (w, h),
+        (0.25 * size).max(1.0),
+    );
     let frame = Rect {
         x0: 0.0,
         y0: 0.0,
@@ -248,7 +344,7 @@ pub fn place_labels(
         let th = 1.02 * size;
         let gap = own + 0.25 * size;
         let mut best: Option<(f32, Rect)> = None;
-        for ring in 0..3 {
+        for ring in 0..5 {
             let d = gap + ring as f32 * 0.9 * size;
             for (k, deg) in [45.0f32, 0.0, -45.0, 135.0, 180.0, -135.0, 90.0, -90.0]
                 .into_iter()
@@ -282,8 +378,8 @@ pub fn place_labels(
                 let soft: f32 = markers.iter().map(|m| m.overlap(&r)).sum();
                 let covered = samples.iter().filter(|(x, y)| r.contains(*x, *y)).count();
                 let cost = 20.0 * hard
-                    + 6.0 * soft
-                    + covered as f32 * 0.02 * size * size
+                    + 6.0 * (soft + solids.area(&r))
+                    + covered as f32 * 0.12 * size * size
                     + (ring * 8 + k) as f32 * 0.01 * size * size;
                 if best.is_none_or(|(b, _)| cost < b) {
                     best = Some((cost, r));

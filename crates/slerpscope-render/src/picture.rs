@@ -166,6 +166,18 @@ pub fn annotate(px: &mut [u8], scene: &Built) {
 /// positions come from [`crate::layout`]: labels placed where they overprint nothing, the
 /// legend at the top left, the caption at the bottom.
 pub fn annotate_with(px: &mut [u8], scene: &Built, camera: &super::camera::Camera) {
+    annotate_frame(px, scene, camera, None)
+}
+
+/// [`annotate_with`] for a frame whose (first) model is drawn with the matrix `model`
+/// instead of the scene's: the labels give way to the model where the frame draws it, so
+/// that a frame is annotated as the still picture of that moment.
+pub fn annotate_frame(
+    px: &mut [u8],
+    scene: &Built,
+    camera: &super::camera::Camera,
+    model: Option<glam::Mat4>,
+) {
     let (w, h) = scene.size;
     let size = layout::font_px(w, h);
     let halo = Some(scene.background);
@@ -175,7 +187,7 @@ pub fn annotate_with(px: &mut [u8], scene: &Built, camera: &super::camera::Camer
         width: w,
         height: h,
     };
-    for l in placed_labels(scene, camera) {
+    for l in placed_labels_with(scene, camera, model) {
         canvas.text(l.x, l.y, size, &l.text, l.color, halo);
     }
     if let Some(lb) = layout::legend_box(&scene.legend, size) {
@@ -216,6 +228,15 @@ pub fn annotate_with(px: &mut [u8], scene: &Built, camera: &super::camera::Camer
 /// The labels of `scene` seen by `camera`, placed by [`layout::place_labels`] among its
 /// markers, curves, legend and caption.
 pub fn placed_labels(scene: &Built, camera: &super::camera::Camera) -> Vec<layout::PlacedLabel> {
+    placed_labels_with(scene, camera, None)
+}
+
+/// [`placed_labels`] with the first model drawn with the matrix `model`, if given.
+fn placed_labels_with(
+    scene: &Built,
+    camera: &super::camera::Camera,
+    model: Option<glam::Mat4>,
+) -> Vec<layout::PlacedLabel> {
     let labels: Vec<_> = scene
         .labels
         .iter()
@@ -229,12 +250,30 @@ pub fn placed_labels(scene: &Built, camera: &super::camera::Camera) -> Vec<layou
             c.positions.iter().step_by(step).copied()
         })
         .collect();
+    // the models' triangles, in world space
+    let solids = scene
+        .list
+        .models
+        .iter()
+        .enumerate()
+        .map(|(i, (mesh, m))| (mesh, if i == 0 { model.unwrap_or(*m) } else { *m }))
+        .flat_map(|(mesh, m)| {
+            let at = move |i: u32| {
+                m.transform_point3(glam::Vec3::from(mesh.vertices[i as usize].pos))
+                    .as_dvec3()
+            };
+            mesh.indices
+                .chunks_exact(3)
+                .map(move |t| [at(t[0]), at(t[1]), at(t[2])])
+        })
+        .collect();
     let scenery = layout::Scenery {
         size: scene.size,
         legend: &scene.legend,
         title: scene.title.as_deref(),
         markers: &scene.markers,
         samples,
+        solids,
     };
     layout::place_labels(&labels, &scenery, camera)
 }

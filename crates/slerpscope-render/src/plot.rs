@@ -78,6 +78,7 @@ where
     let y1 = if y1 > 0.0 { y1 * 1.15 } else { 1.0 };
     let s = plot.size.1.min(plot.size.0) as f64;
     let font = (s / 28.0).clamp(11.0, 28.0) as u32;
+    let (legend_at, y1) = legend_place(plot, (x0, x1), y1, font as f64);
     let mut chart = ChartBuilder::on(&root)
         .caption(typeset(&plot.title), ("sans-serif", font + 2))
         .margin((s / 40.0) as u32)
@@ -85,16 +86,31 @@ where
         .y_label_area_size((font as f64 * 4.2) as u32)
         .build_cartesian_2d(x0..x1, 0.0..y1)
         .map_err(err)?;
-    chart
-        .configure_mesh()
-        .x_desc(typeset(&plot.x_label))
+    // an axis of sample indices (every x an integer) prints its ticks as integers
+    let index_axis = plot
+        .series
+        .iter()
+        .flat_map(|s| &s.points)
+        .all(|p| p.0.fract() == 0.0)
+        && x1 - x0 >= 10.0;
+    let x_ticks = |x: &f64| {
+        if x.fract() == 0.0 {
+            format!("{}", *x as i64)
+        } else {
+            format!("{x:.1}")
+        }
+    };
+    let mut mesh = chart.configure_mesh();
+    mesh.x_desc(typeset(&plot.x_label))
         .y_desc(typeset(&plot.y_label))
         .label_style(("sans-serif", font))
         .axis_desc_style(("sans-serif", font))
         .light_line_style(RGBColor(235, 235, 235))
-        .bold_line_style(RGBColor(215, 215, 215))
-        .draw()
-        .map_err(err)?;
+        .bold_line_style(RGBColor(215, 215, 215));
+    if index_axis {
+        mesh.x_label_formatter(&x_ticks);
+    }
+    mesh.draw().map_err(err)?;
     for &k in &plot.keys {
         chart
             .draw_series(LineSeries::new(
@@ -141,12 +157,67 @@ where
             .label_font(("sans-serif", font))
             .background_style(WHITE.mix(0.85))
             .border_style(RGBColor(180, 180, 180))
-            .position(SeriesLabelPosition::LowerRight)
+            .position(legend_at)
             .draw()
             .map_err(err)?;
     }
     root.present().map_err(err)?;
     Ok(())
+}
+
+/// Where the legend goes: the first corner of the plot area (lower right, upper right, upper
+/// left, lower left) whose legend box covers no point of any series; where every corner
+/// would, the upper right with the y range raised so that the data stay below the box.
+/// Returns the position and the top of the y range.
+fn legend_place(
+    plot: &Plot,
+    (x0, x1): (f64, f64),
+    y1: f64,
+    font: f64,
+) -> (SeriesLabelPosition, f64) {
+    let (w, h) = (plot.size.0 as f64, plot.size.1 as f64);
+    let s = w.min(h);
+    // the plot area, less the label areas, the caption and the margins (as laid out in draw)
+    let area_w = (w - font * 4.2 - 2.0 * s / 40.0).max(1.0);
+    let area_h = (h - font * 2.6 - (font + 2.0) * 1.6 - 2.0 * s / 40.0).max(1.0);
+    let labelled: Vec<&Series> = plot.series.iter().collect();
+    let chars = labelled
+        .iter()
+        .map(|s| typeset(&s.label).chars().count())
+        .max()
+        .unwrap_or(0) as f64;
+    // the box with its offset from the corner, as a share of the area
+    let bw = ((chars * 0.62 * font + 45.0) / area_w).min(1.0);
+    let bh = ((labelled.len() as f64 * font * 1.45 + font * 0.8 + 10.0) / area_h).min(1.0);
+    let covered = |left: bool, top: bool, top_y: f64| {
+        plot.series.iter().flat_map(|s| &s.points).any(|&(x, y)| {
+            let u = (x - x0) / (x1 - x0);
+            let v = y / top_y;
+            let in_x = if left { u <= bw } else { u >= 1.0 - bw };
+            let in_y = if top { v >= 1.0 - bh } else { v <= bh };
+            in_x && in_y
+        })
+    };
+    let corners = [
+        (false, false, SeriesLabelPosition::LowerRight),
+        (false, true, SeriesLabelPosition::UpperRight),
+        (true, true, SeriesLabelPosition::UpperLeft),
+        (true, false, SeriesLabelPosition::LowerLeft),
+    ];
+    for (left, top, at) in corners {
+        if !covered(left, top, y1) {
+            return (at, y1);
+        }
+    }
+    let top = plot
+        .series
+        .iter()
+        .flat_map(|s| s.points.iter().map(|p| p.1))
+        .fold(0.0f64, f64::max);
+    (
+        SeriesLabelPosition::UpperRight,
+        (top / (1.0 - bh - 0.04).max(0.2)).max(y1),
+    )
 }
 
 /// A plot that cannot be drawn.
@@ -214,6 +285,45 @@ impl Plot {
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    fn plot_of(points: Vec<(f64, f64)>) -> Plot {
+        Plot {
+            title: "t".into(),
+            x_label: "t".into(),
+            y_label: "v".into(),
+            series: vec![Series {
+                label: "a series with a long label".into(),
+                color: Color::rgb(1.0, 0.0, 0.0),
+                points,
+                marks: None,
+            }],
+            keys: Vec::new(),
+            size: (800, 400),
+        }
+    }
+
+    #[test]
+    fn the_legend_goes_where_it_covers_no_data() {
+        // low at the right end (as the key-times plot): the lower right is taken
+        let falling: Vec<(f64, f64)> = (0..=100)
+            .map(|i| (i as f64 / 25.0, 2.0 - i as f64 / 60.0))
+            .collect();
+        let (at, top) = legend_place(&plot_of(falling), (0.0, 4.0), 2.3, 16.0);
+        assert!(matches!(at, SeriesLabelPosition::UpperRight), "{at:?}");
+        assert_eq!(top, 2.3);
+        // flat and high: the lower right is free, as before
+        let flat: Vec<(f64, f64)> = (0..=100).map(|i| (i as f64, 1.0)).collect();
+        let (at, _) = legend_place(&plot_of(flat), (0.0, 100.0), 1.15, 16.0);
+        assert!(matches!(at, SeriesLabelPosition::LowerRight), "{at:?}");
+        // data everywhere: the y range is raised above the data for the box
+        let mut zigzag: Vec<(f64, f64)> = (0..=400)
+            .map(|i| (i as f64 / 100.0, (i % 2) as f64))
+            .collect();
+        zigzag.push((0.0, 0.0));
+        let (at, top) = legend_place(&plot_of(zigzag), (0.0, 4.0), 1.15, 16.0);
+        assert!(matches!(at, SeriesLabelPosition::UpperRight), "{at:?}");
+        assert!(top > 1.15, "{top}");
+    }
 
     #[test]
     fn a_plot_too_large_is_refused_with_its_size() {
