@@ -743,7 +743,10 @@ fn random_far_keys_the_gpu_keeps_its_bound_or_refuses() {
                                 .map(|(g, c)| rel_err(g, c))
                                 .fold(0.0, f64::max);
                             worst = worst.max(e / estimate);
-                            assert!(e <= BOUND, "{at}: GPU error {e:e} > {BOUND:e}");
+                            assert!(
+                                e <= BOUND,
+                                "{at}: GPU error {e:e} > {BOUND:e} (its estimate {estimate:e})"
+                            );
                             assert!(
                                 e <= estimate,
                                 "{at}: GPU error {e:e} above its estimate {estimate:e}"

@@ -783,3 +783,42 @@ fn extreme_key_times_are_refused_by_name_or_sampled_right() {
         }
     }
 }
+
+/// MSlerp between split keys at distance 9 and 4 whose geodesic dips to within 1 of the
+/// origin: the f32 rounding of the blocks' tangents, far larger than the points there, made
+/// the GPU 4.6e-6 off with exit 0 (found by a fresh seed of
+/// `gpu::random_far_keys_the_gpu_keeps_its_bound_or_refuses`). The estimate now sees the
+/// tangents; the GPU refuses, the CPU answers.
+#[test]
+fn a_split_geodesic_that_dips_towards_the_origin_is_refused_by_the_gpu() {
+    let d = tempdir();
+    let args = [
+        "sample",
+        "--space",
+        "split",
+        "--method",
+        "slerp",
+        "--normalize",
+        "--key",
+        "3844.9381158750807,-1186.9065205675595,755.0194388470409,3952.4980519208234",
+        "--key",
+        "32.1238092429002,-7.288707997854641,8.405355721949512,31.83417000236886",
+        "--samples",
+        "167",
+    ];
+    let mut c = bin();
+    c.args(args).args(["--backend", "gpu"]);
+    refuse(
+        "dipping split geodesic",
+        d.path(),
+        c,
+        &["sums cancel", "evaluate it on the CPU"],
+    );
+    let o = run_in(d.path(), {
+        let mut c = bin();
+        c.args(args);
+        c
+    });
+    assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
+    assert_eq!(String::from_utf8_lossy(&o.stdout).lines().count(), 169);
+}

@@ -245,9 +245,21 @@ fn cancellation(curve: &AnyCurve) -> f64 {
                 let t = axpy(-x.sin(), &a.q0(), x.cos(), &e1);
                 big(&a.eval(h)) + MAX_DELTA.sin() * big(&t)
             }
-            // the shader starts each block from the point and tangent of the chord basis,
-            // which do not cancel (its constant b covers them: measured to distance 12)
-            Regime::Hyperbolic => big(&a.eval(h)),
+            // the point and the tangent of the chord basis ([`frame`]), reached by
+            // sinh δ ≤ sinh 1/2 of it: where the arc dips far below both keys (split keys
+            // at distance 9 and 4 whose geodesic passes within 1 of the origin) the tangent
+            // is much larger than the point, and its f32 rounding shows in the point
+            Regime::Hyperbolic => {
+                let x = h * a.angle();
+                let s1 = a.sin_angle();
+                let t = axpy(
+                    -(a.angle() - x).cosh() / s1,
+                    &a.q0(),
+                    x.cosh() / s1,
+                    &a.q1(),
+                );
+                big(&a.eval(h)) + MAX_DELTA.sinh() * big(&t)
+            }
             Regime::Parabolic => big(&a.q0()) + h * big(&a.u()),
         }
     };
@@ -265,9 +277,15 @@ fn cancellation(curve: &AnyCurve) -> f64 {
                     let Ok(p) = curve.eval_segment(i, h) else {
                         return f64::INFINITY;
                     };
-                    // the outer slerp's ends against its point (its arcs are squad's b)
+                    // the outer slerp's ends against its point
                     let (qk, qs) = (k.eval(h), s.eval(h));
                     worst = worst.max((big(&qk) + big(&qs)) / big(&p).max(1.0));
+                    // and each inner arc's own sums against its point, as for slerp (a
+                    // squad of two split keys at distance 9 and 4 is that MSlerp: found by
+                    // `random_far_keys_the_gpu_keeps_its_bound_or_refuses`, 4.6e-6 off)
+                    for a in [k, s] {
+                        worst = worst.max(terms(a, h) / big(&a.eval(h)).max(1.0));
+                    }
                 }
             }
             _ => return 1.0,
