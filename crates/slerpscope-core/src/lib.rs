@@ -40,8 +40,6 @@ mod curve;
 // `reference`, `slerp_into`, …) only make sense next to each other.
 #[cfg(feature = "simd")]
 pub mod dense;
-#[cfg(feature = "simd")]
-mod dense_squad;
 mod error;
 mod lerp;
 mod minkowski;
@@ -60,6 +58,7 @@ mod space;
 mod spline;
 mod split;
 mod squad;
+mod squad_curve;
 mod times;
 mod velocity;
 
@@ -92,3 +91,8 @@ pub use split::{Polar, SplitQuaternion};
 pub use squad::{inner_quadrangle_points, inner_quadrangle_points_timed, Squad};
 pub use times::{KeyTimes, TimesError};
 pub use velocity::{angular_velocity, Metric};
+
+/// The crate README's example, compiled and run as a doctest so that it cannot go stale.
+#[cfg(doctest)]
+#[doc = include_str!("../README.md")]
+pub struct ReadmeDoctests;

@@ -57,23 +57,22 @@
 
 use crate::algebra;
 use crate::arc::Arc;
-use crate::curve::{curve_keys, Curve};
+use crate::curve::curve_keys;
 use crate::error::{Error, Result};
-use crate::slerp::{arcs_between, eval_arc, sample_arc, Variant};
+use crate::slerp::{arcs_between, eval_arc, Variant};
 use crate::space::{Coords, Point, Space};
 use crate::times::KeyTimes;
-use std::ops::Range;
 
 /// Squad / MSquad through K ≥ 2 keys.
 #[derive(Clone, Debug)]
 pub struct Squad {
-    space: Space,
-    keys: Vec<Coords>,
+    pub(crate) space: Space,
+    pub(crate) keys: Vec<Coords>,
     inner: Vec<Coords>,
-    key_arcs: Vec<Arc>,
-    inner_arcs: Vec<Arc>,
-    variant: Variant,
-    times: Option<KeyTimes>,
+    pub(crate) key_arcs: Vec<Arc>,
+    pub(crate) inner_arcs: Vec<Arc>,
+    pub(crate) variant: Variant,
+    pub(crate) times: Option<KeyTimes>,
 }
 
 /// The inner quadrangle points `s_i` of sign-fixed keys (`s₀ = q₀`, `s_{K−1} = q_{K−1}`).
@@ -209,65 +208,14 @@ impl Squad {
         eval_arc(&self.inner_arcs[segment], self.variant, h)
     }
 
-    fn outer(&self, segment: usize, h: f64, a: &Coords, b: &Coords) -> Result<Coords> {
+    /// The outer slerp of segment `segment` at `h` between the points `a`, `b` of its inner
+    /// slerps.
+    pub(crate) fn outer(&self, segment: usize, h: f64, a: &Coords, b: &Coords) -> Result<Coords> {
         let arc = Arc::unflipped(self.space, *a, *b).map_err(|e| Error::SquadOuter {
             segment,
             h,
             reason: e.to_string(),
         })?;
         Ok(eval_arc(&arc, self.variant, 2.0 * h * (1.0 - h)))
-    }
-}
-
-impl Curve for Squad {
-    fn space(&self) -> Space {
-        self.space
-    }
-    fn keys(&self) -> &[Coords] {
-        &self.keys
-    }
-    fn key_times(&self) -> Option<&KeyTimes> {
-        self.times.as_ref()
-    }
-    fn eval_segment(&self, segment: usize, h: f64) -> Result<Coords> {
-        let a = eval_arc(&self.key_arcs[segment], self.variant, h);
-        let b = eval_arc(&self.inner_arcs[segment], self.variant, h);
-        self.outer(segment, h, &a, &b)
-    }
-    fn sample_range(
-        &self,
-        segment: usize,
-        n: usize,
-        range: Range<usize>,
-        out: &mut Vec<Coords>,
-    ) -> Result<()> {
-        // long runs of the recurrence variants: the dense kernel (`dense::DenseSquad`)
-        #[cfg(feature = "simd")]
-        if matches!(self.variant, Variant::DeMoivre | Variant::FastDeMoivre) {
-            if let Some(r) = crate::dense_squad::sample_range(self, segment, n, &range, out) {
-                return r;
-            }
-        }
-        let mut a = Vec::with_capacity(range.len());
-        let mut b = Vec::with_capacity(range.len());
-        sample_arc(
-            &self.key_arcs[segment],
-            self.variant,
-            n,
-            range.clone(),
-            &mut a,
-        );
-        sample_arc(
-            &self.inner_arcs[segment],
-            self.variant,
-            n,
-            range.clone(),
-            &mut b,
-        );
-        out.reserve(range.len());
-        for ((k, pa), pb) in range.zip(&a).zip(&b) {
-            out.push(self.outer(segment, k as f64 / n as f64, pa, pb)?);
-        }
-        Ok(())
     }
 }

@@ -41,3 +41,8 @@ pub use limits::{InputError, LimitError};
 pub use picture::{PaintError, Painter};
 pub use renderer::{GpuScene, Offscreen, RenderError, Renderer};
 pub use scene::{Built, SceneError, SceneFile};
+
+/// The crate README's example, compiled and run as a doctest so that it cannot go stale.
+#[cfg(doctest)]
+#[doc = include_str!("../README.md")]
+pub struct ReadmeDoctests;

@@ -5,7 +5,7 @@ use super::color::Color;
 use ab_glyph::{point, Font, FontRef, PxScale, ScaleFont};
 
 /// The embedded font.
-pub static FONT_BYTES: &[u8] = include_bytes!("../../../assets/fonts/DejaVuSans.ttf");
+pub static FONT_BYTES: &[u8] = include_bytes!("../assets/fonts/DejaVuSans.ttf");
 
 /// The font, parsed.
 pub fn font() -> FontRef<'static> {

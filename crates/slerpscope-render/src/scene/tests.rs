@@ -292,7 +292,7 @@ fn curves_take_key_times() {
 
 #[test]
 fn the_key_times_example_plots_both_curves_in_key_time() {
-    let f = parse(include_str!("../../../../examples/times-squad-spline.toml")).unwrap();
+    let f = parse(include_str!("../../data/times-squad-spline.toml")).unwrap();
     let mut f2 = f.clone();
     f2.backend = Some(Backend::Cpu);
     let b = build(&f2).unwrap();

@@ -30,7 +30,7 @@ use slerpscope_core::poly;
 use slerpscope_core::{Coords, Quaternion, Space, SplitQuaternion};
 
 /// The WGSL source.
-pub const SOURCE: &str = include_str!("../../../../shaders/eval.wgsl");
+pub const SOURCE: &str = include_str!("../../shaders/eval.wgsl");
 
 /// Samples per block (the workgroup size).
 pub const BLOCK: u32 = 64;

@@ -6,7 +6,7 @@ use bytemuck::{Pod, Zeroable};
 use glam::{Mat4, Vec3};
 
 /// The WGSL source.
-pub const SOURCE: &str = include_str!("../../../../shaders/scene.wgsl");
+pub const SOURCE: &str = include_str!("../../shaders/scene.wgsl");
 
 /// `struct Light`.
 #[repr(C)]
