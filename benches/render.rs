@@ -18,7 +18,8 @@
 //! `cargo bench --bench render`
 
 use criterion::{criterion_group, criterion_main, Criterion};
-use slerpscope::render::{figures, picture, Painter};
+use slerpscope::figures;
+use slerpscope::render::{picture, Painter};
 use std::process::Command;
 use std::time::Duration;
 

@@ -11,7 +11,8 @@
 //! `slerpscope::Point` names the same item as
 //! `slerpscope_core::Point`. The renderer is the crate `slerpscope-render`
 //! (`crates/slerpscope-render`, feature `render`), re-exported as [`render`]. This crate is the
-//! application on top: the viewer (feature `window`), the files a run writes ([`outfile`],
+//! application on top: the thesis's figures ([`figures`], the data `slerpscope figures`
+//! renders), the viewer (feature `window`), the files a run writes ([`outfile`],
 //! `export`), what it reads from the environment (`env`), the words of its error messages
 //! ([`words`], shared by the command line and the Python package) and the command line.
 //!
@@ -32,6 +33,8 @@ pub mod words;
 pub mod env;
 #[cfg(feature = "render")]
 pub mod export;
+#[cfg(feature = "render")]
+pub mod figures;
 
 #[cfg(feature = "render")]
 pub use slerpscope_render as render;

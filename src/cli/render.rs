@@ -3,7 +3,7 @@
 use super::output::{write_atomically, Destination};
 use super::CurveArgs;
 use clap::Args;
-use slerpscope::render::figures;
+use slerpscope::figures;
 use slerpscope::render::plot::{Plot, Series};
 use slerpscope::render::scene::{
     self, Backend, CurveSpec, ModelKind, ModelSpec, SceneError, SceneFile, SurfaceKind, SurfaceSpec,

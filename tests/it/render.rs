@@ -298,7 +298,7 @@ fn vulkan_and_gl_give_the_same_picture() {
 /// least 60% of the width and of the height between the legend and the caption.
 #[test]
 fn every_figure_panel_fills_its_frame() {
-    use slerpscope::render::figures::{self, PanelKind};
+    use slerpscope::figures::{self, PanelKind};
     let p = default_painter();
     let mut thin = Vec::new();
     for panel in figures::all().unwrap() {
@@ -325,7 +325,7 @@ fn every_figure_panel_fills_its_frame() {
 #[test]
 #[ignore]
 fn fill_table() {
-    use slerpscope::render::figures::{self, PanelKind};
+    use slerpscope::figures::{self, PanelKind};
     let dir = std::env::var("FILL_DIR").unwrap_or_else(|_| "screenshots".into());
     println!("| panel | width | height |\n|---|---|---|");
     for panel in figures::all().unwrap() {

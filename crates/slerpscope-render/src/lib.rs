@@ -2,7 +2,7 @@
 //!
 //! The GPU renderer of slerpscope: meshes of the three spheres and the light cone, curves as
 //! lit tubes evaluated on the CPU or in a WGSL compute shader, models turned by q(t), TOML
-//! scenes, plots and the thesis's figures — a scene in, an RGBA image out, headlessly (Vulkan,
+//! scenes, plots and vector figures — a scene in, an RGBA image out, headlessly (Vulkan,
 //! or Mesa's lavapipe and GL on machines without a GPU).
 //!
 //! It sits on the math core (`slerpscope-core`) and knows nothing of command-line flags,
@@ -14,7 +14,6 @@ pub mod camera;
 pub mod color;
 pub mod draw;
 pub mod eval;
-pub mod figures;
 pub mod fxaa;
 pub mod gpu;
 pub mod layout;

@@ -16,7 +16,7 @@ const BLOCK: usize = 256;
 
 /// An output component type.
 pub trait Component: Copy + Default + Send + Sync + 'static {
-    /// The precision dense squad fits its pieces for ([`DenseSquad`]).
+    /// The precision dense squad fits its pieces for ([`DenseSquad`](super::DenseSquad)).
     const PRECISION: Precision = Precision::F64;
 
     fn from_f64(v: f64) -> Self;

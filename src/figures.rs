@@ -2,16 +2,16 @@
 //! built-in scenes and plots. `slerpscope figures` renders them all; file names carry the
 //! figure and panel (`fig-2.8c-squad-with-inner-points.png`).
 
-use super::camera::Camera;
-use super::color::Color;
-use super::plot::{Plot, Series};
-use super::scene::{
+use crate::render::camera::Camera;
+use crate::render::color::Color;
+use crate::render::plot::{Plot, Series};
+use crate::render::scene::{
     self, ArrowSpec, Built, CameraSpec, CurveSpec, PointSpec, PolylineSpec, SceneError, SceneFile,
     SurfaceKind, SurfaceSpec, PALETTE,
 };
 use glam::DVec3;
 use slerpscope_core::{
-    angular_velocity, sample_arc, Arc, Coords, CurveRequest, Metric, Point, Space, Variant,
+    angular_velocity, sample_arc, Arc, Coords, CurveRequest, Method, Metric, Point, Space, Variant,
 };
 
 /// What a panel is.
@@ -23,7 +23,7 @@ pub enum PanelKind {
 /// One panel of a figure.
 pub struct Panel {
     /// `2.8c`
-    pub id: &'static str,
+    pub id: String,
     /// `squad-with-inner-points`
     pub slug: &'static str,
     pub kind: PanelKind,
@@ -95,8 +95,7 @@ fn desitter_four() -> Vec<Vec<f64>> {
     ]
 }
 
-fn surface(kind: &str) -> SurfaceSpec {
-    let kind: SurfaceKind = kind.parse().expect("a surface of the figures");
+fn surface(kind: SurfaceKind) -> SurfaceSpec {
     SurfaceSpec {
         height: match kind {
             SurfaceKind::Hyperbolic => Some(1.9),
@@ -111,15 +110,20 @@ fn surface(kind: &str) -> SurfaceSpec {
 /// ([`CurveRequest::DEFAULT_SAMPLES`]).
 const FIGURE_SAMPLES: usize = 128;
 
-fn curve(space: &str, method: &str, keys: Vec<Vec<f64>>) -> CurveSpec {
-    let mut req = CurveRequest::new(
-        space.parse().expect("a space of the figures"),
-        method.parse().expect("a method of the figures"),
-        keys,
-    );
+fn curve(space: Space, method: Method, keys: Vec<Vec<f64>>) -> CurveSpec {
+    let mut req = CurveRequest::new(space, method, keys);
     req.samples = FIGURE_SAMPLES;
     req.normalize = true;
     CurveSpec::new(req)
+}
+
+/// The surface the points of `space` lie on (the groups' traces: the sphere and H₀²).
+fn surface_of(space: Space) -> SurfaceKind {
+    match space {
+        Space::Quaternion | Space::Sphere => SurfaceKind::Sphere,
+        Space::Split | Space::Hyperbolic => SurfaceKind::Hyperbolic,
+        Space::Lorentzian => SurfaceKind::Lorentzian,
+    }
 }
 
 fn scene(title: &str, surfaces: Vec<SurfaceSpec>, curves: Vec<CurveSpec>) -> SceneFile {
@@ -197,8 +201,8 @@ fn share_camera(scenes: &mut [&mut SceneFile]) -> Result<(), FigureError> {
         target: Some(cam.target.to_array()),
         up: Some(cam.up.to_array()),
         fov: match cam.projection {
-            super::camera::Projection::Perspective { fov_deg } => Some(fov_deg),
-            super::camera::Projection::Orthographic { .. } => None,
+            crate::render::camera::Projection::Perspective { fov_deg } => Some(fov_deg),
+            crate::render::camera::Projection::Orthographic { .. } => None,
         },
         ..Default::default()
     };
@@ -331,15 +335,16 @@ fn sample_points(
     variant: Variant,
     n: usize,
     split_halves: bool,
-) -> Vec<PointSpec> {
+) -> Result<Vec<PointSpec>, FigureError> {
     let p: Vec<Coords> = keys
         .iter()
-        .map(|k| Point::normalized(space, k).unwrap().coords())
-        .collect();
-    let arc = Arc::new(space, p[0], p[1]).unwrap();
+        .map(|k| Point::normalized(space, k).map(|p| p.coords()))
+        .collect::<Result<_, _>>()?;
+    let arc = Arc::new(space, p[0], p[1]).map_err(|e| FigureError::Arc(e.to_string()))?;
     let mut out = Vec::new();
     sample_arc(&arc, variant, n, 0..n + 1, &mut out);
-    out.iter()
+    Ok(out
+        .iter()
         .enumerate()
         .map(|(k, q)| PointSpec {
             at: [q[1], q[2], q[3]],
@@ -351,32 +356,28 @@ fn sample_points(
             radius: Some(if space.is_minkowski() { 0.05 } else { 0.03 }),
             label: None,
         })
-        .collect()
+        .collect())
 }
 
 fn samples_figure(
     title: &str,
-    space: &str,
+    sp: Space,
     keys: Vec<Vec<f64>>,
     variant: Variant,
     split_halves: bool,
-) -> SceneFile {
-    let sp: Space = space.parse().unwrap();
-    let surf = if sp == Space::Sphere {
-        "sphere"
-    } else {
-        "hyperbolic"
-    };
-    let mut c = curve(space, "slerp", keys.clone());
+) -> Result<SceneFile, FigureError> {
+    let space = sp;
+    let surf = surface_of(sp);
+    let mut c = curve(space, Method::Slerp, keys.clone());
     c.variant = Some(variant);
     c.radius = Some(if sp.is_minkowski() { 0.014 } else { 0.008 });
     c.color = Some("#555555".into());
     let mut s = scene(title, vec![surface(surf)], vec![c]);
-    s.point = sample_points(sp, &keys, variant, 10, split_halves);
+    s.point = sample_points(sp, &keys, variant, 10, split_halves)?;
     if sp.is_minkowski() {
         s.camera = minkowski_camera();
     }
-    s
+    Ok(s)
 }
 
 fn gram_schmidt_figure() -> SceneFile {
@@ -396,12 +397,12 @@ fn gram_schmidt_figure() -> SceneFile {
         (q0 * m + qr * m).to_array(),
         (qr * m).to_array(),
     ];
-    let mut c = curve("sphere", "slerp", k.clone());
+    let mut c = curve(Space::Sphere, Method::Slerp, k.clone());
     c.show_keys = Some(false);
     c.label = Some("slerp arc".into());
     let mut s = scene(
         "Fig. 2.2 — Gram–Schmidt: q_r = (q₁ − (q₀·q₁) q₀)/‖q₁ − (q₀·q₁) q₀‖ is orthogonal to q₀ in the plane of q₀, q₁",
-        vec![SurfaceSpec { opacity: Some(0.15), ..surface("sphere") }, SurfaceSpec {
+        vec![SurfaceSpec { opacity: Some(0.15), ..surface(SurfaceKind::Sphere) }, SurfaceSpec {
             kind: SurfaceKind::Plane,
             center: Some([0.0; 3]),
             u: Some(q0.to_array()),
@@ -496,11 +497,7 @@ fn chapter4_plane(
     let smooth: Vec<[f64; 3]> = (0..=256)
         .map(|i| to3(bz.plane_point(i as f64 / 256.0 * (keys.len() - 1) as f64)))
         .collect();
-    let surf_kind = match space {
-        Space::Sphere => "sphere",
-        Space::Hyperbolic => "hyperbolic",
-        _ => "lorentzian",
-    };
+    let surf_kind = surface_of(space);
     let r = if space.is_minkowski() { 0.02 } else { 0.01 };
     let reach = bz
         .spline()
@@ -512,7 +509,7 @@ fn chapter4_plane(
         Space::Sphere => 1.2,
         _ => reach * 1.25 + 0.2,
     };
-    let mut gray_curve = curve(space.name(), "slerp", keys.clone());
+    let mut gray_curve = curve(space, Method::Slerp, keys.clone());
     gray(&mut gray_curve);
     gray_curve.label = Some("piecewise geodesics on the surface".into());
     let mut s = scene(
@@ -561,7 +558,7 @@ fn chapter4_plane(
         },
     ];
     for (i, (k, c)) in keys.iter().zip(&control).enumerate() {
-        let kp = Point::normalized(space, k).unwrap().coords();
+        let kp = Point::normalized(space, k)?.coords();
         s.polyline.push(PolylineSpec {
             points: vec![[kp[1], kp[2], kp[3]], *c],
             color: Some("#b0b0b0".into()),
@@ -597,13 +594,9 @@ fn chapter4_panels(
     keys: Vec<Vec<f64>>,
     name: &str,
 ) -> Result<Vec<Panel>, FigureError> {
-    let surf = match space {
-        Space::Sphere => "sphere",
-        Space::Hyperbolic => "hyperbolic",
-        _ => "lorentzian",
-    };
+    let surf = surface_of(space);
     let cam: Option<CameraSpec> = None;
-    let mut pw = curve(space.name(), "slerp", keys.clone());
+    let mut pw = curve(space, Method::Slerp, keys.clone());
     pw.label = Some("piecewise geodesic interpolation".into());
     let mut a = scene(
         &format!("Fig. {fig}a — {name}: four keys with piecewise geodesic interpolation"),
@@ -612,10 +605,10 @@ fn chapter4_panels(
     );
     a.camera = cam.clone();
     let b = chapter4_plane(&format!("Fig. {fig}b — projected one to one onto a plane and smoothed there by a cubic Bézier curve"), space, keys.clone())?;
-    let mut g = curve(space.name(), "slerp", keys.clone());
+    let mut g = curve(space, Method::Slerp, keys.clone());
     gray(&mut g);
     g.show_keys = Some(false);
-    let mut bz = curve(space.name(), "bezier", keys.clone());
+    let mut bz = curve(space, Method::Bezier, keys.clone());
     bz.label = Some("smoothed curve lifted back onto the surface".into());
     let mut c = scene(
         &format!("Fig. {fig}c — the smoothed curve lifted back onto {name}"),
@@ -626,34 +619,30 @@ fn chapter4_panels(
     share_camera(&mut [&mut a, &mut c])?;
     Ok(vec![
         Panel {
-            id: leak(format!("{fig}a")),
+            id: format!("{fig}a"),
             slug: "keys-piecewise",
             kind: PanelKind::Scene(Box::new(a)),
         },
         Panel {
-            id: leak(format!("{fig}b")),
+            id: format!("{fig}b"),
             slug: "projected-bezier",
             kind: PanelKind::Scene(Box::new(b)),
         },
         Panel {
-            id: leak(format!("{fig}c")),
+            id: format!("{fig}c"),
             slug: "lifted",
             kind: PanelKind::Scene(Box::new(c)),
         },
     ])
 }
 
-fn leak(s: String) -> &'static str {
-    Box::leak(s.into_boxed_str())
-}
-
 fn squad_panels(
     fig: &'static str,
-    space: &str,
+    space: Space,
     keys: Vec<Vec<f64>>,
-    surf: &str,
 ) -> Result<Vec<Panel>, FigureError> {
-    let minkowski = space != "sphere";
+    let surf = surface_of(space);
+    let minkowski = space.is_minkowski();
     let cam = if minkowski { minkowski_camera() } else { None };
     let word = if minkowski { "MSquad" } else { "squad" };
     let geo = if minkowski { "MSlerp" } else { "slerp" };
@@ -663,10 +652,10 @@ fn squad_panels(
         s.camera = cam.clone();
         s
     };
-    let mut pw = curve(space, "slerp", keys.clone());
+    let mut pw = curve(space, Method::Slerp, keys.clone());
     pw.label = Some(format!("piecewise {geo} through the keys"));
     let panels: Vec<(&str, &str, SceneFile)> = if minkowski {
-        let mut inner = curve(space, "squad", keys.clone());
+        let mut inner = curve(space, Method::Squad, keys.clone());
         inner.show_inner = Some(true);
         inner.hide_curve = Some(true);
         inner.show_keys = Some(false);
@@ -678,10 +667,10 @@ fn squad_panels(
         let mut comb_pw = pw.clone();
         gray(&mut comb_pw);
         comb_pw.label = Some(format!("piecewise {geo} (keys)"));
-        let mut smooth = curve(space, "squad", keys.clone());
+        let mut smooth = curve(space, Method::Squad, keys.clone());
         smooth.show_inner = Some(true);
         smooth.label = Some(format!("{word} with its inner quadrangle points"));
-        let mut sq = curve(space, "squad", keys.clone());
+        let mut sq = curve(space, Method::Squad, keys.clone());
         sq.label = Some(word.into());
         vec![
             ("a", "keys-piecewise", mk(format!("Fig. {fig}a — {word}: four keys on the hyperbolic sphere with piecewise {geo}"), vec![pw.clone()])),
@@ -694,16 +683,16 @@ fn squad_panels(
         let mut comb_pw = pw.clone();
         gray(&mut comb_pw);
         comb_pw.label = Some(format!("piecewise {geo} (keys)"));
-        let mut inner = curve(space, "squad", keys.clone());
+        let mut inner = curve(space, Method::Squad, keys.clone());
         inner.show_inner = Some(true);
         inner.hide_curve = Some(true);
         inner.show_keys = Some(false);
         inner.label = Some("inner quadrangle points s_i and their slerp".into());
         inner.color = Some("#ff7f0e".into());
-        let mut smooth = curve(space, "squad", keys.clone());
+        let mut smooth = curve(space, Method::Squad, keys.clone());
         smooth.show_inner = Some(true);
         smooth.label = Some(format!("{word} with its inner quadrangle points"));
-        let mut sq = curve(space, "squad", keys.clone());
+        let mut sq = curve(space, Method::Squad, keys.clone());
         sq.label = Some(word.into());
         vec![
             (
@@ -741,16 +730,16 @@ fn squad_panels(
     share_camera(&mut panels.iter_mut().map(|p| &mut p.2).collect::<Vec<_>>())?;
     for (p, slug, s) in panels {
         out.push(Panel {
-            id: leak(format!("{fig}{p}")),
+            id: format!("{fig}{p}"),
             slug,
             kind: PanelKind::Scene(Box::new(s)),
         });
     }
     if minkowski {
-        let sq = curve(space, "squad", keys);
+        let sq = curve(space, Method::Squad, keys);
         let f = scene("", vec![], vec![sq]);
         out.push(Panel {
-            id: leak(format!("{fig}f")),
+            id: format!("{fig}f"),
             slug: "angular-velocity",
             kind: PanelKind::Plot(velocity_plot(
                 &format!("Fig. {fig}f — angular velocity of {word}"),
@@ -778,22 +767,22 @@ pub enum FigureError {
     Scene(Box<SceneError>),
     /// The scene of the 3-D panel `id` does not build: `figure {id}: {error}`.
     #[error("figure {id}: {error}")]
-    Panel {
-        id: &'static str,
-        error: Box<SceneError>,
-    },
+    Panel { id: String, error: Box<SceneError> },
+    /// The arc of a figure's sample points could not be made.
+    #[error("a figure's arc: {0}")]
+    Arc(String),
     /// A curve of a figure could not be built or sampled (the chapter-4 projection planes).
     #[error(transparent)]
     Curve(#[from] slerpscope_core::Error),
     /// A 3-D panel could not be painted.
     #[error(transparent)]
-    Paint(#[from] super::PaintError),
+    Paint(#[from] crate::render::PaintError),
     /// A plot could not be drawn.
     #[error(transparent)]
-    Plot(#[from] super::plot::PlotError),
+    Plot(#[from] crate::render::plot::PlotError),
     /// A 3-D panel could not be drawn as SVG.
     #[error(transparent)]
-    Svg(#[from] super::svg::SvgError),
+    Svg(#[from] crate::render::svg::SvgError),
 }
 
 impl From<SceneError> for FigureError {
@@ -834,7 +823,7 @@ pub fn all() -> Result<Vec<Panel>, FigureError> {
 /// As [`all`].
 pub fn only(ids: &[&str]) -> Result<Vec<Panel>, FigureError> {
     let mut v = panels(&|figure| ids.iter().any(|id| id.starts_with(figure)))?;
-    v.retain(|p| ids.iter().any(|id| selects(id, p.id)));
+    v.retain(|p| ids.iter().any(|id| selects(id, &p.id)));
     Ok(v)
 }
 
@@ -852,21 +841,21 @@ pub fn selects(id: &str, panel: &str) -> bool {
 fn panels(wanted: &dyn Fn(&str) -> bool) -> Result<Vec<Panel>, FigureError> {
     let want = |figures: &[&str]| figures.iter().any(|f| wanted(f));
     let mut v = Vec::new();
-    let scene_panel = |id: &'static str, slug: &'static str, s: SceneFile| Panel {
-        id,
+    let scene_panel = |id: &str, slug: &'static str, s: SceneFile| Panel {
+        id: id.into(),
         slug,
         kind: PanelKind::Scene(Box::new(s)),
     };
     if want(&["2.1"]) {
-        let mut c = curve("sphere", "slerp", sphere_two());
+        let mut c = curve(Space::Sphere, Method::Slerp, sphere_two());
         c.label = Some("slerp(q₀, q₁, h)".into());
         let s21 = scene(
             "Fig. 2.1a — slerp between two quaternions on the sphere",
-            vec![surface("sphere")],
+            vec![surface(SurfaceKind::Sphere)],
             vec![c],
         );
         v.push(Panel {
-            id: "2.1b",
+            id: "2.1b".into(),
             slug: "angular-velocity",
             kind: PanelKind::Plot(velocity_plot(
                 "Fig. 2.1b — angular velocity of slerp: constant",
@@ -885,11 +874,11 @@ fn panels(wanted: &dyn Fn(&str) -> bool) -> Result<Vec<Panel>, FigureError> {
             "gram-schmidt-slerp",
             samples_figure(
                 "Fig. 2.3 — fast slerp by Gram–Schmidt (2.18), N = 10 samples",
-                "sphere",
+                Space::Sphere,
                 sphere_two(),
                 Variant::GramSchmidt,
                 false,
-            ),
+            )?,
         ));
     }
     if want(&["2.4"]) {
@@ -898,11 +887,11 @@ fn panels(wanted: &dyn Fn(&str) -> bool) -> Result<Vec<Panel>, FigureError> {
             "de-moivre-slerp",
             samples_figure(
                 "Fig. 2.4 — slerp by De Moivre: q(n) = (q₀, q_r)·Zⁿ (2.23), N = 10",
-                "sphere",
+                Space::Sphere,
                 sphere_two(),
                 Variant::DeMoivre,
                 false,
-            ),
+            )?,
         ));
     }
     if want(&["2.5"]) {
@@ -911,24 +900,24 @@ fn panels(wanted: &dyn Fn(&str) -> bool) -> Result<Vec<Panel>, FigureError> {
             "fast-de-moivre-slerp",
             samples_figure(
                 "Fig. 2.5 — fast De Moivre (Leeney): red q(k), blue q(N−k) from the same Zᵏ",
-                "sphere",
+                Space::Sphere,
                 sphere_two(),
                 Variant::FastDeMoivre,
                 true,
-            ),
+            )?,
         ));
     }
     if want(&["2.6", "2.7"]) {
         // 2.6 / 2.7: 12 samples per segment, each segment labelled with its count; the plots
         // against the sample index, so that the samples moving between segments read at a glance
-        let mut pw = curve("sphere", "slerp", sphere_four());
+        let mut pw = curve(Space::Sphere, Method::Slerp, sphere_four());
         pw.show_samples = Some(true);
         pw.samples = Some(12);
         pw.radius = Some(0.01);
         pw.label = Some("piecewise slerp, 12 samples per segment".into());
         let mut s26 = scene(
             "Fig. 2.6a — piecewise slerp through four keys: 12 samples on every segment",
-            vec![surface("sphere")],
+            vec![surface(SurfaceKind::Sphere)],
             vec![pw.clone()],
         );
         let mut rp = pw.clone();
@@ -937,7 +926,7 @@ fn panels(wanted: &dyn Fn(&str) -> bool) -> Result<Vec<Panel>, FigureError> {
         rp.label = Some("reparametrised: samples in proportion to angle".into());
         let mut s27 = scene(
             "Fig. 2.7a — the same 36 samples reparametrised: in proportion to each segment's angle",
-            vec![surface("sphere")],
+            vec![surface(SurfaceKind::Sphere)],
             vec![rp],
         );
         s26.point = segment_counts(&s26)?;
@@ -973,26 +962,26 @@ fn panels(wanted: &dyn Fn(&str) -> bool) -> Result<Vec<Panel>, FigureError> {
         )?;
         v.push(scene_panel("2.6a", "piecewise-slerp", s26));
         v.push(Panel {
-            id: "2.6b",
+            id: "2.6b".into(),
             slug: "angular-velocity",
             kind: PanelKind::Plot(p26),
         });
         v.push(scene_panel("2.7a", "reparametrised", s27));
         v.push(Panel {
-            id: "2.7b",
+            id: "2.7b".into(),
             slug: "angular-velocity",
             kind: PanelKind::Plot(p27),
         });
     }
     if want(&["2.8"]) {
-        v.extend(squad_panels("2.8", "sphere", sphere_four(), "sphere")?);
+        v.extend(squad_panels("2.8", Space::Sphere, sphere_four())?);
     }
     if want(&["3.1"]) {
-        let mut c = curve("hyperbolic", "slerp", hyp_two());
+        let mut c = curve(Space::Hyperbolic, Method::Slerp, hyp_two());
         c.label = Some("MSlerp(q₀, q₁, h)".into());
         let mut s31 = scene(
             "Fig. 3.1a — MSlerp between two keys on the hyperbolic sphere H₀²",
-            vec![surface("hyperbolic")],
+            vec![surface(SurfaceKind::Hyperbolic)],
             vec![c],
         );
         s31.camera = minkowski_camera();
@@ -1012,7 +1001,7 @@ fn panels(wanted: &dyn Fn(&str) -> bool) -> Result<Vec<Panel>, FigureError> {
         v.push(scene_panel("3.1a", "mslerp-two-keys", s31));
         v.push(scene_panel("3.1b", "from-inside", s31b));
         v.push(Panel {
-            id: "3.1c",
+            id: "3.1c".into(),
             slug: "angular-velocity",
             kind: PanelKind::Plot(p31),
         });
@@ -1023,11 +1012,11 @@ fn panels(wanted: &dyn Fn(&str) -> bool) -> Result<Vec<Panel>, FigureError> {
             "gram-schmidt-mslerp",
             samples_figure(
                 "Fig. 3.2 — fast MSlerp by Gram–Schmidt (3.18) on H₀², N = 10",
-                "hyperbolic",
+                Space::Hyperbolic,
                 hyp_two(),
                 Variant::GramSchmidt,
                 false,
-            ),
+            )?,
         ));
     }
     if want(&["3.3"]) {
@@ -1036,11 +1025,11 @@ fn panels(wanted: &dyn Fn(&str) -> bool) -> Result<Vec<Panel>, FigureError> {
             "de-moivre-mslerp",
             samples_figure(
                 "Fig. 3.3 — MSlerp by De Moivre with Z = cosh k_φ + j sinh k_φ (3.19–3.25)",
-                "hyperbolic",
+                Space::Hyperbolic,
                 hyp_two(),
                 Variant::DeMoivre,
                 false,
-            ),
+            )?,
         ));
     }
     if want(&["3.4"]) {
@@ -1049,19 +1038,19 @@ fn panels(wanted: &dyn Fn(&str) -> bool) -> Result<Vec<Panel>, FigureError> {
             "fast-de-moivre-mslerp",
             samples_figure(
                 "Fig. 3.4 — fast De Moivre MSlerp: red q(k), blue q(N−k)",
-                "hyperbolic",
+                Space::Hyperbolic,
                 hyp_two(),
                 Variant::FastDeMoivre,
                 true,
-            ),
+            )?,
         ));
     }
     if want(&["3.5"]) {
-        let mut c = curve("hyperbolic", "slerp", hyp_four());
+        let mut c = curve(Space::Hyperbolic, Method::Slerp, hyp_four());
         c.label = Some("piecewise MSlerp".into());
         let mut s35 = scene(
             "Fig. 3.5a — piecewise MSlerp through four keys on H₀²",
-            vec![surface("hyperbolic")],
+            vec![surface(SurfaceKind::Hyperbolic)],
             vec![c],
         );
         s35.camera = minkowski_camera();
@@ -1071,7 +1060,7 @@ fn panels(wanted: &dyn Fn(&str) -> bool) -> Result<Vec<Panel>, FigureError> {
         v.push(scene_panel("3.5b", "from-inside", s35b));
     }
     if want(&["3.6"]) {
-        v.extend(squad_panels("3.6", "hyperbolic", hyp_four(), "hyperbolic")?);
+        v.extend(squad_panels("3.6", Space::Hyperbolic, hyp_four())?);
     }
     if want(&["4.1"]) {
         v.extend(chapter4_panels(
@@ -1128,7 +1117,7 @@ fn prepare_with(
                 s.backend = backend;
             }
             let b = scene::build(&s).map_err(|e| FigureError::Panel {
-                id: panel.id,
+                id: panel.id.clone(),
                 error: Box::new(e),
             })?;
             Ok(Prepared::Scene(Box::new(b)))
@@ -1146,7 +1135,7 @@ fn prepare_with(
 /// # Errors
 /// [`FigureError::Paint`], [`FigureError::Plot`]: it cannot be painted or drawn.
 pub fn paint(
-    painter: &super::Painter,
+    painter: &crate::render::Painter,
     prepared: &Prepared,
 ) -> Result<(Vec<u8>, u32, u32), FigureError> {
     match prepared {
@@ -1161,14 +1150,14 @@ pub fn paint(
 /// [`FigureError::Panel`]: the panel's scene does not build at `size`;
 /// [`FigureError::Paint`], [`FigureError::Plot`]: it cannot be painted or drawn.
 pub fn render_panel(
-    painter: &super::Painter,
+    painter: &crate::render::Painter,
     panel: &Panel,
     size: u32,
 ) -> Result<(Vec<u8>, u32, u32), FigureError> {
     paint(painter, &prepare(panel, size)?)
 }
 
-/// A panel at `size` as an SVG document: a 3-D panel drawn by [`super::svg::scene_svg`]
+/// A panel at `size` as an SVG document: a 3-D panel drawn by [`crate::render::svg::scene_svg`]
 /// from curves sampled on the CPU, a plot by plotters.
 ///
 /// # Errors
@@ -1176,7 +1165,7 @@ pub fn render_panel(
 /// [`FigureError::Svg`], [`FigureError::Plot`]: it cannot be drawn.
 pub fn panel_svg(panel: &Panel, size: u32) -> Result<String, FigureError> {
     match prepare_with(panel, size, Some(scene::Backend::Cpu))? {
-        Prepared::Scene(b) => Ok(super::svg::scene_svg(&b)?),
+        Prepared::Scene(b) => Ok(crate::render::svg::scene_svg(&b)?),
         Prepared::Plot(p) => Ok(p.svg()?),
     }
 }
@@ -1196,14 +1185,17 @@ mod tests {
     #[test]
     fn the_ids_are_the_panels() {
         let all = super::all().unwrap();
-        assert_eq!(all.iter().map(|p| p.id).collect::<Vec<_>>(), super::IDS);
+        assert_eq!(
+            all.iter().map(|p| p.id.as_str()).collect::<Vec<_>>(),
+            super::IDS
+        );
         for id in super::IDS {
             let one = super::only(&[id]).unwrap();
-            assert_eq!(one.iter().map(|p| p.id).collect::<Vec<_>>(), [id]);
+            assert_eq!(one.iter().map(|p| p.id.as_str()).collect::<Vec<_>>(), [id]);
         }
         let two = super::only(&["4.3c", "2.1b"]).unwrap();
         assert_eq!(
-            two.iter().map(|p| p.id).collect::<Vec<_>>(),
+            two.iter().map(|p| p.id.as_str()).collect::<Vec<_>>(),
             ["2.1b", "4.3c"]
         );
     }
