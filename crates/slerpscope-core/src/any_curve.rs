@@ -33,6 +33,7 @@ pub enum AnyCurve {
 
 impl AnyCurve {
     /// The method that made the curve.
+    #[must_use]
     pub fn method(&self) -> Method {
         match self {
             AnyCurve::Slerp(_) => Method::Slerp,
@@ -151,6 +152,7 @@ impl Method {
     ];
 
     /// The CLI name.
+    #[must_use]
     pub fn name(self) -> &'static str {
         match self {
             Method::Slerp => "slerp",

@@ -32,6 +32,7 @@ pub enum Regime {
 
 impl Regime {
     /// `elliptic`, `parabolic` or `hyperbolic`.
+    #[must_use]
     pub fn name(self) -> &'static str {
         match self {
             Regime::Elliptic => "elliptic",
@@ -44,6 +45,7 @@ impl Regime {
     /// `0` (dual) or `+1` (split-complex, 3.19–3.25). The one encoding of the regime as a
     /// number: the De Moivre step [`Regime::mul`] and the dense kernels read it from here.
     #[inline]
+    #[must_use]
     pub const fn iota_squared(self) -> f64 {
         match self {
             Regime::Elliptic => -1.0,
@@ -55,6 +57,7 @@ impl Regime {
     /// The regime's code in the GPU tables: `0` elliptic, `1` parabolic, `2` hyperbolic
     /// (`ι² + 1`).
     #[inline]
+    #[must_use]
     pub const fn code(self) -> u32 {
         match self {
             Regime::Elliptic => 0,
@@ -66,6 +69,7 @@ impl Regime {
     /// The generalised `(cos x, sin x)`: `(cos, sin)`, `(1, x)` (dual numbers) or
     /// `(cosh, sinh)`.
     #[inline]
+    #[must_use]
     pub fn trig(self, x: f64) -> (f64, f64) {
         match self {
             Regime::Elliptic => {
@@ -81,6 +85,7 @@ impl Regime {
     /// `0` (dual) or `+1` (split-complex, 3.19–3.25). With unit factors this is the De Moivre
     /// step `Zᵏ⁺¹ = Zᵏ Z`.
     #[inline]
+    #[must_use]
     pub fn mul(self, a: (f64, f64), b: (f64, f64)) -> (f64, f64) {
         let sq = self.iota_squared();
         (a.0 * b.0 + sq * a.1 * b.1, a.0 * b.1 + a.1 * b.0)
@@ -124,6 +129,7 @@ fn describe(e: &ArcError) -> String {
 impl ArcError {
     /// What a front end may suggest: the projection method of chapter 4 where no geodesic of
     /// the de Sitter sphere joins the keys.
+    #[must_use]
     pub fn advice(&self) -> Option<crate::error::Advice> {
         matches!(
             self,
@@ -136,6 +142,7 @@ impl ArcError {
     }
 
     /// The error as one about the keys `first` and `second`.
+    #[must_use]
     pub fn at_keys(&self, first: usize, second: usize) -> crate::Error {
         crate::Error::KeyPair {
             first,
@@ -342,42 +349,49 @@ impl Arc {
 
     /// The space of both points.
     #[inline]
+    #[must_use]
     pub fn space(&self) -> Space {
         self.space
     }
 
     /// The start point `q₀`.
     #[inline]
+    #[must_use]
     pub fn q0(&self) -> Coords {
         self.q0
     }
 
     /// The end point `q₁`, after the shortest-path sign flip where one was made.
     #[inline]
+    #[must_use]
     pub fn q1(&self) -> Coords {
         self.q1
     }
 
     /// `c = ⟨q₀,q₁⟩/κ` (after the flip), rounded from the double-length value used inside.
     #[inline]
+    #[must_use]
     pub fn c(&self) -> f64 {
         self.c
     }
 
     /// The tangent `u = q₁ − c q₀`.
     #[inline]
+    #[must_use]
     pub fn u(&self) -> Coords {
         self.u
     }
 
     /// `‖u‖ = √|⟨u,u⟩|`.
     #[inline]
+    #[must_use]
     pub fn norm_u(&self) -> f64 {
         self.norm_u
     }
 
     /// The regime, by the sign of `κ⟨u,u⟩` as computed.
     #[inline]
+    #[must_use]
     pub fn regime(&self) -> Regime {
         self.regime
     }
@@ -385,6 +399,7 @@ impl Arc {
     /// `θ` (elliptic), `φ` (hyperbolic) or `1` (parabolic: the dual-number "angle" for which
     /// [`Regime::trig`] gives `(1, h)`).
     #[inline]
+    #[must_use]
     pub fn angle(&self) -> f64 {
         self.angle
     }
@@ -392,12 +407,14 @@ impl Arc {
     /// `S(θ)`: `sin θ`, `sinh φ` or `1` (parabolic), the divisor of the tangent in the closed
     /// form `q(h) = C(hθ) q₀ + S(hθ)/S(θ) u`.
     #[inline]
+    #[must_use]
     pub fn sin_angle(&self) -> f64 {
         self.s1
     }
 
     /// Whether `q1` was negated (groups only, when `c < 0`).
     #[inline]
+    #[must_use]
     pub fn flipped(&self) -> bool {
         self.flipped
     }
@@ -412,6 +429,7 @@ impl Arc {
     /// let d = a.derivative(0.0);
     /// assert!((d[2] - std::f64::consts::FRAC_PI_2).abs() < 1e-15 && d[1] == 0.0);
     /// ```
+    #[must_use]
     pub fn derivative(&self, h: f64) -> Coords {
         let (ch, sh) = self.regime.trig(h * self.angle);
         let k = self.angle;
@@ -424,6 +442,7 @@ impl Arc {
     }
 
     /// The length of the arc in the metric of the space: `θ`, `φ`, or 0 for a null arc.
+    #[must_use]
     pub fn length(&self) -> f64 {
         match self.regime {
             Regime::Parabolic => 0.0,
@@ -435,6 +454,7 @@ impl Arc {
     /// `(cosh hφ, sinh hφ / sinh φ)` — the closed form as the thesis writes it, (2.10)/(3.11)
     /// rearranged. [`Arc::eval`] evaluates the same curve in a better-conditioned basis.
     #[inline]
+    #[must_use]
     pub fn coefficients(&self, h: f64) -> (f64, f64) {
         let (ch, sh) = self.regime.trig(h * self.angle);
         (ch, sh / self.s1)
@@ -443,6 +463,7 @@ impl Arc {
     /// The power `Z^x` computed directly: `(cos x, sin x)`, `(1, x)`, `(cosh x, sinh x)` or,
     /// for hyperbolic arcs with `φ > 1`, `(eˣ, e⁻ˣ)`.
     #[inline]
+    #[must_use]
     pub fn power(&self, x: f64) -> Power {
         if self.cone.is_some() {
             Power::Cone(x.exp(), (-x).exp())
@@ -454,6 +475,7 @@ impl Arc {
 
     /// `a b` for two powers of this arc (one De Moivre step).
     #[inline]
+    #[must_use]
     pub fn power_mul(&self, a: Power, b: Power) -> Power {
         match (a, b) {
             (Power::Cone(a0, a1), Power::Cone(b0, b1)) => Power::Cone(a0 * b0, a1 * b1),
@@ -475,6 +497,7 @@ impl Arc {
     ///   `[0, 1]`; the tangent form `cosh x q₀ + sinh x u/‖u‖` would cancel by `e^{2r}` for
     ///   keys at distance `r` from the origin.
     #[inline]
+    #[must_use]
     pub fn point(&self, z: Power) -> Coords {
         let (a, b) = self.chord_coefficients(z);
         match self.regime {
@@ -486,6 +509,7 @@ impl Arc {
     /// The point `N − k` of a run of `N` samples whose point `k` has power `z` (Leeney's
     /// symmetry, 2.26–2.34): one power serves two samples.
     #[inline]
+    #[must_use]
     pub fn mirrored_point(&self, z: Power) -> Coords {
         match self.regime {
             Regime::Hyperbolic => {
@@ -526,6 +550,7 @@ impl Arc {
 
     /// The point at `h` (exact at `h = 0`, the end key itself at `h = 1`).
     #[inline]
+    #[must_use]
     pub fn eval(&self, h: f64) -> Coords {
         if h == 1.0 {
             return self.q1;

@@ -60,6 +60,7 @@ fn c4(v: DVec3) -> Coords {
 
 impl Chart {
     /// The axis the chart projects along (for drawing).
+    #[must_use]
     pub fn axis(&self) -> DVec3 {
         match *self {
             Chart::Hyperbolic => DVec3::X,
@@ -70,6 +71,7 @@ impl Chart {
 
     /// The two vectors spanning the plane (for drawing): plane coordinates `(v₀, v₁)` are the
     /// point `v₀ b₀ + v₁ b₁`.
+    #[must_use]
     pub fn plane_basis(&self) -> (DVec3, DVec3) {
         match *self {
             Chart::Hyperbolic => (DVec3::Y, DVec3::Z),
@@ -80,6 +82,7 @@ impl Chart {
 
     /// How far `p` is on the chart's side: `a·p` (sphere), `⟨a,p⟩_L` (Lorentzian), `x`
     /// (hyperbolic). The chart holds `p` when this is positive.
+    #[must_use]
     pub fn side(&self, p: &Coords) -> f64 {
         match *self {
             Chart::Hyperbolic => p[1],
@@ -88,6 +91,7 @@ impl Chart {
     }
 
     /// The orthogonal projection onto the plane, in plane coordinates.
+    #[must_use]
     pub fn project(&self, p: &Coords) -> [f64; 2] {
         let (b0, b1) = self.plane_basis();
         let v = v3(p);
@@ -96,6 +100,7 @@ impl Chart {
 
     /// The radicand of the lift: `1 − |v|²` (sphere), `1 + v₀² − v₁²` (Lorentzian),
     /// `1 + |v|²` (hyperbolic). The lift exists where it is ≥ 0.
+    #[must_use]
     pub fn radicand(&self, v: [f64; 2]) -> f64 {
         match self {
             Chart::Hyperbolic => 1.0 + v[0] * v[0] + v[1] * v[1],
@@ -106,6 +111,7 @@ impl Chart {
 
     /// The inverse of [`Chart::project`]: the point of the surface on the chart's side above
     /// `v`, or `None` where the radicand is negative (beyond rounding).
+    #[must_use]
     pub fn lift(&self, v: [f64; 2]) -> Option<Coords> {
         let r = self.radicand(v);
         if r < -LIFT_TOLERANCE * (1.0 + v[0] * v[0] + v[1] * v[1]) || !r.is_finite() {
@@ -117,6 +123,7 @@ impl Chart {
     }
 
     /// A short description for messages and figure captions.
+    #[must_use]
     pub fn describe(&self) -> String {
         match *self {
             Chart::Hyperbolic => "H₀²⁺ → (y,z) plane along the timelike x axis".into(),
@@ -389,6 +396,7 @@ pub struct Spline {
 
 impl Spline {
     /// The spline with `control` (at least two points) as its control polygon.
+    #[must_use]
     pub fn new(control: Vec<[f64; 2]>) -> Spline {
         let k = control.len();
         let degree = 3.min(k - 1);
@@ -404,17 +412,20 @@ impl Spline {
     }
 
     /// Number of polynomial pieces, `K − degree`.
+    #[must_use]
     pub fn spans(&self) -> usize {
         self.control.len() - self.degree
     }
 
     /// The control polygon.
+    #[must_use]
     pub fn control(&self) -> &[[f64; 2]] {
         &self.control
     }
 
     /// The point at `u ∈ [0, 1]` (de Boor's algorithm). For four control points this is the
     /// cubic Bézier curve (4.4).
+    #[must_use]
     pub fn eval(&self, u: f64) -> [f64; 2] {
         let p = self.degree;
         let u = u.clamp(0.0, 1.0);
@@ -476,17 +487,20 @@ impl Bezier {
 
     /// The same curve at key `times` (one per key): segment `i` of the global parameter is
     /// mapped linearly onto `[T_i, T_{i+1}]`.
+    #[must_use]
     pub fn with_times(mut self, times: Option<crate::KeyTimes>) -> Self {
         self.times = times;
         self
     }
 
     /// The chart in use.
+    #[must_use]
     pub fn chart(&self) -> Chart {
         self.chart
     }
 
     /// The smoothing spline in the plane.
+    #[must_use]
     pub fn spline(&self) -> &Spline {
         &self.spline
     }
@@ -506,6 +520,7 @@ impl Bezier {
     }
 
     /// The smoothed curve in the plane at global parameter `t ∈ [0, K−1]`.
+    #[must_use]
     pub fn plane_point(&self, t: f64) -> [f64; 2] {
         self.spline.eval(t / (self.keys.len() - 1) as f64)
     }

@@ -256,6 +256,7 @@ fn samples_message(n: u64, segments: usize) -> String {
 
 impl Error {
     /// What the front end may suggest after this error.
+    #[must_use]
     pub fn advice(&self) -> Option<Advice> {
         match self {
             Error::KeyPair { advice, .. } => *advice,
@@ -272,6 +273,7 @@ impl Error {
 impl Error {
     /// The error as one about key `index`: an [`Error::Point`] becomes the [`Error::Key`] of
     /// that index; every other error is returned as it is.
+    #[must_use]
     pub fn at_key(self, index: usize) -> Error {
         match self {
             Error::Point { coords, reason } => Error::Key {
@@ -311,6 +313,7 @@ pub type Result<T> = std::result::Result<T, Error>;
 /// plain decimal for magnitudes in `[1e-5, 1e16)` (`0.25`, `-3`, `1234.5`) and in scientific
 /// notation otherwise (`1e308`, `2.5e-10`), so that no message carries a 300-digit decimal.
 /// Non-finite values print as `NaN`, `inf` and `-inf`.
+#[must_use]
 pub fn fmt_num(v: f64) -> String {
     let a = v.abs();
     if !v.is_finite() || a == 0.0 || (1e-5..1e16).contains(&a) {

@@ -83,6 +83,7 @@ impl Lerp {
     }
 
     /// The same curve at key `times` (one per key): segment `i` runs over `[T_i, T_{i+1}]`.
+    #[must_use]
     pub fn with_times(mut self, times: Option<crate::KeyTimes>) -> Self {
         self.times = times;
         self

@@ -7,6 +7,7 @@ use glam::DVec3;
 
 /// The Lorentz inner product `⟨u,v⟩_L = −u_x v_x + u_y v_y + u_z v_z`.
 #[inline]
+#[must_use]
 pub fn lorentz_dot(u: DVec3, v: DVec3) -> f64 {
     -u.x * v.x + u.y * v.y + u.z * v.z
 }
@@ -16,6 +17,7 @@ pub fn lorentz_dot(u: DVec3, v: DVec3) -> f64 {
 /// the vector part of the split-quaternion product of two pure split quaternions (1.1.15).
 /// It is Lorentz-orthogonal to both factors.
 #[inline]
+#[must_use]
 pub fn lorentz_cross(u: DVec3, v: DVec3) -> DVec3 {
     DVec3::new(
         -(u.y * v.z - u.z * v.y),
@@ -38,6 +40,7 @@ pub enum Character {
 impl Character {
     /// Classify a vector of E₁³. `rel_tol` is relative to `|v|²` (Euclidean): a vector with
     /// `|⟨v,v⟩_L| ≤ rel_tol·|v|²` is lightlike. The zero vector is lightlike.
+    #[must_use]
     pub fn of_vector(v: DVec3, rel_tol: f64) -> Character {
         let q = lorentz_dot(v, v);
         if q.abs() <= rel_tol * v.length_squared() {
@@ -50,6 +53,7 @@ impl Character {
     }
 
     /// The name used in messages: `timelike`, `spacelike`, `lightlike`.
+    #[must_use]
     pub fn name(self) -> &'static str {
         match self {
             Character::Timelike => "timelike",

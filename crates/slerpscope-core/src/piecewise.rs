@@ -43,12 +43,14 @@ impl PiecewiseSlerp {
     /// The same curve at key `times` (one per key, as [`crate::build_curve_timed`] checks):
     /// segment `i` runs from `T_i` to `T_{i+1}` at constant speed (scipy's
     /// `Slerp(times, rotations)`).
+    #[must_use]
     pub fn with_times(mut self, times: Option<KeyTimes>) -> Self {
         self.times = times;
         self
     }
 
     /// The geodesic set-up of each segment.
+    #[must_use]
     pub fn arcs(&self) -> &[Arc] {
         &self.arcs
     }

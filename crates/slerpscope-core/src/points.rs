@@ -217,11 +217,13 @@ impl UnitSplitQuaternion {
     }
 
     /// The split quaternion.
+    #[must_use]
     pub fn get(self) -> SplitQuaternion {
         self.0
     }
 
     /// The inverse, `q̄` (no division: `N = 1`).
+    #[must_use]
     pub fn inverse(self) -> Self {
         Self(self.0.conjugate())
     }

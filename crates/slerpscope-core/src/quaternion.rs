@@ -25,56 +25,67 @@ impl Quaternion {
     pub const ZERO: Self = Self::new(0.0, 0.0, 0.0, 0.0);
 
     /// `w + x i + y j + z k`.
+    #[must_use]
     pub const fn new(w: f64, x: f64, y: f64, z: f64) -> Self {
         Self { w, x, y, z }
     }
 
     /// From `[w, x, y, z]`.
+    #[must_use]
     pub const fn from_array(a: [f64; 4]) -> Self {
         Self::new(a[0], a[1], a[2], a[3])
     }
 
     /// As `[w, x, y, z]`.
+    #[must_use]
     pub const fn to_array(self) -> [f64; 4] {
         [self.w, self.x, self.y, self.z]
     }
 
     /// `S + V`.
+    #[must_use]
     pub fn from_scalar_vector(s: f64, v: DVec3) -> Self {
         Self::new(s, v.x, v.y, v.z)
     }
 
     /// The pure quaternion `v`.
+    #[must_use]
     pub fn pure(v: DVec3) -> Self {
         Self::from_scalar_vector(0.0, v)
     }
 
     /// The scalar part `S = w`.
+    #[must_use]
     pub fn scalar(self) -> f64 {
         self.w
     }
 
     /// The vector part `V = (x, y, z)`.
+    #[must_use]
     pub fn vector(self) -> DVec3 {
         DVec3::new(self.x, self.y, self.z)
     }
 
     /// The conjugate `q̄ = S − V`.
+    #[must_use]
     pub fn conjugate(self) -> Self {
         Self::new(self.w, -self.x, -self.y, -self.z)
     }
 
     /// The Euclidean inner product `w w' + x x' + y y' + z z'` of R⁴.
+    #[must_use]
     pub fn dot(self, o: Self) -> f64 {
         self.w * o.w + self.x * o.x + self.y * o.y + self.z * o.z
     }
 
     /// The norm `N(q) = q q̄ = w² + x² + y² + z²` (the thesis's "norm" is this square).
+    #[must_use]
     pub fn norm_squared(self) -> f64 {
         self.dot(self)
     }
 
     /// `|q| = √N(q)`.
+    #[must_use]
     pub fn norm(self) -> f64 {
         self.norm_squared().sqrt()
     }
@@ -108,6 +119,7 @@ impl Quaternion {
     }
 
     /// `exp(q) = e^S (cos|V| + V sin|V|/|V|)`, continuous at `V = 0`.
+    #[must_use]
     pub fn exp(self) -> Self {
         let v = self.vector();
         let s = -v.length_squared();
@@ -172,11 +184,13 @@ impl Quaternion {
 
     /// The rotation `v ↦ q v q⁻¹` of R³ (Thm 2.1.3). For a non-unit `q` this is the rotation
     /// of `q/|q|`; for `q = 0` the result is NaN.
+    #[must_use]
     pub fn rotate(self, v: DVec3) -> DVec3 {
         (self * Self::pure(v) * self.conjugate()).vector() / self.norm_squared()
     }
 
     /// The matrix of [`Quaternion::rotate`].
+    #[must_use]
     pub fn to_rotation_matrix(self) -> DMat3 {
         DMat3::from_cols(
             self.rotate(DVec3::X),

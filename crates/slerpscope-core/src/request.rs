@@ -62,6 +62,7 @@ impl CurveRequest {
 
     /// A request with the defaults: the default [`Variant`], [`Self::DEFAULT_SAMPLES`]
     /// samples per segment, uniform sharing, keys not normalised.
+    #[must_use]
     pub fn new(space: Space, method: Method, keys: Vec<Vec<f64>>) -> Self {
         Self {
             space,

@@ -57,6 +57,7 @@ fn arc(q0: DQuat, q1: DQuat) -> Result<Arc> {
 ///
 /// # Panics
 /// If `q0` or `q1` is zero or not finite. See [`try_slerp`] for a `Result`.
+#[must_use]
 pub fn slerp(q0: DQuat, q1: DQuat, t: f64) -> DQuat {
     try_slerp(q0, q1, t).unwrap_or_else(|e| panic!("slerp: {e}"))
 }
@@ -88,6 +89,7 @@ pub fn slerp_variant(q0: DQuat, q1: DQuat, t: f64, variant: Variant) -> Result<D
 ///
 /// # Panics
 /// As [`slerp`].
+#[must_use]
 pub fn slerp_f32(q0: Quat, q1: Quat, t: f32) -> Quat {
     slerp(q0.as_dquat(), q1.as_dquat(), f64::from(t)).as_quat()
 }
@@ -153,6 +155,7 @@ impl SquadCurve {
     }
 
     /// Number of segments, `K − 1`.
+    #[must_use]
     pub fn segment_count(&self) -> usize {
         self.squad.segment_count()
     }

@@ -78,11 +78,13 @@ impl SamplePlan {
     }
 
     /// `n_i`, the samples of each segment (all ≥ 1).
+    #[must_use]
     pub fn counts(&self) -> &[usize] {
         &self.counts
     }
 
     /// Total number of samples, `Σ n_i + 1`.
+    #[must_use]
     pub fn total(&self) -> usize {
         self.counts.iter().sum::<usize>() + 1
     }
@@ -114,6 +116,7 @@ impl SamplePlan {
 /// Segment lengths used by reparametrisation: the arc length between consecutive
 /// (sign-fixed) keys, `θ` with `cos θ = q_i·q_{i+1}` or `φ` with `cosh φ = −⟨q_i,q_{i+1}⟩_L`
 /// (thesis 2.1 and 3.2); 0 for null pairs and for pairs no geodesic joins.
+#[must_use]
 pub fn key_lengths(space: Space, keys: &[Coords]) -> Vec<f64> {
     let keys = fix_signs(space, keys);
     keys.windows(2)

@@ -52,6 +52,7 @@ impl Variant {
     ];
 
     /// The CLI name.
+    #[must_use]
     pub fn name(self) -> &'static str {
         match self {
             Variant::Definition => "definition",
@@ -323,6 +324,7 @@ fn fast_de_moivre(arc: &Arc, n: usize, range: Range<usize>, out: &mut Vec<Coords
 /// `definition` through exp/log, `sine` by the ratio form, the other three by
 /// [`Arc::point`] with direct trigonometry (a recurrence needs a run of equally spaced
 /// samples, which a single point does not have). Projected like [`sample_arc`]'s samples.
+#[must_use]
 pub fn eval_arc(arc: &Arc, variant: Variant, h: f64) -> Coords {
     let mut p = [match variant {
         Variant::Definition => DefinitionArc::new(arc).eval(h),
@@ -336,6 +338,7 @@ pub fn eval_arc(arc: &Arc, variant: Variant, h: f64) -> Coords {
 /// Make the signs of group keys consistent: each `q_{i+1}` is negated when
 /// `⟨q_i, q_{i+1}⟩ < 0`, so that consecutive keys are on the same side (same rotations).
 /// Point spaces are returned unchanged.
+#[must_use]
 pub fn fix_signs(space: Space, keys: &[Coords]) -> Vec<Coords> {
     let mut out: Vec<Coords> = keys.to_vec();
     if space.is_group() {

@@ -62,6 +62,7 @@ pub enum KeyProblem {
 
 impl KeyProblem {
     /// What a front end may suggest: normalisation for a key off its quadric.
+    #[must_use]
     pub fn advice(&self) -> Option<Advice> {
         matches!(self, KeyProblem::OffQuadric { .. }).then_some(Advice::Normalize)
     }
@@ -203,6 +204,7 @@ impl Space {
     ];
 
     /// The CLI name.
+    #[must_use]
     pub fn name(self) -> &'static str {
         match self {
             Space::Quaternion => "quaternion",
@@ -214,6 +216,7 @@ impl Space {
     }
 
     /// Number of coordinates a key has: 4 for the groups, 3 for the point spaces.
+    #[must_use]
     pub fn dim(self) -> usize {
         if self.is_group() {
             4
@@ -223,16 +226,19 @@ impl Space {
     }
 
     /// `quaternion` and `split` are groups (a point is a rotation); the others are surfaces.
+    #[must_use]
     pub fn is_group(self) -> bool {
         matches!(self, Space::Quaternion | Space::Split)
     }
 
     /// Whether the space lives in Minkowski space (uses split quaternions).
+    #[must_use]
     pub fn is_minkowski(self) -> bool {
         matches!(self, Space::Split | Space::Hyperbolic | Space::Lorentzian)
     }
 
     /// Names of the coordinates, in input order.
+    #[must_use]
     pub fn coordinate_names(self) -> &'static [&'static str] {
         if self.is_group() {
             &["w", "x", "y", "z"]
@@ -245,6 +251,7 @@ impl Space {
     /// Euclidean on `quaternion`/`sphere`, `+ + − −` on `split`, and the Lorentz form
     /// `−x x' + y y' + z z'` on `hyperbolic`/`lorentzian`.
     #[inline]
+    #[must_use]
     pub fn form(self, a: &Coords, b: &Coords) -> f64 {
         match self {
             Space::Quaternion | Space::Sphere => {
@@ -257,6 +264,7 @@ impl Space {
 
     /// The signs `sᵢ` of the form: `⟨a,b⟩ = Σ sᵢ aᵢ bᵢ`.
     #[inline]
+    #[must_use]
     pub fn signature(self) -> [f64; 4] {
         match self {
             Space::Quaternion | Space::Sphere => [1.0, 1.0, 1.0, 1.0],
@@ -269,6 +277,7 @@ impl Space {
     /// (error about `ε²·Σ|aᵢbᵢ|`): exact enough to decide signs and to subtract `κ` far from
     /// the origin, where the plain form cancels.
     #[inline]
+    #[must_use]
     pub fn form2(self, a: &Coords, b: &Coords) -> (f64, f64) {
         let s = self.signature();
         dot2(&[
@@ -281,6 +290,7 @@ impl Space {
 
     /// [`Space::form2`] rounded to one f64.
     #[inline]
+    #[must_use]
     pub fn form_accurate(self, a: &Coords, b: &Coords) -> f64 {
         let (hi, lo) = self.form2(a, b);
         hi + lo
@@ -299,6 +309,7 @@ impl Space {
     /// `split`, the zero vector) is returned unchanged; [`Space::check_sample`] refuses it.
     /// `p` must be finite and its squares must not overflow.
     #[inline]
+    #[must_use]
     pub fn project(self, p: &Coords) -> Coords {
         let h2 = |a: f64, b: f64| a * a + b * b;
         let scaled = |a: f64, b: f64, target: f64| {
@@ -378,6 +389,7 @@ impl Space {
 
     /// `κ = ⟨p,p⟩` on the space: `−1` on `hyperbolic`, `+1` elsewhere.
     #[inline]
+    #[must_use]
     pub fn kappa(self) -> f64 {
         if self == Space::Hyperbolic {
             -1.0
@@ -387,6 +399,7 @@ impl Space {
     }
 
     /// The quadric as text, for messages.
+    #[must_use]
     pub fn quadric(self) -> &'static str {
         match self {
             Space::Quaternion => "w²+x²+y²+z² = 1",
@@ -408,6 +421,7 @@ impl Space {
     }
 
     /// What a point of the space is, for messages.
+    #[must_use]
     pub fn describe(self) -> &'static str {
         match self {
             Space::Quaternion => "a unit quaternion",
@@ -448,6 +462,7 @@ pub struct Point {
 }
 
 /// Formats coordinates as given, `a,b,c`, for messages.
+#[must_use]
 pub fn format_coords(c: &[f64]) -> String {
     c.iter()
         .map(|v| crate::error::fmt_num(*v))
@@ -594,6 +609,7 @@ impl Point {
 
     /// Wrap coordinates that are already on the quadric (no check). Used for samples of a
     /// curve, which stay on the quadric by construction.
+    #[must_use]
     pub fn from_coords_unchecked(space: Space, coords: Coords) -> Point {
         Point { space, coords }
     }
@@ -610,16 +626,19 @@ impl Point {
     }
 
     /// The space of the point.
+    #[must_use]
     pub fn space(&self) -> Space {
         self.space
     }
 
     /// `[w, x, y, z]` (`w = 0` on the point spaces).
+    #[must_use]
     pub fn coords(&self) -> Coords {
         self.coords
     }
 
     /// The coordinates in input order: 4 for the groups, `x, y, z` for the point spaces.
+    #[must_use]
     pub fn components(&self) -> &[f64] {
         &self.coords[4 - self.space.dim()..]
     }

@@ -401,6 +401,7 @@ impl KeySpline {
     }
 
     /// The steps the rates took to settle: scipy's iterations (at most its 10), then Newton's.
+    #[must_use]
     pub fn iterations(&self) -> usize {
         self.iterations
     }
@@ -408,11 +409,13 @@ impl KeySpline {
     /// The estimated error of the rates at the keys from rounding, relative to the largest
     /// rate (first order, through the inverse Jacobian of the rates' equations; Hager's
     /// estimate): at most 1e-9, as keys where it is larger are refused. 0 for two keys.
+    #[must_use]
     pub fn rate_error(&self) -> f64 {
         self.rate_error
     }
 
     /// The keys lifted to the group (the keys themselves on `quaternion` and `split`).
+    #[must_use]
     pub fn lifts(&self) -> &[Coords] {
         &self.lifts
     }
@@ -438,6 +441,7 @@ impl KeySpline {
     ///
     /// # Panics
     /// If `segment ≥ K − 1`.
+    #[must_use]
     pub fn rates(&self, segment: usize, h: f64) -> [[f64; 3]; 2] {
         let [r, rd, rdd] = self.rotation_vector(segment, h * self.durations[segment]);
         let j = rate_matrix(self.group, &r);

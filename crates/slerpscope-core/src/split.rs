@@ -72,6 +72,7 @@ pub enum Polar {
 
 impl Polar {
     /// `m = √|N_q|`.
+    #[must_use]
     pub fn modulus(&self) -> f64 {
         match *self {
             Polar::Real { modulus, .. }
@@ -83,6 +84,7 @@ impl Polar {
     }
 
     /// The causal character of `q`: spacelike for [`Polar::Spacelike`], timelike otherwise.
+    #[must_use]
     pub fn character(&self) -> Character {
         match self {
             Polar::Spacelike { .. } => Character::Spacelike,
@@ -91,6 +93,7 @@ impl Polar {
     }
 
     /// The split quaternion of this polar form (the formulas of each variant).
+    #[must_use]
     pub fn to_split(&self) -> SplitQuaternion {
         let f = |s: f64, a: f64, b: f64, axis: DVec3| {
             SplitQuaternion::from_scalar_vector(s * a, axis * (s * b))
@@ -136,53 +139,63 @@ impl SplitQuaternion {
     pub const K: Self = Self::new(0.0, 0.0, 0.0, 1.0);
 
     /// `w + x i + y j + z k`.
+    #[must_use]
     pub const fn new(w: f64, x: f64, y: f64, z: f64) -> Self {
         Self { w, x, y, z }
     }
 
     /// From `[w, x, y, z]`.
+    #[must_use]
     pub const fn from_array(a: [f64; 4]) -> Self {
         Self::new(a[0], a[1], a[2], a[3])
     }
 
     /// As `[w, x, y, z]`.
+    #[must_use]
     pub const fn to_array(self) -> [f64; 4] {
         [self.w, self.x, self.y, self.z]
     }
 
     /// `S + V`.
+    #[must_use]
     pub fn from_scalar_vector(s: f64, v: DVec3) -> Self {
         Self::new(s, v.x, v.y, v.z)
     }
 
     /// The pure split quaternion `v` (a vector of E₁³).
+    #[must_use]
     pub fn pure(v: DVec3) -> Self {
         Self::from_scalar_vector(0.0, v)
     }
 
     /// The scalar part `S = w`.
+    #[must_use]
     pub fn scalar(self) -> f64 {
         self.w
     }
 
     /// The vector part `V = (x, y, z)` in E₁³.
+    #[must_use]
     pub fn vector(self) -> DVec3 {
         DVec3::new(self.x, self.y, self.z)
     }
 
     /// The conjugate `q̄ = S − V`.
+    #[must_use]
     pub fn conjugate(self) -> Self {
         Self::new(self.w, -self.x, -self.y, -self.z)
     }
 
     /// The symmetric form `⟨p,q⟩ = p_w q_w + p_x q_x − p_y q_y − p_z q_z = Re(p̄ q)`
     /// (signature + + − −).
+    #[must_use]
     pub fn dot(self, o: Self) -> f64 {
         self.w * o.w + self.x * o.x - self.y * o.y - self.z * o.z
     }
 
     /// `N(q) = q q̄ = w² + x² − y² − z²` (the determinant of the matrix model). A square,
     /// of either sign: the same as [`SplitQuaternion::norm_squared`].
+    #[must_use]
     pub fn norm(self) -> f64 {
         self.dot(self)
     }
@@ -190,16 +203,19 @@ impl SplitQuaternion {
     /// The split norm `N(q) = q q̄ = w² + x² − y² − z²`, named as glam names `length_squared`:
     /// positive for timelike, negative for spacelike, zero for lightlike `q`;
     /// `N(pq) = N(p) N(q)`.
+    #[must_use]
     pub fn norm_squared(self) -> f64 {
         self.dot(self)
     }
 
     /// Whether every component is finite.
+    #[must_use]
     pub fn is_finite(self) -> bool {
         self.to_array().iter().all(|v| v.is_finite())
     }
 
     /// Whether every component of `self − o` is at most `max_abs_diff` in absolute value.
+    #[must_use]
     pub fn abs_diff_eq(self, o: Self, max_abs_diff: f64) -> bool {
         let d = (self - o).to_array();
         d.iter().all(|v| v.abs() <= max_abs_diff)
@@ -208,6 +224,7 @@ impl SplitQuaternion {
     /// The real 2×2 matrix of the faithful model (rows): `1 ↦ I`, `i ↦ [[0,1],[−1,0]]`,
     /// `j ↦ [[1,0],[0,−1]]`, `k ↦ [[0,−1],[−1,0]]`; products map to products and `N(q)` is
     /// the determinant.
+    #[must_use]
     pub fn to_matrix2(self) -> [[f64; 2]; 2] {
         let (w, x, y, z) = (self.w, self.x, self.y, self.z);
         [[w + y, x - z], [-x - z, w - y]]
@@ -215,6 +232,7 @@ impl SplitQuaternion {
 
     /// Causal character by the sign of `N` (1.1.20): timelike `N > 0`, spacelike `N < 0`,
     /// lightlike `|N| ≤ rel_tol·(w²+x²+y²+z²)`.
+    #[must_use]
     pub fn character(self, rel_tol: f64) -> Character {
         let n = self.norm();
         let e = self.w * self.w + self.x * self.x + self.y * self.y + self.z * self.z;
@@ -241,6 +259,7 @@ impl SplitQuaternion {
 
     /// `exp(q) = e^S exp(V)`, `exp(V) = C(V²) + V S(V²)` with `V² = ⟨V,V⟩_L` real: cos/sin
     /// for timelike `V`, `1 + V` for lightlike, cosh/sinh for spacelike, one continuous formula.
+    #[must_use]
     pub fn exp(self) -> Self {
         let v = self.vector();
         let s = lorentz_dot(v, v);
@@ -416,11 +435,13 @@ impl SplitQuaternion {
     /// The Lorentz transformation `v ↦ q v q⁻¹` of E₁³. For a timelike `q` it preserves
     /// `⟨·,·⟩_L`, the hyperbolic sphere H₀²⁺ (sheet included) and the de Sitter sphere S₁².
     /// For a lightlike `q` the result is NaN.
+    #[must_use]
     pub fn transform(self, v: DVec3) -> DVec3 {
         (self * Self::pure(v) * self.conjugate()).vector() / self.norm()
     }
 
     /// The matrix of [`SplitQuaternion::transform`] (acting on column vectors `(x, y, z)`).
+    #[must_use]
     pub fn to_lorentz_matrix(self) -> DMat3 {
         DMat3::from_cols(
             self.transform(DVec3::X),

@@ -185,16 +185,19 @@ impl Squad {
     }
 
     /// The arcs between consecutive (sign-fixed) keys.
+    #[must_use]
     pub fn key_arcs(&self) -> &[Arc] {
         &self.key_arcs
     }
 
     /// The arcs between consecutive inner quadrangle points.
+    #[must_use]
     pub fn inner_arcs(&self) -> &[Arc] {
         &self.inner_arcs
     }
 
     /// The inner quadrangle points `s_i`.
+    #[must_use]
     pub fn inner_points(&self) -> &[Coords] {
         &self.inner
     }
@@ -204,6 +207,7 @@ impl Squad {
     ///
     /// # Panics
     /// If `segment` is not a segment of the curve (`segment ≥ K − 1`).
+    #[must_use]
     pub fn inner_curve(&self, segment: usize, h: f64) -> Coords {
         eval_arc(&self.inner_arcs[segment], self.variant, h)
     }

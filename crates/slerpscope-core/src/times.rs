@@ -108,6 +108,7 @@ impl KeyTimes {
     }
 
     /// `0, 1, …, keys − 1`: the times of a curve that names none.
+    #[must_use]
     pub fn uniform(keys: usize) -> Self {
         Self {
             times: (0..keys).map(|i| i as f64).collect(),
@@ -115,31 +116,37 @@ impl KeyTimes {
     }
 
     /// Whether these are exactly `0, 1, …, K−1`.
+    #[must_use]
     pub fn is_uniform(&self) -> bool {
         self.times.iter().enumerate().all(|(i, &t)| t == i as f64)
     }
 
     /// The times.
+    #[must_use]
     pub fn as_slice(&self) -> &[f64] {
         &self.times
     }
 
     /// `K`, the number of times.
+    #[must_use]
     pub fn len(&self) -> usize {
         self.times.len()
     }
 
     /// Never true (there is at least one time); for clippy's sake.
+    #[must_use]
     pub fn is_empty(&self) -> bool {
         self.times.is_empty()
     }
 
     /// `T₀`.
+    #[must_use]
     pub fn first(&self) -> f64 {
         self.times[0]
     }
 
     /// `T_{K−1}`.
+    #[must_use]
     pub fn last(&self) -> f64 {
         self.times[self.times.len() - 1]
     }
@@ -148,6 +155,7 @@ impl KeyTimes {
     ///
     /// # Panics
     /// If `segment ≥ K − 1`.
+    #[must_use]
     pub fn duration(&self, segment: usize) -> f64 {
         self.times[segment + 1] - self.times[segment]
     }
@@ -172,6 +180,7 @@ impl KeyTimes {
     ///
     /// # Panics
     /// If `segment ≥ K − 1`.
+    #[must_use]
     pub fn time(&self, segment: usize, h: f64) -> f64 {
         if h == 1.0 {
             self.times[segment + 1]

@@ -46,6 +46,7 @@ pub enum Metric {
 
 impl Metric {
     /// The CLI name.
+    #[must_use]
     pub fn name(self) -> &'static str {
         match self {
             Metric::Euclidean => "euclidean",
@@ -60,6 +61,7 @@ impl Metric {
     /// The thesis's metric for `space`: [`Metric::Minkowski`] on `split`, `hyperbolic` and
     /// `lorentzian` (§3.2), [`Metric::Euclidean`] on `quaternion` and `sphere` (§2.1; there
     /// the two are the same norm).
+    #[must_use]
     pub fn default_for(space: Space) -> Metric {
         if space.is_minkowski() {
             Metric::Minkowski
@@ -69,6 +71,7 @@ impl Metric {
     }
 
     /// The distance between two points of `space`.
+    #[must_use]
     pub fn distance(self, space: Space, p: &Coords, q: &Coords) -> f64 {
         let d = [p[0] - q[0], p[1] - q[1], p[2] - q[2], p[3] - q[3]];
         match self {
@@ -105,6 +108,7 @@ impl FromStr for Metric {
 }
 
 /// `V(q_i)` for every sample (one-sided at both ends). A single sample has velocity 0.
+#[must_use]
 pub fn angular_velocity(space: Space, samples: &[Coords], metric: Metric) -> Vec<f64> {
     let n = samples.len();
     if n < 2 {

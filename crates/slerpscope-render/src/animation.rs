@@ -56,6 +56,7 @@ pub struct FrameState {
 /// Prepares a scene for animation: a model (a default airplane on the first curve when the
 /// scene has none), placed along the whole curve so that the camera is fitted to everywhere
 /// it goes; [`one_model`] then keeps the single copy that the animation moves.
+#[must_use]
 pub fn animated_scene(mut file: SceneFile) -> SceneFile {
     let mut m = file.model.take().unwrap_or(ModelSpec {
         curve: Some(0),
@@ -67,6 +68,7 @@ pub fn animated_scene(mut file: SceneFile) -> SceneFile {
 }
 
 /// Keeps only the first copy of the model of a built scene (the one an animation moves).
+#[must_use]
 pub fn one_model(mut built: Built) -> Built {
     built.list.models.truncate(1);
     built
@@ -74,6 +76,7 @@ pub fn one_model(mut built: Built) -> Built {
 
 impl Timeline {
     /// The state of frame `i` of `built` (which must have a model and a curve).
+    #[must_use]
     pub fn frame(&self, built: &Built, i: usize) -> FrameState {
         let n = self.frames.max(2) - 1;
         let f = (i as f64 / n as f64).min(1.0);
@@ -158,11 +161,13 @@ impl<'a> FrameRenderer<'a> {
     }
 
     /// The number of frames.
+    #[must_use]
     pub fn len(&self) -> usize {
         self.timeline.frames
     }
 
     /// Whether the animation has no frames.
+    #[must_use]
     pub fn is_empty(&self) -> bool {
         self.timeline.frames == 0
     }

@@ -27,6 +27,7 @@ pub struct Camera {
 impl Camera {
     /// A perspective camera with clip planes fitted to a scene of radius `radius` around
     /// `target`.
+    #[must_use]
     pub fn perspective(eye: DVec3, target: DVec3, up: DVec3, fov_deg: f32) -> Camera {
         let d = (eye - target).length() as f32;
         Camera {
@@ -40,6 +41,7 @@ impl Camera {
     }
 
     /// The view matrix (world → camera).
+    #[must_use]
     pub fn view(&self) -> Mat4 {
         let up = if self.up.cross(self.target - self.eye).length_squared() < 1e-12 {
             self.up.any_orthonormal_vector()
@@ -54,6 +56,7 @@ impl Camera {
     }
 
     /// The projection matrix (camera → clip) for the aspect ratio `width/height`.
+    #[must_use]
     pub fn proj(&self, aspect: f32) -> Mat4 {
         match self.projection {
             Projection::Perspective { fov_deg } => glam::camera::rh::proj::directx::perspective(
@@ -79,6 +82,7 @@ impl Camera {
     }
 
     /// `proj · view`.
+    #[must_use]
     pub fn view_proj(&self, aspect: f32) -> Mat4 {
         self.proj(aspect) * self.view()
     }
@@ -86,6 +90,7 @@ impl Camera {
     /// Where `p` lands in an image of `width × height` pixels: `(x, y)` with the origin at the
     /// top-left corner and y down (pixel centres at half-integers), and the depth in 0..1.
     /// `None` behind the camera.
+    #[must_use]
     pub fn project(&self, p: DVec3, width: u32, height: u32) -> Option<(f32, f32, f32)> {
         let clip = self.view_proj(width as f32 / height as f32) * p.as_vec3().extend(1.0);
         if clip.w <= 0.0 {
@@ -100,11 +105,13 @@ impl Camera {
     }
 
     /// The unit viewing direction (eye → target).
+    #[must_use]
     pub fn direction(&self) -> Vec3 {
         (self.target - self.eye).normalize().as_vec3()
     }
 
     /// Whether the projection is orthographic.
+    #[must_use]
     pub fn is_orthographic(&self) -> bool {
         matches!(self.projection, Projection::Orthographic { .. })
     }

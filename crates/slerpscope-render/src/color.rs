@@ -11,15 +11,18 @@ pub struct Color {
 }
 
 impl Color {
+    #[must_use]
     pub const fn rgb(r: f32, g: f32, b: f32) -> Color {
         Color { r, g, b, a: 1.0 }
     }
 
     /// From 8-bit sRGB components.
+    #[must_use]
     pub const fn from_u8(r: u8, g: u8, b: u8) -> Color {
         Color::rgb(r as f32 / 255.0, g as f32 / 255.0, b as f32 / 255.0)
     }
 
+    #[must_use]
     pub fn with_alpha(self, a: f32) -> Color {
         Color { a, ..self }
     }
@@ -70,6 +73,7 @@ impl Color {
     ];
 
     /// Linear RGB + alpha, for the shaders.
+    #[must_use]
     pub fn linear(self) -> [f32; 4] {
         [
             srgb_to_linear(self.r),
@@ -80,6 +84,7 @@ impl Color {
     }
 
     /// 8-bit sRGB RGBA.
+    #[must_use]
     pub fn to_u8(self) -> [u8; 4] {
         let q = |v: f32| (v.clamp(0.0, 1.0) * 255.0 + 0.5) as u8;
         [q(self.r), q(self.g), q(self.b), q(self.a)]
@@ -97,6 +102,7 @@ impl<A, B, C, D> IntoOption<(A, B, C, D)> for (Option<A>, Option<B>, Option<C>, 
 }
 
 /// The sRGB transfer function, inverted.
+#[must_use]
 pub fn srgb_to_linear(c: f32) -> f32 {
     if c <= 0.04045 {
         c / 12.92
@@ -106,6 +112,7 @@ pub fn srgb_to_linear(c: f32) -> f32 {
 }
 
 /// Viridis at `t ∈ [0, 1]` (a piecewise-linear fit through 9 samples of the map).
+#[must_use]
 pub fn viridis(t: f32) -> Color {
     const V: [[u8; 3]; 9] = [
         [68, 1, 84],
@@ -144,6 +151,7 @@ pub struct ColorError {
 
 impl ColorError {
     /// The text that was given.
+    #[must_use]
     pub fn text(&self) -> &str {
         &self.text
     }

@@ -45,6 +45,7 @@ pub enum CurveSource {
 
 impl CurveSource {
     /// The number of points of the curve (a job's: the samples of its plan).
+    #[must_use]
     pub fn len(&self) -> usize {
         match self {
             CurveSource::Cpu(p) => p.len(),
@@ -54,6 +55,7 @@ impl CurveSource {
     }
 
     /// Whether the curve has no points.
+    #[must_use]
     pub fn is_empty(&self) -> bool {
         self.len() == 0
     }
@@ -106,6 +108,7 @@ pub struct DrawList {
 impl DrawList {
     /// A bounding sphere (centre of the bounds, largest distance from it) of everything drawn
     /// from the CPU.
+    #[must_use]
     pub fn bounding_sphere(&self) -> Option<(glam::DVec3, f64)> {
         let (lo, hi) = self.bounds()?;
         let c = 0.5 * (lo + hi);
@@ -173,6 +176,7 @@ impl DrawList {
     }
 
     /// Bounds of everything drawn from the CPU.
+    #[must_use]
     pub fn bounds(&self) -> Option<(Vec3, Vec3)> {
         let mut lo = Vec3::splat(f32::INFINITY);
         let mut hi = Vec3::splat(f32::NEG_INFINITY);

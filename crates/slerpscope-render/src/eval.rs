@@ -95,6 +95,7 @@ pub struct Evaluator {
 
 impl Evaluator {
     /// Compiles the kernel's two entry points on `gpu`.
+    #[must_use]
     pub fn new(gpu: &Gpu) -> Evaluator {
         let module = gpu
             .device()
@@ -120,6 +121,7 @@ impl Evaluator {
     }
 
     /// Samples per dispatch for `out`, within the device's binding limit.
+    #[must_use]
     pub fn chunk_samples(gpu: &Gpu, out: Output) -> u64 {
         let lim = gpu.device().limits();
         let bind = lim.max_storage_buffer_binding_size.min(lim.max_buffer_size);

@@ -287,42 +287,50 @@ impl Gpu {
     }
 
     /// The instance the adapter was found on.
+    #[must_use]
     pub fn instance(&self) -> &wgpu::Instance {
         &self.instance
     }
 
     /// The adapter the device was opened on.
+    #[must_use]
     pub fn adapter(&self) -> &wgpu::Adapter {
         &self.adapter
     }
 
     /// The device (its uncaptured errors are kept for [`Gpu::check`]).
+    #[must_use]
     pub fn device(&self) -> &wgpu::Device {
         &self.device
     }
 
     /// The device's queue.
+    #[must_use]
     pub fn queue(&self) -> &wgpu::Queue {
         &self.queue
     }
 
     /// The adapter's name, backend and driver.
+    #[must_use]
     pub fn info(&self) -> &wgpu::AdapterInfo {
         &self.info
     }
 
     /// `name (backend)`.
+    #[must_use]
     pub fn describe(&self) -> String {
         format!("{} ({:?})", self.info.name, self.info.backend)
     }
 
     /// The largest texture side the device allows.
+    #[must_use]
     pub fn max_texture_side(&self) -> u32 {
         self.device.limits().max_texture_dimension_2d
     }
 
     /// The MSAA sample count to use for `format`: 4 where supported and [`Gpu::antialias`] is
     /// [`Antialias::Msaa`], else 1.
+    #[must_use]
     pub fn msaa_for(&self, format: wgpu::TextureFormat) -> u32 {
         if self.antialias != Antialias::Msaa {
             return 1;

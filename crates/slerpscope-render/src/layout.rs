@@ -12,6 +12,7 @@ pub use crate::text::typeset;
 use glam::DVec3;
 
 /// Font size in pixels for a picture of `w × h`.
+#[must_use]
 pub fn font_px(w: u32, h: u32) -> f32 {
     (w.min(h) as f32 / 40.0).clamp(10.0, 30.0)
 }
@@ -27,6 +28,7 @@ pub struct Rect {
 
 impl Rect {
     /// The area that `self` and `o` share (0 when they are apart).
+    #[must_use]
     pub fn overlap(&self, o: &Rect) -> f32 {
         let w = (self.x1.min(o.x1) - self.x0.max(o.x0)).max(0.0);
         let h = (self.y1.min(o.y1) - self.y0.max(o.y0)).max(0.0);
@@ -78,6 +80,7 @@ pub fn legend_box(legend: &[(Color, String)], size: f32) -> Option<LegendBox> {
 
 /// The legend's height in pixels (0 without entries) for `n` entries at font size `size`,
 /// with the 8 px above it.
+#[must_use]
 pub fn legend_height(n: usize, size: f32) -> f32 {
     if n == 0 {
         0.0
@@ -87,6 +90,7 @@ pub fn legend_height(n: usize, size: f32) -> f32 {
 }
 
 /// The caption's lines (typeset, wrapped to 94% of the width `w`) and the baseline of each.
+#[must_use]
 pub fn caption(title: &str, size: f32, w: u32, h: u32) -> Vec<(String, f32)> {
     let lines = wrap(&typeset(title), size * 1.05, 0.94 * w as f32);
     let n = lines.len() as f32;
@@ -101,6 +105,7 @@ pub fn caption(title: &str, size: f32, w: u32, h: u32) -> Vec<(String, f32)> {
 }
 
 /// The height in pixels the caption `title` takes at the bottom of a picture of `w × h`.
+#[must_use]
 pub fn caption_height(title: Option<&str>, w: u32, h: u32) -> f32 {
     let size = font_px(w, h);
     match title {
@@ -114,6 +119,7 @@ pub fn caption_height(title: Option<&str>, w: u32, h: u32) -> f32 {
 
 /// The rows of a picture of `size` left for the subject: from the legend's bottom to the
 /// caption's top, in pixels (`legend` entries, the caption `title`).
+#[must_use]
 pub fn free_band(size: (u32, u32), legend: usize, title: Option<&str>) -> (f32, f32) {
     let (w, h) = size;
     let f = font_px(w, h);
@@ -123,6 +129,7 @@ pub fn free_band(size: (u32, u32), legend: usize, title: Option<&str>) -> (f32, 
 }
 
 /// Breaks `text` into lines no wider than `max` pixels at `size` (at spaces).
+#[must_use]
 pub fn wrap(text: &str, size: f32, max: f32) -> Vec<String> {
     let mut lines = Vec::new();
     let mut cur = String::new();

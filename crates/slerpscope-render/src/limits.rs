@@ -35,6 +35,7 @@ pub const MAX_MODEL_BYTES: u64 = 64 << 20;
 pub const MAX_TEXT_CHARS: usize = 10_000;
 
 /// A byte count for messages: `6.9 GB`, `512 MB`, `40 kB`.
+#[must_use]
 pub fn bytes(n: u64) -> String {
     let n = n as f64;
     let (v, unit) = if n >= 1e9 {
@@ -50,6 +51,7 @@ pub fn bytes(n: u64) -> String {
 }
 
 /// The memory the system says is available (Linux: `MemAvailable` of `/proc/meminfo`).
+#[must_use]
 pub fn available_memory() -> Option<u64> {
     let text = std::fs::read_to_string("/proc/meminfo").ok()?;
     let line = text.lines().find(|l| l.starts_with("MemAvailable:"))?;
@@ -68,6 +70,7 @@ pub enum Quantity {
 
 impl Quantity {
     /// The number that is limited: pixels or samples.
+    #[must_use]
     pub fn count(self) -> u64 {
         match self {
             Quantity::Pixels { width, height } => width as u64 * height as u64,
@@ -76,6 +79,7 @@ impl Quantity {
     }
 
     /// The memory it would need, in bytes (an estimate).
+    #[must_use]
     pub fn bytes(self) -> u64 {
         match self {
             Quantity::Pixels { .. } => self.count().saturating_mul(RENDER_BYTES_PER_PIXEL),
@@ -102,6 +106,7 @@ pub enum LimitError {
 
 impl LimitError {
     /// What was asked for.
+    #[must_use]
     pub fn quantity(&self) -> Quantity {
         match *self {
             LimitError::Exceeds { quantity, .. } | LimitError::Memory { quantity, .. } => quantity,
@@ -110,6 +115,7 @@ impl LimitError {
 
     /// The message, naming the request as `subject` (`--size 12000x12000`,
     /// `size = [12000, 12000]`, `--samples 5000000 with 2 keys`).
+    #[must_use]
     pub fn message(&self, subject: &str) -> String {
         self.phrase(Some(subject))
     }

@@ -35,6 +35,7 @@ impl Mesh {
     }
 
     /// Sets every vertex colour.
+    #[must_use]
     pub fn colored(mut self, c: Color) -> Mesh {
         let l = c.linear();
         for v in &mut self.vertices {
@@ -57,6 +58,7 @@ impl Mesh {
     }
 
     /// Axis-aligned bounds `(min, max)`.
+    #[must_use]
     pub fn bounds(&self) -> (Vec3, Vec3) {
         let mut lo = Vec3::splat(f32::INFINITY);
         let mut hi = Vec3::splat(f32::NEG_INFINITY);
@@ -125,6 +127,7 @@ const TAU: f64 = std::f64::consts::TAU;
 pub const MERIDIANS: f32 = 12.0;
 
 /// The unit sphere S² (normals outward); grid: meridians and parallels every 30°.
+#[must_use]
 pub fn sphere_surface(color: Color) -> Mesh {
     param_surface(60, 120, color, |a, b| {
         let th = a * std::f64::consts::PI;
@@ -137,6 +140,7 @@ pub fn sphere_surface(color: Color) -> Mesh {
 /// The hyperbolic sphere H₀²⁺ (upper sheet, or the lower one with `lower`), truncated at
 /// `|x| ≤ x_max`: `(±cosh r, sinh r cos φ, sinh r sin φ)`. Normals `(−x, y, z)`; grid: meridians
 /// every 30° and circles every 0.5 in rapidity r.
+#[must_use]
 pub fn hyperbolic_surface(x_max: f64, lower: bool, color: Color) -> Mesh {
     let r_max = x_max.max(1.0).acosh();
     let s = if lower { -1.0 } else { 1.0 };
@@ -152,6 +156,7 @@ pub fn hyperbolic_surface(x_max: f64, lower: bool, color: Color) -> Mesh {
 /// The Lorentzian (de Sitter) sphere S₁², truncated at `|x| ≤ x_max`:
 /// `(sinh s, cosh s cos φ, cosh s sin φ)`. Normals `(−x, y, z)`; grid: meridians every 30° and
 /// circles every 0.5 in s.
+#[must_use]
 pub fn lorentzian_surface(x_max: f64, color: Color) -> Mesh {
     let s_max = x_max.asinh();
     param_surface(60, 120, color, move |a, b| {
@@ -164,6 +169,7 @@ pub fn lorentzian_surface(x_max: f64, color: Color) -> Mesh {
 }
 
 /// The light cone `−x² + y² + z² = 0`, both nappes, `|x| ≤ x_max`.
+#[must_use]
 pub fn light_cone(x_max: f64, color: Color) -> Mesh {
     let mut m = Mesh::default();
     for s in [1.0, -1.0] {
@@ -180,6 +186,7 @@ pub fn light_cone(x_max: f64, color: Color) -> Mesh {
 
 /// A square plane through `center` spanned by the unit vectors `u`, `v`, of half-width
 /// `half`; grid lines every `step`.
+#[must_use]
 pub fn plane(center: DVec3, u: DVec3, v: DVec3, half: f64, step: f64, color: Color) -> Mesh {
     let n = u.cross(v);
     param_surface(8, 8, color, move |a, b| {
@@ -190,6 +197,7 @@ pub fn plane(center: DVec3, u: DVec3, v: DVec3, half: f64, step: f64, color: Col
 }
 
 /// A small sphere (for keys and sample points).
+#[must_use]
 pub fn ball(center: DVec3, radius: f64, color: Color) -> Mesh {
     param_surface(12, 20, color, move |a, b| {
         let th = a * std::f64::consts::PI;
@@ -200,6 +208,7 @@ pub fn ball(center: DVec3, radius: f64, color: Color) -> Mesh {
 }
 
 /// A cylinder from `a` to `b` of radius `r` (open ends).
+#[must_use]
 pub fn cylinder(a: DVec3, b: DVec3, r: f64, color: Color) -> Mesh {
     let axis = b - a;
     let t = axis.normalize_or(DVec3::Z);
@@ -213,6 +222,7 @@ pub fn cylinder(a: DVec3, b: DVec3, r: f64, color: Color) -> Mesh {
 }
 
 /// A cone with its base (radius `r`) at `a` and its tip at `b`, with a base disk.
+#[must_use]
 pub fn cone(a: DVec3, b: DVec3, r: f64, color: Color) -> Mesh {
     let axis = b - a;
     let len = axis.length();
@@ -234,6 +244,7 @@ pub fn cone(a: DVec3, b: DVec3, r: f64, color: Color) -> Mesh {
 }
 
 /// An arrow from `a` to `b`: a shaft of radius `r` and a head of length `6r`.
+#[must_use]
 pub fn arrow(a: DVec3, b: DVec3, r: f64, color: Color) -> Mesh {
     let len = (b - a).length();
     let head = (6.0 * r).min(0.4 * len);
@@ -245,6 +256,7 @@ pub fn arrow(a: DVec3, b: DVec3, r: f64, color: Color) -> Mesh {
 }
 
 /// An axis-aligned box between `lo` and `hi`.
+#[must_use]
 pub fn cuboid(lo: DVec3, hi: DVec3, color: Color) -> Mesh {
     let c = color.linear();
     let mut m = Mesh::default();

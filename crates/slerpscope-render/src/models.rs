@@ -8,6 +8,7 @@ use glam::{DVec3, Vec3};
 use std::path::Path;
 
 /// Three arrows: x red, y green, z blue, of length 1.
+#[must_use]
 pub fn triad() -> Mesh {
     let mut m = Mesh::default();
     for (axis, c) in [
@@ -24,6 +25,7 @@ pub fn triad() -> Mesh {
 /// A small airplane about the origin, nose along +x, up along +z, right wing along −y:
 /// grey fuselage, yellow nose, a red tail fin on top, a red left (port) and a green right
 /// (starboard) wing tip, as on real aircraft. Size about 1.
+#[must_use]
 pub fn airplane() -> Mesh {
     let grey = Color::from_u8(0x6e, 0x76, 0x82);
     let blue = Color::from_u8(0x3a, 0x5d, 0xa8);

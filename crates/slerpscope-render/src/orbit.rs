@@ -28,6 +28,7 @@ impl OrbitCamera {
     }
 
     /// The orbit camera that sees what `cam` sees (perspective).
+    #[must_use]
     pub fn from_camera(cam: &Camera) -> OrbitCamera {
         let up = cam.up.normalize_or(DVec3::Z);
         let d = cam.eye - cam.target;
@@ -54,12 +55,14 @@ impl OrbitCamera {
     }
 
     /// The eye position.
+    #[must_use]
     pub fn eye(&self) -> DVec3 {
         let (e1, e2) = Self::basis(self.up);
         let h = e1 * self.yaw.cos() + e2 * self.yaw.sin();
         self.target + (h * self.pitch.cos() + self.up * self.pitch.sin()) * self.distance
     }
 
+    #[must_use]
     pub fn camera(&self) -> Camera {
         Camera::perspective(self.eye(), self.target, self.up, self.fov)
     }
@@ -216,6 +219,7 @@ pub struct Playback {
 }
 
 impl Playback {
+    #[must_use]
     pub fn new(end: f64) -> Playback {
         Playback {
             t: 0.0,

@@ -109,6 +109,7 @@ pub fn resolve_jobs<'e>(
 }
 
 impl Painter {
+    #[must_use]
     pub fn new(gpu: Gpu) -> Painter {
         let renderer = Renderer::new(&gpu, OFFSCREEN_FORMAT);
         Painter {
@@ -227,6 +228,7 @@ pub fn annotate_frame(
 
 /// The labels of `scene` seen by `camera`, placed by [`layout::place_labels`] among its
 /// markers, curves, legend and caption.
+#[must_use]
 pub fn placed_labels(scene: &Built, camera: &super::camera::Camera) -> Vec<layout::PlacedLabel> {
     placed_labels_with(scene, camera, None)
 }

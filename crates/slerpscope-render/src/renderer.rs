@@ -139,16 +139,19 @@ struct PipelineSpec<'a> {
 
 impl Renderer {
     /// The colour format the pipelines draw into.
+    #[must_use]
     pub fn format(&self) -> wgpu::TextureFormat {
         self.format
     }
 
     /// The MSAA sample count the pipelines were built for (1 or 4, see [`Gpu::msaa_for`]).
+    #[must_use]
     pub fn samples(&self) -> u32 {
         self.samples
     }
 
     /// Builds the pipelines for `format` (the offscreen format, or a window surface's).
+    #[must_use]
     pub fn new(gpu: &Gpu, format: wgpu::TextureFormat) -> Renderer {
         let device = gpu.device();
         let samples = gpu.msaa_for(format);
@@ -196,6 +199,7 @@ impl Renderer {
     /// The same pipelines without MSAA, sharing this renderer's bind group layouts, so that
     /// a [`GpuScene`] uploaded by either draws with both (the viewer draws with it while the
     /// view moves).
+    #[must_use]
     pub fn single_sampled(&self, gpu: &Gpu) -> Renderer {
         Self::build(
             gpu,
@@ -456,6 +460,7 @@ impl Renderer {
     }
 
     /// Uploads a draw list.
+    #[must_use]
     pub fn upload(&self, gpu: &Gpu, list: &DrawList, background: Color) -> GpuScene {
         let globals = gpu.device().create_buffer(&wgpu::BufferDescriptor {
             label: Some("globals"),
@@ -534,6 +539,7 @@ impl Renderer {
 
     /// The lights and camera uniforms for `camera` at `aspect`: a key light from the upper
     /// left, a fill light from the right and a rim light from behind, fixed to the camera.
+    #[must_use]
     pub fn globals(camera: &Camera, aspect: f32) -> Globals {
         let f = camera.direction();
         let up0 = camera.up.as_vec3();
@@ -798,6 +804,7 @@ impl Offscreen {
 
     /// Renders `scene` and reads the picture back as tightly packed RGBA8 (sRGB) rows; an
     /// empty vector when the device failed (see [`Offscreen::try_render`]).
+    #[must_use]
     pub fn render(
         &self,
         gpu: &Gpu,

@@ -98,6 +98,7 @@ fn esc(s: &str) -> String {
 /// (perspective), or the ray from `p` towards the viewer (orthographic), meets a shape's
 /// drawn patch at a parameter beyond a tolerance of 10⁻⁶ of the scene's scale (so that a
 /// point on a surface does not hide itself).
+#[must_use]
 pub fn hidden(shapes: &[SurfaceShape], camera: &Camera, p: DVec3) -> bool {
     let d = (camera.eye - camera.target).length().max(1e-9);
     let v = if camera.is_orthographic() {

@@ -182,6 +182,7 @@ impl std::fmt::Display for FarPoint {
 
 /// The largest coordinate `K` up to which [`Estimate`] stays within [`GPU_BOUND`] for a curve
 /// whose f32 part is `b·ε₃₂` (for `b` = 8, about 6.5·10⁴, distance 11.8 on H₀²).
+#[must_use]
 pub fn coordinate_limit(b: f64) -> f64 {
     ((GPU_BOUND - b * EPS32) / EPS64).sqrt()
 }
@@ -300,6 +301,7 @@ fn cancellation(curve: &AnyCurve) -> f64 {
 const CANCEL_USUAL: f64 = 12.0;
 
 /// The a-priori estimate of the GPU's error for `curve` ([`Estimate`]).
+#[must_use]
 pub fn gpu_estimate(curve: &AnyCurve) -> Estimate {
     let space = curve.space();
     let big = |c: &Coords| c.iter().fold(1.0f64, |m, v| m.max(v.abs()));
@@ -409,6 +411,7 @@ const BZ_ROUND: f64 = 0.7;
 /// `1 + 2|v|²`, `1 + 2v₀²` on S², H₀², S₁²). Where `ρ` may reach 0 the estimate is infinite:
 /// next to its chart's edge the lift loses every digit in f32, and beyond it the curve has
 /// no point at all (the CPU refuses it) — so the GPU never answers where the CPU refuses.
+#[must_use]
 pub fn bezier_estimate(b: &Bezier) -> (f64, BezierWorst) {
     let chart = b.chart();
     let mut worst = (
@@ -619,6 +622,7 @@ fn range_message(e: &RangeError) -> String {
 /// Why the GPU cannot evaluate `curve` within [`GPU_BOUND`], or `None` when it can: where
 /// [`gpu_estimate`] exceeds the bound. The renderer draws such curves from the CPU;
 /// `sample --backend gpu` refuses them.
+#[must_use]
 pub fn gpu_range_error(curve: &AnyCurve) -> Option<RangeError> {
     let estimate = gpu_estimate(curve);
     (estimate.error > GPU_BOUND).then_some(RangeError {
@@ -785,26 +789,31 @@ impl Tables {
     }
 
     /// One [`SegmentGpu`] per segment of every curve, in order.
+    #[must_use]
     pub fn segments(&self) -> &[SegmentGpu] {
         &self.segments
     }
 
     /// One [`CurveGpu`] per curve.
+    #[must_use]
     pub fn curves(&self) -> &[CurveGpu] {
         &self.curves
     }
 
     /// The Bézier spans of the chapter-4 curves (a curve's first is `CurveGpu.kind[3]`).
+    #[must_use]
     pub fn spans(&self) -> &[SpanGpu] {
         &self.spans
     }
 
     /// Per curve: the output index of its first sample and its number of samples.
+    #[must_use]
     pub fn curve_ranges(&self) -> &[(u64, u64)] {
         &self.curve_ranges
     }
 
     /// The blocks that cover output samples `[g0, g1)`.
+    #[must_use]
     pub fn blocks(&self, g0: u64, g1: u64) -> Vec<BlockGpu> {
         let mut out = Vec::new();
         for (si, &(first, written, limit)) in self.seg_out.iter().enumerate() {
@@ -851,6 +860,7 @@ impl Tables {
     }
 
     /// Evaluates output samples `[g0, g1)` with the CPU mirror (f32).
+    #[must_use]
     pub fn mirror(&self, g0: u64, g1: u64) -> Vec<[f32; 4]> {
         let mut out = vec![[0.0; 4]; (g1 - g0) as usize];
         for b in self.blocks(g0, g1) {

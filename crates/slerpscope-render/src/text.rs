@@ -8,11 +8,13 @@ use ab_glyph::{point, Font, FontRef, PxScale, ScaleFont};
 pub static FONT_BYTES: &[u8] = include_bytes!("../assets/fonts/DejaVuSans.ttf");
 
 /// The font, parsed.
+#[must_use]
 pub fn font() -> FontRef<'static> {
     FontRef::try_from_slice(FONT_BYTES).expect("the embedded font parses")
 }
 
 /// Width in pixels of `text` at `size` px.
+#[must_use]
 pub fn text_width(text: &str, size: f32) -> f32 {
     let f = font();
     let sf = f.as_scaled(PxScale::from(size));
@@ -171,6 +173,7 @@ fn subscript_char(c: char) -> Option<char> {
 /// Typesets TeX-like subscripts: `q_i` as `qᵢ`, `q_{i+1}` as `qᵢ₊₁`. A subscript whose
 /// characters have no Unicode subscript in the font is left as it is written; a text without
 /// `_` is returned unchanged.
+#[must_use]
 pub fn typeset(text: &str) -> String {
     if !text.contains('_') {
         return text.to_string();

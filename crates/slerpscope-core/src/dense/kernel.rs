@@ -124,6 +124,7 @@ impl Isa {
     pub const ALL: [Isa; 3] = [Isa::Baseline, Isa::Avx2, Isa::Avx512];
 
     /// Its name (`baseline`, `avx2`, `avx512`).
+    #[must_use]
     pub fn name(self) -> &'static str {
         match self {
             Isa::Baseline => "baseline",
@@ -133,6 +134,7 @@ impl Isa {
     }
 
     /// The implementation called `name`, if there is one.
+    #[must_use]
     pub fn from_name(name: &str) -> Option<Isa> {
         Isa::ALL.into_iter().find(|i| i.name() == name)
     }
@@ -157,6 +159,14 @@ impl Isa {
     /// Caps, for the whole process, the implementation [`Isa::detect`] picks (to measure or
     /// test the narrower kernels on a wide CPU). The application sets it from its environment;
     /// this crate reads none.
+    ///
+    /// This is the crate's one piece of process-wide state, on purpose: the kernels are
+    /// reached from every curve's `sample` (squad's `sample_range` among them), and threading
+    /// an instruction set through every call would put it in every signature for the sake
+    /// of benchmarks and tests. It only ever narrows the choice, and every implementation
+    /// gives the same bits (`tests/dense.rs: every_instruction_set_gives_the_same_bits`), so
+    /// changing it between two calls changes their speed, never their answers. Code that
+    /// needs one set for one call passes it explicitly ([`slerp_with`], `squad_with`).
     pub fn set_cap(cap: Isa) {
         CAP.store(cap as u8, std::sync::atomic::Ordering::Relaxed);
     }
@@ -190,6 +200,7 @@ impl DenseArc {
     /// (`q(h) = C(hθ) q₀ + S(hθ)/S(θ) u`, [`Arc::coefficients`]): `u/S(θ)` from
     /// [`Arc::sin_angle`], the step `θ/n` from [`Arc::angle`], and `σ = ι²` of the De Moivre
     /// step from [`Regime::iota_squared`].
+    #[must_use]
     pub fn new(arc: &Arc, n: usize) -> DenseArc {
         let s1 = arc.sin_angle();
         let regime = arc.regime();
@@ -339,6 +350,7 @@ pub fn slerp_into<T: Component>(arc: &Arc, n: usize, out: &mut [[T; 4]]) {
 /// then halved by `atan w = 2 atan(w / (1 + √(1 + w²)))` to `|w| ≤ 0.2`, and the Taylor series
 /// to `w²³` (truncation < 1e-17).
 #[inline(always)]
+#[must_use]
 pub fn atan_unit(t: f64) -> f64 {
     let big = t > 0.414_213_562_373_095_1;
     let w = if big { (t - 1.0) / (t + 1.0) } else { t };
@@ -360,6 +372,7 @@ pub fn atan_unit(t: f64) -> f64 {
 
 /// `atan2(y, x)` for `y ≥ 0`, branch-free.
 #[inline(always)]
+#[must_use]
 pub fn atan2_pos(y: f64, x: f64) -> f64 {
     let ax = x.abs();
     let (num, den) = if y <= ax { (y, ax) } else { (ax, y) };
@@ -379,6 +392,7 @@ pub fn atan2_pos(y: f64, x: f64) -> f64 {
 /// `(cos x, sin x)` for `|x| ≤ π/2` in f64: reduced to `|r| ≤ π/4` by the quarter turn, Taylor
 /// to `r¹⁸` / `r¹⁹` (truncation < 2e-17).
 #[inline(always)]
+#[must_use]
 pub fn cos_sin(x: f64) -> (f64, f64) {
     let q = x > std::f64::consts::FRAC_PI_4;
     let r = if q {
@@ -426,6 +440,7 @@ pub fn slerp_batch<T: Component>(arcs: &[Arc], n: usize, outs: &mut [Vec<[T; 4]>
 pub const VARIANT: Variant = Variant::DeMoivre;
 
 /// Samples of `arc` as `[w,x,y,z]` f64 by the exact closed form (for tests: the reference).
+#[must_use]
 pub fn reference(arc: &Arc, n: usize, k: usize) -> Coords {
     crate::slerp::eval_arc(arc, Variant::Definition, k as f64 / n as f64)
 }

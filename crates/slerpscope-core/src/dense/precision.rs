@@ -14,6 +14,7 @@ impl Precision {
     /// The degree `D` of each piece's interpolant (`D + 1` nodes); the polynomial evaluated
     /// per sample is its truncation to the least degree of [`KERNEL_DEGREES`] that keeps the
     /// dropped Chebyshev coefficients below `τ_fit·s/4`.
+    #[must_use]
     pub const fn degree(self) -> usize {
         match self {
             Precision::F64 => 24,
@@ -22,6 +23,7 @@ impl Precision {
     }
 
     /// The fit tolerance `τ_fit`, relative to `max(1, |q|∞)`.
+    #[must_use]
     pub const fn tolerance(self) -> f64 {
         match self {
             Precision::F64 => 2e-14,
@@ -36,6 +38,7 @@ impl Precision {
     /// the origin) it is no longer far below `τ_fit`, and a fit that passed its check points
     /// was measured 1.05e-13 from the scalar squad between them (keys at distance 4.1). There
     /// the segment is evaluated exactly. f32 output has room to [`FAR`].
+    #[must_use]
     pub const fn far(self) -> f64 {
         match self {
             Precision::F64 => FAR_F64,

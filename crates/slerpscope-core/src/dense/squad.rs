@@ -164,6 +164,7 @@ impl<'a> DenseSquad<'a> {
     ///
     /// # Panics
     /// If `segment` is not a segment of `squad` or `n = 0`.
+    #[must_use]
     pub fn new(squad: &'a Squad, segment: usize, n: usize, precision: Precision) -> DenseSquad<'a> {
         assert!(n > 0, "a segment is sampled at least once");
         let arc = &squad.key_arcs()[segment];
@@ -204,11 +205,13 @@ impl<'a> DenseSquad<'a> {
 
     /// Whether every sample is evaluated exactly (no fit: short run, or a segment the pieces do
     /// not resolve).
+    #[must_use]
     pub fn is_exact(&self) -> bool {
         self.exact
     }
 
     /// The number of polynomial pieces (0 when exact).
+    #[must_use]
     pub fn pieces(&self) -> usize {
         self.pieces.len()
     }

@@ -239,6 +239,7 @@ pub(super) fn add(
 }
 
 /// Subscript digits for key labels.
+#[must_use]
 pub fn subscript(i: usize) -> String {
     i.to_string()
         .chars()
@@ -247,6 +248,7 @@ pub fn subscript(i: usize) -> String {
 }
 
 /// Parallel-transport frame normals along a polyline, seeded by `seed` at the first point.
+#[must_use]
 pub fn transport_frames(pos: &[Vec3], seed: Vec3) -> Vec<Vec3> {
     let n = pos.len();
     let mut out = Vec::with_capacity(n);
@@ -277,6 +279,7 @@ pub fn transport_frames(pos: &[Vec3], seed: Vec3) -> Vec<Vec3> {
 
 /// Curve points of a curve on a surface: the tube frame's reference is the surface normal
 /// (exactly what the compute shader writes, so CPU and GPU tubes are built alike).
+#[must_use]
 pub fn surface_curve_points(space: Space, pos: &[DVec3], colors: &[Color]) -> Vec<CurvePoint> {
     pos.iter()
         .zip(colors.iter().cycle())
@@ -293,6 +296,7 @@ pub fn surface_curve_points(space: Space, pos: &[DVec3], colors: &[Color]) -> Ve
 }
 
 /// Curve points for the renderer: positions with transported frames and colours.
+#[must_use]
 pub fn curve_points(pos: &[DVec3], colors: &[Color], seed: DVec3) -> Vec<CurvePoint> {
     let p32: Vec<Vec3> = pos.iter().map(|p| p.as_vec3()).collect();
     let frames = transport_frames(&p32, seed.as_vec3());
@@ -308,6 +312,7 @@ pub fn curve_points(pos: &[DVec3], colors: &[Color], seed: DVec3) -> Vec<CurvePo
 }
 
 /// Default reference point of the group spaces.
+#[must_use]
 pub fn default_reference(space: Space) -> DVec3 {
     match space {
         Space::Split => DVec3::X,

@@ -50,6 +50,7 @@ impl SceneError {
     }
 
     /// An error of the scene as a whole.
+    #[must_use]
     pub fn whole(kind: SceneErrorKind) -> Self {
         Self {
             key: None,
@@ -99,22 +100,26 @@ impl SceneError {
     }
 
     /// The key path this error is about, if it is about one.
+    #[must_use]
     pub fn key(&self) -> Option<&str> {
         self.key.as_deref()
     }
 
     /// What is wrong.
+    #[must_use]
     pub fn kind(&self) -> &SceneErrorKind {
         &self.kind
     }
 
     /// The line of the scene text the key is on, once [`SceneError::locate`] found it (a
     /// parse error carries its own line and column).
+    #[must_use]
     pub fn line(&self) -> Option<usize> {
         self.line
     }
 
     /// The same error with the line of its key in the scene `text`, if the key is there.
+    #[must_use]
     pub fn locate(mut self, text: &str) -> Self {
         if let Some(k) = &self.key {
             self.line = super::lines::line_of(text, k);
@@ -171,6 +176,7 @@ impl From<SceneError> for String {
 
 /// A core error with its advice in the words of a scene file (`normalize = true`,
 /// `method = "bezier"`); the command line renames them for curves given as flags.
+#[must_use]
 pub fn in_scene_words(e: &slerpscope_core::Error) -> String {
     use slerpscope_core::Advice;
     match e.advice() {

@@ -9,6 +9,7 @@ use glam::DVec3;
 
 /// The distance from `target` along `dir` at which every point of `list` is inside the
 /// perspective view (with a margin for the caption and legend).
+#[must_use]
 pub fn fit_distance(
     list: &DrawList,
     target: DVec3,

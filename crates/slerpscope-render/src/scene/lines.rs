@@ -2,6 +2,7 @@
 
 /// The line of the scene text that holds the key path `key` (`curve[2].radius`,
 /// `camera.eye`, `polyline[0].points[7]`); the deepest part of the path that exists.
+#[must_use]
 pub fn line_of(text: &str, key: &str) -> Option<usize> {
     use toml::de::{DeTable, DeValue};
     let root = DeTable::parse(text).ok()?;
@@ -46,6 +47,7 @@ pub fn line_of(text: &str, key: &str) -> Option<usize> {
 
 /// `msg` (an error of [`build`](super::build) that starts with a key path, `curve[2].radius: …`) with the
 /// line of that key in the scene text at the end: `curve[2].radius: … (line 14)`.
+#[must_use]
 pub fn with_line(text: &str, msg: &str) -> String {
     let Some((key, _)) = msg.split_once(": ") else {
         return msg.to_string();

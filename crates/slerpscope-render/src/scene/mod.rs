@@ -234,6 +234,7 @@ pub struct Built {
 
 impl Built {
     /// The size of the finished picture: the scene's, plus the plot under it.
+    #[must_use]
     pub fn output_size(&self) -> (u32, u32) {
         (
             self.size.0,

@@ -22,6 +22,7 @@ impl BuiltModel {
     /// The model matrix of the model at the sample nearest to global parameter `t`: turned by
     /// q(t) on the group spaces; on the surfaces, carried along by the curve's moving frame
     /// (x along the tangent, z along the surface normal).
+    #[must_use]
     pub fn matrix_at(&self, curve: &BuiltCurve, t: f64) -> Mat4 {
         let i = nearest(&curve.t, t);
         let pos = self.position.unwrap_or(curve.positions[i]);
@@ -51,6 +52,7 @@ fn nearest(ts: &[f64], t: f64) -> usize {
 
 /// `translate(pos) · R(q) · scale`: `R` the rotation (Hamilton) or Lorentz transformation
 /// (split) of `q`.
+#[must_use]
 pub fn model_matrix(space: Space, q: &Coords, pos: DVec3, scale: f64) -> Mat4 {
     let m: DMat3 = match space {
         Space::Split => SplitQuaternion::from_array(*q).to_lorentz_matrix(),
@@ -117,6 +119,7 @@ const AXES: [(DVec3, crate::color::Color); 3] = [
 
 /// The trace of the tip of axis `e` of a model turned along `curve`: R(q(t))·e at every
 /// sample (the rotation, or for split quaternions the Lorentz transformation, of q(t)).
+#[must_use]
 pub fn axis_trace(curve: &BuiltCurve, e: DVec3) -> Vec<DVec3> {
     curve
         .points
@@ -134,6 +137,7 @@ pub fn axis_trace(curve: &BuiltCurve, e: DVec3) -> Vec<DVec3> {
 /// The direction to look from at a split-quaternion model with its axes: horizontal across
 /// the plane in which the curve carries the timelike axis (the largest horizontal part of
 /// R(q(t))·x), 15° above it, so that the squeeze of a boost lies in the picture.
+#[must_use]
 pub fn across_the_boosts(curve: &BuiltCurve) -> DVec3 {
     let h = axis_trace(curve, DVec3::X)
         .into_iter()

@@ -355,6 +355,7 @@ pub struct SurfaceSpec {
 
 impl SurfaceSpec {
     /// A surface of `kind` with every other key left out.
+    #[must_use]
     pub fn new(kind: SurfaceKind) -> Self {
         Self {
             kind,
@@ -422,6 +423,7 @@ pub struct CurveSpec {
 
 impl CurveSpec {
     /// A curve of `req` drawn with the defaults.
+    #[must_use]
     pub fn new(req: CurveRequest) -> Self {
         Self {
             space: req.space,
@@ -452,11 +454,13 @@ impl CurveSpec {
     }
 
     /// The samples per segment: the file's, else [`CurveRequest::DEFAULT_SAMPLES`].
+    #[must_use]
     pub fn samples(&self) -> usize {
         self.samples.unwrap_or(CurveRequest::DEFAULT_SAMPLES)
     }
 
     /// The curve this table asks for, with the shared defaults for what it leaves out.
+    #[must_use]
     pub fn request(&self) -> CurveRequest {
         CurveRequest {
             space: self.space,

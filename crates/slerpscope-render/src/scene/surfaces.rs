@@ -11,6 +11,7 @@ use glam::DVec3;
 
 impl SurfaceKind {
     /// The colour of a surface of this kind without one.
+    #[must_use]
     pub fn default_color(self) -> Color {
         match self {
             SurfaceKind::Sphere => Color::from_u8(0x9d, 0xb4, 0xd0),
@@ -22,6 +23,7 @@ impl SurfaceKind {
     }
 
     /// The opacity of a surface of this kind without one.
+    #[must_use]
     pub fn default_opacity(self) -> f32 {
         match self {
             SurfaceKind::LightCone => 0.18,
@@ -30,6 +32,7 @@ impl SurfaceKind {
     }
 
     /// The truncation `|x| ≤ height` of a surface of this kind without one.
+    #[must_use]
     pub fn default_height(self) -> f64 {
         match self {
             SurfaceKind::Hyperbolic => 3.0,
@@ -39,6 +42,7 @@ impl SurfaceKind {
 
     /// Whether the surface lives in Minkowski space E₁³ (the scene is then seen with the
     /// timelike x axis up).
+    #[must_use]
     pub fn is_minkowski(self) -> bool {
         matches!(
             self,

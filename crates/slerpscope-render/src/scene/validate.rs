@@ -73,6 +73,7 @@ fn check_len(key: &str, v: Option<f64>, max: f64) -> Result<(), SceneError> {
 /// Whether `c` can stand in a picture's text: not a control character (but tab, line feed
 /// and carriage return) and not U+FFFE or U+FFFF — exactly the characters XML 1.0 allows, so
 /// that an SVG of the scene stays a well-formed XML file.
+#[must_use]
 pub fn text_char_allowed(c: char) -> bool {
     matches!(c, '\t' | '\n' | '\r') || !(c.is_control() || c == '\u{fffe}' || c == '\u{ffff}')
 }

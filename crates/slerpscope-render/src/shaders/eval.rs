@@ -199,6 +199,7 @@ pub(crate) fn cosh_sinh(x: f32) -> (f32, f32) {
 }
 
 /// The generalised `(cos, sin)` of the regime.
+#[must_use]
 pub fn gtrig(regime: f32, x: f32) -> (f32, f32) {
     if regime < 0.5 {
         cos_sin_poly(x)
@@ -263,6 +264,7 @@ pub(crate) fn asinh_pos(x: f32) -> f32 {
 }
 
 /// The form of the space (`space` as in [`space_code`]).
+#[must_use]
 pub fn form(space: u32, a: Vec4, b: Vec4) -> f32 {
     match space {
         0 | 1 => a.dot(b),
@@ -272,6 +274,7 @@ pub fn form(space: u32, a: Vec4, b: Vec4) -> f32 {
 }
 
 /// `κ` of the space: −1 on H₀², else 1.
+#[must_use]
 pub fn kappa(space: u32) -> f32 {
     if space == 3 {
         -1.0
@@ -285,16 +288,19 @@ fn v4(a: [f32; 4]) -> Vec4 {
 }
 
 /// `(C(δ), S(δ))` of an arc at `δ = dk·θ/n` from its block's first sample.
+#[must_use]
 pub fn arc_trig(arc: &ArcGpu, dk: u32) -> (f32, f32) {
     gtrig(arc.p[0], dk as f32 * arc.p[1])
 }
 
 /// The sample `C(δ) P + S(δ) T` of an arc from its block's point and unit tangent.
+#[must_use]
 pub fn arc_point(z: (f32, f32), p: [f32; 4], t: [f32; 4]) -> Vec4 {
     z.0 * v4(p) + z.1 * v4(t)
 }
 
 /// Squad's outer slerp `slerp(a, b, τ)`.
+#[must_use]
 pub fn outer_slerp(space: u32, a: Vec4, b: Vec4, tau: f32) -> Vec4 {
     let k = kappa(space);
     let c = form(space, a, b) / k;
@@ -318,6 +324,7 @@ pub fn outer_slerp(space: u32, a: Vec4, b: Vec4, tau: f32) -> Vec4 {
 
 /// Squad's outer slerp on the Minkowski spaces from its cosine `c = ⟨a, b⟩/κ`:
 /// `(S((1−τ)α) a + S(τα) b)/S(α)`, `α = acosh c` or `acos c`, `(1−τ) a + τ b` at `c = 1`.
+#[must_use]
 pub fn outer_slerp_far(a: Vec4, b: Vec4, c: f32, tau: f32) -> Vec4 {
     let x = c - 1.0;
     let nu = (x * (x + 2.0)).abs().sqrt();
@@ -339,6 +346,7 @@ pub fn outer_slerp_far(a: Vec4, b: Vec4, c: f32, tau: f32) -> Vec4 {
 }
 
 /// A chapter-4 sample.
+#[must_use]
 pub fn bezier_sample(curve: &CurveGpu, seg: &SegmentGpu, spans: &[SpanGpu], k: u32) -> Vec4 {
     let n = seg.info[0] as f32;
     let t = seg.info[1] as f32 + k as f32 / n;
@@ -371,6 +379,7 @@ pub fn bezier_sample(curve: &CurveGpu, seg: &SegmentGpu, spans: &[SpanGpu], k: u
 }
 
 /// The sample `k` of block `b` (`eval_sample` of the shader).
+#[must_use]
 pub fn eval_sample(
     b: &BlockGpu,
     k: u32,
@@ -410,6 +419,7 @@ pub fn eval_sample(
 // The codes the shader reads, and where a sample is drawn
 
 /// The shader's code of a space (`CurveGpu.kind.x`).
+#[must_use]
 pub fn space_code(s: Space) -> u32 {
     match s {
         Space::Quaternion => 0,
@@ -444,6 +454,7 @@ fn conj(q: Vec4) -> Vec4 {
 
 /// The shader's `position`: where the sample `q` of `curve` is drawn, in f32 ([`position_of`]
 /// in f64).
+#[must_use]
 pub fn position(curve: &CurveGpu, q: Vec4) -> Vec3 {
     let space = curve.kind[0];
     let r = curve.reference;
@@ -463,6 +474,7 @@ pub fn position(curve: &CurveGpu, q: Vec4) -> Vec3 {
 
 /// The shader's `surface_normal`: the tube frame's reference at `p`, the Euclidean normal of
 /// the surface the point lies on.
+#[must_use]
 pub fn surface_normal(curve: &CurveGpu, p: Vec3) -> Vec3 {
     if curve.kind[0] >= 2 {
         Vec3::new(-p.x, p.y, p.z)
@@ -475,6 +487,7 @@ pub fn surface_normal(curve: &CurveGpu, p: Vec3) -> Vec3 {
 /// surfaces as they are (`q.yzw`); rotations as the trace `q v q⁻¹` of the reference point `v`
 /// (`q v q̄ / |q|²` on S³, the split conjugation `q v q̄ / n(q)` on the split quaternions), or
 /// stereographically from −1 (`q.yzw / (1 + q.w)`, S³ → R³).
+#[must_use]
 pub fn position_of(space: Space, q: &Coords, reference: DVec3, stereographic: bool) -> DVec3 {
     match space {
         Space::Quaternion if stereographic => {
@@ -490,6 +503,7 @@ pub fn position_of(space: Space, q: &Coords, reference: DVec3, stereographic: bo
 /// The tube frame's reference at a drawn point `p`, in f64: the shader's `surface_normal`, the
 /// Euclidean normal of the surface `p` lies on (`(−x, y, z)` on the Minkowski spaces, `p` on
 /// the spheres).
+#[must_use]
 pub fn surface_normal_of(space: Space, p: DVec3) -> DVec3 {
     if space.is_minkowski() {
         DVec3::new(-p.x, p.y, p.z)

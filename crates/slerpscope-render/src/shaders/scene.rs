@@ -47,6 +47,7 @@ pub struct Draw {
 
 impl Draw {
     /// A draw with the model matrix `model` (normal matrix derived), colour and flags.
+    #[must_use]
     pub fn new(model: Mat4, color: [f32; 4], flags: u32) -> Draw {
         let nm = Mat4::from_mat3(glam::Mat3::from_mat4(model).inverse().transpose());
         Draw {
@@ -70,6 +71,7 @@ pub struct CurvePoint {
 }
 
 /// Vertices `vs_tube` emits for a curve of `count` points with `sides` sides.
+#[must_use]
 pub fn tube_vertex_count(count: u32, sides: u32) -> u32 {
     count.saturating_sub(1) * sides * 6
 }
@@ -96,6 +98,7 @@ fn curve_tangent(points: &[CurvePoint], ring: usize) -> Vec3 {
 }
 
 /// `vs_tube`: the position (before the model matrix) and normal of vertex `vi`.
+#[must_use]
 pub fn tube_vertex(points: &[CurvePoint], radius: f32, sides: u32, vi: u32) -> (Vec3, Vec3) {
     let count = points.len() as u32;
     let per_seg = sides * 6;
