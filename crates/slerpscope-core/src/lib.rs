@@ -41,6 +41,7 @@ mod curve;
 #[cfg(feature = "simd")]
 pub mod dense;
 mod error;
+mod four;
 mod lerp;
 mod minkowski;
 mod num;
@@ -79,13 +80,10 @@ pub use points::{DeSitterPoint, HyperbolicPoint, SpacePoint, SpherePoint, UnitSp
 pub use quaternion::Quaternion;
 pub use request::{BuiltRequest, CurveRequest};
 pub use rotation::{slerp, slerp_f32, slerp_samples, slerp_variant, try_slerp, SquadCurve};
-pub use sampling::{
-    check_samples, key_lengths, sample, sample_at, sample_chunked, SamplePlan, MAX_SAMPLES,
-};
-pub use slerp::{eval_arc, fix_signs, sample_arc, Variant, RESEED_BLOCK};
-pub use space::{
-    format_coords, Coords, KeyProblem, Point, SampleProblem, Space, KEY_TOLERANCE, MINKOWSKI_LIMIT,
-};
+pub use sampling::{check_samples, sample, sample_at, sample_chunked, SamplePlan, MAX_SAMPLES};
+pub use slerp::{eval_arc, sample_arc, Variant};
+pub(crate) use space::format_coords;
+pub use space::{Coords, KeyProblem, Point, SampleProblem, Space, KEY_TOLERANCE, MINKOWSKI_LIMIT};
 pub use spline::KeySpline;
 pub use split::{Polar, SplitQuaternion};
 pub use squad::{inner_quadrangle_points, inner_quadrangle_points_timed, Squad};

@@ -4,7 +4,7 @@
 use crate::error::{AlgebraError, Result};
 use crate::num::{cos_sq, sinc_sq};
 use glam::{DMat3, DQuat, DVec3, Quat};
-use std::ops::{Add, Mul, Neg, Sub};
+use std::ops::Mul;
 
 /// A Hamilton quaternion `w + x i + y j + z k` in f64.
 ///
@@ -200,6 +200,8 @@ impl Quaternion {
     }
 }
 
+crate::four::four_component_ops!(Quaternion);
+
 impl Mul for Quaternion {
     type Output = Self;
     /// The Hamilton product
@@ -207,34 +209,6 @@ impl Mul for Quaternion {
     fn mul(self, p: Self) -> Self {
         let (a, b) = (self.vector(), p.vector());
         Self::from_scalar_vector(self.w * p.w - a.dot(b), b * self.w + a * p.w + a.cross(b))
-    }
-}
-
-impl Mul<f64> for Quaternion {
-    type Output = Self;
-    fn mul(self, s: f64) -> Self {
-        Self::new(self.w * s, self.x * s, self.y * s, self.z * s)
-    }
-}
-
-impl Add for Quaternion {
-    type Output = Self;
-    fn add(self, o: Self) -> Self {
-        Self::new(self.w + o.w, self.x + o.x, self.y + o.y, self.z + o.z)
-    }
-}
-
-impl Sub for Quaternion {
-    type Output = Self;
-    fn sub(self, o: Self) -> Self {
-        Self::new(self.w - o.w, self.x - o.x, self.y - o.y, self.z - o.z)
-    }
-}
-
-impl Neg for Quaternion {
-    type Output = Self;
-    fn neg(self) -> Self {
-        Self::new(-self.w, -self.x, -self.y, -self.z)
     }
 }
 

@@ -32,7 +32,7 @@ pub enum Variant {
     GramSchmidt,
     /// Gram–Schmidt with `(cos, sin)(n k_θ)` taken from the powers `Zⁿ` of a unit complex
     /// (elliptic), split-complex (hyperbolic) or dual (parabolic) number (2.19–2.25,
-    /// 3.19–3.25): one multiply per sample, re-seeded every [`RESEED_BLOCK`] samples.
+    /// 3.19–3.25): one multiply per sample, re-seeded every 32 samples.
     /// The default: as accurate as Gram–Schmidt and one of the two fastest.
     #[default]
     DeMoivre,

@@ -11,7 +11,7 @@ use crate::minkowski::{lorentz_cross, lorentz_dot, Character};
 use crate::num::{asinhc, cos_sq, dot2, sinc_sq};
 use crate::space::{binary_exponent, scale_pow2};
 use glam::{DMat3, DVec3};
-use std::ops::{Add, AddAssign, Div, Mul, MulAssign, Neg, Sub, SubAssign};
+use std::ops::Mul;
 
 /// A split quaternion `w + x i + y j + z k` in f64; the vector part lives in E₁³ with the
 /// timelike first coordinate.
@@ -451,6 +451,8 @@ impl SplitQuaternion {
     }
 }
 
+crate::four::four_component_ops!(SplitQuaternion);
+
 impl Mul for SplitQuaternion {
     type Output = Self;
     /// The split-quaternion product (1.1.15–1.1.16)
@@ -461,86 +463,6 @@ impl Mul for SplitQuaternion {
             self.w * p.w + lorentz_dot(a, b),
             b * self.w + a * p.w + lorentz_cross(a, b),
         )
-    }
-}
-
-impl Mul<f64> for SplitQuaternion {
-    type Output = Self;
-    fn mul(self, s: f64) -> Self {
-        Self::new(self.w * s, self.x * s, self.y * s, self.z * s)
-    }
-}
-
-impl Mul<SplitQuaternion> for f64 {
-    type Output = SplitQuaternion;
-    fn mul(self, q: SplitQuaternion) -> SplitQuaternion {
-        q * self
-    }
-}
-
-impl Div<f64> for SplitQuaternion {
-    type Output = Self;
-    fn div(self, s: f64) -> Self {
-        Self::new(self.w / s, self.x / s, self.y / s, self.z / s)
-    }
-}
-
-impl MulAssign for SplitQuaternion {
-    fn mul_assign(&mut self, o: Self) {
-        *self = *self * o;
-    }
-}
-
-impl MulAssign<f64> for SplitQuaternion {
-    fn mul_assign(&mut self, s: f64) {
-        *self = *self * s;
-    }
-}
-
-impl AddAssign for SplitQuaternion {
-    fn add_assign(&mut self, o: Self) {
-        *self = *self + o;
-    }
-}
-
-impl SubAssign for SplitQuaternion {
-    fn sub_assign(&mut self, o: Self) {
-        *self = *self - o;
-    }
-}
-
-impl From<[f64; 4]> for SplitQuaternion {
-    /// From `[w, x, y, z]`.
-    fn from(a: [f64; 4]) -> Self {
-        Self::from_array(a)
-    }
-}
-
-impl From<SplitQuaternion> for [f64; 4] {
-    /// As `[w, x, y, z]`.
-    fn from(q: SplitQuaternion) -> [f64; 4] {
-        q.to_array()
-    }
-}
-
-impl Add for SplitQuaternion {
-    type Output = Self;
-    fn add(self, o: Self) -> Self {
-        Self::new(self.w + o.w, self.x + o.x, self.y + o.y, self.z + o.z)
-    }
-}
-
-impl Sub for SplitQuaternion {
-    type Output = Self;
-    fn sub(self, o: Self) -> Self {
-        Self::new(self.w - o.w, self.x - o.x, self.y - o.y, self.z - o.z)
-    }
-}
-
-impl Neg for SplitQuaternion {
-    type Output = Self;
-    fn neg(self) -> Self {
-        Self::new(-self.w, -self.x, -self.y, -self.z)
     }
 }
 

@@ -357,3 +357,50 @@ fn de_sitter_geodesics_in_three_regimes_match_closed_forms() {
         assert!((lor(&p[1..], &p[1..]) - 1.0).abs() < 1e-14);
     }
 }
+
+/// Both algebras have the one operator set (defined once for the two): componentwise sums,
+/// negation, scaling and conversion, and each its own product.
+#[test]
+fn both_algebras_share_one_operator_set() {
+    use slerpscope_core::{Quaternion, SplitQuaternion};
+    use std::ops::{Add, AddAssign, Div, DivAssign, Mul, MulAssign, Neg, Sub, SubAssign};
+    fn check<T>(a: [f64; 4], b: [f64; 4]) -> ([f64; 4], [f64; 4])
+    where
+        T: Copy
+            + Add<Output = T>
+            + Sub<Output = T>
+            + Neg<Output = T>
+            + Mul<Output = T>
+            + Mul<f64, Output = T>
+            + Div<f64, Output = T>
+            + AddAssign
+            + SubAssign
+            + MulAssign
+            + MulAssign<f64>
+            + DivAssign<f64>
+            + From<[f64; 4]>
+            + Into<[f64; 4]>,
+        f64: Mul<T, Output = T>,
+    {
+        let (p, q) = (T::from(a), T::from(b));
+        let mut r = p;
+        r += q;
+        r -= q * 2.0;
+        r *= 3.0;
+        r /= 2.0;
+        // (p + q − 2q)·3/2 = 1.5 (p − q), and as sums of terms
+        let s: [f64; 4] = (2.0 * (-(q - p)) * 0.75 + p / 4.0 - p / 4.0).into();
+        (r.into(), s)
+    }
+    let (a, b) = ([1.0, 2.0, -3.0, 0.5], [0.25, -1.0, 4.0, 2.0]);
+    let want = [0, 1, 2, 3].map(|i| 1.5 * (a[i] - b[i]));
+    for (r, s) in [check::<Quaternion>(a, b), check::<SplitQuaternion>(a, b)] {
+        assert_eq!(r, want);
+        assert_eq!(s, want);
+    }
+    // the products differ: i·i = −1 in both, j·j = −1 for quaternions and +1 for split ones
+    let j = [0.0, 0.0, 1.0, 0.0];
+    let qj: [f64; 4] = (Quaternion::from(j) * Quaternion::from(j)).into();
+    let sj: [f64; 4] = (SplitQuaternion::from(j) * SplitQuaternion::from(j)).into();
+    assert_eq!((qj[0], sj[0]), (-1.0, 1.0));
+}
