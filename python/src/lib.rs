@@ -822,12 +822,10 @@ fn paint(
             return Err("no GPU device".into());
         };
         let (w, h) = built.size;
-        let max = painter.gpu.max_texture_side();
-        if w > max || h > max {
-            return Err(format!(
-                "size {w}x{h} exceeds the adapter's texture limit of {max} pixels per side"
-            ));
-        }
+        painter
+            .gpu
+            .check_texture_size(w, h)
+            .map_err(|e| e.message("size"))?;
         let px = painter.paint(&built)?;
         let (w, h) = built.output_size();
         Ok((px, w, h))

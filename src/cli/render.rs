@@ -479,12 +479,10 @@ pub fn run_render(a: &RenderArgs) -> Result<(), String> {
     let built = given.build(&file)?;
     let painter = painter()?;
     let (w, h) = built.size;
-    let max = painter.gpu.max_texture_side();
-    if w > max || h > max {
-        return Err(format!(
-            "--size {w}x{h} exceeds the adapter's texture limit of {max} pixels per side"
-        ));
-    }
+    painter
+        .gpu
+        .check_texture_size(w, h)
+        .map_err(|e| e.message("--size"))?;
     let px = painter.paint(&built)?;
     let (w, h) = built.output_size();
     let png = picture::png_bytes(&px, w, h)?;
@@ -574,12 +572,10 @@ pub fn run_animate(a: &AnimateArgs) -> Result<(), String> {
     let built = given.build(&file)?;
     let built = slerpscope::render::animation::one_model(built);
     let painter = painter()?;
-    let max = painter.gpu.max_texture_side();
-    if w > max || h > max {
-        return Err(format!(
-            "--size {w}x{h} exceeds the adapter's texture limit of {max} pixels per side"
-        ));
-    }
+    painter
+        .gpu
+        .check_texture_size(w, h)
+        .map_err(|e| e.message("--size"))?;
     let timeline = slerpscope::render::animation::Timeline {
         frames: a.frames,
         orbit_deg: a.orbit,
@@ -699,13 +695,10 @@ pub fn run_figures(a: &FiguresArgs) -> Result<(), String> {
     };
     let painter = painter.transpose()?;
     if let Some(painter) = &painter {
-        let max = painter.gpu.max_texture_side();
-        if a.size > max {
-            return Err(format!(
-                "--size {} exceeds the adapter's texture limit of {max}",
-                a.size
-            ));
-        }
+        painter
+            .gpu
+            .check_texture_size(a.size, a.size)
+            .map_err(|e| e.message("--size"))?;
     }
     // a failing run removes the directories it made while they are empty
     let new_dirs = slerpscope::outfile::create_dir_all(&a.out)?;

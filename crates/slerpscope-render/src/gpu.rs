@@ -328,6 +328,19 @@ impl Gpu {
         self.device.limits().max_texture_dimension_2d
     }
 
+    /// Whether a picture of `width × height` fits the device's textures.
+    ///
+    /// # Errors
+    /// [`TextureLimit`] naming the size and the limit, where a side exceeds
+    /// [`Gpu::max_texture_side`].
+    pub fn check_texture_size(&self, width: u32, height: u32) -> Result<(), TextureLimit> {
+        let max = self.max_texture_side();
+        if width > max || height > max {
+            return Err(TextureLimit { width, height, max });
+        }
+        Ok(())
+    }
+
     /// The MSAA sample count to use for `format`: 4 where supported and [`Gpu::antialias`] is
     /// [`Antialias::Msaa`], else 1.
     #[must_use]
@@ -365,5 +378,25 @@ mod tests {
             error: "out of GPU memory: x".into(),
         };
         assert_eq!(String::from(e), "rendering failed: out of GPU memory: x");
+    }
+}
+
+/// A picture larger than the device's textures ([`Gpu::check_texture_size`]).
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub struct TextureLimit {
+    pub width: u32,
+    pub height: u32,
+    /// The device's largest texture side.
+    pub max: u32,
+}
+
+impl TextureLimit {
+    /// The message, with the request named in the caller's words (`--size`, `size`).
+    #[must_use]
+    pub fn message(&self, what: &str) -> String {
+        format!(
+            "{what} {}x{} exceeds the adapter's texture limit of {} pixels per side",
+            self.width, self.height, self.max
+        )
     }
 }

@@ -35,7 +35,7 @@ pub use camera::{Camera, Projection};
 pub use color::Color;
 pub use draw::{CurveSource, DrawList, GpuJob, SurfaceShape};
 pub use eval::EvalError;
-pub use gpu::{Antialias, Api, Gpu, GpuError};
+pub use gpu::{Antialias, Api, Gpu, GpuError, TextureLimit};
 pub use limits::{InputError, LimitError};
 pub use picture::{PaintError, Painter};
 pub use renderer::{GpuScene, Offscreen, RenderError, Renderer};
