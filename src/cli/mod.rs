@@ -60,18 +60,24 @@ enum Command {
     Figures(render::FiguresArgs),
 }
 
+/// The parser of a flag that takes one of `names`: made from the core's own lists
+/// (`Space::ALL`, `Method::ALL`, …), so that a new space or method reaches every flag.
+pub fn names<const N: usize>(names: [&'static str; N]) -> clap::builder::PossibleValuesParser {
+    clap::builder::PossibleValuesParser::new(names)
+}
+
 /// The flags that define a curve, shared by every subcommand that draws or samples one.
 #[derive(Args, Debug, Clone, Default)]
 pub struct CurveArgs {
     /// The space the keys live in
-    #[arg(long, value_name = "SPACE", value_parser = ["quaternion", "sphere", "split", "hyperbolic", "lorentzian"])]
+    #[arg(long, value_name = "SPACE", value_parser = names(Space::ALL.map(Space::name)))]
     pub space: String,
     /// The interpolation method: piecewise slerp/MSlerp, squad/MSquad, the chapter-4 projection + cubic Bézier, the C² spline through the keys at their times (scipy's RotationSpline on quaternions), or lerp (the normalised chord (1−h)q₀ + h q₁ scaled onto the quadric, for comparison: not constant speed)
-    #[arg(long, value_name = "METHOD", value_parser = ["slerp", "squad", "bezier", "spline", "lerp"])]
+    #[arg(long, value_name = "METHOD", value_parser = names(Method::ALL.map(Method::name)))]
     pub method: String,
     /// How every slerp of the method is evaluated (thesis Tables 2.1/3.1)
     #[arg(long, value_name = "VARIANT", default_value = "de-moivre",
-          value_parser = ["definition", "sine", "gram-schmidt", "de-moivre", "fast-de-moivre"])]
+          value_parser = names(Variant::ALL.map(Variant::name)))]
     pub variant: String,
     /// A key: comma-separated coordinates in the order of the space (w,x,y,z or x,y,z); give at least two
     #[arg(long = "key", value_name = "C,C,C[,C]", allow_hyphen_values = true, action = clap::ArgAction::Append)]
@@ -208,6 +214,10 @@ fn one_line(e: &clap::Error) -> String {
         }
         let item = line.starts_with(' ') && (items > 0 || joined.ends_with(':'));
         if joined.is_empty() {
+            joined.push_str(l);
+        } else if l.starts_with('[') {
+            // "[possible values: …]" belongs to the line before it
+            joined.push(' ');
             joined.push_str(l);
         } else if item {
             joined.push_str(if items == 0 { " " } else { ", " });

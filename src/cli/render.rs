@@ -1,7 +1,7 @@
 //! `slerpscope render`, `slerpscope plot` and `slerpscope figures`.
 
 use super::output::{write_atomically, Destination};
-use super::CurveArgs;
+use super::{names, CurveArgs};
 use clap::Args;
 use slerpscope::figures;
 use slerpscope::render::plot::{Plot, Series};
@@ -9,8 +9,8 @@ use slerpscope::render::scene::{
     self, Backend, CurveSpec, ModelKind, ModelSpec, SceneError, SceneFile, SurfaceKind, SurfaceSpec,
 };
 use slerpscope::render::{limits, picture, Painter};
-use slerpscope::Space;
 use slerpscope::{angular_velocity, Metric};
+use slerpscope::{Method, Space, Variant};
 use std::path::{Path, PathBuf};
 use std::time::Instant;
 
@@ -71,13 +71,13 @@ pub const FIGURES_EXAMPLES: &str = "Examples:
 #[derive(Args, Debug, Clone, Default)]
 pub struct OptCurveArgs {
     /// The space the keys live in
-    #[arg(long, value_name = "SPACE", value_parser = ["quaternion", "sphere", "split", "hyperbolic", "lorentzian"])]
+    #[arg(long, value_name = "SPACE", value_parser = names(Space::ALL.map(Space::name)))]
     pub space: Option<String>,
     /// The interpolation method
-    #[arg(long, value_name = "METHOD", value_parser = ["slerp", "squad", "bezier", "spline", "lerp"])]
+    #[arg(long, value_name = "METHOD", value_parser = names(Method::ALL.map(Method::name)))]
     pub method: Option<String>,
     /// How every slerp of the method is evaluated (default: de-moivre, or the scene's)
-    #[arg(long, value_name = "VARIANT", value_parser = ["definition", "sine", "gram-schmidt", "de-moivre", "fast-de-moivre"])]
+    #[arg(long, value_name = "VARIANT", value_parser = names(Variant::ALL.map(Variant::name)))]
     pub variant: Option<String>,
     /// A key (comma-separated coordinates); at least two
     #[arg(long = "key", value_name = "C,C,C[,C]", allow_hyphen_values = true, action = clap::ArgAction::Append)]
@@ -250,7 +250,7 @@ pub struct PlotArgs {
     #[command(flatten)]
     pub curve: CurveArgs,
     /// Distance between samples, as for `velocity`: minkowski (the space's own norm, the default on split, hyperbolic, lorentzian), euclidean (the default on quaternion, sphere) or intrinsic
-    #[arg(long, value_name = "METRIC", value_parser = ["minkowski", "euclidean", "intrinsic"])]
+    #[arg(long, value_name = "METRIC", value_parser = names(Metric::ALL.map(Metric::name)))]
     pub metric: Option<String>,
     /// The plot to write: .png or .svg
     #[arg(

@@ -1,7 +1,7 @@
 //! `slerpscope sample` and `slerpscope velocity`.
 
 use super::output::{write_atomically, Destination};
-use super::CurveArgs;
+use super::{names, CurveArgs};
 use clap::Args;
 use slerpscope::sample_chunked;
 use slerpscope::{Coords, Curve, Metric};
@@ -73,7 +73,7 @@ pub struct VelocityArgs {
     #[arg(long, value_name = "BACKEND", default_value = "cpu", value_parser = ["cpu", "gpu"])]
     pub backend: String,
     /// Distance between consecutive samples: the chord in the space's own norm √|⟨Δ,Δ⟩| (minkowski: the split/Lorentz norm, the thesis's and the default on split, hyperbolic, lorentzian), the Euclidean coordinate norm (euclidean: the default on quaternion, sphere, where the two agree), or the geodesic angle/rapidity (intrinsic)
-    #[arg(long, value_name = "METRIC", value_parser = ["minkowski", "euclidean", "intrinsic"])]
+    #[arg(long, value_name = "METRIC", value_parser = names(Metric::ALL.map(Metric::name)))]
     pub metric: Option<String>,
     /// Output format: CSV `t,speed` or one JSON object
     #[arg(long, value_name = "FORMAT", default_value = "csv", value_parser = ["csv", "json"])]

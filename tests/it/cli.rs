@@ -989,4 +989,10 @@ fn missing_flags_are_listed_in_one_line() {
         stderr(&o),
         "error: the following required arguments were not provided: --space <SPACE>, --method <METHOD> (see --help)\n"
     );
+    // the values a flag takes, from the core's own list, in the same sentence
+    let o = run(&["sample", "--space", "euclid"]);
+    assert_eq!(
+        stderr(&o),
+        "error: invalid value 'euclid' for '--space <SPACE>' [possible values: quaternion, sphere, split, hyperbolic, lorentzian] (see --help)\n"
+    );
 }
