@@ -209,7 +209,11 @@ fn one_line(e: &clap::Error) -> String {
     let mut items = 0;
     for line in text.lines() {
         let l = line.trim();
-        if l.is_empty() || l.starts_with("Usage:") || l.starts_with("For more information") {
+        if l.is_empty() {
+            items = 0;
+            continue;
+        }
+        if l.starts_with("Usage:") || l.starts_with("For more information") {
             continue;
         }
         let item = line.starts_with(' ') && (items > 0 || joined.ends_with(':'));

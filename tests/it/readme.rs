@@ -68,6 +68,7 @@ fn parse(cmd: &str) -> Line {
     }
     let mut stdout_to = None;
     if let Some(p) = words.iter().position(|w| w == ">") {
+        assert_eq!(p + 2, words.len(), "one file after `>`, at the end: {cmd}");
         stdout_to = Some(words[p + 1].clone());
         words.truncate(p);
     }
@@ -96,14 +97,17 @@ fn commands(text: &str) -> Vec<(String, Vec<String>)> {
         while cmd.ends_with('\\') {
             cmd.pop();
             cmd.push(' ');
-            cmd.push_str(lines[i].trim());
+            let next = lines
+                .get(i)
+                .unwrap_or_else(|| panic!("a continuation with no next line: {cmd}"));
+            cmd.push_str(next.trim());
             i += 1;
         }
         let mut shown = Vec::new();
         if prompt {
             while i < lines.len()
                 && !lines[i].trim().is_empty()
-                && !lines[i].starts_with('#')
+                && !lines[i].trim_start().starts_with('#')
                 && !lines[i].starts_with("$ ")
             {
                 shown.push(lines[i].to_string());
@@ -149,6 +153,18 @@ fn run(cmd: &str, dir: &Path, display: &mut Option<crate::window::Display>) -> S
     }
     c.stdout(Stdio::piped()).stderr(Stdio::piped());
     let mut child = c.spawn().unwrap();
+    // the pipes are drained while the command runs, so that a long output cannot block it
+    let drain = |r: Option<Box<dyn std::io::Read + Send>>| {
+        std::thread::spawn(move || {
+            let mut v = Vec::new();
+            if let Some(mut r) = r {
+                let _ = r.read_to_end(&mut v);
+            }
+            v
+        })
+    };
+    let out_reader = drain(child.stdout.take().map(|r| Box::new(r) as _));
+    let err_reader = drain(child.stderr.take().map(|r| Box::new(r) as _));
     let interactive = view && !line.args.iter().any(|a| a == "--frames");
     let start = Instant::now();
     let limit = if interactive { 3 } else { 300 };
@@ -164,8 +180,9 @@ fn run(cmd: &str, dir: &Path, display: &mut Option<crate::window::Display>) -> S
     if status.is_none() {
         let _ = child.kill();
     }
-    let out = child.wait_with_output().unwrap();
-    let stderr = String::from_utf8_lossy(&out.stderr);
+    let _ = child.wait();
+    let (stdout, stderr) = (out_reader.join().unwrap(), err_reader.join().unwrap());
+    let stderr = String::from_utf8_lossy(&stderr);
     match status {
         None if interactive => assert!(
             !stderr.contains("error:"),
@@ -174,7 +191,7 @@ fn run(cmd: &str, dir: &Path, display: &mut Option<crate::window::Display>) -> S
         None => panic!("did not finish in {limit} s: {cmd}"),
         Some(s) => assert!(s.success(), "failed: {cmd}\n{stderr}"),
     }
-    let stdout = String::from_utf8(out.stdout).unwrap();
+    let stdout = String::from_utf8(stdout).unwrap();
     if let Some(f) = line.stdout_to {
         std::fs::write(dir.join(f), &stdout).unwrap();
     }

@@ -146,6 +146,19 @@ impl Chart {
     /// [`Error::NotASurface`] off the surfaces, [`Error::Chart`] where no chart holds the
     /// keys or the smoothed curve leaves every chart that does.
     pub fn choose(space: Space, keys: &[Coords]) -> Result<Chart> {
+        // keys that are not finite are no points: refused before any search
+        for p in keys {
+            let c = &p[4 - space.dim()..];
+            if let Some((i, v)) = c.iter().enumerate().find(|(_, v)| !v.is_finite()) {
+                return Err(Error::Point {
+                    coords: c.to_vec(),
+                    reason: crate::KeyProblem::NotFinite {
+                        name: space.coordinate_names()[i],
+                        value: *v,
+                    },
+                });
+            }
+        }
         match space {
             Space::Hyperbolic => Ok(Chart::Hyperbolic),
             Space::Sphere => choose_sphere(keys),
@@ -206,45 +219,81 @@ fn choose_sphere(keys: &[Coords]) -> Result<Chart> {
         // margin points to the point of the keys' convex hull nearest the origin, and the
         // margin is its distance: the keys lie in an open hemisphere exactly when the hull
         // misses the origin.
-        let near = nearest_hull_point(&pts);
-        let exact = near.normalize_or_zero();
-        if exact != DVec3::ZERO && score(exact) > 1e-9 {
-            return Ok(sphere_chart(exact));
+        if let Some(exact) = hemisphere_axis(&pts) {
+            if score(exact) > 1e-9 {
+                return Ok(sphere_chart(exact));
+            }
         }
         return Err(ChartError::NoSphereChart.into());
     }
     Ok(sphere_chart(best))
 }
 
-/// The point of the convex hull of `pts` nearest the origin (Wolfe's minimum-norm-point
-/// algorithm, 1976: a finite sequence of affine minimisations over at most four hull points).
-fn nearest_hull_point(pts: &[DVec3]) -> DVec3 {
+/// The axis `a` with the largest `min a·p` over the unit vectors `pts`, from the point of
+/// their hull nearest the origin ([`nearest_hull_point`]); `None` where the keys are not
+/// finite or the hull holds the origin. The axis is taken from the shape of the support set
+/// the point lies on (one key; the foot of the perpendicular on the line of two; the normal
+/// of the plane of three), which is exact where normalising the small point itself is not,
+/// and from the point where that is better.
+fn hemisphere_axis(pts: &[DVec3]) -> Option<DVec3> {
+    if !pts.iter().all(|p| p.is_finite()) {
+        return None;
+    }
+    let (near, set) = nearest_hull_point(pts);
+    let score = |a: DVec3| pts.iter().map(|p| a.dot(*p)).fold(f64::INFINITY, f64::min);
+    let mut candidates = vec![near.normalize_or_zero()];
+    match set.as_slice() {
+        [p] => candidates.push(*p),
+        [p, q] => {
+            let d = *q - *p;
+            let foot = *p - d * (p.dot(d) / d.length_squared().max(f64::MIN_POSITIVE));
+            candidates.push(foot.normalize_or_zero());
+        }
+        [p, q, r] => {
+            let n = (*q - *p).cross(*r - *p).normalize_or_zero();
+            candidates.push(if n.dot(*p) < 0.0 { -n } else { n });
+        }
+        _ => {}
+    }
+    candidates
+        .into_iter()
+        .filter(|a| *a != DVec3::ZERO)
+        .max_by(|a, b| score(*a).total_cmp(&score(*b)))
+}
+
+/// The point of the convex hull of `pts` nearest the origin and the hull points it is a
+/// convex combination of (Wolfe's minimum-norm-point algorithm, 1976: a finite sequence of
+/// affine minimisations over at most four hull points). `pts` must be finite.
+fn nearest_hull_point(pts: &[DVec3]) -> (DVec3, Vec<DVec3>) {
     let scale = pts.iter().map(|p| p.length_squared()).fold(0.0, f64::max);
     let Some(&first) = pts
         .iter()
         .min_by(|a, b| a.length_squared().total_cmp(&b.length_squared()))
     else {
-        return DVec3::ZERO;
+        return (DVec3::ZERO, Vec::new());
     };
     let mut set: Vec<DVec3> = vec![first];
     let mut weight: Vec<f64> = vec![1.0];
     let mut x = first;
     for _ in 0..1000 {
         if x.length_squared() <= 1e-24 * scale {
-            return DVec3::ZERO;
+            return (DVec3::ZERO, set);
         }
         let Some(&next) = pts.iter().min_by(|a, b| x.dot(**a).total_cmp(&x.dot(**b))) else {
             break;
         };
         // optimal: no hull point lies farther below the plane through x normal to it
         if x.dot(next) >= x.length_squared() - 1e-15 * scale || set.len() == 4 {
-            return x;
+            return (x, set);
         }
         set.push(next);
         weight.push(0.0);
-        loop {
+        // each pass drops at least one point of at most four: it ends within four passes
+        for _ in 0..8 {
             let Some(mu) = affine_nearest(&set) else {
-                return x;
+                set.pop();
+                weight.pop();
+                return (x, set);
             };
             if mu.iter().all(|&m| m > 0.0) {
                 weight = mu;
@@ -270,14 +319,14 @@ fn nearest_hull_point(pts: &[DVec3]) -> DVec3 {
                 }
             }
             if set.is_empty() {
-                return x;
+                return (x, set);
             }
             let total: f64 = weight.iter().sum();
             weight.iter_mut().for_each(|w| *w /= total);
         }
         x = set.iter().zip(&weight).map(|(p, w)| *p * *w).sum();
     }
-    x
+    (x, set)
 }
 
 /// The weights μ (summing to 1) of the point of the affine hull of `set` nearest the origin,

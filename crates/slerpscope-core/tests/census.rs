@@ -964,3 +964,18 @@ fn thin_charts_are_found() {
         }
     }
 }
+
+/// The chart search ends on any input of the public `Chart::choose`, also on coordinates
+/// that are not finite (a negative NaN once kept the exact fallback looping).
+#[test]
+fn the_chart_search_ends_on_keys_that_are_not_finite() {
+    use slerpscope_core::Chart;
+    for bad in [-f64::NAN, f64::NAN, f64::INFINITY, f64::NEG_INFINITY] {
+        let keys = [
+            [0.0, 1.0, 0.0, 0.0],
+            [0.0, -1.0, 0.0, 0.0],
+            [0.0, 0.0, bad, 0.0],
+        ];
+        assert!(Chart::choose(Space::Sphere, &keys).is_err(), "{bad}");
+    }
+}

@@ -94,8 +94,8 @@ where
         .all(|p| p.0.fract() == 0.0)
         && x1 - x0 >= 10.0;
     let x_ticks = |x: &f64| {
-        if x.fract() == 0.0 {
-            format!("{}", *x as i64)
+        if (x - x.round()).abs() < 1e-9 {
+            format!("{}", x.round() as i64)
         } else {
             format!("{x:.1}")
         }
@@ -151,7 +151,7 @@ where
             )
             .map_err(err)?;
     }
-    if plot.series.len() > 1 || plot.series.iter().any(|s| !s.label.is_empty()) {
+    if has_legend(plot) {
         chart
             .configure_series_labels()
             .label_font(("sans-serif", font))
@@ -165,6 +165,11 @@ where
     Ok(())
 }
 
+/// Whether the plot draws a legend: several series, or one with a label.
+fn has_legend(plot: &Plot) -> bool {
+    plot.series.len() > 1 || plot.series.iter().any(|s| !s.label.is_empty())
+}
+
 /// Where the legend goes: the first corner of the plot area (lower right, upper right, upper
 /// left, lower left) whose legend box covers no point of any series; where every corner
 /// would, the upper right with the y range raised so that the data stay below the box.
@@ -175,6 +180,9 @@ fn legend_place(
     y1: f64,
     font: f64,
 ) -> (SeriesLabelPosition, f64) {
+    if !has_legend(plot) {
+        return (SeriesLabelPosition::LowerRight, y1);
+    }
     let (w, h) = (plot.size.0 as f64, plot.size.1 as f64);
     let s = w.min(h);
     // the plot area, less the label areas, the caption and the margins (as laid out in draw)

@@ -244,7 +244,7 @@ fn cancellation(curve: &AnyCurve) -> f64 {
             Regime::Elliptic => {
                 let e1 = a.u().map(|v| v / a.norm_u());
                 let t = axpy(-x.sin(), &a.q0(), x.cos(), &e1);
-                big(&a.eval(h)) + MAX_DELTA.sin() * big(&t)
+                big(&a.eval(h)) + MAX_DELTA.min(a.angle()).sin() * big(&t)
             }
             // the point and the tangent of the chord basis ([`frame`]), reached by
             // sinh δ ≤ sinh 1/2 of it: where the arc dips far below both keys (split keys
@@ -259,18 +259,20 @@ fn cancellation(curve: &AnyCurve) -> f64 {
                     x.cosh() / s1,
                     &a.q1(),
                 );
-                big(&a.eval(h)) + MAX_DELTA.sinh() * big(&t)
+                big(&a.eval(h)) + MAX_DELTA.min(a.angle()).sinh() * big(&t)
             }
             Regime::Parabolic => big(&a.q0()) + h * big(&a.u()),
         }
     };
+    // a ratio that is NaN makes the estimate infinite (refused), where `max` would drop it
+    let larger = |w: f64, v: f64| if v.is_nan() { f64::INFINITY } else { w.max(v) };
     let mut worst = 0.0f64;
     for j in 0..=CANCEL_GRID {
         let h = j as f64 / CANCEL_GRID as f64;
         match parts(curve) {
             Parts::Slerp(arcs) => {
                 for a in arcs {
-                    worst = worst.max(terms(a, h) / big(&a.eval(h)).max(1.0));
+                    worst = larger(worst, terms(a, h) / big(&a.eval(h)).max(1.0));
                 }
             }
             Parts::Squad(keys, inner) => {
@@ -280,12 +282,12 @@ fn cancellation(curve: &AnyCurve) -> f64 {
                     };
                     // the outer slerp's ends against its point
                     let (qk, qs) = (k.eval(h), s.eval(h));
-                    worst = worst.max((big(&qk) + big(&qs)) / big(&p).max(1.0));
+                    worst = larger(worst, (big(&qk) + big(&qs)) / big(&p).max(1.0));
                     // and each inner arc's own sums against its point, as for slerp (a
                     // squad of two split keys at distance 9 and 4 is that MSlerp: found by
                     // `random_far_keys_the_gpu_keeps_its_bound_or_refuses`, 4.6e-6 off)
                     for a in [k, s] {
-                        worst = worst.max(terms(a, h) / big(&a.eval(h)).max(1.0));
+                        worst = larger(worst, terms(a, h) / big(&a.eval(h)).max(1.0));
                     }
                 }
             }
@@ -625,7 +627,8 @@ fn range_message(e: &RangeError) -> String {
 #[must_use]
 pub fn gpu_range_error(curve: &AnyCurve) -> Option<RangeError> {
     let estimate = gpu_estimate(curve);
-    (estimate.error > GPU_BOUND).then_some(RangeError {
+    // a NaN estimate refuses too
+    (estimate.error.is_nan() || estimate.error > GPU_BOUND).then_some(RangeError {
         space: curve.space(),
         estimate,
     })
