@@ -313,7 +313,9 @@ fn every_path_the_docs_name_exists() {
             names.push(part.split('"').next().unwrap().to_string());
         }
         for name in names {
-            let pathlike = !name.contains(' ')
+            // build outputs (`target/…`) exist only once something is built
+            let pathlike = !name.starts_with("target/")
+                && !name.contains(' ')
                 && !name.starts_with('-')
                 && !name.contains("://")
                 && !name.contains('*')
