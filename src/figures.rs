@@ -117,15 +117,6 @@ fn curve(space: Space, method: Method, keys: Vec<Vec<f64>>) -> CurveSpec {
     CurveSpec::new(req)
 }
 
-/// The surface the points of `space` lie on (the groups' traces: the sphere and H₀²).
-fn surface_of(space: Space) -> SurfaceKind {
-    match space {
-        Space::Quaternion | Space::Sphere => SurfaceKind::Sphere,
-        Space::Split | Space::Hyperbolic => SurfaceKind::Hyperbolic,
-        Space::Lorentzian => SurfaceKind::Lorentzian,
-    }
-}
-
 fn scene(title: &str, surfaces: Vec<SurfaceSpec>, curves: Vec<CurveSpec>) -> SceneFile {
     SceneFile {
         title: Some(title.into()),
@@ -367,7 +358,7 @@ fn samples_figure(
     split_halves: bool,
 ) -> Result<SceneFile, FigureError> {
     let space = sp;
-    let surf = surface_of(sp);
+    let surf = SurfaceKind::of(sp);
     let mut c = curve(space, Method::Slerp, keys.clone());
     c.variant = Some(variant);
     c.radius = Some(if sp.is_minkowski() { 0.014 } else { 0.008 });
@@ -497,7 +488,7 @@ fn chapter4_plane(
     let smooth: Vec<[f64; 3]> = (0..=256)
         .map(|i| to3(bz.plane_point(i as f64 / 256.0 * (keys.len() - 1) as f64)))
         .collect();
-    let surf_kind = surface_of(space);
+    let surf_kind = SurfaceKind::of(space);
     let r = if space.is_minkowski() { 0.02 } else { 0.01 };
     let reach = bz
         .spline()
@@ -594,7 +585,7 @@ fn chapter4_panels(
     keys: Vec<Vec<f64>>,
     name: &str,
 ) -> Result<Vec<Panel>, FigureError> {
-    let surf = surface_of(space);
+    let surf = SurfaceKind::of(space);
     let cam: Option<CameraSpec> = None;
     let mut pw = curve(space, Method::Slerp, keys.clone());
     pw.label = Some("piecewise geodesic interpolation".into());
@@ -641,7 +632,7 @@ fn squad_panels(
     space: Space,
     keys: Vec<Vec<f64>>,
 ) -> Result<Vec<Panel>, FigureError> {
-    let surf = surface_of(space);
+    let surf = SurfaceKind::of(space);
     let minkowski = space.is_minkowski();
     let cam = if minkowski { minkowski_camera() } else { None };
     let word = if minkowski { "MSquad" } else { "squad" };

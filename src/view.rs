@@ -137,11 +137,7 @@ impl Edit {
         } else {
             f.curve[0] = c;
         }
-        let kind = match r.space {
-            Space::Quaternion | Space::Sphere => SurfaceKind::Sphere,
-            Space::Split | Space::Hyperbolic => SurfaceKind::Hyperbolic,
-            Space::Lorentzian => SurfaceKind::Lorentzian,
-        };
+        let kind = SurfaceKind::of(r.space);
         f.surface.retain(|s| s.kind != SurfaceKind::LightCone);
         if f.surface.is_empty() || !f.surface.iter().any(|s| s.kind == kind) {
             f.surface.retain(|s| {

@@ -912,10 +912,9 @@ fn _slerpscope(m: &Bound<'_, PyModule>) -> PyResult<()> {
     m.add("MAX_SAMPLES", slerpscope::MAX_SAMPLES)?;
     // the names every function takes, from the core's own lists (the stubs and the docs are
     // tested against them)
-    let names = |v: &[String]| v.to_vec();
-    m.add("SPACES", names(&Space::ALL.map(|s| s.to_string())))?;
-    m.add("METHODS", names(&Method::ALL.map(|s| s.to_string())))?;
-    m.add("VARIANTS", names(&Variant::ALL.map(|s| s.to_string())))?;
-    m.add("METRICS", names(&Metric::ALL.map(|s| s.to_string())))?;
+    m.add("SPACES", Space::ALL.map(Space::name).to_vec())?;
+    m.add("METHODS", Method::ALL.map(Method::name).to_vec())?;
+    m.add("VARIANTS", Variant::ALL.map(Variant::name).to_vec())?;
+    m.add("METRICS", Metric::ALL.map(Metric::name).to_vec())?;
     Ok(())
 }

@@ -302,11 +302,7 @@ fn painter() -> Result<Painter, String> {
 /// A scene for plain curve flags: the surface of the space and the curve with its keys.
 pub fn scene_for_curve(c: &CurveArgs) -> Result<SceneFile, String> {
     let req = c.request()?;
-    let surface = match req.space {
-        Space::Quaternion | Space::Sphere => SurfaceKind::Sphere,
-        Space::Split | Space::Hyperbolic => SurfaceKind::Hyperbolic,
-        Space::Lorentzian => SurfaceKind::Lorentzian,
-    };
+    let surface = SurfaceKind::of(req.space);
     let title = format!("{} on {} ({})", req.method, req.space, req.variant);
     let squad = req.method == slerpscope::Method::Squad;
     let group = req.space.is_group();

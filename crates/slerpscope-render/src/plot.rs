@@ -78,12 +78,22 @@ where
     let y1 = if y1 > 0.0 { y1 * 1.15 } else { 1.0 };
     let s = plot.size.1.min(plot.size.0) as f64;
     let font = (s / 28.0).clamp(11.0, 28.0) as u32;
-    let (legend_at, y1) = legend_place(plot, (x0, x1), y1, font as f64);
+    let (margin, x_area, y_area) = (
+        (s / 40.0) as u32,
+        (font as f64 * 2.6) as u32,
+        (font as f64 * 4.2) as u32,
+    );
+    // the plot area: the picture less the label areas, the caption's line and the margins
+    let area = (
+        (plot.size.0 as f64 - f64::from(y_area + 2 * margin)).max(1.0),
+        (plot.size.1 as f64 - f64::from(x_area + 2 * margin) - f64::from(font + 2) * 1.6).max(1.0),
+    );
+    let (legend_at, y1) = legend_place(plot, (x0, x1), y1, font as f64, area);
     let mut chart = ChartBuilder::on(&root)
         .caption(typeset(&plot.title), ("sans-serif", font + 2))
-        .margin((s / 40.0) as u32)
-        .x_label_area_size((font as f64 * 2.6) as u32)
-        .y_label_area_size((font as f64 * 4.2) as u32)
+        .margin(margin)
+        .x_label_area_size(x_area)
+        .y_label_area_size(y_area)
         .build_cartesian_2d(x0..x1, 0.0..y1)
         .map_err(err)?;
     // an axis of sample indices (every x an integer) prints its ticks as integers
@@ -173,21 +183,18 @@ fn has_legend(plot: &Plot) -> bool {
 /// Where the legend goes: the first corner of the plot area (lower right, upper right, upper
 /// left, lower left) whose legend box covers no point of any series; where every corner
 /// would, the upper right with the y range raised so that the data stay below the box.
-/// Returns the position and the top of the y range.
+/// `area` is the plot area in pixels (as `draw` lays it out). Returns the position and the top
+/// of the y range.
 fn legend_place(
     plot: &Plot,
     (x0, x1): (f64, f64),
     y1: f64,
     font: f64,
+    (area_w, area_h): (f64, f64),
 ) -> (SeriesLabelPosition, f64) {
     if !has_legend(plot) {
         return (SeriesLabelPosition::LowerRight, y1);
     }
-    let (w, h) = (plot.size.0 as f64, plot.size.1 as f64);
-    let s = w.min(h);
-    // the plot area, less the label areas, the caption and the margins (as laid out in draw)
-    let area_w = (w - font * 4.2 - 2.0 * s / 40.0).max(1.0);
-    let area_h = (h - font * 2.6 - (font + 2.0) * 1.6 - 2.0 * s / 40.0).max(1.0);
     let labelled: Vec<&Series> = plot.series.iter().collect();
     let chars = labelled
         .iter()
@@ -294,6 +301,9 @@ impl Plot {
 mod tests {
     use super::*;
 
+    /// The plot area `draw` lays out for `plot_of`'s 800×400 picture at font 16.
+    const AREA: (f64, f64) = (692.0, 310.0);
+
     fn plot_of(points: Vec<(f64, f64)>) -> Plot {
         Plot {
             title: "t".into(),
@@ -316,19 +326,19 @@ mod tests {
         let falling: Vec<(f64, f64)> = (0..=100)
             .map(|i| (i as f64 / 25.0, 2.0 - i as f64 / 60.0))
             .collect();
-        let (at, top) = legend_place(&plot_of(falling), (0.0, 4.0), 2.3, 16.0);
+        let (at, top) = legend_place(&plot_of(falling), (0.0, 4.0), 2.3, 16.0, AREA);
         assert!(matches!(at, SeriesLabelPosition::UpperRight), "{at:?}");
         assert_eq!(top, 2.3);
         // flat and high: the lower right is free, as before
         let flat: Vec<(f64, f64)> = (0..=100).map(|i| (i as f64, 1.0)).collect();
-        let (at, _) = legend_place(&plot_of(flat), (0.0, 100.0), 1.15, 16.0);
+        let (at, _) = legend_place(&plot_of(flat), (0.0, 100.0), 1.15, 16.0, AREA);
         assert!(matches!(at, SeriesLabelPosition::LowerRight), "{at:?}");
         // data everywhere: the y range is raised above the data for the box
         let mut zigzag: Vec<(f64, f64)> = (0..=400)
             .map(|i| (i as f64 / 100.0, (i % 2) as f64))
             .collect();
         zigzag.push((0.0, 0.0));
-        let (at, top) = legend_place(&plot_of(zigzag), (0.0, 4.0), 1.15, 16.0);
+        let (at, top) = legend_place(&plot_of(zigzag), (0.0, 4.0), 1.15, 16.0, AREA);
         assert!(matches!(at, SeriesLabelPosition::UpperRight), "{at:?}");
         assert!(top > 1.15, "{top}");
     }

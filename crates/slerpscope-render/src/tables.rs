@@ -47,8 +47,13 @@ fn frame(arc: &Arc, n: usize, k: u32) -> (Coords, Coords) {
     } else {
         arc.point(arc.power(x))
     };
+    (p, tangent(arc, x))
+}
+
+/// The unit tangent `T = dq/dx` of `arc` at `x`, in the bases of [`frame`].
+fn tangent(arc: &Arc, x: f64) -> Coords {
     let (q0, q1) = (arc.q0(), arc.q1());
-    let t = match arc.regime() {
+    match arc.regime() {
         Regime::Elliptic => {
             let (s, c) = x.sin_cos();
             let e1 = arc.u().map(|v| v / arc.norm_u());
@@ -59,8 +64,7 @@ fn frame(arc: &Arc, n: usize, k: u32) -> (Coords, Coords) {
             let s1 = arc.sin_angle();
             axpy(-(arc.angle() - x).cosh() / s1, &q0, x.cosh() / s1, &q1)
         }
-    };
-    (p, t)
+    }
 }
 
 /// `⟨a, b⟩/κ` in twice the working precision, rounded to f32.
@@ -242,24 +246,14 @@ fn cancellation(curve: &AnyCurve) -> f64 {
             // a block's point P and tangent T = −sin x q₀ + cos x e₁, the tangent reached by
             // sin δ ≤ 1/2 of it (|δ| ≤ MAX_DELTA)
             Regime::Elliptic => {
-                let e1 = a.u().map(|v| v / a.norm_u());
-                let t = axpy(-x.sin(), &a.q0(), x.cos(), &e1);
-                big(&a.eval(h)) + MAX_DELTA.min(a.angle()).sin() * big(&t)
+                big(&a.eval(h)) + MAX_DELTA.min(a.angle()).sin() * big(&tangent(a, x))
             }
             // the point and the tangent of the chord basis ([`frame`]), reached by
             // sinh δ ≤ sinh 1/2 of it: where the arc dips far below both keys (split keys
             // at distance 9 and 4 whose geodesic passes within 1 of the origin) the tangent
             // is much larger than the point, and its f32 rounding shows in the point
             Regime::Hyperbolic => {
-                let x = h * a.angle();
-                let s1 = a.sin_angle();
-                let t = axpy(
-                    -(a.angle() - x).cosh() / s1,
-                    &a.q0(),
-                    x.cosh() / s1,
-                    &a.q1(),
-                );
-                big(&a.eval(h)) + MAX_DELTA.min(a.angle()).sinh() * big(&t)
+                big(&a.eval(h)) + MAX_DELTA.min(a.angle()).sinh() * big(&tangent(a, x))
             }
             Regime::Parabolic => big(&a.q0()) + h * big(&a.u()),
         }

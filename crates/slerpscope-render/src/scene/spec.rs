@@ -94,6 +94,19 @@ words!(
     }
 );
 
+impl SurfaceKind {
+    /// The surface the points of `space` are drawn on: the sphere for S³ and S² (the groups
+    /// by their traces), H₀² for the split quaternions and H₀², the de Sitter sphere for S₁².
+    #[must_use]
+    pub fn of(space: Space) -> SurfaceKind {
+        match space {
+            Space::Quaternion | Space::Sphere => SurfaceKind::Sphere,
+            Space::Split | Space::Hyperbolic => SurfaceKind::Hyperbolic,
+            Space::Lorentzian => SurfaceKind::Lorentzian,
+        }
+    }
+}
+
 words!(
     /// How a curve or polyline is drawn.
     Style, "style", "tube or line", {
