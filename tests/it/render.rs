@@ -294,6 +294,30 @@ fn vulkan_and_gl_give_the_same_picture() {
     }
 }
 
+/// Without vertex storage (WebGL2), tubes and lines are made on the CPU by the mirror of
+/// `vs_tube` and drawn from vertex buffers: the same picture as the storage-buffer shaders.
+#[test]
+fn tubes_from_vertex_buffers_match_the_storage_shaders() {
+    use slerpscope::render::{renderer::OFFSCREEN_FORMAT, Gpu, Painter, Renderer};
+    let mut gpu = Gpu::new(Api::Auto).unwrap();
+    gpu.antialias = slerpscope::render::Antialias::Msaa;
+    let r = Renderer::with_vertex_storage(&gpu, OFFSCREEN_FORMAT, false);
+    let plain = std::sync::Mutex::new(Painter::with_renderer(gpu, r));
+    let line = format!(
+        "{}[[surface]]\nkind = \"sphere\"\n[[curve]]\nspace = \"sphere\"\nmethod = \"squad\"\nkeys = [[1,0,0],[0,0.6,0.8],[0,1,0]]\nstyle = \"line\"\nkey_labels = false\n",
+        sphere_cam()
+    );
+    let mut scenes = golden_scenes();
+    scenes.push(("line-sphere", line));
+    for (name, toml) in scenes {
+        let (a, _) = render(&toml, SIZE);
+        let (b, _) = render_with(&plain, &toml, SIZE);
+        let m = flip_mean(&a, &b, SIZE, SIZE);
+        eprintln!("{name}: storage vs vertex buffers mean FLIP {m}");
+        assert!(m < FLIP_THRESHOLD, "{name}: storage vs vertex buffers mean FLIP {m}");
+    }
+}
+
 /// Every 3-D panel of the figures fills its frame: the bounding box of what is drawn spans at
 /// least 60% of the width and of the height between the legend and the caption.
 #[test]

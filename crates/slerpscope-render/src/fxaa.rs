@@ -44,7 +44,12 @@ pub fn fxaa(px: &mut [u8], w: u32, h: u32) {
         return;
     }
     let l = luma(px);
-    let split = if w * h >= 1 << 16 { h / 2 } else { h };
+    // two threads for large pictures (none in a browser)
+    let split = if w * h >= 1 << 16 && cfg!(not(target_arch = "wasm32")) {
+        h / 2
+    } else {
+        h
+    };
     let src: &[u8] = px;
     let (mut first, second) = std::thread::scope(|s| {
         let other = (split < h).then(|| {

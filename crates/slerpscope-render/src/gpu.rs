@@ -162,6 +162,7 @@ impl Gpu {
     ///
     /// # Errors
     /// As [`Gpu::request`].
+    #[cfg(not(target_arch = "wasm32"))]
     pub fn new(api: Api) -> Result<Gpu, String> {
         Ok(Self::request(api)?)
     }
@@ -171,6 +172,7 @@ impl Gpu {
     /// # Errors
     /// No adapter for `api` ([`GpuError::NoAdapter`], [`GpuError::NoVulkan`],
     /// [`GpuError::NoGl`], each saying what to install), or no device on it.
+    #[cfg(not(target_arch = "wasm32"))]
     pub fn request(api: Api) -> Result<Gpu, GpuError> {
         let order: &[Api] = match api {
             Api::Auto => &[Api::Vulkan, Api::Gl],
@@ -204,9 +206,22 @@ impl Gpu {
     ///
     /// # Errors
     /// The adapter would not open a device ([`GpuError::Device`]).
+    #[cfg(not(target_arch = "wasm32"))]
     pub fn open(instance: wgpu::Instance, adapter: wgpu::Adapter) -> Result<Gpu, GpuError> {
+        pollster::block_on(Self::open_async(instance, adapter))
+    }
+
+    /// [`Gpu::open`] without blocking (the only way in a browser, where the device comes in
+    /// a later task).
+    ///
+    /// # Errors
+    /// As [`Gpu::open`].
+    pub async fn open_async(
+        instance: wgpu::Instance,
+        adapter: wgpu::Adapter,
+    ) -> Result<Gpu, GpuError> {
         let info = adapter.get_info();
-        let (device, queue) = pollster::block_on(adapter.request_device(&wgpu::DeviceDescriptor {
+        let (device, queue) = (adapter.request_device(&wgpu::DeviceDescriptor {
             label: Some("slerpscope"),
             required_features: wgpu::Features::empty(),
             required_limits: limits(&adapter),
@@ -214,6 +229,7 @@ impl Gpu {
             memory_hints: wgpu::MemoryHints::Performance,
             trace: wgpu::Trace::Off,
         }))
+        .await
         .map_err(|e| GpuError::Device {
             adapter: info.name.clone(),
             reason: e.to_string(),
@@ -398,5 +414,70 @@ impl TextureLimit {
             "{what} {}x{} exceeds the adapter's texture limit of {} pixels per side",
             self.width, self.height, self.max
         )
+    }
+}
+
+/// Maps `buffer` for reading once `submission` is done, without blocking: the native backends
+/// are polled to completion first (so the future is ready when it is first polled); in a
+/// browser the map completes in a later task and the future waits for it.
+///
+/// # Errors
+/// The map failed (the device was lost, or the buffer destroyed).
+pub async fn map_read(
+    gpu: &Gpu,
+    buffer: &wgpu::Buffer,
+    submission: wgpu::SubmissionIndex,
+) -> Result<(), wgpu::BufferAsyncError> {
+    let slot = Slot::default();
+    let set = slot.clone();
+    buffer
+        .slice(..)
+        .map_async(wgpu::MapMode::Read, move |r| set.set(r));
+    let _ = gpu.device().poll(wgpu::PollType::Wait {
+        submission_index: Some(submission),
+        timeout: None,
+    });
+    slot.await
+}
+
+/// A value that a callback sets once and a future waits for.
+struct Slot<T>(std::sync::Arc<std::sync::Mutex<(Option<T>, Option<std::task::Waker>)>>);
+
+impl<T> Default for Slot<T> {
+    fn default() -> Self {
+        Slot(Default::default())
+    }
+}
+
+impl<T> Clone for Slot<T> {
+    fn clone(&self) -> Self {
+        Slot(self.0.clone())
+    }
+}
+
+impl<T> Slot<T> {
+    fn set(&self, v: T) {
+        let mut g = self.0.lock().unwrap_or_else(|e| e.into_inner());
+        g.0 = Some(v);
+        if let Some(w) = g.1.take() {
+            w.wake();
+        }
+    }
+}
+
+impl<T> std::future::Future for Slot<T> {
+    type Output = T;
+    fn poll(
+        self: std::pin::Pin<&mut Self>,
+        cx: &mut std::task::Context<'_>,
+    ) -> std::task::Poll<T> {
+        let mut g = self.0.lock().unwrap_or_else(|e| e.into_inner());
+        match g.0.take() {
+            Some(v) => std::task::Poll::Ready(v),
+            None => {
+                g.1 = Some(cx.waker().clone());
+                std::task::Poll::Pending
+            }
+        }
     }
 }

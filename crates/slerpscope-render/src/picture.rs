@@ -112,6 +112,13 @@ impl Painter {
     #[must_use]
     pub fn new(gpu: Gpu) -> Painter {
         let renderer = Renderer::new(&gpu, OFFSCREEN_FORMAT);
+        Self::with_renderer(gpu, renderer)
+    }
+
+    /// A painter drawing with `renderer` (made for [`OFFSCREEN_FORMAT`] on `gpu`; one
+    /// without vertex storage, say, as a browser's WebGL2 has it).
+    #[must_use]
+    pub fn with_renderer(gpu: Gpu, renderer: Renderer) -> Painter {
         Painter {
             gpu,
             renderer,
@@ -132,6 +139,7 @@ impl Painter {
     /// The first step that failed, as a [`PaintError`]: the picture cannot be made (size,
     /// memory), a GPU curve cannot be evaluated, a CPU curve is too long for the device, the
     /// device reported an error, or the plot cannot be drawn.
+    #[cfg(not(target_arch = "wasm32"))]
     pub fn paint(&self, scene: &Built) -> Result<Vec<u8>, PaintError> {
         let (w, h) = scene.size;
         let mut targets = self.targets.lock().unwrap_or_else(|e| e.into_inner());

@@ -32,9 +32,12 @@ pub struct Plot {
     pub size: (u32, u32),
 }
 
+#[cfg_attr(target_arch = "wasm32", allow(dead_code))]
 static FONT: Once = Once::new();
 
+/// The font plotters draws text with (on wasm32, plotters draws with the browser's fonts).
 fn register_font() {
+    #[cfg(not(target_arch = "wasm32"))]
     FONT.call_once(|| {
         let _ = plotters::style::register_font(
             "sans-serif",

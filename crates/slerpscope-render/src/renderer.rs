@@ -115,6 +115,9 @@ pub struct Renderer {
     tube: wgpu::RenderPipeline,
     line: wgpu::RenderPipeline,
     empty_points: wgpu::Buffer,
+    /// Whether the vertex shaders can read storage buffers (not on WebGL2): without, tubes
+    /// and lines are made on the CPU by the mirror of `vs_tube` and drawn from vertex buffers.
+    vertex_storage: bool,
 }
 
 fn vertex_layout() -> wgpu::VertexBufferLayout<'static> {
@@ -153,6 +156,18 @@ impl Renderer {
     /// Builds the pipelines for `format` (the offscreen format, or a window surface's).
     #[must_use]
     pub fn new(gpu: &Gpu, format: wgpu::TextureFormat) -> Renderer {
+        Self::with_vertex_storage(gpu, format, Self::vertex_storage(gpu))
+    }
+
+    /// [`Renderer::new`], drawing tubes and lines from storage buffers or (with
+    /// `vertex_storage` false, as on WebGL2) from vertex buffers made on the CPU; the two
+    /// draw the same picture.
+    #[must_use]
+    pub fn with_vertex_storage(
+        gpu: &Gpu,
+        format: wgpu::TextureFormat,
+        vertex_storage: bool,
+    ) -> Renderer {
         let device = gpu.device();
         let samples = gpu.msaa_for(format);
         let globals_layout = device.create_bind_group_layout(&wgpu::BindGroupLayoutDescriptor {
@@ -168,9 +183,7 @@ impl Renderer {
                 count: None,
             }],
         });
-        let draw_layout = device.create_bind_group_layout(&wgpu::BindGroupLayoutDescriptor {
-            label: Some("draw"),
-            entries: &[
+        let entries = [
                 wgpu::BindGroupLayoutEntry {
                     binding: 0,
                     visibility: wgpu::ShaderStages::VERTEX_FRAGMENT,
@@ -191,9 +204,19 @@ impl Renderer {
                     },
                     count: None,
                 },
-            ],
+            ];
+        let draw_layout = device.create_bind_group_layout(&wgpu::BindGroupLayoutDescriptor {
+            label: Some("draw"),
+            entries: &entries[..if vertex_storage { 2 } else { 1 }],
         });
-        Self::build(gpu, format, samples, globals_layout, draw_layout)
+        Self::build(
+            gpu,
+            format,
+            samples,
+            globals_layout,
+            draw_layout,
+            vertex_storage,
+        )
     }
 
     /// The same pipelines without MSAA, sharing this renderer's bind group layouts, so that
@@ -207,7 +230,18 @@ impl Renderer {
             1,
             self.globals_layout.clone(),
             self.draw_layout.clone(),
+            self.vertex_storage,
         )
+    }
+
+    /// Whether `gpu`'s vertex shaders read storage buffers (`vs_tube`, `vs_line`): every
+    /// Vulkan, GL 4.3 and WebGPU device; not WebGL2.
+    fn vertex_storage(gpu: &Gpu) -> bool {
+        gpu.adapter()
+            .get_downlevel_capabilities()
+            .flags
+            .contains(wgpu::DownlevelFlags::VERTEX_STORAGE)
+            && gpu.device().limits().max_storage_buffers_per_shader_stage > 0
     }
 
     fn build(
@@ -216,6 +250,7 @@ impl Renderer {
         samples: u32,
         globals_layout: wgpu::BindGroupLayout,
         draw_layout: wgpu::BindGroupLayout,
+        vertex_storage: bool,
     ) -> Renderer {
         let device = gpu.device();
         let module = device.create_shader_module(wgpu::ShaderModuleDescriptor {
@@ -315,29 +350,34 @@ impl Renderer {
                 blend: true,
                 vertex_buffer: true,
             },
-            // tube
+            // tube (from a vertex buffer of the tube's triangles without vertex storage)
             PipelineSpec {
-                vs: "vs_tube",
+                vs: if vertex_storage { "vs_tube" } else { "vs_mesh" },
                 fs: "fs_lit",
                 topology: tri,
                 cull: None,
                 depth_write: true,
                 blend: false,
-                vertex_buffer: false,
+                vertex_buffer: !vertex_storage,
             },
             // line
             PipelineSpec {
-                vs: "vs_line",
+                vs: if vertex_storage { "vs_line" } else { "vs_mesh" },
                 fs: "fs_flat",
                 topology: wgpu::PrimitiveTopology::LineStrip,
                 cull: None,
                 depth_write: true,
                 blend: false,
-                vertex_buffer: false,
+                vertex_buffer: !vertex_storage,
             },
         ];
-        // compiled on two threads (a software rasteriser compiles each with LLVM, ~3 ms)
         let [p0, p1, p2, p3, p4, p5] = specs;
+        // in a browser, one after the other (no threads)
+        #[cfg(target_arch = "wasm32")]
+        let ([mesh, surface_opaque, surface_back], [surface_front, tube, line]) =
+            ([p0, p1, p2].map(&make), [p3, p4, p5].map(&make));
+        // compiled on two threads (a software rasteriser compiles each with LLVM, ~3 ms)
+        #[cfg(not(target_arch = "wasm32"))]
         let ([mesh, surface_opaque, surface_back], [surface_front, tube, line]) =
             std::thread::scope(|s| {
                 let other = s.spawn(|| [p3, p4, p5].map(&make));
@@ -352,7 +392,11 @@ impl Renderer {
         let empty_points = device.create_buffer_init(&wgpu::util::BufferInitDescriptor {
             label: Some("no points"),
             contents: bytemuck::bytes_of(&CurvePoint::default()),
-            usage: wgpu::BufferUsages::STORAGE,
+            usage: if vertex_storage {
+                wgpu::BufferUsages::STORAGE
+            } else {
+                wgpu::BufferUsages::VERTEX
+            },
         });
         Renderer {
             format,
@@ -366,7 +410,32 @@ impl Renderer {
             tube,
             line,
             empty_points,
+            vertex_storage,
         }
+    }
+
+    /// The vertices of a tube (`sides > 0`, the triangles `vs_tube` makes, in its order) or
+    /// a line strip through `points`, for devices without vertex storage.
+    fn curve_vertices(points: &[CurvePoint], radius: f32, sides: u32) -> Vec<Vertex> {
+        let vertex = |p: Vec3, n: Vec3, c: [f32; 4]| Vertex {
+            pos: p.to_array(),
+            normal: n.to_array(),
+            uv: [0.0; 2],
+            color: c,
+        };
+        if sides == 0 {
+            return points
+                .iter()
+                .map(|p| vertex(Vec3::from_slice(&p.pos[..3]), Vec3::ZERO, p.color))
+                .collect();
+        }
+        (0..shader::tube_vertex_count(points.len() as u32, sides))
+            .map(|vi| {
+                let (ring, _) = shader::tube_corner(points.len() as u32, sides, vi);
+                let (p, n) = shader::tube_vertex(points, radius, sides, vi);
+                vertex(p, n, points[ring].color)
+            })
+            .collect()
     }
 
     fn item(
@@ -384,7 +453,30 @@ impl Renderer {
             usage: wgpu::BufferUsages::UNIFORM | wgpu::BufferUsages::COPY_DST,
         });
         let mut owned = None;
+        let mut curve_vertices = None;
+        if !self.vertex_storage {
+            if let Some(src) = points {
+                // the CPU's points as triangles or a line strip (no compute without storage)
+                let CurveSource::Cpu(p) = src else {
+                    return None;
+                };
+                let sides = if kind == Kind::Tube {
+                    draw.params[1] as u32
+                } else {
+                    0
+                };
+                let v = Self::curve_vertices(p, draw.params[0], sides);
+                curve_vertices = Some(device.create_buffer_init(
+                    &wgpu::util::BufferInitDescriptor {
+                        label: Some("curve vertices"),
+                        contents: bytemuck::cast_slice(&v),
+                        usage: wgpu::BufferUsages::VERTEX,
+                    },
+                ));
+            }
+        }
         let points_binding = match points {
+            _ if !self.vertex_storage => self.empty_points.as_entire_binding(),
             Some(CurveSource::Cpu(p)) => {
                 owned = Some(
                     device.create_buffer_init(&wgpu::util::BufferInitDescriptor {
@@ -408,19 +500,20 @@ impl Renderer {
             }),
             Some(CurveSource::Job(_)) | None => self.empty_points.as_entire_binding(),
         };
+        let entries = [
+            wgpu::BindGroupEntry {
+                binding: 0,
+                resource: uniform.as_entire_binding(),
+            },
+            wgpu::BindGroupEntry {
+                binding: 1,
+                resource: points_binding,
+            },
+        ];
         let bind = device.create_bind_group(&wgpu::BindGroupDescriptor {
             label: Some("draw"),
             layout: &self.draw_layout,
-            entries: &[
-                wgpu::BindGroupEntry {
-                    binding: 0,
-                    resource: uniform.as_entire_binding(),
-                },
-                wgpu::BindGroupEntry {
-                    binding: 1,
-                    resource: points_binding,
-                },
-            ],
+            entries: &entries[..if self.vertex_storage { 2 } else { 1 }],
         });
         drop(owned);
         let (vertices, indices, centre) = match mesh {
@@ -446,7 +539,7 @@ impl Renderer {
                 )
             }
             Some(_) => return None,
-            None => (None, None, Vec3::ZERO),
+            None => (curve_vertices, None, Vec3::ZERO),
         };
         Some(Item {
             kind,
@@ -674,6 +767,11 @@ impl Renderer {
             |pass: &mut wgpu::RenderPass, it: &Item, pipeline: &wgpu::RenderPipeline| {
                 pass.set_pipeline(pipeline);
                 pass.set_bind_group(1, &it.bind, &[]);
+                if matches!(it.kind, Kind::Tube | Kind::Line) {
+                    if let Some(v) = &it.vertices {
+                        pass.set_vertex_buffer(0, v.slice(..));
+                    }
+                }
                 match it.kind {
                     Kind::Tube => {
                         let n = it.draw.params[2] as u32;
@@ -805,6 +903,7 @@ impl Offscreen {
     /// Renders `scene` and reads the picture back as tightly packed RGBA8 (sRGB) rows; an
     /// empty vector when the device failed (see [`Offscreen::try_render`]).
     #[must_use]
+    #[cfg(not(target_arch = "wasm32"))]
     pub fn render(
         &self,
         gpu: &Gpu,
@@ -820,7 +919,23 @@ impl Offscreen {
     ///
     /// # Errors
     /// The device reported an error (out of memory, validation) or the read-back failed.
+    #[cfg(not(target_arch = "wasm32"))]
     pub fn try_render(
+        &self,
+        gpu: &Gpu,
+        renderer: &Renderer,
+        scene: &GpuScene,
+        camera: &Camera,
+    ) -> Result<Vec<u8>, RenderError> {
+        pollster::block_on(self.render_async(gpu, renderer, scene, camera))
+    }
+
+    /// [`Offscreen::try_render`] without blocking (in a browser, the read-back completes in
+    /// a later task).
+    ///
+    /// # Errors
+    /// As [`Offscreen::try_render`].
+    pub async fn render_async(
         &self,
         gpu: &Gpu,
         renderer: &Renderer,
@@ -864,16 +979,7 @@ impl Offscreen {
             },
         );
         let idx = gpu.queue().submit(Some(enc.finish()));
-        let (tx, rx) = std::sync::mpsc::channel();
-        self.readback
-            .slice(..)
-            .map_async(wgpu::MapMode::Read, move |r| {
-                let _ = tx.send(r);
-            });
-        let _ = gpu.device().poll(wgpu::PollType::Wait {
-            submission_index: Some(idx),
-            timeout: None,
-        });
+        let mapped = crate::gpu::map_read(gpu, &self.readback, idx).await;
         gpu.check("rendering")?;
         let row = w as usize * 4;
         let mut pixels = Vec::new();
@@ -883,12 +989,7 @@ impl Offscreen {
                 width: w,
                 height: h,
             })?;
-        let mapped = match rx.recv() {
-            Ok(Ok(())) => Ok(()),
-            Ok(Err(e)) => Err(RenderError::ReadBack(e.to_string())),
-            Err(_) => Err(RenderError::ReadBack("no answer".to_string())),
-        };
-        mapped?;
+        mapped.map_err(|e| RenderError::ReadBack(e.to_string()))?;
         match self.readback.slice(..).get_mapped_range() {
             Ok(data) => {
                 for r in data.chunks(self.padded_row as usize).take(h as usize) {

@@ -97,10 +97,10 @@ fn curve_tangent(points: &[CurvePoint], ring: usize) -> Vec3 {
     safe_normalize(next - prev, Vec3::Z)
 }
 
-/// `vs_tube`: the position (before the model matrix) and normal of vertex `vi`.
+/// `vs_tube`: the ring (the curve point) and the side of vertex `vi` of a tube of `count`
+/// points and `sides` sides.
 #[must_use]
-pub fn tube_vertex(points: &[CurvePoint], radius: f32, sides: u32, vi: u32) -> (Vec3, Vec3) {
-    let count = points.len() as u32;
+pub fn tube_corner(count: u32, sides: u32, vi: u32) -> (usize, u32) {
     let per_seg = sides * 6;
     let seg = vi / per_seg;
     let r = vi % per_seg;
@@ -109,7 +109,13 @@ pub fn tube_vertex(points: &[CurvePoint], radius: f32, sides: u32, vi: u32) -> (
     const DRING: [u32; 6] = [0, 1, 1, 0, 1, 0];
     const DSIDE: [u32; 6] = [0, 0, 1, 0, 1, 1];
     let ring = (seg + DRING[corner as usize]).min(count - 1) as usize;
-    let side = (quad + DSIDE[corner as usize]) % sides;
+    (ring, (quad + DSIDE[corner as usize]) % sides)
+}
+
+/// `vs_tube`: the position (before the model matrix) and normal of vertex `vi`.
+#[must_use]
+pub fn tube_vertex(points: &[CurvePoint], radius: f32, sides: u32, vi: u32) -> (Vec3, Vec3) {
+    let (ring, side) = tube_corner(points.len() as u32, sides, vi);
     let p = Vec3::from_slice(&points[ring].pos[..3]);
     let t = curve_tangent(points, ring);
     let nref = Vec3::from_slice(&points[ring].nref[..3]);
