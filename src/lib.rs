@@ -12,7 +12,7 @@
 //! `slerpscope_core::Point`. The renderer is the crate `slerpscope-render`
 //! (`crates/slerpscope-render`, feature `render`), re-exported as [`render`]. This crate is the
 //! application on top: the thesis's figures ([`figures`], the data `slerpscope figures`
-//! renders), the viewer (feature `window`), the files a run writes ([`outfile`],
+//! renders), the viewer (feature `window` for a native window, `web` for the web page), the files a run writes ([`outfile`],
 //! `export`), what it reads from the environment (`env`), the words of its error messages
 //! ([`words`], shared by the command line and the Python package) and the command line.
 //!
@@ -27,18 +27,20 @@
 
 pub use slerpscope_core::*;
 
+#[cfg(not(target_arch = "wasm32"))]
 pub mod outfile;
 pub mod words;
 
+#[cfg(not(target_arch = "wasm32"))]
 pub mod env;
 #[cfg(feature = "render")]
 pub mod export;
 #[cfg(feature = "render")]
 pub mod figures;
 
-#[cfg(feature = "render")]
+#[cfg(any(feature = "render", feature = "viewer"))]
 pub use slerpscope_render as render;
-#[cfg(feature = "window")]
+#[cfg(feature = "viewer")]
 pub mod view;
 
 /// README's Rust example, compiled and run as a doctest so that it cannot go stale.

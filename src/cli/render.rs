@@ -241,6 +241,7 @@ pub fn run_view(a: &ViewArgs) -> Result<(), String> {
             orbit_per_frame: a.orbit,
             play: a.play,
             size,
+            panel: true,
         },
     )
 }

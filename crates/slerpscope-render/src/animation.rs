@@ -4,7 +4,7 @@
 
 use crate::camera::Camera;
 use crate::orbit::OrbitCamera;
-use crate::picture::{annotate_frame, resolve_jobs, PaintError, Painter};
+use crate::picture::{resolve_jobs, PaintError, Painter};
 use crate::renderer::{GpuScene, Offscreen, RenderError};
 use crate::scene::{Built, ModelSpec, SceneFile};
 use glam::Mat4;
@@ -176,6 +176,7 @@ impl<'a> FrameRenderer<'a> {
     ///
     /// # Errors
     /// The device failed to render or read back the picture.
+    #[cfg(not(target_arch = "wasm32"))]
     pub fn render(&mut self, i: usize) -> Result<Vec<u8>, RenderError> {
         let p = self.painter;
         let st = self.timeline.frame(self.built, i);
@@ -190,7 +191,7 @@ impl<'a> FrameRenderer<'a> {
             let (w, h) = self.built.size;
             crate::fxaa::fxaa(&mut px, w, h);
         }
-        annotate_frame(&mut px, self.built, &st.camera, st.model);
+        crate::picture::annotate_frame(&mut px, self.built, &st.camera, st.model);
         Ok(px)
     }
 }
@@ -200,6 +201,7 @@ impl<'a> FrameRenderer<'a> {
 /// # Errors
 /// The first failure of the renderer, of the evaluation of the scene's GPU curves, or of
 /// `sink`; no frame is rendered after it.
+#[cfg(not(target_arch = "wasm32"))]
 pub fn render_frames<E>(
     painter: &Painter,
     built: &Built,

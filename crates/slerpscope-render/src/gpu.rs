@@ -71,6 +71,7 @@ impl From<GpuError> for String {
 /// The instance, adapter, device, queue and adapter info belong together (the device was
 /// opened on the adapter, its error handler feeds [`Gpu::check`], the info is the adapter's),
 /// so they are read through accessors and never replaced one by one.
+#[derive(Clone)]
 pub struct Gpu {
     instance: wgpu::Instance,
     adapter: wgpu::Adapter,
@@ -129,7 +130,17 @@ impl fmt::Debug for Gpu {
 /// storage binding and buffer.
 fn limits(adapter: &wgpu::Adapter) -> wgpu::Limits {
     let a = adapter.limits();
-    let mut l = wgpu::Limits::downlevel_defaults().using_resolution(a.clone());
+    let compute = adapter
+        .get_downlevel_capabilities()
+        .flags
+        .contains(wgpu::DownlevelFlags::COMPUTE_SHADERS);
+    // WebGL2 has no compute shaders and no storage buffers: its own defaults
+    let base = if compute {
+        wgpu::Limits::downlevel_defaults()
+    } else {
+        wgpu::Limits::downlevel_webgl2_defaults()
+    };
+    let mut l = base.using_resolution(a.clone());
     l.max_storage_buffers_per_shader_stage = a.max_storage_buffers_per_shader_stage.min(8);
     l.max_storage_buffer_binding_size = a.max_storage_buffer_binding_size;
     l.max_buffer_size = a.max_buffer_size;

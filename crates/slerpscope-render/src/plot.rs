@@ -6,7 +6,6 @@ use super::color::Color;
 use super::text::typeset;
 use plotters::prelude::*;
 use plotters::style::Color as _;
-use plotters::style::FontStyle;
 use std::sync::Once;
 
 /// One series of a plot.
@@ -41,7 +40,7 @@ fn register_font() {
     FONT.call_once(|| {
         let _ = plotters::style::register_font(
             "sans-serif",
-            FontStyle::Normal,
+            plotters::style::FontStyle::Normal,
             super::text::FONT_BYTES,
         );
     });

@@ -1,0 +1,547 @@
+//! The viewer's drawing: the GPU objects of one window or canvas, the 3-D view at full
+//! quality or (while it moves) at half resolution, and the egui panel over it, cached.
+
+use super::panel::{key_labels, panel};
+use super::state::App;
+use crate::render::camera::Camera;
+use crate::render::eval::Evaluator;
+use crate::render::gpu::Gpu;
+use crate::render::renderer::{GpuScene, Renderer};
+use crate::render::scene::Built;
+use std::sync::Arc;
+use winit::window::Window;
+
+/// The scene on the GPU for one window.
+pub(super) struct Gfx {
+    pub window: Arc<Window>,
+    pub gpu: Gpu,
+    pub surface: wgpu::Surface<'static>,
+    pub config: wgpu::SurfaceConfiguration,
+    /// The format the views of the surface's frames draw in (sRGB; WebGPU's surfaces are
+    /// linear and drawn through an sRGB view).
+    pub view_format: wgpu::TextureFormat,
+    pub renderer: Renderer,
+    /// The compute pipelines (`None` where the device has no compute shaders: WebGL2).
+    pub evaluator: Option<Evaluator>,
+    pub color: Option<wgpu::Texture>,
+    pub depth: wgpu::Texture,
+    pub scene: Option<(Built, GpuScene)>,
+    pub egui_ctx: egui::Context,
+    pub egui_state: egui_winit::State,
+    pub egui_renderer: egui_wgpu::Renderer,
+    /// The 3-D view while the camera moves (made on the first moving frame).
+    pub moving: Option<Moving>,
+    /// The panel as last drawn, copied onto frames while it stays the same (`None` where
+    /// the window's surface cannot be copied to).
+    pub panel: Option<PanelCache>,
+}
+
+/// egui paints its panel on lavapipe at ~13 ms a frame (sRGB texturing and blending of every
+/// pixel of it), more than the 3-D view at half resolution. While the panel's primitives stay
+/// the same (orbiting, zooming: only the key labels over the view move), the picture it
+/// gave last is copied onto the frame instead, and egui paints only what lies outside the
+/// panel.
+pub(super) struct PanelCache {
+    /// A hash of the panel's primitives and textures when `texture` was painted (`None`:
+    /// nothing painted yet).
+    key: Option<u64>,
+    /// The window size `texture` was made for.
+    size: (u32, u32),
+    texture: wgpu::Texture,
+}
+
+impl PanelCache {
+    pub fn new(gpu: &Gpu, config: &wgpu::SurfaceConfiguration) -> PanelCache {
+        let texture = gpu.device().create_texture(&wgpu::TextureDescriptor {
+            label: Some("panel"),
+            size: wgpu::Extent3d {
+                width: config.width,
+                height: config.height,
+                depth_or_array_layers: 1,
+            },
+            mip_level_count: 1,
+            sample_count: 1,
+            dimension: wgpu::TextureDimension::D2,
+            format: config.format,
+            usage: wgpu::TextureUsages::RENDER_ATTACHMENT | wgpu::TextureUsages::COPY_SRC,
+            view_formats: &[],
+        });
+        PanelCache {
+            key: None,
+            size: (config.width, config.height),
+            texture,
+        }
+    }
+}
+
+impl PanelCache {
+    /// What egui still has to paint on the frame: `jobs` less their leading run inside the
+    /// panel's `width` columns (egui paints the panel first, the labels over the view after
+    /// it, so the order of painting is kept), which comes from the cache instead — painted
+    /// anew when it changed — by a copy onto `frame` that `enc` records. All of `jobs` where
+    /// they cannot be cached (a paint callback).
+    #[allow(clippy::too_many_arguments)]
+    fn take(
+        &mut self,
+        gpu: &Gpu,
+        egui: &mut egui_wgpu::Renderer,
+        mut jobs: Vec<egui::ClippedPrimitive>,
+        width: u32,
+        screen: &egui_wgpu::ScreenDescriptor,
+        enc: &mut wgpu::CommandEncoder,
+        frame: &wgpu::Texture,
+    ) -> Vec<egui::ClippedPrimitive> {
+        let lead = jobs
+            .iter()
+            .take_while(|j| j.clip_rect.max.x * screen.pixels_per_point <= width as f32)
+            .count();
+        let outside = jobs.split_off(lead);
+        let Some(key) = primitives_key(&jobs, width, screen) else {
+            self.key = None;
+            jobs.extend(outside);
+            return jobs;
+        };
+        if self.key != Some(key) {
+            // its own submission: egui's buffers are written anew for the frame's painting
+            let mut pe = gpu.device().create_command_encoder(&Default::default());
+            let extra = egui.update_buffers(gpu.device(), gpu.queue(), &mut pe, &jobs, screen);
+            {
+                let cv = self.texture.create_view(&Default::default());
+                let mut pass = color_pass(
+                    &mut pe,
+                    "panel (cached)",
+                    &cv,
+                    wgpu::LoadOp::Clear(wgpu::Color::BLACK),
+                )
+                .forget_lifetime();
+                egui.render(&mut pass, &jobs, screen);
+            }
+            gpu.queue().submit(extra.into_iter().chain([pe.finish()]));
+            self.key = Some(key);
+        }
+        enc.copy_texture_to_texture(
+            self.texture.as_image_copy(),
+            frame.as_image_copy(),
+            wgpu::Extent3d {
+                width: width.min(self.size.0).min(frame.width()),
+                height: self.size.1.min(frame.height()),
+                depth_or_array_layers: 1,
+            },
+        );
+        outside
+    }
+}
+
+/// A render pass drawing into `view` alone, loading it as `load` says.
+fn color_pass<'e>(
+    enc: &'e mut wgpu::CommandEncoder,
+    label: &str,
+    view: &wgpu::TextureView,
+    load: wgpu::LoadOp<wgpu::Color>,
+) -> wgpu::RenderPass<'e> {
+    enc.begin_render_pass(&wgpu::RenderPassDescriptor {
+        label: Some(label),
+        color_attachments: &[Some(wgpu::RenderPassColorAttachment {
+            view,
+            depth_slice: None,
+            resolve_target: None,
+            ops: wgpu::Operations {
+                load,
+                store: wgpu::StoreOp::Store,
+            },
+        })],
+        ..Default::default()
+    })
+}
+
+/// A hash of egui primitives (their clip rectangles, meshes and textures) and of the screen
+/// they are painted on, or `None` if one is no mesh (a paint callback can draw anything).
+fn primitives_key(
+    jobs: &[egui::ClippedPrimitive],
+    width: u32,
+    screen: &egui_wgpu::ScreenDescriptor,
+) -> Option<u64> {
+    use std::hash::{Hash, Hasher};
+    let mut h = std::collections::hash_map::DefaultHasher::new();
+    (
+        width,
+        screen.size_in_pixels,
+        screen.pixels_per_point.to_bits(),
+    )
+        .hash(&mut h);
+    for j in jobs {
+        for v in [
+            j.clip_rect.min.x,
+            j.clip_rect.min.y,
+            j.clip_rect.max.x,
+            j.clip_rect.max.y,
+        ] {
+            v.to_bits().hash(&mut h);
+        }
+        match &j.primitive {
+            egui::epaint::Primitive::Mesh(m) => {
+                m.texture_id.hash(&mut h);
+                m.indices.hash(&mut h);
+                for v in &m.vertices {
+                    for f in [v.pos.x, v.pos.y, v.uv.x, v.uv.y] {
+                        f.to_bits().hash(&mut h);
+                    }
+                    v.color.to_array().hash(&mut h);
+                }
+            }
+            _ => return None,
+        }
+    }
+    Some(h.finish())
+}
+
+/// While the view moves (the camera turns, pans or zooms, or the model plays), the 3-D view
+/// is drawn at half the window's width and height without MSAA, then scaled up onto the
+/// window: a sixteenth of the samples that lavapipe shades and blends at full quality, which
+/// is what keeps orbiting fluid without a GPU. The first frame after the view stops is drawn
+/// at full quality again.
+pub(super) struct Moving {
+    renderer: Renderer,
+    size: (u32, u32),
+    color: wgpu::Texture,
+    depth: wgpu::Texture,
+    bind: wgpu::BindGroup,
+    blit: wgpu::RenderPipeline,
+}
+
+/// Scales a texture up onto the whole target (one triangle over the viewport, bilinear).
+const BLIT_WGSL: &str = r"
+@group(0) @binding(0) var src: texture_2d<f32>;
+@group(0) @binding(1) var smp: sampler;
+struct V { @builtin(position) pos: vec4<f32>, @location(0) uv: vec2<f32> };
+@vertex fn vs(@builtin(vertex_index) i: u32) -> V {
+    let uv = vec2<f32>(f32((i << 1u) & 2u), f32(i & 2u));
+    var o: V;
+    o.pos = vec4<f32>(uv.x * 2.0 - 1.0, 1.0 - uv.y * 2.0, 0.0, 1.0);
+    o.uv = uv;
+    return o;
+}
+@fragment fn fs(v: V) -> @location(0) vec4<f32> { return textureSample(src, smp, v.uv); }
+";
+
+impl Moving {
+    fn new(gpu: &Gpu, full: &Renderer, config: &wgpu::SurfaceConfiguration) -> Moving {
+        let device = gpu.device();
+        let renderer = full.single_sampled(gpu);
+        let size = (
+            config.width.div_ceil(2).max(1),
+            config.height.div_ceil(2).max(1),
+        );
+        let ext = wgpu::Extent3d {
+            width: size.0,
+            height: size.1,
+            depth_or_array_layers: 1,
+        };
+        let tex = |format, usage| {
+            device.create_texture(&wgpu::TextureDescriptor {
+                label: Some("view (moving)"),
+                size: ext,
+                mip_level_count: 1,
+                sample_count: 1,
+                dimension: wgpu::TextureDimension::D2,
+                format,
+                usage,
+                view_formats: &[],
+            })
+        };
+        let color = tex(
+            full.format(),
+            wgpu::TextureUsages::RENDER_ATTACHMENT | wgpu::TextureUsages::TEXTURE_BINDING,
+        );
+        let depth = tex(
+            wgpu::TextureFormat::Depth32Float,
+            wgpu::TextureUsages::RENDER_ATTACHMENT,
+        );
+        let module = device.create_shader_module(wgpu::ShaderModuleDescriptor {
+            label: Some("blit"),
+            source: wgpu::ShaderSource::Wgsl(BLIT_WGSL.into()),
+        });
+        let blit = device.create_render_pipeline(&wgpu::RenderPipelineDescriptor {
+            label: Some("blit"),
+            layout: None,
+            vertex: wgpu::VertexState {
+                module: &module,
+                entry_point: Some("vs"),
+                compilation_options: Default::default(),
+                buffers: &[],
+            },
+            primitive: Default::default(),
+            depth_stencil: None,
+            multisample: Default::default(),
+            fragment: Some(wgpu::FragmentState {
+                module: &module,
+                entry_point: Some("fs"),
+                compilation_options: Default::default(),
+                targets: &[Some(full.format().into())],
+            }),
+            multiview_mask: None,
+            cache: None,
+        });
+        let sampler = device.create_sampler(&wgpu::SamplerDescriptor {
+            mag_filter: wgpu::FilterMode::Linear,
+            min_filter: wgpu::FilterMode::Linear,
+            ..Default::default()
+        });
+        let bind = device.create_bind_group(&wgpu::BindGroupDescriptor {
+            label: Some("blit"),
+            layout: &blit.get_bind_group_layout(0),
+            entries: &[
+                wgpu::BindGroupEntry {
+                    binding: 0,
+                    resource: wgpu::BindingResource::TextureView(
+                        &color.create_view(&Default::default()),
+                    ),
+                },
+                wgpu::BindGroupEntry {
+                    binding: 1,
+                    resource: wgpu::BindingResource::Sampler(&sampler),
+                },
+            ],
+        });
+        Moving {
+            renderer,
+            size,
+            color,
+            depth,
+            bind,
+            blit,
+        }
+    }
+
+    /// Draws the scene at half resolution into `vp` (the window's viewport, in window
+    /// pixels) and scales it onto `target`.
+    #[allow(clippy::too_many_arguments)]
+    fn encode(
+        &self,
+        gpu: &Gpu,
+        enc: &mut wgpu::CommandEncoder,
+        scene: &GpuScene,
+        cam: &Camera,
+        window: (u32, u32),
+        vp: (f32, f32, f32, f32),
+        target: &wgpu::TextureView,
+    ) {
+        let sx = self.size.0 as f32 / window.0.max(1) as f32;
+        let sy = self.size.1 as f32 / window.1.max(1) as f32;
+        let low = (
+            vp.0 * sx,
+            vp.1 * sy,
+            (vp.2 * sx).max(1.0),
+            (vp.3 * sy).max(1.0),
+        );
+        let cv = self.color.create_view(&Default::default());
+        let dv = self.depth.create_view(&Default::default());
+        self.renderer
+            .encode_in(gpu, enc, scene, cam, &cv, None, &dv, self.size, Some(low));
+        let mut pass = color_pass(enc, "blit", target, wgpu::LoadOp::Clear(wgpu::Color::BLACK));
+        pass.set_pipeline(&self.blit);
+        pass.set_bind_group(0, &self.bind, &[]);
+        // the view only: the panel is painted over the rest
+        let (x, y) = (vp.0.max(0.0) as u32, vp.1.max(0.0) as u32);
+        if x < window.0 && y < window.1 {
+            // to the far edges of the view's pixels (a fractional panel edge included)
+            let x1 = ((vp.0 + vp.2).ceil().max(0.0) as u32).clamp(x + 1, window.0);
+            let y1 = ((vp.1 + vp.3).ceil().max(0.0) as u32).clamp(y + 1, window.1);
+            pass.set_scissor_rect(x, y, x1 - x, y1 - y);
+        }
+        pass.draw(0..3, 0..1);
+    }
+}
+
+pub(super) fn targets(
+    gpu: &Gpu,
+    r: &Renderer,
+    config: &wgpu::SurfaceConfiguration,
+) -> (Option<wgpu::Texture>, wgpu::Texture) {
+    let size = wgpu::Extent3d {
+        width: config.width,
+        height: config.height,
+        depth_or_array_layers: 1,
+    };
+    let tex = |format, samples| {
+        gpu.device().create_texture(&wgpu::TextureDescriptor {
+            label: Some("view"),
+            size,
+            mip_level_count: 1,
+            sample_count: samples,
+            dimension: wgpu::TextureDimension::D2,
+            format,
+            usage: wgpu::TextureUsages::RENDER_ATTACHMENT,
+            view_formats: &[],
+        })
+    };
+    let color = (r.samples() > 1).then(|| tex(r.format(), r.samples()));
+    (color, tex(wgpu::TextureFormat::Depth32Float, r.samples()))
+}
+
+
+impl App {
+
+    pub fn draw(&mut self) {
+        self.update_scene();
+        let cam = self.camera();
+        let info = self.info();
+        let Some(g) = self.gfx.as_mut() else { return };
+        let frame = match g.surface.get_current_texture() {
+            wgpu::CurrentSurfaceTexture::Success(t)
+            | wgpu::CurrentSurfaceTexture::Suboptimal(t) => t,
+            wgpu::CurrentSurfaceTexture::Timeout | wgpu::CurrentSurfaceTexture::Occluded => return,
+            wgpu::CurrentSurfaceTexture::Outdated
+            | wgpu::CurrentSurfaceTexture::Lost
+            | wgpu::CurrentSurfaceTexture::Validation => {
+                // recover: reconfigure and try again next frame
+                g.surface.configure(g.gpu.device(), &g.config);
+                g.window.request_redraw();
+                return;
+            }
+        };
+        let view = frame.texture.create_view(&wgpu::TextureViewDescriptor {
+            format: Some(g.view_format),
+            ..Default::default()
+        });
+        let mut enc = g.gpu.device().create_command_encoder(&Default::default());
+        // the panel first, to know how much of the window it takes
+        let raw = g.egui_state.take_egui_input(&g.window);
+        let mut edit = self.edit.clone();
+        let mut play = self.play;
+        let mut changed = false;
+        let mut panel_width = 0.0f32;
+        let labels: Vec<(glam::DVec3, String, [u8; 4])> = g
+            .scene
+            .as_ref()
+            .map(|(b, _)| {
+                b.labels
+                    .iter()
+                    .map(|l| (l.at, l.text.clone(), l.color.to_u8()))
+                    .collect()
+            })
+            .unwrap_or_default();
+        let (ww, wh) = (g.config.width as f32, g.config.height as f32);
+        let show_panel = self.opts.panel;
+        let mut example = None;
+        let mut out = g.egui_ctx.run_ui(raw, |ui| {
+            if show_panel {
+                let (c, w) = panel(ui, &mut edit, &mut play, &info, &mut example);
+                changed = c;
+                panel_width = w;
+            }
+            if let Some(cam) = cam {
+                key_labels(ui, &cam, &labels, panel_width, (ww, wh));
+            }
+        });
+        let x0 = (panel_width * out.pixels_per_point)
+            .min(g.config.width as f32 - 1.0)
+            .max(0.0);
+        let vp = Some((x0, 0.0, g.config.width as f32 - x0, g.config.height as f32));
+        let view_now = cam.map(|c| (c, self.play.t));
+        let moving = view_now.is_some() && view_now != self.last_view;
+        self.last_view = view_now;
+        if moving && g.renderer.samples() > 1 {
+            // one more frame when the view stops: drawn at full quality
+            g.window.request_redraw();
+        }
+        if let (Some((_, gs)), Some(cam)) = (g.scene.as_ref(), cam) {
+            let dv = g.depth.create_view(&Default::default());
+            let size = (g.config.width, g.config.height);
+            if moving && g.renderer.samples() > 1 {
+                let stale = g.moving.as_ref().is_none_or(|m| {
+                    m.size != (size.0.div_ceil(2).max(1), size.1.div_ceil(2).max(1))
+                });
+                if stale {
+                    g.moving = Some(Moving::new(&g.gpu, &g.renderer, &g.config));
+                }
+                if let (Some(m), Some(vp)) = (&g.moving, vp) {
+                    m.encode(&g.gpu, &mut enc, gs, &cam, size, vp, &view);
+                }
+            } else {
+                match &g.color {
+                    Some(c) => {
+                        let cv = c.create_view(&Default::default());
+                        g.renderer.encode_in(
+                            &g.gpu,
+                            &mut enc,
+                            gs,
+                            &cam,
+                            &cv,
+                            Some(&view),
+                            &dv,
+                            size,
+                            vp,
+                        );
+                    }
+                    None => g
+                        .renderer
+                        .encode_in(&g.gpu, &mut enc, gs, &cam, &view, None, &dv, size, vp),
+                }
+            }
+        }
+        g.egui_state
+            .handle_platform_output(&g.window, std::mem::take(&mut out.platform_output));
+        let jobs = g
+            .egui_ctx
+            .tessellate(std::mem::take(&mut out.shapes), out.pixels_per_point);
+        let mut td = std::mem::take(&mut out.textures_delta);
+        // a texture changed in place would leave the cached panel stale
+        let textures_changed = !td.set.is_empty();
+        for (id, deltas) in td.set.drain() {
+            for d in &deltas {
+                g.egui_renderer
+                    .update_texture(g.gpu.device(), g.gpu.queue(), id, d);
+            }
+        }
+        let screen = egui_wgpu::ScreenDescriptor {
+            size_in_pixels: [g.config.width, g.config.height],
+            pixels_per_point: out.pixels_per_point,
+        };
+        // the panel's columns (its antialiased edge included) from the cache where they are
+        // as they were; the rest (key labels, pop-ups) painted on the frame
+        let panel_px = (x0.ceil() as u32).min(g.config.width);
+        let jobs = match g.panel.as_mut() {
+            Some(cache) if panel_px > 0 && !textures_changed => cache.take(
+                &g.gpu,
+                &mut g.egui_renderer,
+                jobs,
+                panel_px,
+                &screen,
+                &mut enc,
+                &frame.texture,
+            ),
+            Some(cache) => {
+                cache.key = None;
+                jobs
+            }
+            None => jobs,
+        };
+        let extra =
+            g.egui_renderer
+                .update_buffers(g.gpu.device(), g.gpu.queue(), &mut enc, &jobs, &screen);
+        {
+            let mut pass =
+                color_pass(&mut enc, "panel", &view, wgpu::LoadOp::Load).forget_lifetime();
+            g.egui_renderer.render(&mut pass, &jobs, &screen);
+        }
+        g.gpu
+            .queue()
+            .submit(extra.into_iter().chain([enc.finish()]));
+        for id in td.free.drain() {
+            g.egui_renderer.free_texture(&id);
+        }
+        g.window.pre_present_notify();
+        g.gpu.queue().present(frame);
+        self.play = play;
+        if changed {
+            self.edit = edit;
+            self.rebuild();
+        }
+        if let Some((name, text)) = example.and_then(|i| super::state::EXAMPLES.get(i)) {
+            // the examples build (tests/it/scenes.rs); a failure stays in the panel
+            let _ = self.load(&format!("{name}.toml"), text);
+        }
+    }
+
+}
