@@ -9,6 +9,7 @@ use crate::render::scene::Built;
 use std::io::Write;
 use std::path::{Path, PathBuf};
 
+pub mod html;
 mod palette;
 
 /// The output kinds of `animate`.

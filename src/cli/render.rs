@@ -137,8 +137,8 @@ pub struct RenderArgs {
     pub scene: Option<PathBuf>,
     #[command(flatten)]
     pub curve: OptCurveArgs,
-    /// The picture to write: .png, or .svg for a vector figure (default: the scene's name with .png, or curve.png)
-    #[arg(long, short = 'o', value_name = "FILE.png|FILE.svg")]
+    /// The picture to write: .png, .svg for a vector figure, or .html for an interactive figure (the web viewer and the scene in one file; needs web/build) (default: the scene's name with .png, or curve.png)
+    #[arg(long, short = 'o', value_name = "FILE.png|FILE.svg|FILE.html")]
     pub output: Option<PathBuf>,
     /// Picture size, WIDTHxHEIGHT (default: the scene's, or 1024x1024)
     #[arg(long, value_name = "WxH")]
@@ -447,8 +447,11 @@ pub fn run_render(a: &RenderArgs) -> Result<(), String> {
         )),
         None => PathBuf::from("curve.png"),
     });
-    let ext = check_extension(&out, &["png", "svg"])?;
+    let ext = check_extension(&out, &["png", "svg", "html"])?;
     slerpscope::outfile::target(&out)?;
+    if ext == "html" {
+        return render_html(a, &out);
+    }
     let (mut file, given) = scene_from(&a.scene, &a.curve)?;
     if let Some((w, h)) = size {
         file.size = Some([w, h]);
@@ -485,6 +488,48 @@ pub fn run_render(a: &RenderArgs) -> Result<(), String> {
     let png = picture::png_bytes(&px, w, h)?;
     write_atomically(&Destination::File(out.clone()), |wr| {
         wr.write_all(&png)
+            .map_err(|e| format!("cannot write '{}': {e}", out.display()))
+    })
+}
+
+/// `render scene.toml --output fig.html`: the interactive figure (the web viewer and the
+/// scene in one file), written only once the scene draws and the web bundle is there.
+fn render_html(a: &RenderArgs, out: &Path) -> Result<(), String> {
+    let html_only =
+        |flag: &str, instead: &str| format!("{flag}: an .html figure {instead}; leave {flag} out",);
+    if a.size.is_some() {
+        return Err(html_only(
+            "--size",
+            "fills the browser's window (its address takes ?size=WxH)",
+        ));
+    }
+    if a.backend.is_some() {
+        return Err(html_only(
+            "--backend",
+            "draws with the browser's WebGPU or WebGL2 (its address takes ?backend=)",
+        ));
+    }
+    let Some(path) = &a.scene else {
+        return Err(format!(
+            "the figure '{}' is made from a scene file, not from curve flags; write the curve as a scene (examples/*.toml) and give its path",
+            out.display()
+        ));
+    };
+    let (file, given) = scene_from(&a.scene, &a.curve)?;
+    given.build(&file)?;
+    let text = given
+        .source
+        .as_ref()
+        .map(|(_, t)| t.clone())
+        .unwrap_or_default();
+    let name = path
+        .file_name()
+        .map(|n| n.to_string_lossy().into_owned())
+        .unwrap_or_else(|| "scene.toml".into());
+    let bundle = slerpscope::export::html::web_bundle()?;
+    let html = slerpscope::export::html::figure_html(&bundle, &name, &text)?;
+    write_atomically(&Destination::File(out.to_path_buf()), |wr| {
+        wr.write_all(html.as_bytes())
             .map_err(|e| format!("cannot write '{}': {e}", out.display()))
     })
 }

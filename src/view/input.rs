@@ -7,7 +7,12 @@ use winit::keyboard::{Key as WKey, NamedKey};
 
 /// The action of a pointer, wheel or key event that egui did not take (`consumed`), at
 /// `now` seconds (for double clicks); `None` for the events the shell handles itself.
-pub(super) fn action(input: &mut Input, event: &WindowEvent, consumed: bool, now: f64) -> Option<Action> {
+pub(super) fn action(
+    input: &mut Input,
+    event: &WindowEvent,
+    consumed: bool,
+    now: f64,
+) -> Option<Action> {
     match event {
         WindowEvent::CloseRequested => Some(Action::Quit),
         WindowEvent::ModifiersChanged(m) => {

@@ -379,9 +379,7 @@ pub(super) fn targets(
     (color, tex(wgpu::TextureFormat::Depth32Float, r.samples()))
 }
 
-
 impl App {
-
     pub fn draw(&mut self) {
         self.update_scene();
         let cam = self.camera();
@@ -543,5 +541,4 @@ impl App {
             let _ = self.load(&format!("{name}.toml"), text);
         }
     }
-
 }

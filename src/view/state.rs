@@ -61,14 +61,38 @@ pub struct Edit {
 /// The scenes of `examples/`, by file stem: the panel's menu and the web page's
 /// `?scene=`.
 pub const EXAMPLES: [(&str, &str); 8] = [
-    ("squad-sphere", include_str!("../../examples/squad-sphere.toml")),
-    ("msquad-hyperbolic", include_str!("../../examples/msquad-hyperbolic.toml")),
-    ("bezier-desitter", include_str!("../../examples/bezier-desitter.toml")),
-    ("slerp-with-velocity", include_str!("../../examples/slerp-with-velocity.toml")),
-    ("airplane-quaternion", include_str!("../../examples/airplane-quaternion.toml")),
-    ("boost-split", include_str!("../../examples/boost-split.toml")),
-    ("stereographic", include_str!("../../examples/stereographic.toml")),
-    ("times-squad-spline", include_str!("../../examples/times-squad-spline.toml")),
+    (
+        "squad-sphere",
+        include_str!("../../examples/squad-sphere.toml"),
+    ),
+    (
+        "msquad-hyperbolic",
+        include_str!("../../examples/msquad-hyperbolic.toml"),
+    ),
+    (
+        "bezier-desitter",
+        include_str!("../../examples/bezier-desitter.toml"),
+    ),
+    (
+        "slerp-with-velocity",
+        include_str!("../../examples/slerp-with-velocity.toml"),
+    ),
+    (
+        "airplane-quaternion",
+        include_str!("../../examples/airplane-quaternion.toml"),
+    ),
+    (
+        "boost-split",
+        include_str!("../../examples/boost-split.toml"),
+    ),
+    (
+        "stereographic",
+        include_str!("../../examples/stereographic.toml"),
+    ),
+    (
+        "times-squad-spline",
+        include_str!("../../examples/times-squad-spline.toml"),
+    ),
 ];
 
 /// Example keys for a space (the panel's "example keys").
@@ -193,7 +217,6 @@ impl Edit {
         f
     }
 }
-
 
 /// The viewer.
 pub(super) struct App {

@@ -17,4 +17,5 @@ mod render;
 mod scenes;
 mod shaders;
 mod svg;
+mod web;
 mod window;

@@ -313,8 +313,9 @@ fn every_path_the_docs_name_exists() {
             names.push(part.split('"').next().unwrap().to_string());
         }
         for name in names {
-            // build outputs (`target/…`) exist only once something is built
+            // build outputs (`target/…`, the web bundle) exist only once something is built
             let pathlike = !name.starts_with("target/")
+                && !name.starts_with("web/dist")
                 && !name.contains(' ')
                 && !name.starts_with('-')
                 && !name.contains("://")

@@ -314,7 +314,10 @@ fn tubes_from_vertex_buffers_match_the_storage_shaders() {
         let (b, _) = render_with(&plain, &toml, SIZE);
         let m = flip_mean(&a, &b, SIZE, SIZE);
         eprintln!("{name}: storage vs vertex buffers mean FLIP {m}");
-        assert!(m < FLIP_THRESHOLD, "{name}: storage vs vertex buffers mean FLIP {m}");
+        assert!(
+            m < FLIP_THRESHOLD,
+            "{name}: storage vs vertex buffers mean FLIP {m}"
+        );
     }
 }
 

@@ -478,10 +478,7 @@ impl<T> Slot<T> {
 
 impl<T> std::future::Future for Slot<T> {
     type Output = T;
-    fn poll(
-        self: std::pin::Pin<&mut Self>,
-        cx: &mut std::task::Context<'_>,
-    ) -> std::task::Poll<T> {
+    fn poll(self: std::pin::Pin<&mut Self>, cx: &mut std::task::Context<'_>) -> std::task::Poll<T> {
         let mut g = self.0.lock().unwrap_or_else(|e| e.into_inner());
         match g.0.take() {
             Some(v) => std::task::Poll::Ready(v),

@@ -206,6 +206,14 @@ pub(super) async fn open_gfx(
             .copied()
             .find(|f| f.is_srgb())
             .unwrap_or(first);
+        // a browser's canvas takes only linear formats (WebGPU draws sRGB through a view
+        // of one); elsewhere the sRGB format itself
+        #[cfg(target_arch = "wasm32")]
+        let format = if b == wgpu::Backends::BROWSER_WEBGPU {
+            format.remove_srgb_suffix()
+        } else {
+            format
+        };
         let view_format = format.add_srgb_suffix();
         let inner = window.inner_size();
         let size = if inner.width == 0 || inner.height == 0 {
@@ -229,7 +237,13 @@ pub(super) async fn open_gfx(
             height: size.height.clamp(1, max),
             present_mode: wgpu::PresentMode::AutoVsync,
             desired_maximum_frame_latency: 2,
-            alpha_mode: caps.alpha_modes[0],
+            // opaque where it can be: a page would show through a translucent surface's
+            // alpha on a canvas composited with the page
+            alpha_mode: if caps.alpha_modes.contains(&wgpu::CompositeAlphaMode::Opaque) {
+                wgpu::CompositeAlphaMode::Opaque
+            } else {
+                caps.alpha_modes[0]
+            },
             view_formats: if view_format == format {
                 vec![]
             } else {

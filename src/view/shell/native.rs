@@ -40,9 +40,8 @@ pub(super) fn open(shell: &mut Shell, window: Arc<Window>) {
             .map_err(String::from)?
             .unwrap_or(crate::render::Antialias::Msaa);
         let instance_for = |b| {
-            let mut desc = wgpu::InstanceDescriptor::new_with_display_handle(Box::new(
-                display.clone(),
-            ));
+            let mut desc =
+                wgpu::InstanceDescriptor::new_with_display_handle(Box::new(display.clone()));
             desc.backends = b;
             desc.flags = wgpu::InstanceFlags::empty();
             wgpu::Instance::new(desc)
@@ -89,7 +88,7 @@ fn save(app: &App, path: &std::path::Path) -> Result<(), String> {
 /// After a frame: with `--frames`, the rate, the screenshot and the end of the run.
 pub(super) fn drawn(shell: &mut Shell, el: &ActiveEventLoop) {
     let app = &mut shell.app;
-    if !app.opts.frames.is_some_and(|n| app.frames >= n) {
+    if app.opts.frames.is_none_or(|n| app.frames < n) {
         return;
     }
     // the rate over the frames after the first (which opens the window and compiles the

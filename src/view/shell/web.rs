@@ -83,7 +83,8 @@ fn params() -> Result<Params, String> {
     let w = web_sys::window().ok_or("no window")?;
     let loc = w.location();
     let search = loc.search().unwrap_or_default();
-    let q = web_sys::UrlSearchParams::new_with_str(&search).map_err(|_| "the address's query cannot be read")?;
+    let q = web_sys::UrlSearchParams::new_with_str(&search)
+        .map_err(|_| "the address's query cannot be read")?;
     let gpu = js_sys::Reflect::get(&w.navigator(), &"gpu".into())
         .map(|g| !g.is_undefined())
         .unwrap_or(false);
@@ -106,8 +107,16 @@ fn params() -> Result<Params, String> {
     };
     let size = match q.get("size") {
         None => {
-            let iw = w.inner_width().ok().and_then(|v| v.as_f64()).unwrap_or(1280.0);
-            let ih = w.inner_height().ok().and_then(|v| v.as_f64()).unwrap_or(720.0);
+            let iw = w
+                .inner_width()
+                .ok()
+                .and_then(|v| v.as_f64())
+                .unwrap_or(1280.0);
+            let ih = w
+                .inner_height()
+                .ok()
+                .and_then(|v| v.as_f64())
+                .unwrap_or(720.0);
             (iw.max(1.0) as u32, ih.max(1.0) as u32)
         }
         Some(s) => s
@@ -127,7 +136,10 @@ fn params() -> Result<Params, String> {
     } else if let Some(name) = q.get("scene") {
         let (stem, text) = EXAMPLES.iter().find(|(n, _)| *n == name).ok_or_else(|| {
             let names: Vec<&str> = EXAMPLES.iter().map(|(n, _)| *n).collect();
-            format!("scene={name}: no example of that name; expected one of {}", names.join(", "))
+            format!(
+                "scene={name}: no example of that name; expected one of {}",
+                names.join(", ")
+            )
         })?;
         (format!("{stem}.toml"), text.to_string())
     } else if let Some(text) = embedded {
@@ -151,12 +163,18 @@ fn params() -> Result<Params, String> {
 /// A scene from the address: raw DEFLATE, base64url without padding, at most
 /// [`MAX_SCENE_BYTES`] inflated.
 fn decode_scene(code: &str) -> Result<String, String> {
-    let bad = |why: &str| format!("#scene=: {why}; expected the scene's TOML, raw-deflated and base64url-encoded");
+    let bad = |why: &str| {
+        format!("#scene=: {why}; expected the scene's TOML, raw-deflated and base64url-encoded")
+    };
     let raw = base64::engine::general_purpose::URL_SAFE_NO_PAD
         .decode(code.trim_end_matches('='))
         .map_err(|e| bad(&format!("not base64url ({e})")))?;
     let text = miniz_oxide::inflate::decompress_to_vec_with_limit(&raw, MAX_SCENE_BYTES as usize)
-        .map_err(|e| bad(&format!("not a raw DEFLATE stream of at most {MAX_SCENE_BYTES} bytes ({e:?})")))?;
+        .map_err(|e| {
+        bad(&format!(
+            "not a raw DEFLATE stream of at most {MAX_SCENE_BYTES} bytes ({e:?})"
+        ))
+    })?;
     String::from_utf8(text).map_err(|_| bad("not UTF-8 text"))
 }
 
@@ -185,7 +203,14 @@ pub(super) fn open(shell: &mut Shell, window: Arc<Window>) {
             desc.flags = wgpu::InstanceFlags::empty();
             wgpu::Instance::new(desc)
         };
-        let r = open_gfx(window, size, vec![backend], instance_for, crate::render::Antialias::Msaa).await;
+        let r = open_gfx(
+            window,
+            size,
+            vec![backend],
+            instance_for,
+            crate::render::Antialias::Msaa,
+        )
+        .await;
         let _ = proxy.send_event(UserEvent::Opened(Box::new(r)));
     });
 }
@@ -227,7 +252,8 @@ fn download(bytes: &[u8], name: &str) -> Result<(), String> {
     let parts = js_sys::Array::of1(&js_sys::Uint8Array::from(bytes));
     let opts = web_sys::BlobPropertyBag::new();
     opts.set_type("image/png");
-    let blob = web_sys::Blob::new_with_u8_array_sequence_and_options(&parts, &opts).map_err(fail)?;
+    let blob =
+        web_sys::Blob::new_with_u8_array_sequence_and_options(&parts, &opts).map_err(fail)?;
     let url = web_sys::Url::create_object_url_with_blob(&blob).map_err(fail)?;
     let d = document().ok_or("no document")?;
     let a: web_sys::HtmlAnchorElement = d.create_element("a").map_err(fail)?.unchecked_into();
@@ -255,7 +281,14 @@ pub(super) fn drawn(shell: &mut Shell, _el: &ActiveEventLoop) {
     }
     if p.shown != app.edit.error {
         p.shown = app.edit.error.clone();
-        set_text("error", p.shown.as_deref().map(|e| format!("error: {e}")).as_deref().unwrap_or(""));
+        set_text(
+            "error",
+            p.shown
+                .as_deref()
+                .map(|e| format!("error: {e}"))
+                .as_deref()
+                .unwrap_or(""),
+        );
     }
     set_text("frames", &app.frames.to_string());
 }
@@ -309,7 +342,11 @@ fn listen_for_drops(proxy: winit::event_loop::EventLoopProxy<UserEvent>) {
     });
     let drop = Closure::<dyn FnMut(web_sys::DragEvent)>::new(move |e: web_sys::DragEvent| {
         e.prevent_default();
-        let Some(file) = e.data_transfer().and_then(|t| t.files()).and_then(|f| f.get(0)) else {
+        let Some(file) = e
+            .data_transfer()
+            .and_then(|t| t.files())
+            .and_then(|f| f.get(0))
+        else {
             return;
         };
         let proxy = proxy.clone();

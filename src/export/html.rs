@@ -1,0 +1,105 @@
+//! The interactive figure (`slerpscope render scene.toml --output fig.html`): one
+//! self-contained HTML file holding the web viewer (its wasm, gzipped, and its JS glue) and
+//! the scene, which opens from disk with no network and no server and takes the web page's
+//! address parameters (`fig.html?panel=off`).
+
+use base64::Engine;
+use std::io::Write;
+use std::path::{Path, PathBuf};
+
+/// The files of the web bundle (`web/build` writes them to `web/dist/`).
+const WASM: &str = "slerpscope_web_bg.wasm";
+const GLUE: &str = "slerpscope_web.js";
+
+/// Where the web bundle is: `$SLERPSCOPE_WEB_DIST`, else `web/dist` in the source tree
+/// this program was built in (above `target/release/`), else `web/dist` in the working
+/// directory.
+///
+/// # Errors
+/// None of them holds the bundle: a line saying how to build it.
+pub fn web_bundle() -> Result<PathBuf, String> {
+    let has = |d: &Path| d.join(WASM).is_file() && d.join(GLUE).is_file();
+    if let Some(d) = std::env::var_os("SLERPSCOPE_WEB_DIST") {
+        let d = PathBuf::from(d);
+        return if has(&d) {
+            Ok(d)
+        } else {
+            Err(format!(
+                "SLERPSCOPE_WEB_DIST={}: no web bundle there (expected {WASM} and {GLUE}); build it with web/build",
+                d.display()
+            ))
+        };
+    }
+    let exe = std::env::current_exe().ok();
+    let candidates = exe
+        .iter()
+        .flat_map(|e| e.ancestors().skip(1).take(4))
+        .map(|a| a.join("web/dist"))
+        .chain([PathBuf::from("web/dist")]);
+    for d in candidates {
+        if has(&d) {
+            return Ok(d);
+        }
+    }
+    Err(format!(
+        "an .html figure needs the web bundle ({WASM} and {GLUE} in web/dist/), which is not built; build it with web/build in the source tree (or set SLERPSCOPE_WEB_DIST to its folder)"
+    ))
+}
+
+/// The figure: `bundle`'s viewer and the scene `text` (named `name` in its errors).
+///
+/// # Errors
+/// The bundle cannot be read.
+pub fn figure_html(bundle: &Path, name: &str, text: &str) -> Result<String, String> {
+    let read = |f: &str| {
+        let p = bundle.join(f);
+        std::fs::read(&p)
+            .map_err(|e| format!("cannot read the web bundle's '{}': {e}", p.display()))
+    };
+    let wasm = read(WASM)?;
+    let glue = String::from_utf8(read(GLUE)?)
+        .map_err(|_| format!("the web bundle's {GLUE} is not UTF-8 text"))?;
+    let mut gz = flate2::write::GzEncoder::new(Vec::new(), flate2::Compression::best());
+    gz.write_all(&wasm)
+        .map_err(|e| format!("cannot compress the viewer: {e}"))?;
+    let gz = gz
+        .finish()
+        .map_err(|e| format!("cannot compress the viewer: {e}"))?;
+    let b64 = base64::engine::general_purpose::STANDARD.encode(gz);
+    let js = |s: &str| {
+        serde_json::to_string(s)
+            .unwrap_or_default()
+            .replace("</", "<\\/")
+    };
+    Ok(format!(
+        r#"<!doctype html>
+<html lang="en">
+<head>
+<meta charset="utf-8">
+<meta name="viewport" content="width=device-width, initial-scale=1">
+<title>slerpscope</title>
+<link rel="icon" href="data:,">
+<style>
+  html, body {{ margin: 0; height: 100%; background: #1b1b1f; color: #ddd; font: 14px sans-serif; overflow: hidden; }}
+  canvas {{ display: block; outline: none; }}
+  #error {{ position: fixed; left: 0; right: 0; bottom: 0; margin: 0; padding: 4px 8px; color: #ff8a80; background: rgba(0,0,0,0.6); white-space: pre-wrap; }}
+  #error:empty, #frames {{ display: none; }}
+</style>
+<script>window.SLERPSCOPE_SCENE = {scene}; window.SLERPSCOPE_SCENE_NAME = {name};</script>
+</head>
+<body>
+<pre id="error"></pre><span id="frames">0</span>
+<script type="module">
+{glue}
+const slerpscopePacked = Uint8Array.from(atob("{b64}"), (c) => c.charCodeAt(0));
+const slerpscopeWasm = await new Response(new Blob([slerpscopePacked]).stream().pipeThrough(new DecompressionStream("gzip"))).arrayBuffer();
+__wbg_init({{ module_or_path: slerpscopeWasm }}).catch((e) => {{ document.title = "error: the viewer did not load: " + e; document.getElementById("error").textContent = document.title; }});
+</script>
+</body>
+</html>
+"#,
+        scene = js(text),
+        name = js(name),
+        glue = glue.replace("</script", "<\\/script"),
+    ))
+}
