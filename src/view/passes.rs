@@ -23,8 +23,12 @@ pub(super) struct Gfx {
     pub renderer: Renderer,
     /// The compute pipelines (`None` where the device has no compute shaders: WebGL2).
     pub evaluator: Option<Evaluator>,
-    pub color: Option<wgpu::Texture>,
-    pub depth: wgpu::Texture,
+    /// The frame's targets. Where the frames are drawn through a view of another format
+    /// (WebGPU's canvas, linear, drawn through an sRGB view), MSAA resolves into a picture
+    /// of its own that is drawn onto the frame: resolved straight into that view, Chromium's
+    /// WebGPU on SwiftShader gave a darker picture (mean FLIP 0.17–0.19 against the native
+    /// one; with the blit, as WebGL2's).
+    pub targets: Targets,
     pub scene: Option<(Built, GpuScene)>,
     pub egui_ctx: egui::Context,
     pub egui_state: egui_winit::State,
@@ -206,7 +210,7 @@ pub(super) struct Moving {
     color: wgpu::Texture,
     depth: wgpu::Texture,
     bind: wgpu::BindGroup,
-    blit: wgpu::RenderPipeline,
+    blit: Blit,
 }
 
 /// Scales a texture up onto the whole target (one triangle over the viewport, bilinear).
@@ -224,8 +228,96 @@ struct V { @builtin(position) pos: vec4<f32>, @location(0) uv: vec2<f32> };
 @fragment fn fs(v: V) -> @location(0) vec4<f32> { return textureSample(src, smp, v.uv); }
 ";
 
+/// A texture drawn onto a target of `format` (scaled, bilinear): the half-resolution view
+/// onto the window while it moves, and the resolved picture onto WebGPU's canvas.
+pub(super) struct Blit {
+    pipeline: wgpu::RenderPipeline,
+    sampler: wgpu::Sampler,
+}
+
+impl Blit {
+    fn new(device: &wgpu::Device, format: wgpu::TextureFormat) -> Blit {
+        let module = device.create_shader_module(wgpu::ShaderModuleDescriptor {
+            label: Some("blit"),
+            source: wgpu::ShaderSource::Wgsl(BLIT_WGSL.into()),
+        });
+        let pipeline = device.create_render_pipeline(&wgpu::RenderPipelineDescriptor {
+            label: Some("blit"),
+            layout: None,
+            vertex: wgpu::VertexState {
+                module: &module,
+                entry_point: Some("vs"),
+                compilation_options: Default::default(),
+                buffers: &[],
+            },
+            primitive: Default::default(),
+            depth_stencil: None,
+            multisample: Default::default(),
+            fragment: Some(wgpu::FragmentState {
+                module: &module,
+                entry_point: Some("fs"),
+                compilation_options: Default::default(),
+                targets: &[Some(format.into())],
+            }),
+            multiview_mask: None,
+            cache: None,
+        });
+        let sampler = device.create_sampler(&wgpu::SamplerDescriptor {
+            mag_filter: wgpu::FilterMode::Linear,
+            min_filter: wgpu::FilterMode::Linear,
+            ..Default::default()
+        });
+        Blit { pipeline, sampler }
+    }
+
+    /// The bind group that draws `texture`.
+    fn bind(&self, device: &wgpu::Device, texture: &wgpu::Texture) -> wgpu::BindGroup {
+        device.create_bind_group(&wgpu::BindGroupDescriptor {
+            label: Some("blit"),
+            layout: &self.pipeline.get_bind_group_layout(0),
+            entries: &[
+                wgpu::BindGroupEntry {
+                    binding: 0,
+                    resource: wgpu::BindingResource::TextureView(
+                        &texture.create_view(&Default::default()),
+                    ),
+                },
+                wgpu::BindGroupEntry {
+                    binding: 1,
+                    resource: wgpu::BindingResource::Sampler(&self.sampler),
+                },
+            ],
+        })
+    }
+
+    /// Draws `bind`'s texture over `target` (within `scissor`, if given: x, y, width,
+    /// height), clearing the rest.
+    fn draw(
+        &self,
+        enc: &mut wgpu::CommandEncoder,
+        bind: &wgpu::BindGroup,
+        target: &wgpu::TextureView,
+        scissor: Option<(u32, u32, u32, u32)>,
+    ) {
+        let mut pass = color_pass(enc, "blit", target, wgpu::LoadOp::Clear(wgpu::Color::BLACK));
+        pass.set_pipeline(&self.pipeline);
+        pass.set_bind_group(0, bind, &[]);
+        if let Some((x, y, w, h)) = scissor {
+            pass.set_scissor_rect(x, y, w, h);
+        }
+        pass.draw(0..3, 0..1);
+    }
+}
+
 impl Moving {
-    fn new(gpu: &Gpu, full: &Renderer, config: &wgpu::SurfaceConfiguration) -> Moving {
+    /// For `full`'s scene in a window configured as `config`, scaled onto frame views of
+    /// `target_format`.
+    fn new(
+        gpu: &Gpu,
+        full: &Renderer,
+        config: &wgpu::SurfaceConfiguration,
+        target_format: wgpu::TextureFormat,
+    ) -> Moving {
         let device = gpu.device();
         let renderer = full.single_sampled(gpu);
         let size = (
@@ -257,52 +349,8 @@ impl Moving {
             wgpu::TextureFormat::Depth32Float,
             wgpu::TextureUsages::RENDER_ATTACHMENT,
         );
-        let module = device.create_shader_module(wgpu::ShaderModuleDescriptor {
-            label: Some("blit"),
-            source: wgpu::ShaderSource::Wgsl(BLIT_WGSL.into()),
-        });
-        let blit = device.create_render_pipeline(&wgpu::RenderPipelineDescriptor {
-            label: Some("blit"),
-            layout: None,
-            vertex: wgpu::VertexState {
-                module: &module,
-                entry_point: Some("vs"),
-                compilation_options: Default::default(),
-                buffers: &[],
-            },
-            primitive: Default::default(),
-            depth_stencil: None,
-            multisample: Default::default(),
-            fragment: Some(wgpu::FragmentState {
-                module: &module,
-                entry_point: Some("fs"),
-                compilation_options: Default::default(),
-                targets: &[Some(full.format().into())],
-            }),
-            multiview_mask: None,
-            cache: None,
-        });
-        let sampler = device.create_sampler(&wgpu::SamplerDescriptor {
-            mag_filter: wgpu::FilterMode::Linear,
-            min_filter: wgpu::FilterMode::Linear,
-            ..Default::default()
-        });
-        let bind = device.create_bind_group(&wgpu::BindGroupDescriptor {
-            label: Some("blit"),
-            layout: &blit.get_bind_group_layout(0),
-            entries: &[
-                wgpu::BindGroupEntry {
-                    binding: 0,
-                    resource: wgpu::BindingResource::TextureView(
-                        &color.create_view(&Default::default()),
-                    ),
-                },
-                wgpu::BindGroupEntry {
-                    binding: 1,
-                    resource: wgpu::BindingResource::Sampler(&sampler),
-                },
-            ],
-        });
+        let blit = Blit::new(device, target_format);
+        let bind = blit.bind(device, &color);
         Moving {
             renderer,
             size,
@@ -338,32 +386,34 @@ impl Moving {
         let dv = self.depth.create_view(&Default::default());
         self.renderer
             .encode_in(gpu, enc, scene, cam, &cv, None, &dv, self.size, Some(low));
-        let mut pass = color_pass(enc, "blit", target, wgpu::LoadOp::Clear(wgpu::Color::BLACK));
-        pass.set_pipeline(&self.blit);
-        pass.set_bind_group(0, &self.bind, &[]);
         // the view only: the panel is painted over the rest
         let (x, y) = (vp.0.max(0.0) as u32, vp.1.max(0.0) as u32);
-        if x < window.0 && y < window.1 {
+        let scissor = (x < window.0 && y < window.1).then(|| {
             // to the far edges of the view's pixels (a fractional panel edge included)
             let x1 = ((vp.0 + vp.2).ceil().max(0.0) as u32).clamp(x + 1, window.0);
             let y1 = ((vp.1 + vp.3).ceil().max(0.0) as u32).clamp(y + 1, window.1);
-            pass.set_scissor_rect(x, y, x1 - x, y1 - y);
-        }
-        pass.draw(0..3, 0..1);
+            (x, y, x1 - x, y1 - y)
+        });
+        self.blit.draw(enc, &self.bind, target, scissor);
     }
 }
 
+/// The frame's targets for `r` on frame views of `view_format` in a window configured as
+/// `config`: the multisampled colour (with MSAA), the depth, and — where the frames are
+/// drawn through a view of another format (WebGPU's canvas: see [`Gfx::targets`]) — the
+/// picture MSAA resolves to and the blit that draws it onto the frame.
 pub(super) fn targets(
     gpu: &Gpu,
     r: &Renderer,
     config: &wgpu::SurfaceConfiguration,
-) -> (Option<wgpu::Texture>, wgpu::Texture) {
+    view_format: wgpu::TextureFormat,
+) -> Targets {
     let size = wgpu::Extent3d {
         width: config.width,
         height: config.height,
         depth_or_array_layers: 1,
     };
-    let tex = |format, samples| {
+    let tex = |format, samples, usage| {
         gpu.device().create_texture(&wgpu::TextureDescriptor {
             label: Some("view"),
             size,
@@ -371,12 +421,30 @@ pub(super) fn targets(
             sample_count: samples,
             dimension: wgpu::TextureDimension::D2,
             format,
-            usage: wgpu::TextureUsages::RENDER_ATTACHMENT,
+            usage,
             view_formats: &[],
         })
     };
-    let color = (r.samples() > 1).then(|| tex(r.format(), r.samples()));
-    (color, tex(wgpu::TextureFormat::Depth32Float, r.samples()))
+    let target = wgpu::TextureUsages::RENDER_ATTACHMENT;
+    let msaa = r.samples() > 1;
+    let resolve = (msaa && view_format != config.format).then(|| {
+        let t = tex(r.format(), 1, target | wgpu::TextureUsages::TEXTURE_BINDING);
+        let blit = Blit::new(gpu.device(), view_format);
+        let bind = blit.bind(gpu.device(), &t);
+        (t, blit, bind)
+    });
+    Targets {
+        color: msaa.then(|| tex(r.format(), r.samples(), target)),
+        resolve,
+        depth: tex(wgpu::TextureFormat::Depth32Float, r.samples(), target),
+    }
+}
+
+/// See [`targets`].
+pub(super) struct Targets {
+    pub color: Option<wgpu::Texture>,
+    pub resolve: Option<(wgpu::Texture, Blit, wgpu::BindGroup)>,
+    pub depth: wgpu::Texture,
 }
 
 impl App {
@@ -444,33 +512,41 @@ impl App {
             g.window.request_redraw();
         }
         if let (Some((_, gs)), Some(cam)) = (g.scene.as_ref(), cam) {
-            let dv = g.depth.create_view(&Default::default());
+            let dv = g.targets.depth.create_view(&Default::default());
             let size = (g.config.width, g.config.height);
             if moving && g.renderer.samples() > 1 {
                 let stale = g.moving.as_ref().is_none_or(|m| {
                     m.size != (size.0.div_ceil(2).max(1), size.1.div_ceil(2).max(1))
                 });
                 if stale {
-                    g.moving = Some(Moving::new(&g.gpu, &g.renderer, &g.config));
+                    g.moving = Some(Moving::new(&g.gpu, &g.renderer, &g.config, g.view_format));
                 }
                 if let (Some(m), Some(vp)) = (&g.moving, vp) {
                     m.encode(&g.gpu, &mut enc, gs, &cam, size, vp, &view);
                 }
             } else {
-                match &g.color {
+                match &g.targets.color {
                     Some(c) => {
                         let cv = c.create_view(&Default::default());
+                        let rv = g
+                            .targets
+                            .resolve
+                            .as_ref()
+                            .map(|(t, _, _)| t.create_view(&Default::default()));
                         g.renderer.encode_in(
                             &g.gpu,
                             &mut enc,
                             gs,
                             &cam,
                             &cv,
-                            Some(&view),
+                            Some(rv.as_ref().unwrap_or(&view)),
                             &dv,
                             size,
                             vp,
                         );
+                        if let Some((_, blit, bind)) = &g.targets.resolve {
+                            blit.draw(&mut enc, bind, &view, None);
+                        }
                     }
                     None => g
                         .renderer

@@ -5,16 +5,20 @@
 //! it the test says so and passes (the browser suite is CI's, not `cargo test`'s).
 //!
 //! The page draws its key labels with egui (the native picture with the renderer's own
-//! text) and MSAA on the canvas (the native picture, on a CPU device, FXAA): the bound
-//! allows for that, and is far below what a missing curve or a wrong camera gives (the
-//! test checks the other scenes' pictures are that far off).
+//! text) and neither the scene's legend nor its caption: the bound allows for that, and is
+//! far below what a missing curve or a wrong camera gives (the test checks the other
+//! scenes' pictures are that far off). The two backends' pages are held to each other more
+//! tightly.
 
 use crate::common::*;
 
-/// Mean FLIP of the page's WebGL2 picture against the native one (measured 0.015–0.105:
-/// the native picture makes room for the scene's legend and caption, which the viewer does
-/// not draw, so its framing differs most where the scene has both).
+/// Mean FLIP of the page's picture against the native one (measured 0.015–0.105 on both
+/// backends: the native picture makes room for the scene's legend and caption, which the
+/// viewer does not draw, so its framing differs most where the scene has both).
 const WEB_FLIP: f32 = 0.12;
+
+/// Mean FLIP of the WebGPU page against the WebGL2 page (measured 0: both on SwiftShader).
+const BACKENDS_FLIP: f32 = 0.01;
 
 const SCENES: [&str; 3] = ["squad-sphere", "msquad-hyperbolic", "bezier-desitter"];
 
@@ -49,17 +53,24 @@ fn the_page_draws_what_the_native_renderer_draws() {
             // the same page against another scene's native picture: far off
             let other = flip_mean(&natives[(i + 1) % 3], &page, 512, 384);
             eprintln!("{scene} on {backend}: mean FLIP {m:.4} (against another scene {other:.4})");
-            // WebGPU's picture is darker than the native one (0.17–0.19 measured: its
-            // colours are not yet sRGB-encoded on the canvas), an open defect: reported,
-            // not yet held to the bound
-            if backend == "webgpu" {
-                continue;
-            }
             if m >= WEB_FLIP || other < 2.0 * WEB_FLIP {
                 bad.push(format!(
                     "{scene} on {backend}: {m:.4} (another scene: {other:.4})"
                 ));
             }
+        }
+    }
+    for scene in SCENES {
+        let load = |b: &str| {
+            image::open(dir.join(format!("{scene}-{b}.png")))
+                .unwrap()
+                .to_rgba8()
+                .into_raw()
+        };
+        let m = flip_mean(&load("webgpu"), &load("webgl2"), 512, 384);
+        eprintln!("{scene}: WebGPU against WebGL2 mean FLIP {m:.4}");
+        if m >= BACKENDS_FLIP {
+            bad.push(format!("{scene}: WebGPU against WebGL2 {m:.4}"));
         }
     }
     assert!(

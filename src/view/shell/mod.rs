@@ -138,7 +138,7 @@ impl Shell {
         g.config.width = width.min(max);
         g.config.height = height.min(max);
         g.surface.configure(g.gpu.device(), &g.config);
-        (g.color, g.depth) = targets(&g.gpu, &g.renderer, &g.config);
+        g.targets = targets(&g.gpu, &g.renderer, &g.config, g.view_format);
         if g.panel.is_some() {
             g.panel = Some(PanelCache::new(&g.gpu, &g.config));
         }
@@ -258,7 +258,7 @@ pub(super) async fn open_gfx(
             .flags
             .contains(wgpu::DownlevelFlags::COMPUTE_SHADERS);
         let evaluator = compute.then(|| Evaluator::new(&gpu));
-        let (color, depth) = targets(&gpu, &renderer, &config);
+        let targets = targets(&gpu, &renderer, &config, view_format);
         let egui_ctx = egui::Context::default();
         let mut fonts = egui::FontDefinitions::empty();
         fonts.font_data.insert(
@@ -291,8 +291,7 @@ pub(super) async fn open_gfx(
             view_format,
             renderer,
             evaluator,
-            color,
-            depth,
+            targets,
             scene: None,
             egui_ctx,
             egui_state,
