@@ -10,6 +10,7 @@ use std::path::{Path, PathBuf};
 /// The files of the web bundle (`web/build` writes them to `web/dist/`).
 const WASM: &str = "slerpscope_web_bg.wasm";
 const GLUE: &str = "slerpscope_web.js";
+const PAGE: &str = "index.html";
 
 /// Where the web bundle is: `$SLERPSCOPE_WEB_DIST`, else `web/dist` in the source tree
 /// this program was built in (above `target/release/`), else `web/dist` in the working
@@ -18,14 +19,14 @@ const GLUE: &str = "slerpscope_web.js";
 /// # Errors
 /// None of them holds the bundle: a line saying how to build it.
 pub fn web_bundle() -> Result<PathBuf, String> {
-    let has = |d: &Path| d.join(WASM).is_file() && d.join(GLUE).is_file();
+    let has = |d: &Path| [WASM, GLUE, PAGE].iter().all(|f| d.join(f).is_file());
     if let Some(d) = std::env::var_os("SLERPSCOPE_WEB_DIST") {
         let d = PathBuf::from(d);
         return if has(&d) {
             Ok(d)
         } else {
             Err(format!(
-                "SLERPSCOPE_WEB_DIST={}: no web bundle there (expected {WASM} and {GLUE}); build it with web/build",
+                "SLERPSCOPE_WEB_DIST={}: no web bundle there (expected {WASM}, {GLUE} and {PAGE}); build it with web/build",
                 d.display()
             ))
         };
@@ -42,7 +43,7 @@ pub fn web_bundle() -> Result<PathBuf, String> {
         }
     }
     Err(format!(
-        "an .html figure needs the web bundle ({WASM} and {GLUE} in web/dist/), which is not built; build it with web/build in the source tree (or set SLERPSCOPE_WEB_DIST to its folder)"
+        "an .html figure needs the web bundle ({WASM}, {GLUE} and {PAGE} in web/dist/), which is not built; build it with web/build in the source tree (or set SLERPSCOPE_WEB_DIST to its folder)"
     ))
 }
 
@@ -71,35 +72,27 @@ pub fn figure_html(bundle: &Path, name: &str, text: &str) -> Result<String, Stri
             .unwrap_or_default()
             .replace("</", "<\\/")
     };
-    Ok(format!(
-        r#"<!doctype html>
-<html lang="en">
-<head>
-<meta charset="utf-8">
-<meta name="viewport" content="width=device-width, initial-scale=1">
-<title>slerpscope</title>
-<link rel="icon" href="data:,">
-<style>
-  html, body {{ margin: 0; height: 100%; background: #1b1b1f; color: #ddd; font: 14px sans-serif; overflow: hidden; }}
-  canvas {{ display: block; outline: none; }}
-  #error {{ position: fixed; left: 0; right: 0; bottom: 0; margin: 0; padding: 4px 8px; color: #ff8a80; background: rgba(0,0,0,0.6); white-space: pre-wrap; }}
-  #error:empty, #frames {{ display: none; }}
-</style>
-<script>window.SLERPSCOPE_SCENE = {scene}; window.SLERPSCOPE_SCENE_NAME = {name};</script>
-</head>
-<body>
-<pre id="error"></pre><span id="frames">0</span>
-<script type="module">
-{glue}
+    // the page web/build writes, its module import replaced by the glue itself and the
+    // wasm inline, the scene set before it starts
+    let page = String::from_utf8(read(PAGE)?)
+        .map_err(|_| format!("the web bundle's {PAGE} is not UTF-8 text"))?;
+    let (import, head) = (r#"import init from "./slerpscope_web.js";"#, "</head>");
+    if !page.contains(import) || !page.contains(head) {
+        return Err(format!(
+            "the web bundle's {PAGE} is not the page web/build writes (no `{import}`); build it again with web/build"
+        ));
+    }
+    let inline = format!(
+        r#"{glue}
 const slerpscopePacked = Uint8Array.from(atob("{b64}"), (c) => c.charCodeAt(0));
 const slerpscopeWasm = await new Response(new Blob([slerpscopePacked]).stream().pipeThrough(new DecompressionStream("gzip"))).arrayBuffer();
-__wbg_init({{ module_or_path: slerpscopeWasm }}).catch((e) => {{ document.title = "error: the viewer did not load: " + e; document.getElementById("error").textContent = document.title; }});
-</script>
-</body>
-</html>
-"#,
-        scene = js(text),
-        name = js(name),
+const init = () => __wbg_init({{ module_or_path: slerpscopeWasm }});"#,
         glue = glue.replace("</script", "<\\/script"),
-    ))
+    );
+    let scene = format!(
+        "<script>window.SLERPSCOPE_SCENE = {}; window.SLERPSCOPE_SCENE_NAME = {};</script>\n{head}",
+        js(text),
+        js(name)
+    );
+    Ok(page.replacen(import, &inline, 1).replacen(head, &scene, 1))
 }

@@ -18,5 +18,5 @@ mod state;
 #[cfg(not(target_arch = "wasm32"))]
 pub use shell::native::{has_display, run};
 #[cfg(target_arch = "wasm32")]
-pub use shell::web::start;
+pub use shell::web::{gpu_check, start};
 pub use state::{example_keys, Edit, Options};

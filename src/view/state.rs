@@ -58,6 +58,17 @@ pub struct Edit {
     pub error: Option<String>,
 }
 
+/// The scene `text` named `name`, parsed and checked to build: its error as the command line
+/// words it for a file of that name (`name: curve[0].keys: … (line 7)`).
+///
+/// # Errors
+/// The scene does not parse or cannot be built: that line.
+pub fn checked_scene(name: &str, text: &str) -> Result<SceneFile, String> {
+    let f = scene::parse(text).map_err(|e| format!("{name}: {e}"))?;
+    scene::build(&f).map_err(|e| format!("{name}: {}", e.locate(text)))?;
+    Ok(f)
+}
+
 /// The scenes of `examples/`, by file stem: the panel's menu and the web page's
 /// `?scene=`.
 pub const EXAMPLES: [(&str, &str); 8] = [
@@ -237,6 +248,8 @@ pub(super) struct App {
     pub first_frame: Option<Instant>,
     /// The camera and playback time of the last frame drawn (a change means the view moves).
     pub last_view: Option<(Camera, f64)>,
+    /// The error that ended the run (natively; the page shows its errors instead).
+    #[cfg_attr(target_arch = "wasm32", allow(dead_code))]
     pub error: Option<String>,
     pub status: String,
 }
@@ -273,14 +286,7 @@ impl App {
     /// # Errors
     /// The scene does not parse or cannot be built: that line.
     pub fn load(&mut self, name: &str, text: &str) -> Result<(), String> {
-        let checked = scene::parse(text)
-            .map_err(|e| format!("{name}: {e}"))
-            .and_then(|f| {
-                scene::build(&f)
-                    .map(|_| f)
-                    .map_err(|e| format!("{name}: {}", e.locate(text)))
-            });
-        match checked {
+        match checked_scene(name, text) {
             Ok(f) => {
                 self.edit = Edit::from_scene(&f);
                 self.base = f;

@@ -8,3 +8,11 @@
 pub fn start() {
     slerpscope::view::start();
 }
+
+/// The compute shader against the core on the page's WebGPU (JSON; the browser tests call
+/// it): see `slerpscope::view::gpu_check`.
+#[cfg(target_arch = "wasm32")]
+#[wasm_bindgen::prelude::wasm_bindgen]
+pub async fn gpu_check() -> String {
+    slerpscope::view::gpu_check().await
+}

@@ -1,5 +1,5 @@
 // The web viewer in headless Chromium, on WebGPU and on WebGL2 (SwiftShader): the page's
-// title, its console, the golden scenes (written to OUT for tests/it/web.rs, which compares
+// title, its console, the compute shader's samples against the CPU, the golden scenes (written to OUT for tests/it/web.rs, which compares
 // them with the native lavapipe pictures by FLIP), a drag that turns the view, a key edit
 // that rebuilds the curve, a bad key that shows the error line and keeps the last curve, a
 // bad address, and the exported fig.html opened from file:// with the network off.
@@ -113,6 +113,20 @@ for (const backend of ["webgpu", "webgl2"]) {
     results[`orbit-fps-${backend}`] = (n1 - n0) / ((Date.now() - t0) / 1000);
     await page.close();
   }
+}
+// the compute shader on the page's WebGPU against the core on the CPU, every example curve
+{
+  const { page, title } = await open(browser, `${server.url}/index.html?scene=squad-sphere&backend=webgpu&panel=off&size=320x240`);
+  check(title.startsWith("ready webgpu"), `gpu check page: title '${title}'`);
+  const r = JSON.parse(await page.evaluate(async () => (await import("/slerpscope_web.js")).gpu_check()));
+  const answered = (r.curves ?? []).filter((c) => "worst" in c);
+  for (const c of r.curves ?? []) {
+    if ("worst" in c) check(c.worst <= r.bound, `WebGPU ${c.curve}: ${c.samples} samples within ${r.bound} of the CPU (worst ${c.worst.toExponential(2)})`);
+    else check(/^the GPU does not evaluate/.test(c.refused ?? ""), `WebGPU ${c.curve}: refused with a reason: ${c.refused ?? c.error}`);
+  }
+  check(!r.error && answered.length >= 10, `WebGPU answered ${answered.length} example curves ${r.error ?? ""}`);
+  results["gpu-check-worst"] = Math.max(...answered.map((c) => c.worst));
+  await page.close();
 }
 // a bad address: the error line in the title
 {

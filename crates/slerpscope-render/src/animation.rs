@@ -120,6 +120,7 @@ impl Timeline {
 /// The frames of one animation, rendered one at a time in any order: the targets, the
 /// scene's draw list (its GPU curves evaluated once) and its GPU buffers are made once, each
 /// frame only moves the model, the drawn part of the curve and the camera.
+#[cfg_attr(target_arch = "wasm32", allow(dead_code))] // rendered only natively
 pub struct FrameRenderer<'a> {
     painter: &'a Painter,
     built: &'a Built,

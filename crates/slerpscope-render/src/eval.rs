@@ -52,9 +52,6 @@ pub enum EvalError {
     /// Mapping the samples for reading failed (wgpu's words).
     #[error("reading back the GPU samples failed: {0}")]
     ReadBack(String),
-    /// The read-back never answered.
-    #[error(transparent)]
-    NoAnswer(#[from] std::sync::mpsc::RecvError),
     /// The device reported an error.
     #[error(transparent)]
     Gpu(#[from] GpuError),
@@ -233,10 +230,25 @@ impl Evaluator {
     /// # Errors
     /// The tables cannot be built ([`Tables::new`]), the device failed or the read-back
     /// failed (an [`EvalError`]), or `sink` failed (its error, returned as it is).
+    #[cfg(not(target_arch = "wasm32"))]
     pub fn coords_chunked<E: From<EvalError>>(
         &self,
         gpu: &Gpu,
         curves: &[EvalCurve],
+        sink: impl FnMut(u64, &[[f32; 4]]) -> Result<(), E>,
+    ) -> Result<(), E> {
+        pollster::block_on(self.coords_chunked_async(gpu, curves, sink))
+    }
+
+    /// [`Evaluator::coords_chunked`] without blocking (in a browser, each read-back
+    /// completes in a later task).
+    ///
+    /// # Errors
+    /// As [`Evaluator::coords_chunked`].
+    pub async fn coords_chunked_async<E: From<EvalError>>(
+        &self,
+        gpu: &Gpu,
+        curves: &[EvalCurve<'_>],
         mut sink: impl FnMut(u64, &[[f32; 4]]) -> Result<(), E>,
     ) -> Result<(), E> {
         let t = Tables::new(curves).map_err(EvalError::from)?;
@@ -262,16 +274,8 @@ impl Evaluator {
             enc.copy_buffer_to_buffer(&out, 0, &staging, 0, (g1 - g0) * 16);
             let idx = gpu.queue().submit([cmd, enc.finish()]);
             let slice = staging.slice(..(g1 - g0) * 16);
-            let (tx, rx) = std::sync::mpsc::channel();
-            slice.map_async(wgpu::MapMode::Read, move |r| {
-                let _ = tx.send(r);
-            });
-            let _ = gpu.device().poll(wgpu::PollType::Wait {
-                submission_index: Some(idx),
-                timeout: None,
-            });
-            rx.recv()
-                .map_err(EvalError::from)?
+            crate::gpu::map_read(gpu, slice, idx)
+                .await
                 .map_err(|e| EvalError::ReadBack(e.to_string()))?;
             gpu.check("evaluating the curves on the GPU")
                 .map_err(EvalError::from)?;
@@ -293,12 +297,26 @@ impl Evaluator {
     ///
     /// # Errors
     /// As [`Evaluator::coords_chunked`].
+    #[cfg(not(target_arch = "wasm32"))]
     pub fn coords(&self, gpu: &Gpu, curves: &[EvalCurve]) -> Result<Vec<[f32; 4]>, EvalError> {
+        pollster::block_on(self.coords_async(gpu, curves))
+    }
+
+    /// [`Evaluator::coords`] without blocking.
+    ///
+    /// # Errors
+    /// As [`Evaluator::coords_chunked`].
+    pub async fn coords_async(
+        &self,
+        gpu: &Gpu,
+        curves: &[EvalCurve<'_>],
+    ) -> Result<Vec<[f32; 4]>, EvalError> {
         let mut all = Vec::new();
-        self.coords_chunked(gpu, curves, |_, d| {
+        self.coords_chunked_async(gpu, curves, |_, d| {
             all.extend_from_slice(d);
             Ok::<(), EvalError>(())
-        })?;
+        })
+        .await?;
         Ok(all)
     }
 

@@ -14,6 +14,7 @@ pub enum Api {
 }
 
 impl Api {
+    #[cfg(not(target_arch = "wasm32"))]
     fn backends(self) -> wgpu::Backends {
         match self {
             Api::Auto => wgpu::Backends::VULKAN | wgpu::Backends::GL,
@@ -130,12 +131,8 @@ impl fmt::Debug for Gpu {
 /// storage binding and buffer.
 fn limits(adapter: &wgpu::Adapter) -> wgpu::Limits {
     let a = adapter.limits();
-    let compute = adapter
-        .get_downlevel_capabilities()
-        .flags
-        .contains(wgpu::DownlevelFlags::COMPUTE_SHADERS);
     // WebGL2 has no compute shaders and no storage buffers: its own defaults
-    let base = if compute {
+    let base = if can(adapter, wgpu::DownlevelFlags::COMPUTE_SHADERS) {
         wgpu::Limits::downlevel_defaults()
     } else {
         wgpu::Limits::downlevel_webgl2_defaults()
@@ -145,6 +142,12 @@ fn limits(adapter: &wgpu::Adapter) -> wgpu::Limits {
     l.max_storage_buffer_binding_size = a.max_storage_buffer_binding_size;
     l.max_buffer_size = a.max_buffer_size;
     l
+}
+
+/// Whether `adapter` has all of `flags` (the downlevel capabilities: every Vulkan, GL 4.3
+/// and WebGPU device has them all; WebGL2 lacks compute and vertex storage).
+fn can(adapter: &wgpu::Adapter, flags: wgpu::DownlevelFlags) -> bool {
+    adapter.get_downlevel_capabilities().flags.contains(flags)
 }
 
 /// What to install when no adapter exists.
@@ -161,6 +164,7 @@ fn chain(e: &(dyn std::error::Error + 'static)) -> String {
     parts.join(": ")
 }
 
+#[cfg(not(target_arch = "wasm32"))]
 fn instance(backends: wgpu::Backends) -> wgpu::Instance {
     let mut desc = wgpu::InstanceDescriptor::new_without_display_handle();
     desc.backends = backends;
@@ -232,19 +236,20 @@ impl Gpu {
         adapter: wgpu::Adapter,
     ) -> Result<Gpu, GpuError> {
         let info = adapter.get_info();
-        let (device, queue) = (adapter.request_device(&wgpu::DeviceDescriptor {
-            label: Some("slerpscope"),
-            required_features: wgpu::Features::empty(),
-            required_limits: limits(&adapter),
-            experimental_features: wgpu::ExperimentalFeatures::disabled(),
-            memory_hints: wgpu::MemoryHints::Performance,
-            trace: wgpu::Trace::Off,
-        }))
-        .await
-        .map_err(|e| GpuError::Device {
-            adapter: info.name.clone(),
-            reason: e.to_string(),
-        })?;
+        let (device, queue) = adapter
+            .request_device(&wgpu::DeviceDescriptor {
+                label: Some("slerpscope"),
+                required_features: wgpu::Features::empty(),
+                required_limits: limits(&adapter),
+                experimental_features: wgpu::ExperimentalFeatures::disabled(),
+                memory_hints: wgpu::MemoryHints::Performance,
+                trace: wgpu::Trace::Off,
+            })
+            .await
+            .map_err(|e| GpuError::Device {
+                adapter: info.name.clone(),
+                reason: e.to_string(),
+            })?;
         let errors = std::sync::Arc::new(std::sync::Mutex::new(Vec::new()));
         let sink = errors.clone();
         device.on_uncaptured_error(std::sync::Arc::new(move |e: wgpu::Error| {
@@ -311,6 +316,19 @@ impl Gpu {
                 })
             }
         }
+    }
+
+    /// Whether the device runs compute shaders (`shaders/eval.wgsl`; not WebGL2).
+    #[must_use]
+    pub fn has_compute(&self) -> bool {
+        can(&self.adapter, wgpu::DownlevelFlags::COMPUTE_SHADERS)
+    }
+
+    /// Whether its vertex shaders read storage buffers (the tubes' `vs_tube`; not WebGL2).
+    #[must_use]
+    pub fn has_vertex_storage(&self) -> bool {
+        can(&self.adapter, wgpu::DownlevelFlags::VERTEX_STORAGE)
+            && self.device.limits().max_storage_buffers_per_shader_stage > 0
     }
 
     /// The instance the adapter was found on.
@@ -428,7 +446,7 @@ impl TextureLimit {
     }
 }
 
-/// Maps `buffer` for reading once `submission` is done, without blocking: the native backends
+/// Maps `slice` for reading once `submission` is done, without blocking: the native backends
 /// are polled to completion first (so the future is ready when it is first polled); in a
 /// browser the map completes in a later task and the future waits for it.
 ///
@@ -436,14 +454,12 @@ impl TextureLimit {
 /// The map failed (the device was lost, or the buffer destroyed).
 pub async fn map_read(
     gpu: &Gpu,
-    buffer: &wgpu::Buffer,
+    slice: wgpu::BufferSlice<'_>,
     submission: wgpu::SubmissionIndex,
 ) -> Result<(), wgpu::BufferAsyncError> {
     let slot = Slot::default();
     let set = slot.clone();
-    buffer
-        .slice(..)
-        .map_async(wgpu::MapMode::Read, move |r| set.set(r));
+    slice.map_async(wgpu::MapMode::Read, move |r| set.set(r));
     let _ = gpu.device().poll(wgpu::PollType::Wait {
         submission_index: Some(submission),
         timeout: None,

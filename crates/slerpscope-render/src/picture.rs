@@ -54,6 +54,7 @@ pub struct Painter {
     evaluator: std::sync::OnceLock<Evaluator>,
     /// The targets of the last picture, reused by the next one of the same size (the
     /// figures are 37 pictures of two sizes: no fresh 4x MSAA targets for each).
+    #[cfg_attr(target_arch = "wasm32", allow(dead_code))] // painted only natively
     targets: std::sync::Mutex<Option<Offscreen>>,
 }
 

@@ -156,7 +156,7 @@ impl Renderer {
     /// Builds the pipelines for `format` (the offscreen format, or a window surface's).
     #[must_use]
     pub fn new(gpu: &Gpu, format: wgpu::TextureFormat) -> Renderer {
-        Self::with_vertex_storage(gpu, format, Self::vertex_storage(gpu))
+        Self::with_vertex_storage(gpu, format, gpu.has_vertex_storage())
     }
 
     /// [`Renderer::new`], drawing tubes and lines from storage buffers or (with
@@ -232,16 +232,6 @@ impl Renderer {
             self.draw_layout.clone(),
             self.vertex_storage,
         )
-    }
-
-    /// Whether `gpu`'s vertex shaders read storage buffers (`vs_tube`, `vs_line`): every
-    /// Vulkan, GL 4.3 and WebGPU device; not WebGL2.
-    fn vertex_storage(gpu: &Gpu) -> bool {
-        gpu.adapter()
-            .get_downlevel_capabilities()
-            .flags
-            .contains(wgpu::DownlevelFlags::VERTEX_STORAGE)
-            && gpu.device().limits().max_storage_buffers_per_shader_stage > 0
     }
 
     fn build(
@@ -979,7 +969,7 @@ impl Offscreen {
             },
         );
         let idx = gpu.queue().submit(Some(enc.finish()));
-        let mapped = crate::gpu::map_read(gpu, &self.readback, idx).await;
+        let mapped = crate::gpu::map_read(gpu, self.readback.slice(..), idx).await;
         gpu.check("rendering")?;
         let row = w as usize * 4;
         let mut pixels = Vec::new();

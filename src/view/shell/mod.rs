@@ -252,12 +252,7 @@ pub(super) async fn open_gfx(
         };
         surface.configure(gpu.device(), &config);
         let renderer = Renderer::new(&gpu, view_format);
-        let compute = gpu
-            .adapter()
-            .get_downlevel_capabilities()
-            .flags
-            .contains(wgpu::DownlevelFlags::COMPUTE_SHADERS);
-        let evaluator = compute.then(|| Evaluator::new(&gpu));
+        let evaluator = gpu.has_compute().then(|| Evaluator::new(&gpu));
         let targets = targets(&gpu, &renderer, &config, view_format);
         let egui_ctx = egui::Context::default();
         let mut fonts = egui::FontDefinitions::empty();

@@ -9,7 +9,7 @@
 
 use super::{open_gfx, Shell, UserEvent};
 use crate::render::limits::MAX_SCENE_BYTES;
-use crate::view::state::{App, Options, EXAMPLES};
+use crate::view::state::{checked_scene, App, Options, EXAMPLES};
 use base64::Engine;
 use std::sync::Arc;
 use wasm_bindgen::prelude::*;
@@ -303,13 +303,10 @@ pub fn start() {
         Err(e) => return fatal(&e),
     };
     let (name, text) = &p.scene;
-    let scene = match crate::render::scene::parse(text) {
+    let scene = match checked_scene(name, text) {
         Ok(f) => f,
-        Err(e) => return fatal(&format!("{name}: {e}")),
+        Err(e) => return fatal(&e),
     };
-    if let Err(e) = crate::render::scene::build(&scene) {
-        return fatal(&format!("{name}: {}", e.locate(text)));
-    }
     let el = match EventLoop::<UserEvent>::with_user_event().build() {
         Ok(el) => el,
         Err(e) => return fatal(&format!("cannot start the page's event loop: {e}")),
@@ -370,4 +367,70 @@ fn listen_for_drops(proxy: winit::event_loop::EventLoopProxy<UserEvent>) {
     let _ = d.add_event_listener_with_callback("drop", drop.as_ref().unchecked_ref());
     over.forget();
     drop.forget();
+}
+
+/// The compute shader against the core, in the page (the browser tests call it through the
+/// module's `gpu_check`): every curve of every example evaluated by `shaders/eval.wgsl` on a
+/// WebGPU device of its own and by the core on the CPU. JSON: for each curve its samples
+/// and the largest error relative to `max(1, |q|∞)` — or the GPU's refusal — and the bound
+/// the GPU keeps where it answers.
+pub async fn gpu_check() -> String {
+    match gpu_check_inner().await {
+        Ok(s) => s,
+        Err(e) => serde_json::json!({ "error": e }).to_string(),
+    }
+}
+
+async fn gpu_check_inner() -> Result<String, String> {
+    use crate::render::eval::{EvalCurve, Evaluator, GPU_BOUND};
+    let mut desc = wgpu::InstanceDescriptor::new_without_display_handle();
+    desc.backends = wgpu::Backends::BROWSER_WEBGPU;
+    let instance = wgpu::Instance::new(desc);
+    let adapter = instance
+        .request_adapter(&Default::default())
+        .await
+        .map_err(|e| format!("no WebGPU adapter: {e}"))?;
+    let gpu = crate::render::Gpu::open_async(instance, adapter)
+        .await
+        .map_err(|e| e.to_string())?;
+    let ev = Evaluator::new(&gpu);
+    let mut curves = Vec::new();
+    for (stem, text) in EXAMPLES {
+        let f = checked_scene(stem, text)?;
+        for (i, c) in f.curve.iter().enumerate() {
+            let name = format!("{stem}: curve[{i}]");
+            let b = c.request().build().map_err(|e| format!("{name}: {e}"))?;
+            let (_, cpu) = crate::sample(&b.curve, &b.plan).map_err(|e| format!("{name}: {e}"))?;
+            let ec = EvalCurve {
+                curve: &b.curve,
+                plan: &b.plan,
+                reference: glam::DVec3::Z,
+                stereographic: false,
+                color: [1.0; 4],
+            };
+            let entry = match ev.coords_async(&gpu, std::slice::from_ref(&ec)).await {
+                Ok(g) if g.len() == cpu.len() => {
+                    let worst = g
+                        .iter()
+                        .zip(&cpu)
+                        .map(|(a, c)| {
+                            let scale = c.iter().fold(1.0f64, |m, v| m.max(v.abs()));
+                            a.iter()
+                                .zip(c)
+                                .map(|(x, y)| (f64::from(*x) - y).abs())
+                                .fold(0.0, f64::max)
+                                / scale
+                        })
+                        .fold(0.0, f64::max);
+                    serde_json::json!({ "curve": name, "samples": g.len(), "worst": worst })
+                }
+                Ok(g) => {
+                    serde_json::json!({ "curve": name, "error": format!("{} samples, expected {}", g.len(), cpu.len()) })
+                }
+                Err(e) => serde_json::json!({ "curve": name, "refused": e.to_string() }),
+            };
+            curves.push(entry);
+        }
+    }
+    Ok(serde_json::json!({ "bound": GPU_BOUND, "curves": curves }).to_string())
 }
