@@ -6,9 +6,11 @@
 //! - `state`: the scene as given, the panel's edit, the camera and the playback;
 //! - `input`: window events as camera and playback actions;
 //! - `panel`: the egui panel and the key labels;
-//! - `passes`: the GPU objects and the drawing of a frame;
+//! - `passes`: the GPU objects of a window and the passes that draw into it;
+//! - `frame`: one frame: the panel, the 3-D view and the edits they gave;
 //! - `shell`: winit's loop, and each platform's part of it (`native`, `web`).
 
+mod frame;
 mod input;
 mod panel;
 mod passes;
