@@ -12,19 +12,22 @@
 #[cfg(feature = "render")]
 use crate::render::gpu::{Antialias, Api, Gpu, GpuError};
 
+/// `SLERPSCOPE_ISA` names no instruction set; the value it has.
+#[derive(Clone, Debug, PartialEq, Eq, thiserror::Error)]
+#[error("SLERPSCOPE_ISA: '{0}' is not an instruction set; expected baseline, avx2 or avx512")]
+pub struct IsaError(pub String);
+
 /// `SLERPSCOPE_ISA`, if set, caps the dense kernels' instruction set for this process
 /// ([`crate::dense::Isa::set_cap`]). Call once, at start-up.
 ///
 /// # Errors
-/// A value that names no instruction set, in one line that names the variable.
-pub fn apply_isa_cap() -> Result<(), String> {
+/// A value that names no instruction set ([`IsaError`]).
+pub fn apply_isa_cap() -> Result<(), IsaError> {
     use crate::dense::Isa;
     match std::env::var("SLERPSCOPE_ISA") {
         Err(_) => Ok(()),
         Ok(v) => {
-            let isa = Isa::from_name(&v).ok_or_else(|| {
-                format!("SLERPSCOPE_ISA: '{v}' is not an instruction set; expected baseline, avx2 or avx512")
-            })?;
+            let isa = Isa::from_name(&v).ok_or(IsaError(v))?;
             Isa::set_cap(isa);
             Ok(())
         }

@@ -9,8 +9,11 @@ use crate::render::scene::Built;
 use std::io::Write;
 use std::path::{Path, PathBuf};
 
+mod error;
 pub mod html;
 mod palette;
+
+pub use error::{ExportError, Mp4Defect};
 
 /// The output kinds of `animate`.
 #[derive(Clone, Debug, PartialEq)]
@@ -24,7 +27,7 @@ pub enum Output {
 impl Output {
     /// From the output path, checking up front what can be checked: the extension, an
     /// existing frame directory, ffmpeg for MP4.
-    pub fn from_path(p: &Path) -> Result<Output, String> {
+    pub fn from_path(p: &Path) -> Result<Output, ExportError> {
         let ext = p
             .extension()
             .and_then(|e| e.to_str())
@@ -38,21 +41,18 @@ impl Output {
             "png" => {
                 let dir = p.with_extension("");
                 if std::fs::symlink_metadata(&dir).is_ok() {
-                    return Err(format!("the frame directory '{}' already exists; remove it or choose another --output", dir.display()));
+                    return Err(ExportError::FrameDirExists(dir));
                 }
                 Ok(Output::Frames(dir))
             }
             "mp4" => {
                 if !ffmpeg_available() {
-                    return Err("writing .mp4 needs an ffmpeg binary on the PATH (apt-get install ffmpeg), or use --output anim.gif".into());
+                    return Err(ExportError::NoFfmpeg);
                 }
                 outfile::target(p)?;
                 Ok(Output::Mp4(p.to_path_buf()))
             }
-            _ => Err(format!(
-                "the output '{}' must end in .gif, .png (a directory of numbered frames) or .mp4",
-                p.display()
-            )),
+            _ => Err(ExportError::Extension(p.to_path_buf())),
         }
     }
 }
@@ -74,12 +74,15 @@ pub fn write(
     fps: f64,
     out: &Output,
     mut progress: impl FnMut(usize),
-) -> Result<(), String> {
+) -> Result<(), ExportError> {
     let (w, h) = built.size;
     if matches!(out, Output::Mp4(_)) && (w % 2 == 1 || h % 2 == 1) {
-        return Err(format!(
-            "the size {w}x{h} cannot be written as MP4: H.264 in yuv420p needs an even width and height"
-        ));
+        return Err(ExportError::Size {
+            width: w,
+            height: h,
+            format: "MP4",
+            why: "H.264 in yuv420p needs an even width and height",
+        });
     }
     match out {
         Output::Gif(path) => outfile::write_file(path, ".gif", |file| {
@@ -87,10 +90,10 @@ pub fn write(
         }),
         Output::Frames(dir) => {
             let tmp = TempDir::beside(dir)?;
-            let mut frames = FrameRenderer::new(painter, built, timeline).map_err(String::from)?;
+            let mut frames = FrameRenderer::new::<ExportError>(painter, built, timeline)?;
             pipelined(
                 frames.len(),
-                |i| frames.render(i).map_err(|e| e.to_string()),
+                |i| Ok(frames.render(i)?),
                 |px| Ok(png_bytes(&px, w, h)?),
                 |i, png| {
                     tmp.write(&format!("frame-{i:04}.png"), &png)?;
@@ -133,46 +136,50 @@ pub fn write(
                 .stdout(std::process::Stdio::null())
                 .stderr(std::process::Stdio::piped())
                 .spawn()
-                .map_err(|e| format!("cannot run ffmpeg: {e}"))?;
-            let mut stdin = child.stdin.take().ok_or("cannot talk to ffmpeg")?;
+                .map_err(ExportError::io("cannot run ffmpeg"))?;
+            let mut stdin = child.stdin.take().ok_or(ExportError::FfmpegPipe)?;
             let res = render_frames(painter, built, timeline, |i, px| {
                 stdin
                     .write_all(&px)
-                    .map_err(|e| format!("ffmpeg stopped reading frames: {e}"))?;
+                    .map_err(ExportError::io("ffmpeg stopped reading frames"))?;
                 progress(i);
-                Ok::<(), String>(())
+                Ok::<(), ExportError>(())
             });
             drop(stdin);
             let out = child
                 .wait_with_output()
-                .map_err(|e| format!("ffmpeg failed: {e}"))?;
+                .map_err(ExportError::io("ffmpeg failed"))?;
             // ffmpeg's own message explains a broken pipe better than the pipe does; with
             // `-loglevel error` any line it prints is an error, also where it exits with 0
             // (as on a full disk, where the MP4 lacks its index)
             let msg = String::from_utf8_lossy(&out.stderr);
             if !out.status.success() || !msg.trim().is_empty() {
-                return Err(format!(
-                    "ffmpeg failed: {}",
-                    msg.lines().next().unwrap_or("no message")
+                return Err(ExportError::Ffmpeg(
+                    msg.lines().next().unwrap_or("no message").to_string(),
                 ));
             }
             res?;
-            check_mp4(tmp.as_file())
-                .map_err(|e| format!("ffmpeg wrote an incomplete MP4 ({e}); is the disk full?"))?;
+            check_mp4(tmp.as_file()).map_err(ExportError::IncompleteMp4)?;
             match target {
                 Target::Replace(_) => Ok(tmp.commit()?),
                 Target::Direct(dest) => {
                     let mut src = tmp.as_file();
                     std::io::Seek::rewind(&mut src)
-                        .map_err(|e| format!("cannot read the video: {e}"))?;
+                        .map_err(ExportError::io("cannot read the video"))?;
                     let mut out = std::fs::OpenOptions::new()
                         .write(true)
                         .open(&dest)
-                        .map_err(|e| format!("cannot open the output '{}': {e}", path.display()))?;
+                        .map_err(ExportError::io(format!(
+                            "cannot open the output '{}'",
+                            path.display()
+                        )))?;
                     std::io::copy(&mut src, &mut out)
                         .and_then(|_| out.flush())
                         .map(|_| ())
-                        .map_err(|e| format!("cannot write '{}': {e}", path.display()))
+                        .map_err(ExportError::io(format!(
+                            "cannot write '{}'",
+                            path.display()
+                        )))
                 }
             }
         }
@@ -183,21 +190,18 @@ pub fn write(
 /// file exactly, with the file type (`ftyp`), the index (`moov`) and the media (`mdat`).
 ///
 /// # Errors
-/// What is missing or cut short.
-fn check_mp4(mut file: &std::fs::File) -> Result<(), String> {
+/// What is missing or cut short, in words (the detail of [`ExportError::IncompleteMp4`]).
+fn check_mp4(mut file: &std::fs::File) -> Result<(), Mp4Defect> {
     use std::io::{Read, Seek, SeekFrom};
-    let len = file
-        .metadata()
-        .map_err(|e| format!("cannot read it: {e}"))?
-        .len();
+    let len = file.metadata().map_err(Mp4Defect::Unreadable)?.len();
     let (mut at, mut seen) = (0u64, Vec::new());
     while at < len {
         let mut head = [0u8; 16];
         file.seek(SeekFrom::Start(at))
             .and_then(|_| file.read_exact(&mut head[..8.min((len - at) as usize)]))
-            .map_err(|e| format!("cannot read it: {e}"))?;
+            .map_err(Mp4Defect::Unreadable)?;
         if len - at < 8 {
-            return Err(format!("{} stray bytes at its end", len - at));
+            return Err(Mp4Defect::StrayBytes(len - at));
         }
         let size = u32::from_be_bytes([head[0], head[1], head[2], head[3]]) as u64;
         let kind = [head[4], head[5], head[6], head[7]];
@@ -205,23 +209,23 @@ fn check_mp4(mut file: &std::fs::File) -> Result<(), String> {
             0 => len - at,
             1 => {
                 file.read_exact(&mut head[8..16])
-                    .map_err(|_| "a box header is cut short".to_string())?;
+                    .map_err(|_| Mp4Defect::HeaderCut)?;
                 u64::from_be_bytes(head[8..16].try_into().unwrap_or_default())
             }
             n => n,
         };
         if size < 8 || size > len - at {
-            return Err(format!(
-                "the box '{}' at byte {at} is cut short",
-                String::from_utf8_lossy(&kind)
-            ));
+            return Err(Mp4Defect::BoxCut {
+                kind: String::from_utf8_lossy(&kind).into_owned(),
+                at,
+            });
         }
         seen.push(kind);
         at += size;
     }
-    for want in [b"ftyp", b"moov", b"mdat"] {
+    for (want, name) in [(b"ftyp", "ftyp"), (b"moov", "moov"), (b"mdat", "mdat")] {
         if !seen.iter().any(|k| k == want) {
-            return Err(format!("no '{}' box", String::from_utf8_lossy(want)));
+            return Err(Mp4Defect::Missing(name));
         }
     }
     Ok(())
@@ -236,15 +240,15 @@ fn check_mp4(mut file: &std::fs::File) -> Result<(), String> {
 /// The first error of the renderer, of `encode` or of `write`; no frame is rendered after it.
 fn pipelined<T: Send>(
     n: usize,
-    mut render: impl FnMut(usize) -> Result<Vec<u8>, String>,
-    encode: impl FnMut(Vec<u8>) -> Result<T, String> + Send,
-    mut write: impl FnMut(usize, T) -> Result<(), String>,
-) -> Result<(), String> {
+    mut render: impl FnMut(usize) -> Result<Vec<u8>, ExportError>,
+    encode: impl FnMut(Vec<u8>) -> Result<T, ExportError> + Send,
+    mut write: impl FnMut(usize, T) -> Result<(), ExportError>,
+) -> Result<(), ExportError> {
     std::thread::scope(|s| {
         // two frames in flight: the encoder never waits for the renderer's next frame, and
         // at most three frames are held at once
         let (to_encoder, frames_in) = std::sync::mpsc::sync_channel::<Vec<u8>>(2);
-        let (to_writer, encoded) = std::sync::mpsc::channel::<Result<T, String>>();
+        let (to_writer, encoded) = std::sync::mpsc::channel::<Result<T, ExportError>>();
         let mut encode = encode;
         s.spawn(move || {
             for px in frames_in {
@@ -256,12 +260,12 @@ fn pipelined<T: Send>(
             }
         });
         let mut written = 0;
-        let mut drain = |block: bool, written: &mut usize| -> Result<(), String> {
+        let mut drain = |block: bool, written: &mut usize| -> Result<(), ExportError> {
             while *written < n {
                 let next = if block {
                     match encoded.recv() {
                         Ok(r) => r,
-                        Err(_) => return Err("the encoder stopped".into()),
+                        Err(_) => return Err(ExportError::EncoderStopped),
                     }
                 } else {
                     match encoded.try_recv() {
@@ -303,17 +307,19 @@ fn write_gif(
     fps: f64,
     file: &mut dyn Write,
     progress: &mut impl FnMut(usize),
-) -> Result<(), String> {
+) -> Result<(), ExportError> {
     let (w, h) = built.size;
     let (Ok(gw), Ok(gh)) = (u16::try_from(w), u16::try_from(h)) else {
-        return Err(format!(
-            "the size {w}x{h} cannot be written as GIF: at most 65535 pixels per side"
-        ));
+        return Err(ExportError::Size {
+            width: w,
+            height: h,
+            format: "GIF",
+            why: "at most 65535 pixels per side",
+        });
     };
-    let gif_err = |e: gif::EncodingError| format!("cannot encode the GIF: {e}");
     // the delay in hundredths of a second, as `image`'s encoder rounded it
     let delay = ((1000.0 / fps).round().max(1.0) as u32 / 10).min(u16::MAX as u32) as u16;
-    let mut frames = FrameRenderer::new(painter, built, timeline).map_err(String::from)?;
+    let mut frames = FrameRenderer::new::<ExportError>(painter, built, timeline)?;
     let n = frames.len();
     // the training frames (eight spread over the animation, the first and the last among
     // them) are rendered first and kept for their turn
@@ -323,13 +329,13 @@ fn write_gif(
     for j in 0..k {
         let i = if k == 1 { 0 } else { j * (n - 1) / (k - 1) };
         if !keep.iter().any(|(f, _)| *f == i) {
-            keep.push((i, frames.render(i).map_err(|e| e.to_string())?));
+            keep.push((i, frames.render(i)?));
         }
     }
     let mut pal = palette::Palette::train(&keep.iter().map(|(_, px)| &px[..]).collect::<Vec<_>>());
-    let mut enc = gif::Encoder::new(file, gw, gh, pal.rgb()).map_err(gif_err)?;
-    enc.set_repeat(gif::Repeat::Infinite).map_err(gif_err)?;
-    let encode = move |mut px: Vec<u8>| -> Result<gif::Frame<'static>, String> {
+    let mut enc = gif::Encoder::new(file, gw, gh, pal.rgb())?;
+    enc.set_repeat(gif::Repeat::Infinite)?;
+    let encode = move |mut px: Vec<u8>| -> Result<gif::Frame<'static>, ExportError> {
         let mut f = match pal.indices(&px) {
             Some(idx) => gif::Frame::from_indexed_pixels(gw, gh, idx, None),
             None => gif::Frame::from_rgba_speed(gw, gh, &mut px, 10),
@@ -341,13 +347,13 @@ fn write_gif(
     };
     let render = |i: usize| match keep.iter().position(|(k, _)| *k == i) {
         Some(at) => Ok(keep.swap_remove(at).1),
-        None => frames.render(i).map_err(|e| e.to_string()),
+        None => Ok(frames.render(i)?),
     };
     pipelined(n, render, encode, |i, f| {
-        enc.write_lzw_pre_encoded_frame(&f).map_err(gif_err)?;
+        enc.write_lzw_pre_encoded_frame(&f)?;
         progress(i);
         Ok(())
     })?;
-    enc.into_inner().map_err(gif_err)?;
+    enc.into_inner()?;
     Ok(())
 }

@@ -15,7 +15,7 @@ use pyo3::exceptions::{PyTypeError, PyValueError};
 use pyo3::prelude::*;
 use pyo3::types::{PyBool, PyDict, PyFloat, PyInt, PyList, PyString, PyTuple};
 use slerpscope::render::{limits, picture, scene, Painter};
-use slerpscope::words::cli_words;
+use slerpscope::words::{cli_words, times_words};
 use slerpscope::{
     angular_velocity, check_samples, dense, fmt_num, AnyCurve, Arc, Coords, Curve, CurveRequest,
     Error, KeyTimes, Method, Metric, Point, SamplePlan, Space, TimesError, Variant,
@@ -324,41 +324,6 @@ fn times_arg(times: Option<&Bound<'_, PyAny>>) -> PyResult<Option<Vec<f64>>> {
             Ok(v)
         })
         .transpose()
-}
-
-/// The core's key-times error in Python's words: `times[i]` for key time i.
-fn times_words(e: &TimesError) -> String {
-    match e {
-        TimesError::Empty => "times is empty; give one time per key".into(),
-        TimesError::Count { times, keys } => format!(
-            "times has {times} value{} for {keys} keys; give one time per key",
-            if *times == 1 { "" } else { "s" }
-        ),
-        TimesError::NotFinite { index, value } => {
-            format!("times[{index}] = {} is not finite", fmt_num(*value))
-        }
-        TimesError::NotIncreasing {
-            index,
-            value,
-            previous,
-        } => format!(
-            "times[{index}] = {} is not after times[{}] = {}; key times must be strictly increasing",
-            fmt_num(*value),
-            index - 1,
-            fmt_num(*previous)
-        ),
-        TimesError::Overflow {
-            index,
-            value,
-            previous,
-        } => format!(
-            "times[{index}] − times[{}] = {} − {} overflows",
-            index - 1,
-            fmt_num(*value),
-            fmt_num(*previous)
-        ),
-        e => e.to_string(),
-    }
 }
 
 /// `times` as the core's [`KeyTimes`], one per key.
@@ -903,7 +868,7 @@ fn render_png(
 fn _slerpscope(m: &Bound<'_, PyModule>) -> PyResult<()> {
     // SLERPSCOPE_ISA caps the dense kernels as for the command line (a bad value fails the
     // import with the command line's line)
-    slerpscope::env::apply_isa_cap().map_err(value_error)?;
+    slerpscope::env::apply_isa_cap().map_err(|e| value_error(e.to_string()))?;
     m.add_function(wrap_pyfunction!(sample, m)?)?;
     m.add_function(wrap_pyfunction!(velocity, m)?)?;
     m.add_function(wrap_pyfunction!(slerp, m)?)?;

@@ -344,15 +344,12 @@ fn print_thesis_table(
     o.push('\n');
 }
 
-pub fn run_bench(a: &BenchArgs) -> Result<(), String> {
+pub fn run_bench(a: &BenchArgs) -> super::CliResult {
     if a.samples < 2 || a.samples > 20_000_000 {
-        return Err(format!("--samples {} is outside 2..20000000", a.samples));
+        return Err(format!("--samples {} is outside 2..20000000", a.samples).into());
     }
     if a.repeat.is_some_and(|r| !(2..=1000).contains(&r)) {
-        return Err(format!(
-            "--repeat {} is outside 2..1000",
-            a.repeat.unwrap_or(0)
-        ));
+        return Err(format!("--repeat {} is outside 2..1000", a.repeat.unwrap_or(0)).into());
     }
     let n = a.samples;
     let (e, e_spread) = table(Space::Quaternion, n, a.repeat);
@@ -452,9 +449,9 @@ pub fn run_bench(a: &BenchArgs) -> Result<(), String> {
 }
 
 /// Standard output as every command writes it (a closed pipe ends the run quietly).
-fn print(text: &str) -> Result<(), String> {
+fn print(text: &str) -> super::CliResult {
     write_atomically(&Destination::Stdout, |w| {
         w.write_all(text.as_bytes())
-            .map_err(|e| format!("cannot write the output: {e}"))
+            .map_err(|e| format!("cannot write the output: {e}").into())
     })
 }

@@ -1,6 +1,7 @@
 //! The `slerpscope` command line.
 
 mod bench;
+mod error;
 mod output;
 #[cfg(feature = "render")]
 mod render;
@@ -8,6 +9,7 @@ mod sample;
 mod signals;
 
 use clap::{Args, Parser, Subcommand};
+pub use error::{CliError, CliResult};
 use slerpscope::{CurveRequest, KeyTimes, Method, SamplePlan, Space, Variant};
 use std::process::ExitCode;
 
@@ -60,36 +62,59 @@ enum Command {
     Figures(render::FiguresArgs),
 }
 
-/// The parser of a flag that takes one of `names`: made from the core's own lists
-/// (`Space::ALL`, `Method::ALL`, …), so that a new space or method reaches every flag.
-pub fn names<const N: usize>(names: [&'static str; N]) -> clap::builder::PossibleValuesParser {
-    clap::builder::PossibleValuesParser::new(names)
+/// A word of the core's that a flag takes (a space, a method, a variant, a metric): the
+/// flag's parser is made from the type's own list of names, so that a new space or method
+/// reaches every flag, and gives the typed value.
+pub trait Word: Copy + Send + Sync + 'static {
+    /// Every name, in the order `--help` lists them.
+    fn names() -> Vec<&'static str>;
+    /// The value of a name.
+    fn from_name(name: &str) -> Option<Self>;
+}
+
+macro_rules! word {
+    ($($t:ty),*) => {$(
+        impl Word for $t {
+            fn names() -> Vec<&'static str> {
+                <$t>::ALL.iter().map(|v| v.name()).collect()
+            }
+            fn from_name(name: &str) -> Option<Self> {
+                <$t>::ALL.iter().copied().find(|v| v.name() == name)
+            }
+        }
+    )*};
+}
+word!(Space, Method, Variant, slerpscope::Metric);
+#[cfg(feature = "render")]
+word!(slerpscope::render::scene::Backend);
+
+/// The parser of a flag that takes one of `T`'s names and gives the `T` it names.
+pub fn one_of<T: Word>() -> impl clap::builder::TypedValueParser<Value = T> {
+    use clap::builder::TypedValueParser;
+    clap::builder::PossibleValuesParser::new(T::names())
+        .try_map(|s| T::from_name(&s).ok_or("not one of the names"))
 }
 
 /// The flags that define a curve, shared by every subcommand that draws or samples one.
+/// Each is optional here: `render`, `animate` and `view` take a scene file instead, and
+/// `sample`, `velocity` and `plot` make `--space` and `--method` required (`mut_arg`).
 #[derive(Args, Debug, Clone, Default)]
 pub struct CurveArgs {
     /// The space the keys live in
-    #[arg(long, value_name = "SPACE", value_parser = names(Space::ALL.map(Space::name)))]
-    pub space: String,
+    #[arg(long, value_name = "SPACE", value_parser = one_of::<Space>())]
+    pub space: Option<Space>,
     /// The interpolation method: piecewise slerp/MSlerp, squad/MSquad, the chapter-4 projection + cubic Bézier, the C² spline through the keys at their times (scipy's RotationSpline on quaternions), or lerp (the normalised chord (1−h)q₀ + h q₁ scaled onto the quadric, for comparison: not constant speed)
-    #[arg(long, value_name = "METHOD", value_parser = names(Method::ALL.map(Method::name)))]
-    pub method: String,
-    /// How every slerp of the method is evaluated (thesis Tables 2.1/3.1)
-    #[arg(long, value_name = "VARIANT", default_value = "de-moivre",
-          value_parser = names(Variant::ALL.map(Variant::name)))]
-    pub variant: String,
+    #[arg(long, value_name = "METHOD", value_parser = one_of::<Method>())]
+    pub method: Option<Method>,
+    /// How every slerp of the method is evaluated (thesis Tables 2.1/3.1; default: de-moivre, or the scene's)
+    #[arg(long, value_name = "VARIANT", value_parser = one_of::<Variant>())]
+    pub variant: Option<Variant>,
     /// A key: comma-separated coordinates in the order of the space (w,x,y,z or x,y,z); give at least two
     #[arg(long = "key", value_name = "C,C,C[,C]", allow_hyphen_values = true, action = clap::ArgAction::Append)]
     pub keys: Vec<String>,
-    /// Samples per segment N: the curve has (K−1)·N + 1 samples
-    #[arg(
-        long,
-        value_name = "N",
-        default_value_t = CurveRequest::DEFAULT_SAMPLES as u64,
-        allow_hyphen_values = true
-    )]
-    pub samples: u64,
+    /// Samples per segment N: the curve has (K−1)·N + 1 samples (default: 64, or the scene's)
+    #[arg(long, value_name = "N", allow_hyphen_values = true)]
+    pub samples: Option<u64>,
     /// Share the samples among segments in proportion to their angles (constant angular velocity, Fig. 2.7)
     #[arg(long)]
     pub reparam: bool,
@@ -112,25 +137,44 @@ pub struct Sampled {
 }
 
 impl CurveArgs {
-    /// The curve request of the flags: the words parsed and the keys read as numbers (the
-    /// keys themselves are validated when the request is built).
+    /// Whether any flag of the curve is given (`render` takes a scene file or the flags).
+    pub fn given(&self) -> bool {
+        self.space.is_some()
+            || self.method.is_some()
+            || !self.keys.is_empty()
+            || self.variant.is_some()
+            || self.samples.is_some()
+            || self.times.is_some()
+    }
+
+    /// `--samples`, or the default.
+    pub fn samples(&self) -> u64 {
+        self.samples.unwrap_or(CurveRequest::DEFAULT_SAMPLES as u64)
+    }
+
+    /// The curve request of the flags: the keys and times read as numbers (the keys
+    /// themselves are validated when the request is built).
     ///
     /// # Errors
-    /// An unknown space, method or variant; fewer than two keys; a key that is not numbers.
-    pub fn request(&self) -> Result<CurveRequest, String> {
-        let e = |e: slerpscope::Error| cli_words(&e);
+    /// No `--space` or `--method`; fewer than two keys; a key or a time that is not numbers;
+    /// times the core refuses.
+    pub fn request(&self) -> CliResult<CurveRequest> {
+        let space = self.space.ok_or("--space is required (quaternion, sphere, split, hyperbolic or lorentzian), or give a scene file")?;
+        let method = self
+            .method
+            .ok_or("--method is required (slerp, squad, bezier, spline or lerp)")?;
         Ok(CurveRequest {
-            space: self.space.parse().map_err(e)?,
-            method: self.method.parse().map_err(e)?,
-            variant: self.variant.parse().map_err(e)?,
+            space,
+            method,
+            variant: self.variant.unwrap_or_default(),
             keys: parse_keys(&self.keys)?,
-            samples: usize::try_from(self.samples).unwrap_or(usize::MAX),
+            samples: usize::try_from(self.samples()).unwrap_or(usize::MAX),
             reparam: self.reparam,
             normalize: self.normalize,
             times: match &self.times {
                 Some(t) => Some(
                     KeyTimes::new(parse_numbers("--times", t)?)
-                        .map_err(|e| format!("--times: {e}"))?,
+                        .map_err(slerpscope::Error::Times)?,
                 ),
                 None => None,
             },
@@ -142,12 +186,9 @@ impl CurveArgs {
     /// # Errors
     /// Those of [`CurveArgs::request`] and of [`CurveRequest::build`], in the command
     /// line's words.
-    pub fn build(&self) -> Result<Sampled, String> {
+    pub fn build(&self) -> CliResult<Sampled> {
         let req = self.request()?;
-        let built = req.build().map_err(|e| match e {
-            slerpscope::Error::Times(t) => format!("--times: {t}"),
-            e => cli_words(&e),
-        })?;
+        let built = req.build()?;
         Ok(Sampled {
             space: req.space,
             method: req.method,
@@ -163,13 +204,14 @@ pub use slerpscope::words::cli_words;
 
 /// Parses `--key` values: comma-separated finite or non-finite numbers (validation of the
 /// values themselves is the space's job).
-pub fn parse_keys(keys: &[String]) -> Result<Vec<Vec<f64>>, String> {
+pub fn parse_keys(keys: &[String]) -> CliResult<Vec<Vec<f64>>> {
     if keys.len() < 2 {
         return Err(format!(
             "{} key{} given; a curve needs at least two (--key C,C,C --key C,C,C)",
             keys.len(),
             if keys.len() == 1 { "" } else { "s" }
-        ));
+        )
+        .into());
     }
     keys.iter()
         .enumerate()
@@ -178,7 +220,7 @@ pub fn parse_keys(keys: &[String]) -> Result<Vec<Vec<f64>>, String> {
                 .map(|c| {
                     let c = c.trim();
                     c.parse::<f64>().map_err(|_| {
-                        format!("key {i} ({k}): '{c}' is not a number; keys are comma-separated numbers like 0.6,-0.8,0")
+                        CliError::from(format!("key {i} ({k}): '{c}' is not a number; keys are comma-separated numbers like 0.6,-0.8,0"))
                     })
                 })
                 .collect()
@@ -188,13 +230,13 @@ pub fn parse_keys(keys: &[String]) -> Result<Vec<Vec<f64>>, String> {
 
 /// Parses a flag's comma-separated numbers (`--times`, `--at`); whether they are finite is
 /// the caller's check.
-pub fn parse_numbers(flag: &str, text: &str) -> Result<Vec<f64>, String> {
+pub fn parse_numbers(flag: &str, text: &str) -> CliResult<Vec<f64>> {
     text.split(',')
         .enumerate()
         .map(|(i, c)| {
             let c = c.trim();
             c.parse::<f64>().map_err(|_| {
-                format!("{flag} value {i} '{c}' is not a number; give comma-separated numbers like 0,0.5,2")
+                CliError::from(format!("{flag} value {i} '{c}' is not a number; give comma-separated numbers like 0,0.5,2"))
             })
         })
         .collect()
@@ -303,8 +345,8 @@ pub fn run() -> ExitCode {
     };
     match result {
         Ok(()) => ExitCode::SUCCESS,
-        Err(msg) => {
-            eprintln!("error: {}", msg.replace('\n', " "));
+        Err(e) => {
+            eprintln!("error: {}", e.to_string().replace('\n', " "));
             ExitCode::from(EXIT_ERROR)
         }
     }

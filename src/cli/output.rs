@@ -8,6 +8,7 @@
 //! when its reader goes away (`| head -1`) the command stops silently with status 141
 //! (128 + SIGPIPE), as Unix filters killed by SIGPIPE do.
 
+use super::CliResult;
 use std::io::{self, Write};
 use std::path::{Path, PathBuf};
 use std::sync::atomic::{AtomicBool, Ordering};
@@ -63,14 +64,12 @@ impl Destination {
 /// returns `Ok`.
 pub fn write_atomically(
     dest: &Destination,
-    write: impl FnOnce(&mut dyn Write) -> Result<(), String>,
-) -> Result<(), String> {
+    write: impl FnOnce(&mut dyn Write) -> CliResult,
+) -> CliResult {
     match dest {
         Destination::Stdout => {
             if STDOUT_CLOSED.load(Ordering::Relaxed) {
-                return Err(
-                    "standard output is closed; give --output FILE or redirect it".to_string(),
-                );
+                return Err("standard output is closed; give --output FILE or redirect it".into());
             }
             let spool = slerpscope::outfile::spooled(write)?;
             let stdout = io::stdout();
@@ -80,7 +79,7 @@ pub fn write_atomically(
                 Err(e) if e.kind() == io::ErrorKind::BrokenPipe => {
                     std::process::exit(EXIT_BROKEN_PIPE)
                 }
-                Err(e) => Err(format!("cannot write to standard output: {e}")),
+                Err(e) => Err(format!("cannot write to standard output: {e}").into()),
             }
         }
         Destination::File(path) => slerpscope::outfile::write_file(path, ".tmp", write),

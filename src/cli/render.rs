@@ -1,7 +1,7 @@
 //! `slerpscope render`, `slerpscope plot` and `slerpscope figures`.
 
 use super::output::{write_atomically, Destination};
-use super::{names, CurveArgs};
+use super::{one_of, CliError, CliResult, CurveArgs};
 use clap::Args;
 use slerpscope::figures;
 use slerpscope::render::plot::{Plot, Series};
@@ -9,8 +9,8 @@ use slerpscope::render::scene::{
     self, Backend, CurveSpec, ModelKind, ModelSpec, SceneError, SceneFile, SurfaceKind, SurfaceSpec,
 };
 use slerpscope::render::{limits, picture, Painter};
+use slerpscope::Space;
 use slerpscope::{angular_velocity, Metric};
-use slerpscope::{Method, Space, Variant};
 use std::path::{Path, PathBuf};
 use std::time::Instant;
 
@@ -67,76 +67,13 @@ pub const FIGURES_EXAMPLES: &str = "Examples:
   # vector figures, drawn on the CPU
   slerpscope figures --format svg --out figs";
 
-/// The curve flags, optional (a scene file can be given instead).
-#[derive(Args, Debug, Clone, Default)]
-pub struct OptCurveArgs {
-    /// The space the keys live in
-    #[arg(long, value_name = "SPACE", value_parser = names(Space::ALL.map(Space::name)))]
-    pub space: Option<String>,
-    /// The interpolation method
-    #[arg(long, value_name = "METHOD", value_parser = names(Method::ALL.map(Method::name)))]
-    pub method: Option<String>,
-    /// How every slerp of the method is evaluated (default: de-moivre, or the scene's)
-    #[arg(long, value_name = "VARIANT", value_parser = names(Variant::ALL.map(Variant::name)))]
-    pub variant: Option<String>,
-    /// A key (comma-separated coordinates); at least two
-    #[arg(long = "key", value_name = "C,C,C[,C]", allow_hyphen_values = true, action = clap::ArgAction::Append)]
-    pub keys: Vec<String>,
-    /// Samples per segment (default: 64, or the scene's)
-    #[arg(long, value_name = "N", allow_hyphen_values = true)]
-    pub samples: Option<u64>,
-    /// Reparametrise by angle (constant angular velocity)
-    #[arg(long)]
-    pub reparam: bool,
-    /// Project keys onto the quadric by scaling
-    #[arg(long)]
-    pub normalize: bool,
-    /// Key times, one per key, strictly increasing (default 0,1,…,K−1)
-    #[arg(long, value_name = "T0,T1,…", allow_hyphen_values = true)]
-    pub times: Option<String>,
-}
-
-impl OptCurveArgs {
-    fn given(&self) -> bool {
-        self.space.is_some()
-            || self.method.is_some()
-            || !self.keys.is_empty()
-            || self.variant.is_some()
-            || self.samples.is_some()
-            || self.times.is_some()
-    }
-
-    fn required(&self) -> Result<CurveArgs, String> {
-        let space = self.space.clone().ok_or("--space is required (quaternion, sphere, split, hyperbolic or lorentzian), or give a scene file")?;
-        let method = self
-            .method
-            .clone()
-            .ok_or("--method is required (slerp, squad, bezier, spline or lerp)")?;
-        Ok(CurveArgs {
-            space,
-            method,
-            variant: self
-                .variant
-                .clone()
-                .unwrap_or_else(|| slerpscope::Variant::default().name().into()),
-            keys: self.keys.clone(),
-            samples: self
-                .samples
-                .unwrap_or(slerpscope::CurveRequest::DEFAULT_SAMPLES as u64),
-            reparam: self.reparam,
-            normalize: self.normalize,
-            times: self.times.clone(),
-        })
-    }
-}
-
 #[derive(Args, Debug)]
 pub struct RenderArgs {
     /// A scene file (TOML); or give curve flags instead
     #[arg(value_name = "SCENE.toml")]
     pub scene: Option<PathBuf>,
     #[command(flatten)]
-    pub curve: OptCurveArgs,
+    pub curve: CurveArgs,
     /// The picture to write: .png, .svg for a vector figure, or .html for an interactive figure (the web viewer and the scene in one file; needs web/build) (default: the scene's name with .png, or curve.png)
     #[arg(long, short = 'o', value_name = "FILE.png|FILE.svg|FILE.html")]
     pub output: Option<PathBuf>,
@@ -144,8 +81,8 @@ pub struct RenderArgs {
     #[arg(long, value_name = "WxH")]
     pub size: Option<String>,
     /// Evaluate the curves in the WGSL compute shader and draw them from its output buffer (gpu), or on the CPU (default: gpu, or the scene's)
-    #[arg(long, value_name = "BACKEND", value_parser = ["cpu", "gpu"])]
-    pub backend: Option<String>,
+    #[arg(long, value_name = "BACKEND", value_parser = one_of::<Backend>())]
+    pub backend: Option<Backend>,
 }
 
 #[derive(Args, Debug)]
@@ -154,7 +91,7 @@ pub struct AnimateArgs {
     #[arg(value_name = "SCENE.toml")]
     pub scene: Option<PathBuf>,
     #[command(flatten)]
-    pub curve: OptCurveArgs,
+    pub curve: CurveArgs,
     /// .gif (animated GIF), .png (a directory of numbered frames named after it) or .mp4 (needs ffmpeg)
     #[arg(long, short = 'o', value_name = "OUT")]
     pub output: PathBuf,
@@ -181,8 +118,8 @@ pub struct AnimateArgs {
     )]
     pub orbit: f64,
     /// Evaluate the curves on the GPU or the CPU (default: gpu, or the scene's)
-    #[arg(long, value_name = "BACKEND", value_parser = ["cpu", "gpu"])]
-    pub backend: Option<String>,
+    #[arg(long, value_name = "BACKEND", value_parser = one_of::<Backend>())]
+    pub backend: Option<Backend>,
 }
 
 #[cfg(feature = "window")]
@@ -192,7 +129,7 @@ pub struct ViewArgs {
     #[arg(value_name = "SCENE.toml")]
     pub scene: Option<PathBuf>,
     #[command(flatten)]
-    pub curve: OptCurveArgs,
+    pub curve: CurveArgs,
     /// Render this many frames, save the last one to --screenshot, and exit
     #[arg(long, value_name = "N")]
     pub frames: Option<u64>,
@@ -216,7 +153,7 @@ pub struct ViewArgs {
 }
 
 #[cfg(feature = "window")]
-pub fn run_view(a: &ViewArgs) -> Result<(), String> {
+pub fn run_view(a: &ViewArgs) -> CliResult {
     let size = parse_size(&a.size)?;
     check_size_flag(&a.size, size)?;
     if a.screenshot.is_some() != a.frames.is_some() {
@@ -233,7 +170,7 @@ pub fn run_view(a: &ViewArgs) -> Result<(), String> {
     let (file, given) = scene_from(&a.scene, &a.curve)?;
     // check the scene before opening a window
     given.build(&file)?;
-    slerpscope::view::run(
+    Ok(slerpscope::view::run(
         file,
         slerpscope::view::Options {
             frames: a.frames,
@@ -243,16 +180,17 @@ pub fn run_view(a: &ViewArgs) -> Result<(), String> {
             size,
             panel: true,
         },
-    )
+    )?)
 }
 
 #[derive(Args, Debug)]
+#[command(mut_arg("space", |a| a.required(true)), mut_arg("method", |a| a.required(true)))]
 pub struct PlotArgs {
     #[command(flatten)]
     pub curve: CurveArgs,
     /// Distance between samples, as for `velocity`: minkowski (the space's own norm, the default on split, hyperbolic, lorentzian), euclidean (the default on quaternion, sphere) or intrinsic
-    #[arg(long, value_name = "METRIC", value_parser = names(Metric::ALL.map(Metric::name)))]
-    pub metric: Option<String>,
+    #[arg(long, value_name = "METRIC", value_parser = one_of::<Metric>())]
+    pub metric: Option<Metric>,
     /// The plot to write: .png or .svg
     #[arg(
         long,
@@ -283,7 +221,7 @@ pub struct FiguresArgs {
 }
 
 /// Parses `WxH`.
-pub fn parse_size(s: &str) -> Result<(u32, u32), String> {
+pub fn parse_size(s: &str) -> CliResult<(u32, u32)> {
     let bad = || {
         format!("--size '{s}' is not a size; expected WIDTHxHEIGHT with positive whole numbers, e.g. 1024x768")
     };
@@ -291,17 +229,17 @@ pub fn parse_size(s: &str) -> Result<(u32, u32), String> {
     let w: u32 = w.trim().parse().map_err(|_| bad())?;
     let h: u32 = h.trim().parse().map_err(|_| bad())?;
     if w == 0 || h == 0 {
-        return Err(bad());
+        return Err(bad().into());
     }
     Ok((w, h))
 }
 
-fn painter() -> Result<Painter, String> {
+fn painter() -> CliResult<Painter> {
     Ok(Painter::new(slerpscope::env::gpu()?))
 }
 
 /// A scene for plain curve flags: the surface of the space and the curve with its keys.
-pub fn scene_for_curve(c: &CurveArgs) -> Result<SceneFile, String> {
+pub fn scene_for_curve(c: &CurveArgs) -> CliResult<SceneFile> {
     let req = c.request()?;
     let surface = SurfaceKind::of(req.space);
     let title = format!("{} on {} ({})", req.method, req.space, req.variant);
@@ -353,7 +291,7 @@ pub fn scene_for_curve(c: &CurveArgs) -> Result<SceneFile, String> {
 
 /// Reads and parses a scene file (a regular file or a pipe of at most
 /// [`limits::MAX_SCENE_BYTES`]); returns it with its text (for line numbers in errors).
-fn read_scene(path: &Path) -> Result<(SceneFile, String), String> {
+fn read_scene(path: &Path) -> CliResult<(SceneFile, String)> {
     let bytes = limits::read_input("scene", path, limits::MAX_SCENE_BYTES, true)?;
     let text = String::from_utf8(bytes).map_err(|e| {
         format!(
@@ -362,7 +300,10 @@ fn read_scene(path: &Path) -> Result<(SceneFile, String), String> {
             e.utf8_error().valid_up_to()
         )
     })?;
-    let file = scene::parse(&text).map_err(|e| format!("{}: {e}", path.display()))?;
+    let file = scene::parse(&text).map_err(|error| CliError::Scene {
+        file: Some(path.to_path_buf()),
+        error: Box::new(error),
+    })?;
     Ok((file, text))
 }
 
@@ -374,68 +315,47 @@ pub struct Given {
 
 impl Given {
     /// Builds the scene; errors name the file and the line of the key, or the flags.
-    pub fn build(&self, file: &SceneFile) -> Result<scene::Built, String> {
+    pub fn build(&self, file: &SceneFile) -> CliResult<scene::Built> {
         scene::build(file).map_err(|e| self.explain(e))
     }
 
     /// An error of the scene, placed: `scene.toml: curve[0].radius: … (line 7)`; for curve
-    /// flags, the scene keys that the flags set are named as the flags.
-    pub fn explain(&self, e: SceneError) -> String {
+    /// flags, the scene keys that the flags set are named as the flags
+    /// ([`slerpscope::words::scene_flag_words`]).
+    pub fn explain(&self, e: SceneError) -> CliError {
         match &self.source {
-            Some((p, text)) => format!("{}: {}", p.display(), e.locate(text)),
-            None => flag_names(&e.to_string()),
+            Some((p, text)) => CliError::Scene {
+                file: Some(p.clone()),
+                error: Box::new(e.locate(text)),
+            },
+            None => CliError::Scene {
+                file: None,
+                error: Box::new(e),
+            },
         }
     }
-}
-
-/// The keys of the scene made from curve flags, as the flags that set them (and the
-/// renderer's advice in scene words, `normalize = true`, as the flags that do it).
-fn flag_names(e: &str) -> String {
-    let e = e
-        .replace(
-            "(set normalize = true to project",
-            "(pass --normalize to project",
-        )
-        .replace("(use method = \"bezier\",", "(use --method bezier,");
-    for (key, flag) in [
-        ("curve[0].samples: ", "--samples: "),
-        ("curve[0].keys: ", "--key: "),
-        ("size: ", "--size: "),
-    ] {
-        if let Some(rest) = e.strip_prefix(key) {
-            return format!("{flag}{rest}");
-        }
-    }
-    e
-}
-
-/// The `--backend` of `render`/`animate`, if given.
-fn backend_flag(b: &Option<String>) -> Result<Option<Backend>, String> {
-    b.as_deref()
-        .map(str::parse::<Backend>)
-        .transpose()
-        .map_err(|e| e.to_string())
 }
 
 /// Checks `--size` (the picture's pixels) before anything is allocated.
-fn check_size_flag(s: &str, (w, h): (u32, u32)) -> Result<(), String> {
-    limits::picture(w, h).map_err(|e| e.message(&format!("--size {s}")))
+fn check_size_flag(s: &str, (w, h): (u32, u32)) -> CliResult {
+    limits::picture(w, h).map_err(|e| e.message(&format!("--size {s}")).into())
 }
 
 /// Checks that the curve of the flags can be sampled in memory ((K−1)·N + 1 samples).
-fn check_samples_flag(c: &CurveArgs) -> Result<(), String> {
+fn check_samples_flag(c: &CurveArgs) -> CliResult {
     let segments = c.keys.len().saturating_sub(1).max(1) as u64;
-    let total = c.samples.saturating_mul(segments).saturating_add(1);
+    let total = c.samples().saturating_mul(segments).saturating_add(1);
     limits::samples(total).map_err(|e| {
         e.message(&format!(
             "--samples {} with {} keys",
-            c.samples,
+            c.samples(),
             c.keys.len()
         ))
+        .into()
     })
 }
 
-pub fn run_render(a: &RenderArgs) -> Result<(), String> {
+pub fn run_render(a: &RenderArgs) -> CliResult {
     let size = a.size.as_deref().map(parse_size).transpose()?;
     if let (Some(s), Some(wh)) = (&a.size, size) {
         check_size_flag(s, wh)?;
@@ -458,24 +378,22 @@ pub fn run_render(a: &RenderArgs) -> Result<(), String> {
     }
     if ext == "svg" {
         // a vector figure is drawn on the CPU from curves sampled on the CPU
-        if backend_flag(&a.backend)? == Some(Backend::Gpu) {
+        if a.backend == Some(Backend::Gpu) {
             return Err(format!(
                 "--backend gpu: the SVG '{}' is drawn from curves sampled on the CPU; leave --backend out",
                 out.display()
-            ));
+            ).into());
         }
         file.backend = Some(Backend::Cpu);
         let built = given.build(&file)?;
         let svg = slerpscope::render::svg::scene_svg(&built)?;
         return write_atomically(&Destination::File(out.clone()), |wr| {
             wr.write_all(svg.as_bytes())
-                .map_err(|e| format!("cannot write '{}': {e}", out.display()))
+                .map_err(|e| format!("cannot write '{}': {e}", out.display()).into())
         });
     }
     // the GPU evaluates the curves unless the flag or the scene says otherwise
-    file.backend = backend_flag(&a.backend)?
-        .or(file.backend.take())
-        .or(Some(Backend::Gpu));
+    file.backend = a.backend.or(file.backend.take()).or(Some(Backend::Gpu));
     let built = given.build(&file)?;
     let painter = painter()?;
     let (w, h) = built.size;
@@ -488,32 +406,34 @@ pub fn run_render(a: &RenderArgs) -> Result<(), String> {
     let png = picture::png_bytes(&px, w, h)?;
     write_atomically(&Destination::File(out.clone()), |wr| {
         wr.write_all(&png)
-            .map_err(|e| format!("cannot write '{}': {e}", out.display()))
+            .map_err(|e| format!("cannot write '{}': {e}", out.display()).into())
     })
 }
 
 /// `render scene.toml --output fig.html`: the interactive figure (the web viewer and the
 /// scene in one file), written only once the scene draws and the web bundle is there.
-fn render_html(a: &RenderArgs, out: &Path) -> Result<(), String> {
+fn render_html(a: &RenderArgs, out: &Path) -> CliResult {
     let html_only =
         |flag: &str, instead: &str| format!("{flag}: an .html figure {instead}; leave {flag} out",);
     if a.size.is_some() {
         return Err(html_only(
             "--size",
             "fills the browser's window (its address takes ?size=WxH)",
-        ));
+        )
+        .into());
     }
     if a.backend.is_some() {
         return Err(html_only(
             "--backend",
             "draws with the browser's WebGPU or WebGL2 (its address takes ?backend=)",
-        ));
+        )
+        .into());
     }
     let Some(path) = &a.scene else {
         return Err(format!(
             "the figure '{}' is made from a scene file, not from curve flags; write the curve as a scene (examples/*.toml) and give its path",
             out.display()
-        ));
+        ).into());
     };
     let (file, given) = scene_from(&a.scene, &a.curve)?;
     given.build(&file)?;
@@ -530,11 +450,11 @@ fn render_html(a: &RenderArgs, out: &Path) -> Result<(), String> {
     let html = slerpscope::export::html::figure_html(&bundle, &name, &text)?;
     write_atomically(&Destination::File(out.to_path_buf()), |wr| {
         wr.write_all(html.as_bytes())
-            .map_err(|e| format!("cannot write '{}': {e}", out.display()))
+            .map_err(|e| format!("cannot write '{}': {e}", out.display()).into())
     })
 }
 
-fn check_extension(p: &Path, allowed: &[&str]) -> Result<String, String> {
+fn check_extension(p: &Path, allowed: &[&str]) -> CliResult<String> {
     let ext = p
         .extension()
         .and_then(|e| e.to_str())
@@ -551,16 +471,14 @@ fn check_extension(p: &Path, allowed: &[&str]) -> Result<String, String> {
                 .map(|e| format!(".{e}"))
                 .collect::<Vec<_>>()
                 .join(" or ")
-        ))
+        )
+        .into())
     }
 }
 
 /// The scene of `render`/`animate`/`view`: a file, or the curve flags (their sample count
 /// checked).
-pub fn scene_from(
-    scene: &Option<PathBuf>,
-    curve: &OptCurveArgs,
-) -> Result<(SceneFile, Given), String> {
+pub fn scene_from(scene: &Option<PathBuf>, curve: &CurveArgs) -> CliResult<(SceneFile, Given)> {
     match (scene, curve.given()) {
         (Some(_), true) => Err(
             "give either a scene file or curve flags (--space, --method, --key …), not both".into(),
@@ -575,41 +493,41 @@ pub fn scene_from(
             ))
         }
         (None, _) => {
-            let c = curve.required()?;
-            check_samples_flag(&c)?;
-            let file = scene_for_curve(&c)?;
+            check_samples_flag(curve)?;
+            let file = scene_for_curve(curve)?;
             Ok((file, Given { source: None }))
         }
     }
 }
 
-pub fn run_animate(a: &AnimateArgs) -> Result<(), String> {
+pub fn run_animate(a: &AnimateArgs) -> CliResult {
     let (w, h) = parse_size(&a.size)?;
     check_size_flag(&a.size, (w, h))?;
     if a.frames == 0 || a.frames > 100_000 {
         return Err(format!(
             "--frames {} is not possible; give 1 to 100000 frames",
             a.frames
-        ));
+        )
+        .into());
     }
     if !(a.fps > 0.0 && a.fps <= 1000.0) {
         return Err(format!(
             "--fps {} is not possible; give a rate above 0 and at most 1000",
             slerpscope::fmt_num(a.fps)
-        ));
+        )
+        .into());
     }
     if !(a.orbit.is_finite() && a.orbit.abs() <= 1e6) {
         return Err(format!(
             "--orbit {} is not possible; give a number of degrees within ±1000000",
             slerpscope::fmt_num(a.orbit)
-        ));
+        )
+        .into());
     }
     let out = slerpscope::export::Output::from_path(&a.output)?;
     let (mut file, given) = scene_from(&a.scene, &a.curve)?;
     file.size = Some([w, h]);
-    file.backend = backend_flag(&a.backend)?
-        .or(file.backend.take())
-        .or(Some(Backend::Gpu));
+    file.backend = a.backend.or(file.backend.take()).or(Some(Backend::Gpu));
     let file = slerpscope::render::animation::animated_scene(file);
     let built = given.build(&file)?;
     let built = slerpscope::render::animation::one_model(built);
@@ -637,18 +555,18 @@ pub fn run_animate(a: &AnimateArgs) -> Result<(), String> {
         bar.set_position(i as u64 + 1)
     });
     bar.finish_and_clear();
-    res
+    Ok(res?)
 }
 
-pub fn run_plot(a: &PlotArgs) -> Result<(), String> {
+pub fn run_plot(a: &PlotArgs) -> CliResult {
     let (w, h) = parse_size(&a.size)?;
     check_size_flag(&a.size, (w, h))?;
     let ext = check_extension(&a.output, &["png", "svg"])?;
     slerpscope::outfile::target(&a.output)?;
     check_samples_flag(&a.curve)?;
     let req = a.curve.build()?;
-    let metric = super::sample::metric_flag(a.metric.as_deref(), req.space)?;
-    let (t, pts) = slerpscope::sample(&req.curve, &req.plan).map_err(|e| e.to_string())?;
+    let metric = super::sample::metric_flag(a.metric, req.space);
+    let (t, pts) = slerpscope::sample(&req.curve, &req.plan).map_err(CliError::Sample)?;
     let v = angular_velocity(req.space, &pts, metric);
     let plot = Plot {
         title: format!(
@@ -681,16 +599,17 @@ pub fn run_plot(a: &PlotArgs) -> Result<(), String> {
     let out = &a.output;
     write_atomically(&Destination::File(out.clone()), |wr| {
         wr.write_all(&bytes)
-            .map_err(|e| format!("cannot write '{}': {e}", out.display()))
+            .map_err(|e| format!("cannot write '{}': {e}", out.display()).into())
     })
 }
 
-pub fn run_figures(a: &FiguresArgs) -> Result<(), String> {
+pub fn run_figures(a: &FiguresArgs) -> CliResult {
     if a.size < 64 {
         return Err(format!(
             "--size {} is too small; figures need at least 64 pixels",
             a.size
-        ));
+        )
+        .into());
     }
     let svg = a.format == "svg";
     // The GPU opens (loading the driver and its compiler, ~50 ms on lavapipe) on another
@@ -700,7 +619,7 @@ pub fn run_figures(a: &FiguresArgs) -> Result<(), String> {
             return Err(format!(
                 "--only {id}: no such panel or figure; the panels are {} (a figure's id, like 2.8, names all its panels)",
                 figures::IDS.join(", ")
-            ));
+            ).into());
         }
     }
     check_size_flag(&a.size.to_string(), (a.size, a.size))?;
@@ -777,25 +696,25 @@ pub fn run_figures(a: &FiguresArgs) -> Result<(), String> {
     // Panels render on this thread; the PNG encoding and the writing of each run on another
     // thread while the next panel renders. The encoder takes the panels in order and stops
     // at its first failure, so that the panels written are always the first ones.
-    let failed: Option<(usize, String)> = std::thread::scope(|s| {
+    let failed: Option<(usize, CliError)> = std::thread::scope(|s| {
         enum Job {
             Rgba(Vec<u8>, u32, u32),
             Bytes(Vec<u8>),
         }
         let (to_writer, jobs) = std::sync::mpsc::sync_channel::<(usize, Instant, Job)>(1);
-        let (to_main, done) = std::sync::mpsc::channel::<(usize, f64, Result<(), String>)>();
+        let (to_main, done) = std::sync::mpsc::channel::<(usize, f64, CliResult)>();
         let selected = &selected;
         s.spawn(move || {
             for (i, t, job) in jobs {
                 let path = path_of(selected[i]);
                 let bytes = match job {
-                    Job::Rgba(px, w, h) => picture::png_bytes(&px, w, h).map_err(String::from),
+                    Job::Rgba(px, w, h) => picture::png_bytes(&px, w, h).map_err(CliError::from),
                     Job::Bytes(b) => Ok(b),
                 };
                 let r = bytes.and_then(|bytes| {
                     write_atomically(&Destination::File(path.clone()), |wr| {
                         wr.write_all(&bytes)
-                            .map_err(|e| format!("cannot write '{}': {e}", path.display()))
+                            .map_err(|e| format!("cannot write '{}': {e}", path.display()).into())
                     })
                 });
                 let stop = r.is_err();
@@ -804,9 +723,9 @@ pub fn run_figures(a: &FiguresArgs) -> Result<(), String> {
                 }
             }
         });
-        let mut finish = |(i, secs, r): (usize, f64, Result<(), String>),
+        let mut finish = |(i, secs, r): (usize, f64, CliResult),
                           count: &mut usize|
-         -> Option<(usize, String)> {
+         -> Option<(usize, CliError)> {
             match r {
                 Ok(()) => {
                     note(format!("{} ({secs:.2} s)", path_of(selected[i]).display()));
@@ -831,10 +750,10 @@ pub fn run_figures(a: &FiguresArgs) -> Result<(), String> {
                     None => figures::render_panel(painter, p, a.size),
                 }
                 .map(|(px, w, h)| Job::Rgba(px, w, h))
-                .map_err(String::from),
+                .map_err(CliError::from),
                 None => figures::panel_svg(p, a.size)
                     .map(|svg| Job::Bytes(svg.into_bytes()))
-                    .map_err(String::from),
+                    .map_err(CliError::from),
             };
             match job {
                 Ok(job) => {
@@ -871,7 +790,8 @@ pub fn run_figures(a: &FiguresArgs) -> Result<(), String> {
             p.id,
             path_of(p).display(),
             if count == 1 { "" } else { "s" }
-        ));
+        )
+        .into());
     }
     bar.finish_and_clear();
     note(format!(

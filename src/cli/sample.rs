@@ -1,7 +1,7 @@
 //! `slerpscope sample` and `slerpscope velocity`.
 
 use super::output::{write_atomically, Destination};
-use super::{names, CurveArgs};
+use super::{one_of, CliError, CliResult, CurveArgs};
 use clap::Args;
 use slerpscope::sample_chunked;
 use slerpscope::{Coords, Curve, Metric};
@@ -48,6 +48,7 @@ pub const VELOCITY_EXAMPLES: &str = "Examples:
       --key 1,0,0 --key 1.5,1.1,0.2 --key 2,0,1.7";
 
 #[derive(Args, Debug)]
+#[command(mut_arg("space", |a| a.required(true)), mut_arg("method", |a| a.required(true)))]
 pub struct SampleArgs {
     #[command(flatten)]
     pub curve: CurveArgs,
@@ -66,6 +67,7 @@ pub struct SampleArgs {
 }
 
 #[derive(Args, Debug)]
+#[command(mut_arg("space", |a| a.required(true)), mut_arg("method", |a| a.required(true)))]
 pub struct VelocityArgs {
     #[command(flatten)]
     pub curve: CurveArgs,
@@ -73,8 +75,8 @@ pub struct VelocityArgs {
     #[arg(long, value_name = "BACKEND", default_value = "cpu", value_parser = ["cpu", "gpu"])]
     pub backend: String,
     /// Distance between consecutive samples: the chord in the space's own norm √|⟨Δ,Δ⟩| (minkowski: the split/Lorentz norm, the thesis's and the default on split, hyperbolic, lorentzian), the Euclidean coordinate norm (euclidean: the default on quaternion, sphere, where the two agree), or the geodesic angle/rapidity (intrinsic)
-    #[arg(long, value_name = "METRIC", value_parser = names(Metric::ALL.map(Metric::name)))]
-    pub metric: Option<String>,
+    #[arg(long, value_name = "METRIC", value_parser = one_of::<Metric>())]
+    pub metric: Option<Metric>,
     /// Output format: CSV `t,speed` or one JSON object
     #[arg(long, value_name = "FORMAT", default_value = "csv", value_parser = ["csv", "json"])]
     pub format: String,
@@ -101,15 +103,15 @@ fn for_each_chunk(
     req: &super::Sampled,
     backend: &str,
     mut sink: impl FnMut(&[f64], &[Coords]) -> Result<(), slerpscope::Error>,
-) -> Result<(), String> {
+) -> CliResult {
     if backend == "cpu" {
-        return sample_chunked(&req.curve, &req.plan, CHUNK, sink).map_err(|e| e.to_string());
+        return sample_chunked(&req.curve, &req.plan, CHUNK, sink).map_err(CliError::Sample);
     }
     gpu_chunks(req, &mut sink)
 }
 
 #[cfg(feature = "render")]
-fn gpu_chunks(req: &super::Sampled, sink: &mut Sink) -> Result<(), String> {
+fn gpu_chunks(req: &super::Sampled, sink: &mut Sink) -> CliResult {
     use slerpscope::render::eval::{EvalCurve, Evaluator};
     let gpu = slerpscope::env::gpu()?;
     let ev = Evaluator::new(&gpu);
@@ -131,17 +133,17 @@ fn gpu_chunks(req: &super::Sampled, sink: &mut Sink) -> Result<(), String> {
             }
         }
         if let Some(t) = bad {
-            return Err(format!(
+            return Err(CliError::from(format!(
                 "the GPU produced a non-finite sample at t = {}; use --backend cpu for these keys",
                 slerpscope::fmt_num(t)
-            ));
+            )));
         }
-        sink(&t, &pts).map_err(|e| e.to_string())
+        sink(&t, &pts).map_err(CliError::Sample)
     })
 }
 
 #[cfg(not(feature = "render"))]
-fn gpu_chunks(_req: &super::Sampled, _sink: &mut Sink) -> Result<(), String> {
+fn gpu_chunks(_req: &super::Sampled, _sink: &mut Sink) -> CliResult {
     Err("--backend gpu needs slerpscope built with the render feature".into())
 }
 
@@ -241,24 +243,22 @@ fn write_speed(
 const CHUNK: usize = 1 << 16;
 
 /// The points of the curve at `--at`'s times, in the command line's words.
-fn points_at(req: &super::Sampled, at: &[f64], backend: &str) -> Result<Vec<Coords>, String> {
+fn points_at(req: &super::Sampled, at: &[f64], backend: &str) -> CliResult<Vec<Coords>> {
     if backend == "gpu" {
         return Err("--at evaluates on the CPU; drop --backend gpu".into());
     }
     for &t in at {
         // The time at fault named as the flag's value.
         if let Err(e) = req.curve.locate(t) {
-            return Err(format!(
-                "--at {}: {}",
-                slerpscope::fmt_num(t),
-                super::cli_words(&e)
-            ));
+            return Err(
+                format!("--at {}: {}", slerpscope::fmt_num(t), super::cli_words(&e)).into(),
+            );
         }
     }
-    slerpscope::sample_at(&req.curve, at).map_err(|e| super::cli_words(&e))
+    slerpscope::sample_at(&req.curve, at).map_err(CliError::Sample)
 }
 
-pub fn run_sample(a: &SampleArgs) -> Result<(), String> {
+pub fn run_sample(a: &SampleArgs) -> CliResult {
     let req = a.curve.build()?;
     let at = match &a.at {
         Some(text) => {
@@ -315,15 +315,13 @@ pub fn run_sample(a: &SampleArgs) -> Result<(), String> {
 }
 
 /// `--metric`, or the thesis's metric of `space` when it is not given.
-pub fn metric_flag(flag: Option<&str>, space: slerpscope::Space) -> Result<Metric, String> {
-    flag.map_or(Ok(Metric::default_for(space)), |m| {
-        m.parse().map_err(|e: slerpscope::Error| e.to_string())
-    })
+pub fn metric_flag(flag: Option<Metric>, space: slerpscope::Space) -> Metric {
+    flag.unwrap_or_else(|| Metric::default_for(space))
 }
 
-pub fn run_velocity(a: &VelocityArgs) -> Result<(), String> {
+pub fn run_velocity(a: &VelocityArgs) -> CliResult {
     let req = a.curve.build()?;
-    let metric = metric_flag(a.metric.as_deref(), req.space)?;
+    let metric = metric_flag(a.metric, req.space);
     let json = a.format == "json";
     let dest = Destination::from_option(a.output.as_deref());
     let space = req.space;

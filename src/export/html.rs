@@ -3,6 +3,7 @@
 //! the scene, which opens from disk with no network and no server and takes the web page's
 //! address parameters (`fig.html?panel=off`).
 
+use super::ExportError;
 use base64::Engine;
 use std::io::Write;
 use std::path::{Path, PathBuf};
@@ -18,17 +19,14 @@ const PAGE: &str = "index.html";
 ///
 /// # Errors
 /// None of them holds the bundle: a line saying how to build it.
-pub fn web_bundle() -> Result<PathBuf, String> {
+pub fn web_bundle() -> Result<PathBuf, ExportError> {
     let has = |d: &Path| [WASM, GLUE, PAGE].iter().all(|f| d.join(f).is_file());
     if let Some(d) = std::env::var_os("SLERPSCOPE_WEB_DIST") {
         let d = PathBuf::from(d);
         return if has(&d) {
             Ok(d)
         } else {
-            Err(format!(
-                "SLERPSCOPE_WEB_DIST={}: no web bundle there (expected {WASM}, {GLUE} and {PAGE}); build it with web/build",
-                d.display()
-            ))
+            Err(ExportError::NoBundleAt(d))
         };
     }
     let exe = std::env::current_exe().ok();
@@ -42,30 +40,29 @@ pub fn web_bundle() -> Result<PathBuf, String> {
             return Ok(d);
         }
     }
-    Err(format!(
-        "an .html figure needs the web bundle ({WASM}, {GLUE} and {PAGE} in web/dist/), which is not built; build it with web/build in the source tree (or set SLERPSCOPE_WEB_DIST to its folder)"
-    ))
+    Err(ExportError::NoBundle)
 }
 
 /// The figure: `bundle`'s viewer and the scene `text` (named `name` in its errors).
 ///
 /// # Errors
 /// The bundle cannot be read.
-pub fn figure_html(bundle: &Path, name: &str, text: &str) -> Result<String, String> {
+pub fn figure_html(bundle: &Path, name: &str, text: &str) -> Result<String, ExportError> {
     let read = |f: &str| {
         let p = bundle.join(f);
-        std::fs::read(&p)
-            .map_err(|e| format!("cannot read the web bundle's '{}': {e}", p.display()))
+        std::fs::read(&p).map_err(ExportError::io(format!(
+            "cannot read the web bundle's '{}'",
+            p.display()
+        )))
     };
     let wasm = read(WASM)?;
-    let glue = String::from_utf8(read(GLUE)?)
-        .map_err(|_| format!("the web bundle's {GLUE} is not UTF-8 text"))?;
+    let glue = String::from_utf8(read(GLUE)?).map_err(|_| ExportError::BundleNotText(GLUE))?;
     let mut gz = flate2::write::GzEncoder::new(Vec::new(), flate2::Compression::best());
     gz.write_all(&wasm)
-        .map_err(|e| format!("cannot compress the viewer: {e}"))?;
+        .map_err(ExportError::io("cannot compress the viewer"))?;
     let gz = gz
         .finish()
-        .map_err(|e| format!("cannot compress the viewer: {e}"))?;
+        .map_err(ExportError::io("cannot compress the viewer"))?;
     let b64 = base64::engine::general_purpose::STANDARD.encode(gz);
     let js = |s: &str| {
         serde_json::to_string(s)
@@ -74,13 +71,10 @@ pub fn figure_html(bundle: &Path, name: &str, text: &str) -> Result<String, Stri
     };
     // the page web/build writes, its module import replaced by the glue itself and the
     // wasm inline, the scene set before it starts
-    let page = String::from_utf8(read(PAGE)?)
-        .map_err(|_| format!("the web bundle's {PAGE} is not UTF-8 text"))?;
+    let page = String::from_utf8(read(PAGE)?).map_err(|_| ExportError::BundleNotText(PAGE))?;
     let (import, head) = (r#"import init from "./slerpscope_web.js";"#, "</head>");
     if !page.contains(import) || !page.contains(head) {
-        return Err(format!(
-            "the web bundle's {PAGE} is not the page web/build writes (no `{import}`); build it again with web/build"
-        ));
+        return Err(ExportError::BundlePage(import));
     }
     let inline = format!(
         r#"{glue}
