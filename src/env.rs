@@ -47,7 +47,7 @@ pub enum EnvError {
     NoVulkan(#[source] GpuError),
     /// `SLERPSCOPE_AA` names no anti-aliasing.
     #[error("SLERPSCOPE_AA: {0}")]
-    Antialias(String),
+    Antialias(#[source] GpuError),
     /// Any other failure to open the GPU.
     #[error(transparent)]
     Gpu(#[from] GpuError),

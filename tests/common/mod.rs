@@ -33,7 +33,7 @@ pub fn run_in_dir(args: &[&str], dir: &Path) -> std::process::Output {
 }
 
 /// One painter per backend for the whole test binary (lavapipe is happiest with few devices),
-/// or why there is none (the message of [`Gpu::new`], which says what to install). It
+/// or why there is none (the message of [`Gpu::request`], which says what to install). It
 /// anti-aliases by 4× MSAA, as the goldens were made (the default on lavapipe is FXAA, which
 /// `render::fxaa_approximates_msaa` holds against them; the CLI tests run the default).
 pub fn painter_or_why(api: Api) -> Result<&'static Mutex<Painter>, &'static str> {
@@ -44,7 +44,7 @@ pub fn painter_or_why(api: Api) -> Result<&'static Mutex<Painter>, &'static str>
         _ => &VK,
     };
     cell.get_or_init(|| {
-        Gpu::new(api).map(|mut g| {
+        Gpu::request(api).map_err(|e| e.to_string()).map(|mut g| {
             g.antialias = Antialias::Msaa;
             Mutex::new(Painter::new(g))
         })
@@ -61,8 +61,8 @@ pub fn painter(api: Api) -> Option<&'static Mutex<Painter>> {
 /// A painter of its own on Vulkan (else GL) anti-aliasing by `aa` (`None`: the device's
 /// default, as the command line has it).
 pub fn painter_with(aa: Option<Antialias>) -> Mutex<Painter> {
-    let mut g = Gpu::new(Api::Vulkan)
-        .or_else(|_| Gpu::new(Api::Gl))
+    let mut g = Gpu::request(Api::Vulkan)
+        .or_else(|_| Gpu::request(Api::Gl))
         .unwrap_or_else(|e| panic!("{e}"));
     if let Some(aa) = aa {
         g.antialias = aa;

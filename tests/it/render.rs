@@ -299,7 +299,7 @@ fn vulkan_and_gl_give_the_same_picture() {
 #[test]
 fn tubes_from_vertex_buffers_match_the_storage_shaders() {
     use slerpscope::render::{renderer::OFFSCREEN_FORMAT, Gpu, Painter, Renderer};
-    let mut gpu = Gpu::new(Api::Auto).unwrap();
+    let mut gpu = Gpu::request(Api::Auto).unwrap();
     gpu.antialias = slerpscope::render::Antialias::Msaa;
     let r = Renderer::with_vertex_storage(&gpu, OFFSCREEN_FORMAT, false);
     let plain = std::sync::Mutex::new(Painter::with_renderer(gpu, r));

@@ -43,6 +43,9 @@ pub enum GpuError {
     /// A graphics API name other than `vulkan`, `gl` or `auto`.
     #[error("'{0}' is not a graphics API; expected vulkan, gl or auto")]
     UnknownApi(String),
+    /// An anti-aliasing name other than `msaa`, `fxaa` or `off`.
+    #[error("'{0}' is no anti-aliasing; expected msaa, fxaa or off")]
+    UnknownAntialias(String),
     /// Neither a Vulkan nor a GL adapter ([`NO_ADAPTER`]).
     #[error("{NO_ADAPTER}")]
     NoAdapter,
@@ -107,15 +110,13 @@ impl Antialias {
     /// `msaa`, `fxaa` or `off`.
     ///
     /// # Errors
-    /// Any other name, in a sentence that lists the three.
-    pub fn parse(name: &str) -> Result<Antialias, String> {
+    /// Any other name ([`GpuError::UnknownAntialias`], a sentence that lists the three).
+    pub fn parse(name: &str) -> Result<Antialias, GpuError> {
         match name {
             "msaa" => Ok(Antialias::Msaa),
             "fxaa" => Ok(Antialias::Fxaa),
             "off" => Ok(Antialias::Off),
-            _ => Err(format!(
-                "'{name}' is no anti-aliasing; expected msaa, fxaa or off"
-            )),
+            other => Err(GpuError::UnknownAntialias(other.to_string())),
         }
     }
 }
@@ -173,15 +174,6 @@ fn instance(backends: wgpu::Backends) -> wgpu::Instance {
 }
 
 impl Gpu {
-    /// Opens the device for `api`: [`Gpu::request`] with its error as the message.
-    ///
-    /// # Errors
-    /// As [`Gpu::request`].
-    #[cfg(not(target_arch = "wasm32"))]
-    pub fn new(api: Api) -> Result<Gpu, String> {
-        Ok(Self::request(api)?)
-    }
-
     /// Opens the device for `api`. `Auto` prefers Vulkan and falls back to GL.
     ///
     /// # Errors
