@@ -10,6 +10,7 @@ use std::io::Write;
 use std::path::{Path, PathBuf};
 
 mod error;
+pub mod figures;
 pub mod html;
 mod palette;
 
@@ -237,17 +238,18 @@ fn check_mp4(mut file: &std::fs::File) -> Result<(), Mp4Defect> {
 /// cores instead of taking turns.
 ///
 /// # Errors
-/// The first error of the renderer, of `encode` or of `write`; no frame is rendered after it.
-fn pipelined<T: Send>(
+/// The first error of the renderer, of `encode` or of `write`; no frame is rendered after it,
+/// and every frame before it is written.
+fn pipelined<F: Send, T: Send>(
     n: usize,
-    mut render: impl FnMut(usize) -> Result<Vec<u8>, ExportError>,
-    encode: impl FnMut(Vec<u8>) -> Result<T, ExportError> + Send,
+    mut render: impl FnMut(usize) -> Result<F, ExportError>,
+    encode: impl FnMut(F) -> Result<T, ExportError> + Send,
     mut write: impl FnMut(usize, T) -> Result<(), ExportError>,
 ) -> Result<(), ExportError> {
     std::thread::scope(|s| {
         // two frames in flight: the encoder never waits for the renderer's next frame, and
         // at most three frames are held at once
-        let (to_encoder, frames_in) = std::sync::mpsc::sync_channel::<Vec<u8>>(2);
+        let (to_encoder, frames_in) = std::sync::mpsc::sync_channel::<F>(2);
         let (to_writer, encoded) = std::sync::mpsc::channel::<Result<T, ExportError>>();
         let mut encode = encode;
         s.spawn(move || {
@@ -260,34 +262,44 @@ fn pipelined<T: Send>(
             }
         });
         let mut written = 0;
-        let mut drain = |block: bool, written: &mut usize| -> Result<(), ExportError> {
-            while *written < n {
-                let next = if block {
-                    match encoded.recv() {
-                        Ok(r) => r,
-                        Err(_) => return Err(ExportError::EncoderStopped),
-                    }
-                } else {
-                    match encoded.try_recv() {
-                        Ok(r) => r,
-                        Err(_) => return Ok(()),
-                    }
-                };
-                write(*written, next?)?;
-                *written += 1;
-            }
-            Ok(())
-        };
+        // writes the encoded frames up to frame `until`, waiting for them if `block`
+        let mut drain =
+            |block: bool, until: usize, written: &mut usize| -> Result<(), ExportError> {
+                while *written < until {
+                    let next = if block {
+                        match encoded.recv() {
+                            Ok(r) => r,
+                            Err(_) => return Err(ExportError::EncoderStopped),
+                        }
+                    } else {
+                        match encoded.try_recv() {
+                            Ok(r) => r,
+                            Err(_) => return Ok(()),
+                        }
+                    };
+                    write(*written, next?)?;
+                    *written += 1;
+                }
+                Ok(())
+            };
         for i in 0..n {
-            let px = render(i)?;
+            let px = match render(i) {
+                Ok(px) => px,
+                Err(e) => {
+                    // the frames before it are written first (or one of them fails first)
+                    drop(to_encoder);
+                    drain(true, i, &mut written)?;
+                    return Err(e);
+                }
+            };
             if to_encoder.send(px).is_err() {
                 // the encoder stopped on an error, which is waiting in `encoded`
                 break;
             }
-            drain(false, &mut written)?;
+            drain(false, n, &mut written)?;
         }
         drop(to_encoder);
-        drain(true, &mut written)
+        drain(true, n, &mut written)
     })
 }
 

@@ -643,7 +643,7 @@ pub fn run_figures(a: &FiguresArgs) -> CliResult {
     // (figures::only has kept just the panels asked for)
     let selected: Vec<&figures::Panel> = panels.iter().collect();
     // the first panel's scene too, while the GPU opens
-    let mut first = match (&opening, selected.first()) {
+    let first = match (&opening, selected.first()) {
         (Some(_), Some(p)) => Some(figures::prepare(p, a.size)),
         _ => None,
     };
@@ -686,109 +686,26 @@ pub fn run_figures(a: &FiguresArgs) -> CliResult {
     }
     let start = Instant::now();
     let mut count = 0;
-    let path_of = |p: &figures::Panel| {
-        let mut path = a.out.join(p.file_name());
-        if svg {
-            path.set_extension("svg");
-        }
-        path
-    };
-    // Panels render on this thread; the PNG encoding and the writing of each run on another
-    // thread while the next panel renders. The encoder takes the panels in order and stops
-    // at its first failure, so that the panels written are always the first ones.
-    let failed: Option<(usize, CliError)> = std::thread::scope(|s| {
-        enum Job {
-            Rgba(Vec<u8>, u32, u32),
-            Bytes(Vec<u8>),
-        }
-        let (to_writer, jobs) = std::sync::mpsc::sync_channel::<(usize, Instant, Job)>(1);
-        let (to_main, done) = std::sync::mpsc::channel::<(usize, f64, CliResult)>();
-        let selected = &selected;
-        s.spawn(move || {
-            for (i, t, job) in jobs {
-                let path = path_of(selected[i]);
-                let bytes = match job {
-                    Job::Rgba(px, w, h) => picture::png_bytes(&px, w, h).map_err(CliError::from),
-                    Job::Bytes(b) => Ok(b),
-                };
-                let r = bytes.and_then(|bytes| {
-                    write_atomically(&Destination::File(path.clone()), |wr| {
-                        wr.write_all(&bytes)
-                            .map_err(|e| format!("cannot write '{}': {e}", path.display()).into())
-                    })
-                });
-                let stop = r.is_err();
-                if to_main.send((i, t.elapsed().as_secs_f64(), r)).is_err() || stop {
-                    return;
-                }
-            }
-        });
-        let mut finish = |(i, secs, r): (usize, f64, CliResult),
-                          count: &mut usize|
-         -> Option<(usize, CliError)> {
-            match r {
-                Ok(()) => {
-                    note(format!("{} ({secs:.2} s)", path_of(selected[i]).display()));
-                    *count += 1;
-                    bar.set_position(*count as u64);
-                    None
-                }
-                Err(e) => Some((i, e)),
-            }
-        };
-        for (i, p) in selected.iter().enumerate() {
-            while let Ok(r) = done.try_recv() {
-                if let Some(f) = finish(r, &mut count) {
-                    return Some(f);
-                }
-            }
-            let t = Instant::now();
-            bar.set_message(p.id.to_string());
-            let job = match &painter {
-                Some(painter) => match first.take() {
-                    Some(prepared) => prepared.and_then(|pp| figures::paint(painter, &pp)),
-                    None => figures::render_panel(painter, p, a.size),
-                }
-                .map(|(px, w, h)| Job::Rgba(px, w, h))
-                .map_err(CliError::from),
-                None => figures::panel_svg(p, a.size)
-                    .map(|svg| Job::Bytes(svg.into_bytes()))
-                    .map_err(CliError::from),
-            };
-            match job {
-                Ok(job) => {
-                    if to_writer.send((i, t, job)).is_err() {
-                        break; // the writer stopped at a failure, which is in `done`
-                    }
-                }
-                Err(e) => {
-                    // the panels before this one are finished (or one of them failed)
-                    drop(to_writer);
-                    for r in done.iter() {
-                        if let Some(f) = finish(r, &mut count) {
-                            return Some(f);
-                        }
-                    }
-                    return Some((i, e));
-                }
-            }
-        }
-        drop(to_writer);
-        for r in done.iter() {
-            if let Some(f) = finish(r, &mut count) {
-                return Some(f);
-            }
-        }
-        None
-    });
-    if let Some((i, e)) = failed {
+    let res = slerpscope::export::figures::write_panels(
+        painter.as_ref(),
+        &selected,
+        first,
+        a.size,
+        &a.out,
+        |_, path, secs| {
+            note(format!("{} ({secs:.2} s)", path.display()));
+            count += 1;
+            bar.set_position(count as u64);
+        },
+    );
+    if let Err(slerpscope::export::figures::PanelError { index: i, error: e }) = res {
         bar.finish_and_clear();
         new_dirs.remove_empty();
         let p = selected[i];
         return Err(format!(
             "panel {} ({}) failed after {count} finished panel{}: {e}",
             p.id,
-            path_of(p).display(),
+            slerpscope::export::figures::panel_path(&a.out, p, svg).display(),
             if count == 1 { "" } else { "s" }
         )
         .into());

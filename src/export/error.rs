@@ -30,6 +30,9 @@ pub enum ExportError {
     /// The output (or a temporary beside it) cannot be written.
     #[error(transparent)]
     Output(#[from] OutputError),
+    /// A figure's panel cannot be built, rendered or drawn.
+    #[error(transparent)]
+    Figure(Box<crate::figures::FigureError>),
     /// A frame or a panel cannot be rendered.
     #[error(transparent)]
     Render(#[from] RenderError),
@@ -77,6 +80,12 @@ impl ExportError {
     pub fn io(what: impl Into<String>) -> impl FnOnce(std::io::Error) -> ExportError {
         let what = what.into();
         move |source| ExportError::Io { what, source }
+    }
+}
+
+impl From<crate::figures::FigureError> for ExportError {
+    fn from(e: crate::figures::FigureError) -> Self {
+        ExportError::Figure(Box::new(e))
     }
 }
 
