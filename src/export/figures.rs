@@ -1,7 +1,7 @@
 //! The thesis's figures written into a directory (`slerpscope figures`): each panel rendered
 //! on the GPU and written as PNG, or drawn on the CPU and written as SVG, in order. The PNG
 //! encoding and the writing of one panel run on another thread while the next panel renders
-//! (the pipeline of the animations, [`super::pipelined`]).
+//! (the pipeline of the animations).
 
 use super::{pipelined, ExportError};
 use crate::figures::{self, FigureError, Panel, Prepared};
