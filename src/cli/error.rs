@@ -52,6 +52,10 @@ pub enum CliError {
     #[cfg(feature = "render")]
     #[error(transparent)]
     Gpu(#[from] GpuError),
+    /// A picture larger than the device's textures, asked for by `--size`.
+    #[cfg(feature = "render")]
+    #[error("{}", .0.message("--size"))]
+    Texture(slerpscope::render::TextureLimit),
     /// A picture that cannot be rendered.
     #[cfg(feature = "render")]
     #[error(transparent)]
@@ -91,6 +95,13 @@ fn scene_words(file: &Option<PathBuf>, e: &SceneError) -> String {
     match file {
         Some(p) => format!("{}: {e}", p.display()),
         None => slerpscope::words::scene_flag_words(e),
+    }
+}
+
+#[cfg(feature = "render")]
+impl From<slerpscope::render::TextureLimit> for CliError {
+    fn from(e: slerpscope::render::TextureLimit) -> Self {
+        CliError::Texture(e)
     }
 }
 

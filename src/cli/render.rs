@@ -397,10 +397,7 @@ pub fn run_render(a: &RenderArgs) -> CliResult {
     let built = given.build(&file)?;
     let painter = painter()?;
     let (w, h) = built.size;
-    painter
-        .gpu
-        .check_texture_size(w, h)
-        .map_err(|e| e.message("--size"))?;
+    painter.gpu.check_texture_size(w, h)?;
     let px = painter.paint(&built)?;
     let (w, h) = built.output_size();
     let png = picture::png_bytes(&px, w, h)?;
@@ -532,10 +529,7 @@ pub fn run_animate(a: &AnimateArgs) -> CliResult {
     let built = given.build(&file)?;
     let built = slerpscope::render::animation::one_model(built);
     let painter = painter()?;
-    painter
-        .gpu
-        .check_texture_size(w, h)
-        .map_err(|e| e.message("--size"))?;
+    painter.gpu.check_texture_size(w, h)?;
     let timeline = slerpscope::render::animation::Timeline {
         frames: a.frames,
         orbit_deg: a.orbit,
@@ -656,10 +650,7 @@ pub fn run_figures(a: &FiguresArgs) -> CliResult {
     };
     let painter = painter.transpose()?;
     if let Some(painter) = &painter {
-        painter
-            .gpu
-            .check_texture_size(a.size, a.size)
-            .map_err(|e| e.message("--size"))?;
+        painter.gpu.check_texture_size(a.size, a.size)?;
     }
     // a failing run removes the directories it made while they are empty
     let new_dirs = slerpscope::outfile::create_dir_all(&a.out)?;
