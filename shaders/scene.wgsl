@@ -57,7 +57,7 @@ struct VOut {
 // The vertex shaders choose by `has_flag` with `select`, not `if`: Mesa's lavapipe (22.x)
 // specialises a shader on the uniforms an `if` reads and compiles it again at every bind of
 // a pipeline or bind group, keeping every copy until the pipeline is destroyed; the viewer
-// grew by 2 MB a frame (issue 9; tests/window.rs checks it).
+// grew by 2 MB a frame (issue 9; tests/it/window.rs checks it).
 fn has_flag(bit: u32) -> bool {
     return (u32(draw.params.w) & bit) != 0u;
 }

@@ -1,6 +1,6 @@
 //! The compute shader against the CPU: every space, method and regime, degenerate keys,
 //! N up to 10⁶, many curves in one dispatch; the measured error stays inside the bound that
-//! src/render/eval.rs states (2e-6 relative to the f64 result), and the CPU mirror of the
+//! crates/slerpscope-render/src/eval.rs states (2e-6 relative to the f64 result), and the CPU mirror of the
 //! shader agrees with it. And a GPU-drawn curve looks like the CPU-drawn one.
 
 use crate::common;
