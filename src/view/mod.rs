@@ -8,8 +8,10 @@
 //! - `panel`: the egui panel and the key labels;
 //! - `passes`: the GPU objects of a window and the passes that draw into it;
 //! - `frame`: one frame: the panel, the 3-D view and the edits they gave;
+//! - `error`: why a scene cannot be shown ([`ViewError`]);
 //! - `shell`: winit's loop, and each platform's part of it (`native`, `web`).
 
+mod error;
 mod frame;
 mod input;
 mod panel;
@@ -17,6 +19,7 @@ mod passes;
 mod shell;
 mod state;
 
+pub use error::ViewError;
 #[cfg(not(target_arch = "wasm32"))]
 pub use shell::native::{has_display, run};
 #[cfg(target_arch = "wasm32")]

@@ -110,7 +110,7 @@ pub(super) fn panel(
         ui.add(egui::Slider::new(&mut play.t, 0.0..=play.end.max(1e-9)).text("t"));
         ui.label(info);
         if let Some(err) = &e.error {
-            ui.colored_label(egui::Color32::from_rgb(200, 40, 40), err);
+            ui.colored_label(egui::Color32::from_rgb(200, 40, 40), err.to_string());
         }
         ui.small("drag: turn · right/shift-drag: pan · wheel: zoom · R or double-click: reset · space: play · ←/→: step · S: screenshot · Esc: quit");
     });

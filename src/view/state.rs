@@ -2,6 +2,7 @@
 //! given, the panel's edit of its first curve, the camera, the playback, and the scene
 //! (re)built from them.
 
+use super::error::ViewError;
 use super::passes::Gfx;
 use crate::render::camera::Camera;
 use crate::render::orbit::{Action, Input, OrbitCamera, Playback};
@@ -54,18 +55,22 @@ pub struct Edit {
     pub show_model: bool,
     /// The key times as edited (`None`: `0, 1, …, K−1`); checked when the scene is rebuilt.
     pub times: Option<Vec<f64>>,
-    /// The message of the last edit that could not be drawn (the last good curve stays).
-    pub error: Option<String>,
+    /// Why the last edit could not be drawn (the last good curve stays).
+    pub error: Option<ViewError>,
 }
 
 /// The scene `text` named `name`, parsed and checked to build: its error as the command line
 /// words it for a file of that name (`name: curve[0].keys: … (line 7)`).
 ///
 /// # Errors
-/// The scene does not parse or cannot be built: that line.
-pub fn checked_scene(name: &str, text: &str) -> Result<SceneFile, String> {
-    let f = scene::parse(text).map_err(|e| format!("{name}: {e}"))?;
-    scene::build(&f).map_err(|e| format!("{name}: {}", e.locate(text)))?;
+/// The scene does not parse or cannot be built ([`ViewError::Scene`]).
+pub fn checked_scene(name: &str, text: &str) -> Result<SceneFile, ViewError> {
+    let placed = |error: scene::SceneError| ViewError::Scene {
+        name: name.to_string(),
+        error: Box::new(error),
+    };
+    let f = scene::parse(text).map_err(placed)?;
+    scene::build(&f).map_err(|e| placed(e.locate(text)))?;
     Ok(f)
 }
 
@@ -284,8 +289,8 @@ impl App {
     /// the key — in the panel.
     ///
     /// # Errors
-    /// The scene does not parse or cannot be built: that line.
-    pub fn load(&mut self, name: &str, text: &str) -> Result<(), String> {
+    /// The scene does not parse or cannot be built, or its curves cannot be drawn.
+    pub fn load(&mut self, name: &str, text: &str) -> Result<(), ViewError> {
         match checked_scene(name, text) {
             Ok(f) => {
                 self.edit = Edit::from_scene(&f);
@@ -309,7 +314,7 @@ impl App {
     pub fn rebuild(&mut self) {
         let Some(g) = self.gfx.as_mut() else { return };
         if let Some(Err(e)) = self.edit.times.clone().map(KeyTimes::new) {
-            self.edit.error = Some(format!("key times: {e}"));
+            self.edit.error = Some(ViewError::Times(e));
             return;
         }
         let mut f = self.edit.to_scene(&self.base);
@@ -325,13 +330,17 @@ impl App {
         match scene::build(&f)
             .map_err(|e| match source {
                 // the scene as given: its error as the command line words it
-                Some((name, text)) => format!("{name}: {}", e.locate(text)),
-                None => e.to_string(),
+                Some((name, text)) => ViewError::Scene {
+                    name: name.clone(),
+                    error: Box::new(e.locate(text)),
+                },
+                None => ViewError::Edit(Box::new(e)),
             })
             .map(crate::render::animation::one_model)
             .and_then(|b| {
                 let list = match &g.evaluator {
-                    Some(ev) => resolve_jobs(&g.gpu, || ev, &b.list)?,
+                    Some(ev) => resolve_jobs(&g.gpu, || ev, &b.list)
+                        .map_err(|e| ViewError::Draw(std::sync::Arc::new(e)))?,
                     None => b.list.clone(),
                 };
                 let gs = g.renderer.upload(&g.gpu, &list, b.background);

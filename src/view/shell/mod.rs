@@ -66,7 +66,7 @@ impl ApplicationHandler<UserEvent> for Shell {
                     self.app.gfx = Some(g);
                     self.app.rebuild();
                     if let Some(e) = self.app.edit.error.clone() {
-                        self.fail(el, e);
+                        self.fail(el, e.to_string());
                     }
                 }
                 Err(e) => self.fail(el, e),

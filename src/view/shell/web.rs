@@ -279,8 +279,9 @@ pub(super) fn drawn(shell: &mut Shell, _el: &ActiveEventLoop) {
         };
         set_title(&format!("ready {} · {compute}", p.backend.name()));
     }
-    if p.shown != app.edit.error {
-        p.shown = app.edit.error.clone();
+    let shown = app.edit.error.as_ref().map(ToString::to_string);
+    if p.shown != shown {
+        p.shown = shown;
         set_text(
             "error",
             p.shown
@@ -305,7 +306,7 @@ pub fn start() {
     let (name, text) = &p.scene;
     let scene = match checked_scene(name, text) {
         Ok(f) => f,
-        Err(e) => return fatal(&e),
+        Err(e) => return fatal(&e.to_string()),
     };
     let el = match EventLoop::<UserEvent>::with_user_event().build() {
         Ok(el) => el,
@@ -396,7 +397,7 @@ async fn gpu_check_inner() -> Result<String, String> {
     let ev = Evaluator::new(&gpu);
     let mut curves = Vec::new();
     for (stem, text) in EXAMPLES {
-        let f = checked_scene(stem, text)?;
+        let f = checked_scene(stem, text).map_err(|e| e.to_string())?;
         for (i, c) in f.curve.iter().enumerate() {
             let name = format!("{stem}: curve[{i}]");
             let b = c.request().build().map_err(|e| format!("{name}: {e}"))?;
