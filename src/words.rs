@@ -47,15 +47,10 @@ pub fn flag_words(e: &Error) -> String {
 
 /// The error's sentence with its advice as the flag that follows it.
 fn with_flag_advice(e: &Error) -> String {
-    match e.advice() {
-        Some(Advice::Normalize) => {
-            format!("{e} (pass --normalize to project keys onto the quadric)")
-        }
-        Some(Advice::ProjectionMethod) => {
-            format!("{e} (use --method bezier, the projection method of thesis ch. 4)")
-        }
-        None => e.to_string(),
-    }
+    e.with_advice(|a| match a {
+        Advice::Normalize => "pass --normalize",
+        Advice::ProjectionMethod => "--method bezier",
+    })
 }
 
 /// An error of the scene the command line made from curve flags, in the flags' words: the

@@ -88,6 +88,14 @@ word!(Space, Method, Variant, slerpscope::Metric);
 #[cfg(feature = "render")]
 word!(slerpscope::render::scene::Backend);
 
+/// `T`'s names for a message: `a, b or c`.
+fn listed<T: Word>() -> String {
+    match T::names().split_last() {
+        Some((last, rest)) if !rest.is_empty() => format!("{} or {last}", rest.join(", ")),
+        _ => T::names().join(""),
+    }
+}
+
 /// The parser of a flag that takes one of `T`'s names and gives the `T` it names.
 pub fn one_of<T: Word>() -> impl clap::builder::TypedValueParser<Value = T> {
     use clap::builder::TypedValueParser;
@@ -159,10 +167,15 @@ impl CurveArgs {
     /// No `--space` or `--method`; fewer than two keys; a key or a time that is not numbers;
     /// times the core refuses.
     pub fn request(&self) -> CliResult<CurveRequest> {
-        let space = self.space.ok_or("--space is required (quaternion, sphere, split, hyperbolic or lorentzian), or give a scene file")?;
+        let space = self.space.ok_or_else(|| {
+            format!(
+                "--space is required ({}), or give a scene file",
+                listed::<Space>()
+            )
+        })?;
         let method = self
             .method
-            .ok_or("--method is required (slerp, squad, bezier, spline or lerp)")?;
+            .ok_or_else(|| format!("--method is required ({})", listed::<Method>()))?;
         Ok(CurveRequest {
             space,
             method,

@@ -255,6 +255,36 @@ fn samples_message(n: u64, segments: usize) -> String {
 }
 
 impl Error {
+    /// This error's sentence followed by its advice, if it has one, the switch that takes
+    /// the advice named in the caller's words by `how`: the sentences are the core's, the
+    /// front end names only its switch ("pass --normalize" on a command line, "set
+    /// normalize = true" in a scene file).
+    ///
+    /// ```
+    /// use slerpscope_core::{Advice, Error, Point, Space};
+    /// let e = Point::new(Space::Sphere, &[0.0, 2.0, 0.0]).unwrap_err();
+    /// let how = |a| match a {
+    ///     Advice::Normalize => "pass --normalize",
+    ///     Advice::ProjectionMethod => "--method bezier",
+    /// };
+    /// assert!(e.with_advice(how).ends_with(" (pass --normalize to project keys onto the quadric)"));
+    /// ```
+    #[must_use]
+    pub fn with_advice(&self, how: impl FnOnce(Advice) -> &'static str) -> String {
+        match self.advice() {
+            Some(a @ Advice::Normalize) => {
+                format!("{self} ({} to project keys onto the quadric)", how(a))
+            }
+            Some(a @ Advice::ProjectionMethod) => {
+                format!(
+                    "{self} (use {}, the projection method of thesis ch. 4)",
+                    how(a)
+                )
+            }
+            None => self.to_string(),
+        }
+    }
+
     /// What the front end may suggest after this error.
     #[must_use]
     pub fn advice(&self) -> Option<Advice> {

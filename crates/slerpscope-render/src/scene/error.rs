@@ -179,13 +179,8 @@ impl From<SceneError> for String {
 #[must_use]
 pub fn in_scene_words(e: &slerpscope_core::Error) -> String {
     use slerpscope_core::Advice;
-    match e.advice() {
-        Some(Advice::Normalize) => {
-            format!("{e} (set normalize = true to project keys onto the quadric)")
-        }
-        Some(Advice::ProjectionMethod) => {
-            format!("{e} (use method = \"bezier\", the projection method of thesis ch. 4)")
-        }
-        None => e.to_string(),
-    }
+    e.with_advice(|a| match a {
+        Advice::Normalize => "set normalize = true",
+        Advice::ProjectionMethod => "method = \"bezier\"",
+    })
 }
