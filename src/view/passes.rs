@@ -54,20 +54,13 @@ pub(super) struct PanelCache {
 
 impl PanelCache {
     pub fn new(gpu: &Gpu, config: &wgpu::SurfaceConfiguration) -> PanelCache {
-        let texture = gpu.device().create_texture(&wgpu::TextureDescriptor {
-            label: Some("panel"),
-            size: wgpu::Extent3d {
-                width: config.width,
-                height: config.height,
-                depth_or_array_layers: 1,
-            },
-            mip_level_count: 1,
-            sample_count: 1,
-            dimension: wgpu::TextureDimension::D2,
-            format: config.format,
-            usage: wgpu::TextureUsages::RENDER_ATTACHMENT | wgpu::TextureUsages::COPY_SRC,
-            view_formats: &[],
-        });
+        let texture = gpu.texture_2d(
+            "panel",
+            (config.width, config.height),
+            1,
+            config.format,
+            wgpu::TextureUsages::RENDER_ATTACHMENT | wgpu::TextureUsages::COPY_SRC,
+        );
         PanelCache {
             key: None,
             size: (config.width, config.height),
@@ -322,23 +315,7 @@ impl Moving {
             config.width.div_ceil(2).max(1),
             config.height.div_ceil(2).max(1),
         );
-        let ext = wgpu::Extent3d {
-            width: size.0,
-            height: size.1,
-            depth_or_array_layers: 1,
-        };
-        let tex = |format, usage| {
-            device.create_texture(&wgpu::TextureDescriptor {
-                label: Some("view (moving)"),
-                size: ext,
-                mip_level_count: 1,
-                sample_count: 1,
-                dimension: wgpu::TextureDimension::D2,
-                format,
-                usage,
-                view_formats: &[],
-            })
-        };
+        let tex = |format, usage| gpu.texture_2d("view (moving)", size, 1, format, usage);
         let color = tex(
             full.format(),
             wgpu::TextureUsages::RENDER_ATTACHMENT | wgpu::TextureUsages::TEXTURE_BINDING,
@@ -406,23 +383,8 @@ pub(super) fn targets(
     config: &wgpu::SurfaceConfiguration,
     view_format: wgpu::TextureFormat,
 ) -> Targets {
-    let size = wgpu::Extent3d {
-        width: config.width,
-        height: config.height,
-        depth_or_array_layers: 1,
-    };
-    let tex = |format, samples, usage| {
-        gpu.device().create_texture(&wgpu::TextureDescriptor {
-            label: Some("view"),
-            size,
-            mip_level_count: 1,
-            sample_count: samples,
-            dimension: wgpu::TextureDimension::D2,
-            format,
-            usage,
-            view_formats: &[],
-        })
-    };
+    let size = (config.width, config.height);
+    let tex = |format, samples, usage| gpu.texture_2d("view", size, samples, format, usage);
     let target = wgpu::TextureUsages::RENDER_ATTACHMENT;
     let msaa = r.samples() > 1;
     let resolve = (msaa && view_format != config.format).then(|| {

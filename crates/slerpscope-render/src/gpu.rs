@@ -341,6 +341,33 @@ impl Gpu {
         &self.device
     }
 
+    /// A 2-D texture of `size` pixels, one mip level, `samples` samples: the render targets
+    /// of pictures, windows and the web canvas.
+    #[must_use]
+    pub fn texture_2d(
+        &self,
+        label: &str,
+        (width, height): (u32, u32),
+        samples: u32,
+        format: wgpu::TextureFormat,
+        usage: wgpu::TextureUsages,
+    ) -> wgpu::Texture {
+        self.device.create_texture(&wgpu::TextureDescriptor {
+            label: Some(label),
+            size: wgpu::Extent3d {
+                width,
+                height,
+                depth_or_array_layers: 1,
+            },
+            mip_level_count: 1,
+            sample_count: samples,
+            dimension: wgpu::TextureDimension::D2,
+            format,
+            usage,
+            view_formats: &[],
+        })
+    }
+
     /// The device's queue.
     #[must_use]
     pub fn queue(&self) -> &wgpu::Queue {

@@ -826,22 +826,8 @@ impl Offscreen {
         if width == 0 || height == 0 || width > max || height > max {
             return Err(RenderError::Size { width, height, max });
         }
-        let size = wgpu::Extent3d {
-            width,
-            height,
-            depth_or_array_layers: 1,
-        };
         let tex = |samples: u32, format: wgpu::TextureFormat, usage: wgpu::TextureUsages| {
-            gpu.device().create_texture(&wgpu::TextureDescriptor {
-                label: Some("offscreen"),
-                size,
-                mip_level_count: 1,
-                sample_count: samples,
-                dimension: wgpu::TextureDimension::D2,
-                format,
-                usage,
-                view_formats: &[],
-            })
+            gpu.texture_2d("offscreen", (width, height), samples, format, usage)
         };
         let s = renderer.samples;
         let color = tex(
